@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.20)
+project(aeroform VERSION 0.1.0 LANGUAGES C CXX)
+
+# options, declared once
+option(AEROFORM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(AEROFORM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(AEROFORM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AEROFORM_WERROR "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+# dependencies: every one from a Debian package's own config file or pkg-config entry
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+
+# warnings and floating-point determinism for every aeroform target
+add_library(aeroform_flags INTERFACE)
+target_compile_options(aeroform_flags INTERFACE
+  -Wall -Wextra -pedantic -Wshadow -Wconversion -Wno-sign-conversion
+  -Wno-missing-field-initializers  # GCC warns on designated initialisers that rely on defaults
+  -ffp-contract=off
+  $<$<BOOL:${AEROFORM_WERROR}>:-Werror>)
+if(AEROFORM_SANITIZE)
+  target_compile_options(aeroform_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                  -fno-sanitize-recover=undefined)
+  target_link_options(aeroform_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(engine)
+add_subdirectory(render)
+
+if(AEROFORM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

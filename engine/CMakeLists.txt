@@ -1,0 +1,4 @@
+# engine/: the simulation; never includes render/
+add_subdirectory(core)
+add_subdirectory(scene)
+add_subdirectory(output)

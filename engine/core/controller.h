@@ -1,0 +1,71 @@
+#pragma once
+// The controller interface: from the state at a tick to commanded plate normals.
+#include <Eigen/Core>
+#include <array>
+#include <limits>
+#include <string_view>
+#include <vector>
+
+#include "engine/core/plate.h"
+
+namespace aeroform {
+
+struct Model;
+struct State;
+
+/// What a controller asks for at one tick.
+struct ControlCommand {
+  std::array<Eigen::Vector3d, 2> n_cmd_O;  // commanded plate normals of satellites 1 and 2
+  /// Demanded control before allocation, in the model's u units (NaN: the controller has none).
+  Eigen::Vector3d u_dem = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// The same demand in m/s^2 (NaN: none).
+  Eigen::Vector3d du_dem_mps2 = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  bool saturated = false;     // demand outside the outer bound of the admissible region
+  bool unrealisable = false;  // demand inside its inner gap
+};
+
+/// A control law. Constant once built (its plan lives in the model), so `Command` is const
+/// and the same state always gives the same command.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Short name for telemetry and frames, e.g. "scripted".
+  virtual std::string_view Name() const = 0;
+  /// The command at the state's tick. Never fails.
+  virtual ControlCommand Command(const Model& model, const State& state) const = 0;
+};
+
+/// Holds both plates at fixed commanded angles.
+class FixedController final : public Controller {
+ public:
+  FixedController(std::string_view name, const std::array<PlateAngles, 2>& angles);
+  std::string_view Name() const override { return name_; }
+  ControlCommand Command(const Model& model, const State& state) const override;
+
+ private:
+  std::string_view name_;
+  std::array<Eigen::Vector3d, 2> n_cmd_O_;
+};
+
+/// One scripted attitude: at time t_s the plate is commanded to `angles`.
+struct Keyframe {
+  double t_s = 0.0;
+  PlateAngles angles;
+};
+
+/// Commands plate angles interpolated linearly in time between keyframes, per satellite; held
+/// before the first and after the last; a satellite without keyframes holds its initial attitude.
+class ScriptedController final : public Controller {
+ public:
+  explicit ScriptedController(const std::array<std::vector<Keyframe>, 2>& keyframes);
+  std::string_view Name() const override { return "scripted"; }
+  ControlCommand Command(const Model& model, const State& state) const override;
+
+  /// The interpolated angles of satellite `index` (0 or 1) at t_s, given its initial attitude.
+  PlateAngles AnglesAt(int index, double t_s, const PlateAngles& initial) const;
+
+ private:
+  std::array<std::vector<Keyframe>, 2> keyframes_;
+};
+
+}  // namespace aeroform

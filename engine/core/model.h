@@ -1,0 +1,66 @@
+#pragma once
+// The compiled, constant model of a run (MuJoCo's mjModel): everything derived once from a scene.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "engine/core/hcw.h"
+#include "engine/core/plate.h"
+#include "engine/core/slew.h"
+
+namespace aeroform {
+
+class Controller;
+
+/// Which aerodynamic force acts on the plates (models.md §3).
+enum class ForceModel {
+  kPlate,     // (K-6): drag and lift, u = ũ = (f2 − f1)/k
+  kDragOnly,  // §3.1: first term only, u = sin α2 − sin α1
+};
+
+/// The circular reference orbit of O (models.md §1).
+struct OrbitParams {
+  double mu_m3_s2 = 0.0;        // gravitational parameter
+  double r0_m = 0.0;            // orbit radius
+  double omega_rad_s = 0.0;     // orbital rate
+  double period_s = 0.0;        // T_orb
+  double flow_speed_mps = 0.0;  // V, speed of the oncoming flow
+};
+
+/// One satellite: mass properties, aerodynamic constants and its plate's slew limits.
+struct SatelliteParams {
+  double mass_kg = 0.0;
+  double plate_area_m2 = 0.0;
+  double body_area_m2 = 0.0;
+  double body_drag_coefficient = 0.0;
+  double k_mps2 = 0.0;           // ρV²S/m of the plate
+  double body_accel_mps2 = 0.0;  // ½ρV²C_D S0/m, along −x
+  SlewLimits slew;
+  PlateAngles plate0;            // initial attitude (at rest)
+};
+
+/// Everything constant over a run. Built by the scene compiler; `Step` reads it only.
+struct Model {
+  std::string name;                      // scene name
+  OrbitParams orbit;
+  ForceModel force_model = ForceModel::kPlate;
+  double density_kg_m3 = 0.0;
+  PlateSurface surface;
+  std::array<SatelliteParams, 2> sat;    // index 0 is satellite 1
+  std::array<Vector6d, 2> x0_O;          // initial states about O, [m, m/s]
+  double step_s = 1.0;                   // control and physics step
+  int64_t frame_interval_steps = 10;
+  int64_t n_ticks = 0;                   // steps in the run
+  Matrix6d phi_step = Matrix6d::Identity();    // HCW transition over one step
+  Matrix63d gamma_step = Matrix63d::Zero();    // HCW force input over one step
+  double b_x_mps2 = 0.0;                 // B_x = −ρCV²S/m of §3.1 (satellite 1)
+  std::shared_ptr<const Controller> controller;
+
+  /// Time of tick `tick` in s.
+  double TimeOf(int64_t tick) const { return static_cast<double>(tick) * step_s; }
+  /// Number of frames a full run renders (frame i at tick i·frame_interval_steps).
+  int64_t FrameCount() const { return n_ticks / frame_interval_steps + 1; }
+};
+
+}  // namespace aeroform

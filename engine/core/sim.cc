@@ -1,0 +1,140 @@
+#include "engine/core/sim.h"
+
+#include <cmath>
+#include <limits>
+
+namespace aeroform {
+namespace {
+
+// e_v: the satellites move along +x through air at rest, so the flow comes from +x
+const Eigen::Vector3d kFlow_O = Eigen::Vector3d::UnitX();
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+Eigen::Vector3d AeroForce(const Model& model, int index, const Eigen::Vector3d& n_O) {
+  const SatelliteParams& s = model.sat[static_cast<size_t>(index)];
+  const Eigen::Vector3d plate =
+      model.force_model == ForceModel::kPlate
+          ? PlateForce(n_O, kFlow_O, s.k_mps2, model.surface)
+          : PlateDragOnlyForce(n_O, kFlow_O, s.k_mps2, model.surface);
+  return plate - s.body_accel_mps2 * kFlow_O;
+}
+
+Eigen::Vector3d ControlOfForceDifference(const Model& model, const Eigen::Vector3d& du) {
+  if (model.force_model == ForceModel::kDragOnly) return {du.x() / model.b_x_mps2, kNaN, kNaN};
+  return du / model.sat[0].k_mps2;
+}
+
+State InitialState(const Model& model) {
+  State state;
+  for (size_t i = 0; i < 2; ++i) {
+    SatelliteState& s = state.sat[i];
+    s.x_O = model.x0_O[i];
+    s.plate.n_O = PlateNormal(model.sat[i].plate0);
+    s.plate.w_rad_s_O.setZero();
+    s.n_cmd_O = s.plate.n_O;
+    s.f_O = AeroForce(model, static_cast<int>(i), s.plate.n_O);
+  }
+  return state;
+}
+
+StepRecord Step(const Model& model, State& state) {
+  StepRecord rec;
+  rec.tick = state.tick;
+  rec.t_s = model.TimeOf(state.tick);
+
+  // controller → commanded normals
+  const ControlCommand cmd = model.controller->Command(model, state);
+
+  // slew-limited actual attitudes, then forces from them
+  std::array<Eigen::Vector3d, 2> f_cmd_O;
+  for (size_t i = 0; i < 2; ++i) {
+    SatelliteState& s = state.sat[i];
+    rec.x_O[i] = s.x_O;
+    rec.n_cmd_O[i] = cmd.n_cmd_O[i];
+    SlewStep(model.sat[i].slew, cmd.n_cmd_O[i], model.step_s, s.plate);
+    s.n_cmd_O = cmd.n_cmd_O[i];
+    s.f_O = AeroForce(model, static_cast<int>(i), s.plate.n_O);
+    f_cmd_O[i] = AeroForce(model, static_cast<int>(i), cmd.n_cmd_O[i]);
+    rec.n_O[i] = s.plate.n_O;
+    rec.slew_rate_rad_s[i] = s.plate.w_rad_s_O.norm();
+  }
+
+  // both satellites about O; O carries the common-mode force (§2)
+  const Eigen::Vector3d f_mean_O = 0.5 * (state.sat[0].f_O + state.sat[1].f_O);
+  bool finite = true;
+  for (SatelliteState& s : state.sat) {
+    s.x_O = model.phi_step * s.x_O + model.gamma_step * (s.f_O - f_mean_O);
+    finite = finite && s.x_O.allFinite() && s.plate.n_O.allFinite();
+  }
+  ++state.tick;
+
+  rec.du_mps2 = state.sat[1].f_O - state.sat[0].f_O;
+  rec.du_cmd_mps2 = f_cmd_O[1] - f_cmd_O[0];
+  rec.du_dem_mps2 = cmd.du_dem_mps2;
+  rec.u = ControlOfForceDifference(model, rec.du_mps2);
+  rec.u_cmd = ControlOfForceDifference(model, rec.du_cmd_mps2);
+  rec.u_dem = cmd.u_dem;
+  rec.saturated = cmd.saturated;
+  rec.unrealisable = cmd.unrealisable;
+  rec.status = finite ? StepStatus::kOk : StepStatus::kNonFinite;
+  return rec;
+}
+
+Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
+  Snapshot snap;
+  snap.frame = frame;
+  snap.tick = state.tick;
+  snap.t_s = model.TimeOf(state.tick);
+  snap.t_orbits = snap.t_s / model.orbit.period_s;
+  snap.scene_name = model.name;
+  snap.controller_name = model.controller->Name();
+  for (size_t i = 0; i < 2; ++i) {
+    const SatelliteState& s = state.sat[i];
+    Snapshot::Satellite& out = snap.sat[i];
+    out.r_O_m = s.x_O.head<3>();
+    out.v_O_mps = s.x_O.tail<3>();
+    out.n_O = s.plate.n_O;
+    out.n_cmd_O = s.n_cmd_O;
+    out.f_O_mps2 = s.f_O;
+    out.angles = AnglesOfNormal(s.plate.n_O);
+    out.angles_cmd = AnglesOfNormal(s.n_cmd_O);
+  }
+  snap.rel_O = state.sat[1].x_O - state.sat[0].x_O;
+  snap.du_mps2 = state.sat[1].f_O - state.sat[0].f_O;
+  return snap;
+}
+
+RunResult Run(const Model& model, RunObserver& observer, bool frames) {
+  RunResult result;
+  State state = InitialState(model);
+  int64_t frame = 0;
+  auto frame_due = [&] { return frames && state.tick % model.frame_interval_steps == 0; };
+  if (frame_due()) {
+    if (!observer.OnFrame(MakeSnapshot(model, state, frame++))) {
+      result.status = RunResult::Status::kStopped;
+    }
+  }
+  while (result.status == RunResult::Status::kComplete && state.tick < model.n_ticks) {
+    const StepRecord rec = Step(model, state);
+    if (rec.status != StepStatus::kOk) {
+      result.status = RunResult::Status::kNonFinite;
+      break;
+    }
+    if (!observer.OnStep(rec)) {
+      result.status = RunResult::Status::kStopped;
+      break;
+    }
+    if (frame_due() && !observer.OnFrame(MakeSnapshot(model, state, frame++))) {
+      result.status = RunResult::Status::kStopped;
+    }
+  }
+  result.ticks_done = state.tick;
+  result.frames_done = frame;
+  result.final_state = state;
+  return result;
+}
+
+}  // namespace aeroform

@@ -1,0 +1,109 @@
+#pragma once
+// The fixed-step loop on the linear model: State, Step, StepRecord, Snapshot, Run.
+//
+// One tick: controller → commanded plate normals → slew-limited actual attitudes → forces from
+// the actual attitudes → both satellites propagated about O by the exact HCW discretisation with
+// the force held over the step.
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+#include "engine/core/controller.h"
+#include "engine/core/hcw.h"
+#include "engine/core/model.h"
+#include "engine/core/slew.h"
+
+namespace aeroform {
+
+/// One satellite's mutable state.
+struct SatelliteState {
+  Vector6d x_O = Vector6d::Zero();          // position and velocity about O, [m, m/s]
+  PlateAttitude plate;                      // actual plate attitude
+  Eigen::Vector3d n_cmd_O = Eigen::Vector3d::UnitZ();  // last commanded normal
+  Eigen::Vector3d f_O = Eigen::Vector3d::Zero();       // aero specific force of the last step, m/s^2
+};
+
+/// The small mutable state of a run (MuJoCo's mjData).
+struct State {
+  int64_t tick = 0;
+  std::array<SatelliteState, 2> sat;
+};
+
+/// Whether a step left a usable state.
+enum class StepStatus { kOk, kNonFinite };
+
+/// Everything one step did, for telemetry: the state at the start of the step and the control
+/// held over it. Model-specific quantities a model does not produce are NaN.
+struct StepRecord {
+  int64_t tick = 0;
+  double t_s = 0.0;
+  std::array<Vector6d, 2> x_O;                 // at t_s
+  std::array<Eigen::Vector3d, 2> n_O;          // actual plate normals used over the step
+  std::array<Eigen::Vector3d, 2> n_cmd_O;      // commanded normals
+  std::array<double, 2> slew_rate_rad_s{};     // |w| of each plate after the step
+  Eigen::Vector3d u, u_cmd, u_dem;             // control in the model's units
+  Eigen::Vector3d du_mps2, du_cmd_mps2, du_dem_mps2;  // f2 − f1
+  bool saturated = false;
+  bool unrealisable = false;
+  StepStatus status = StepStatus::kOk;
+};
+
+/// The initial state of the model (plates at rest at their initial attitudes).
+State InitialState(const Model& model);
+
+/// Advances `state` by one tick. Reads `model` only. Returns what the step did; a state that is
+/// no longer finite is reported in `status` (the state is then not to be used further).
+StepRecord Step(const Model& model, State& state);
+
+/// Specific aerodynamic force (plate + body) on satellite `index` with plate normal n_O, m/s^2.
+Eigen::Vector3d AeroForce(const Model& model, int index, const Eigen::Vector3d& n_O);
+
+/// Control in the model's u units from the force difference f2 − f1 (§3.1: u; §3.2: ũ).
+Eigen::Vector3d ControlOfForceDifference(const Model& model, const Eigen::Vector3d& du_mps2);
+
+/// A plain picture of one instant for rendering: no engine internals.
+struct Snapshot {
+  int64_t frame = 0;
+  int64_t tick = 0;
+  double t_s = 0.0;
+  double t_orbits = 0.0;
+  std::string_view scene_name;
+  std::string_view controller_name;
+  struct Satellite {
+    Eigen::Vector3d r_O_m, v_O_mps;
+    Eigen::Vector3d n_O, n_cmd_O;  // actual and commanded plate normals
+    Eigen::Vector3d f_O_mps2;      // aero specific force of the last step
+    PlateAngles angles, angles_cmd;
+  };
+  std::array<Satellite, 2> sat;
+  Vector6d rel_O = Vector6d::Zero();  // r2 − r1, [m, m/s]
+  Eigen::Vector3d du_mps2 = Eigen::Vector3d::Zero();
+};
+
+/// The snapshot of `state` as frame `frame`.
+Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame);
+
+/// Receives what a run produces, in order.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  /// Called after every step. Return false to stop the run (e.g. an output failed).
+  virtual bool OnStep(const StepRecord&) { return true; }
+  /// Called at t = 0 and every frame_interval_steps ticks. Return false to stop the run.
+  virtual bool OnFrame(const Snapshot&) { return true; }
+};
+
+/// How a run ended.
+struct RunResult {
+  enum class Status { kComplete, kStopped, kNonFinite } status = Status::kComplete;
+  State final_state;
+  int64_t ticks_done = 0;
+  int64_t frames_done = 0;
+};
+
+/// Runs the model from its initial state for model.n_ticks steps, feeding `observer`.
+/// Snapshots are made only when `frames` is true.
+RunResult Run(const Model& model, RunObserver& observer, bool frames);
+
+}  // namespace aeroform

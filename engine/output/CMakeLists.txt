@@ -1,0 +1,7 @@
+# aeroform_output: atomic output files, telemetry.csv, summary.json (nlohmann_json)
+add_library(aeroform_output STATIC
+  files.cc
+  summary.cc
+  telemetry.cc)
+target_link_libraries(aeroform_output PUBLIC aeroform_engine
+                      PRIVATE nlohmann_json::nlohmann_json aeroform_flags)

@@ -1,0 +1,65 @@
+#include "engine/output/files.h"
+
+#include <cerrno>
+#include <cstring>
+
+namespace aeroform {
+namespace {
+
+std::string Reason() { return errno != 0 ? std::strerror(errno) : "unknown error"; }
+
+}  // namespace
+
+AtomicFile::AtomicFile(std::filesystem::path path)
+    : path_(std::move(path)), temp_(path_.string() + ".tmp") {
+  errno = 0;
+  out_.open(temp_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw IoError("cannot create '" + temp_.string() + "': " + Reason());
+}
+
+AtomicFile::~AtomicFile() {
+  if (committed_) return;
+  out_.close();
+  std::error_code ignored;
+  std::filesystem::remove(temp_, ignored);
+}
+
+void AtomicFile::Commit() {
+  errno = 0;
+  out_.flush();
+  const bool written = static_cast<bool>(out_);
+  out_.close();
+  if (!written || out_.fail()) {
+    throw IoError("cannot write '" + path_.string() + "': " + Reason());
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp_, path_, ec);
+  if (ec) throw IoError("cannot rename into '" + path_.string() + "': " + ec.message());
+  committed_ = true;
+}
+
+void WriteFileAtomic(const std::filesystem::path& path, std::string_view contents) {
+  AtomicFile file(path);
+  file.stream().write(contents.data(), static_cast<std::streamsize>(contents.size()));
+  file.Commit();
+}
+
+void PrepareOutputDir(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw IoError("cannot create output folder '" + dir.string() + "': " + ec.message());
+  if (!std::filesystem::is_directory(dir)) {
+    throw IoError("output path '" + dir.string() + "' is not a folder");
+  }
+  // a probe file, since permission bits say nothing for root or read-only mounts
+  const std::filesystem::path probe = dir / ".aeroform-write-probe";
+  errno = 0;
+  std::ofstream out(probe, std::ios::binary | std::ios::trunc);
+  const bool ok = out && (out << "ok") && out.flush();
+  const std::string reason = Reason();
+  out.close();
+  std::filesystem::remove(probe, ec);
+  if (!ok) throw IoError("output folder '" + dir.string() + "' is not writable: " + reason);
+}
+
+}  // namespace aeroform

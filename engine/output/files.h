@@ -1,0 +1,44 @@
+#pragma once
+// Output files that are complete or absent: temp file in the same folder, then rename.
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace aeroform {
+
+/// An output could not be written (exit code 3 at the command line).
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A file being written under a temporary name; `Commit` renames it into place. Destroying an
+/// uncommitted file removes the temporary, so an interrupted run never leaves a partial file.
+class AtomicFile {
+ public:
+  /// Opens `<path>.tmp`; throws IoError if it cannot.
+  explicit AtomicFile(std::filesystem::path path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  /// The stream to write to.
+  std::ostream& stream() { return out_; }
+  /// Flushes, checks every write succeeded and renames into place; throws IoError if not.
+  void Commit();
+
+ private:
+  std::filesystem::path path_, temp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+/// Writes `contents` to `path` atomically; throws IoError.
+void WriteFileAtomic(const std::filesystem::path& path, std::string_view contents);
+
+/// Creates `dir` (and parents) and checks a file can be created in it; throws IoError.
+void PrepareOutputDir(const std::filesystem::path& dir);
+
+}  // namespace aeroform

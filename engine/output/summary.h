@@ -1,0 +1,29 @@
+#pragma once
+// summary.json: status, scene, settings, results, timings, versions (product.md).
+#include <string>
+
+#include "engine/core/model.h"
+#include "engine/core/sim.h"
+
+namespace aeroform {
+
+/// What the program knows about a run beyond the model and the engine's result.
+struct SummaryInfo {
+  std::string scene_file;
+  std::string kind = "run";
+  std::string status = "complete";  // complete | interrupted | failed
+  std::string message;              // why, when not complete
+  int64_t valid_frames = 0;
+  double valid_until_s = 0.0;
+  double min_distance_m = 0.0;
+  double min_distance_time_s = 0.0;
+  double simulation_s = 0.0;        // wall time of the loop (with telemetry)
+  double rendering_s = 0.0;
+  double encoding_s = 0.0;
+  std::string version;
+};
+
+/// The summary as pretty-printed JSON (with a trailing newline).
+std::string SummaryJson(const Model& model, const RunResult& run, const SummaryInfo& info);
+
+}  // namespace aeroform

@@ -1,0 +1,106 @@
+#include "engine/output/telemetry.h"
+
+#include <cmath>
+
+#include "engine/core/number_text.h"
+#include "engine/core/units.h"
+
+namespace aeroform {
+namespace {
+
+std::vector<std::string> MakeColumns() {
+  std::vector<std::string> c = {"t_s"};
+  const char* state[] = {"x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps"};
+  for (const char* prefix : {"sat1_", "sat2_", "rel_"}) {
+    for (const char* s : state) c.push_back(std::string(prefix) + s);
+  }
+  for (const char* suffix : {"_deg", "_cmd_deg"}) {
+    for (const char* angle : {"theta1", "phi1", "theta2", "phi2"}) c.push_back(angle + std::string(suffix));
+  }
+  c.insert(c.end(), {"rate1_deg_s", "rate2_deg_s"});
+  for (const char* suffix : {"", "_cmd", "_dem"}) {
+    for (const char* u : {"u1", "u2", "u3"}) c.push_back(u + std::string(suffix));
+  }
+  for (const char* suffix : {"_mps2", "_cmd_mps2", "_dem_mps2"}) {
+    for (const char* du : {"du_x", "du_y", "du_z"}) c.push_back(du + std::string(suffix));
+  }
+  c.insert(c.end(), {"zone_radius_m", "zone_radius_t_m", "distance_m", "clearance_m", "saturated",
+                     "unrealisable", "zone_violated"});
+  return c;
+}
+
+void Cell(std::string& row, double v) {
+  row += ',';
+  if (!std::isnan(v)) row += FormatNumber(v);
+}
+
+void Cells(std::string& row, const Eigen::Vector3d& v) {
+  for (int i = 0; i < 3; ++i) Cell(row, v(i));
+}
+
+}  // namespace
+
+const std::vector<std::string>& TelemetryColumns() {
+  static const std::vector<std::string> columns = MakeColumns();
+  return columns;
+}
+
+std::string TelemetryHeader() {
+  std::string s;
+  for (const std::string& c : TelemetryColumns()) s += (s.empty() ? "" : ",") + c;
+  return s + "\n";
+}
+
+std::string TelemetryRow(const Model&, const StepRecord& r) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  std::string row = FormatNumber(r.t_s);
+  for (const Vector6d& x : r.x_O) {
+    for (int i = 0; i < 6; ++i) Cell(row, x(i));
+  }
+  const Vector6d rel = r.x_O[1] - r.x_O[0];
+  for (int i = 0; i < 6; ++i) Cell(row, rel(i));
+  for (const auto* normals : {&r.n_O, &r.n_cmd_O}) {
+    for (const Eigen::Vector3d& n : *normals) {
+      const PlateAngles a = AnglesOfNormal(n);
+      Cell(row, RadToDeg(a.theta_rad));
+      Cell(row, RadToDeg(a.phi_rad));
+    }
+  }
+  Cell(row, RadToDeg(r.slew_rate_rad_s[0]));
+  Cell(row, RadToDeg(r.slew_rate_rad_s[1]));
+  Cells(row, r.u);
+  Cells(row, r.u_cmd);
+  Cells(row, r.u_dem);
+  Cells(row, r.du_mps2);
+  Cells(row, r.du_cmd_mps2);
+  Cells(row, r.du_dem_mps2);
+  // zone columns belong to the avoidance controller; without a zone only the distance exists
+  Cell(row, kNaN);
+  Cell(row, kNaN);
+  Cell(row, rel.head<3>().norm());
+  Cell(row, kNaN);
+  row += r.saturated ? ",1" : ",0";
+  row += r.unrealisable ? ",1" : ",0";
+  row += ",0";
+  return row + "\n";
+}
+
+}  // namespace aeroform
+
+namespace aeroform {
+
+TelemetryRecorder::TelemetryRecorder(const Model& model, std::ostream* out)
+    : model_(model), out_(out), min_distance_m_(std::numeric_limits<double>::infinity()) {
+  if (out_ != nullptr) *out_ << TelemetryHeader();
+}
+
+bool TelemetryRecorder::OnStep(const StepRecord& record) {
+  const double d = (record.x_O[1] - record.x_O[0]).head<3>().norm();
+  if (d < min_distance_m_) min_distance_m_ = d, min_distance_time_s_ = record.t_s;
+  ++rows_;
+  if (out_ == nullptr) return true;
+  *out_ << TelemetryRow(model_, record);
+  return static_cast<bool>(*out_);
+}
+
+}  // namespace aeroform

@@ -1,0 +1,44 @@
+#pragma once
+// telemetry.csv: one row per control step, column names carry their units (product.md).
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "engine/core/model.h"
+#include "engine/core/sim.h"
+
+namespace aeroform {
+
+/// The column names, in order.
+const std::vector<std::string>& TelemetryColumns();
+
+/// The header line (with newline).
+std::string TelemetryHeader();
+
+/// One row (with newline) for a step record; NaN values are written as empty cells.
+std::string TelemetryRow(const Model& model, const StepRecord& record);
+
+}  // namespace aeroform
+
+namespace aeroform {
+
+/// Streams telemetry rows into an open stream and keeps simple run statistics.
+class TelemetryRecorder final : public RunObserver {
+ public:
+  /// `out` may be null (statistics only).
+  TelemetryRecorder(const Model& model, std::ostream* out);
+  bool OnStep(const StepRecord& record) override;
+
+  double min_distance_m() const { return min_distance_m_; }
+  double min_distance_time_s() const { return min_distance_time_s_; }
+  int64_t rows() const { return rows_; }
+
+ private:
+  const Model& model_;
+  std::ostream* out_;
+  double min_distance_m_;
+  double min_distance_time_s_ = 0.0;
+  int64_t rows_ = 0;
+};
+
+}  // namespace aeroform

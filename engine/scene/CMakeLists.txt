@@ -1,0 +1,8 @@
+# aeroform_scene: scene files (toml++) → SceneSpec → const Model
+add_library(aeroform_scene STATIC
+  compile.cc
+  diagnostic.cc
+  format.cc
+  reader.cc
+  writer.cc)
+target_link_libraries(aeroform_scene PUBLIC aeroform_engine PRIVATE tomlplusplus::tomlplusplus aeroform_flags)

@@ -1,0 +1,182 @@
+// Scene compilation: consistency checks and every derived constant, into a const Model.
+#include <cmath>
+
+#include "engine/core/controller.h"
+#include "engine/core/units.h"
+#include "engine/scene/format.h"
+#include "engine/scene/scene.h"
+
+namespace aeroform {
+namespace {
+
+constexpr int64_t kMaxTicks = 100'000'000;
+
+// Adds diagnostics located at a key (or, if the key was not given, its nearest given section).
+class Checker {
+ public:
+  explicit Checker(const ParsedScene& scene) : scene_(scene) {}
+
+  bool Given(const std::string& key) const { return scene_.sources.count(key) > 0; }
+
+  void Error(const std::string& key, std::string message) {
+    std::string at = key;
+    while (!at.empty() && !Given(at)) {
+      const size_t dot = at.find_last_of(".[");
+      at = dot == std::string::npos ? std::string() : at.substr(0, dot);
+    }
+    Diagnostic d{scene_.file, 0, 0, key, std::move(message)};
+    if (!at.empty()) {
+      const SourcePos& p = scene_.sources.at(at);
+      d.file = p.file.empty() ? scene_.file : p.file;
+      d.line = p.line;
+      d.column = p.column;
+    }
+    diagnostics_.push_back(std::move(d));
+  }
+
+  // At most one of `keys` may be given.
+  void Exclusive(std::initializer_list<std::string> keys) {
+    const std::string* first = nullptr;
+    for (const std::string& k : keys) {
+      if (!Given(k)) continue;
+      if (first == nullptr) {
+        first = &k;
+      } else {
+        Error(k, "conflicts with " + *first + "; give only one of them");
+      }
+    }
+  }
+
+  Diagnostics Take() { return std::move(diagnostics_); }
+
+ private:
+  const ParsedScene& scene_;
+  Diagnostics diagnostics_;
+};
+
+PlateAngles AnglesDeg(double theta_deg, double phi_deg) {
+  return {DegToRad(theta_deg), DegToRad(phi_deg)};
+}
+
+}  // namespace
+
+Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
+  const SceneSpec& s = scene.spec;
+  Checker check(scene);
+  auto model = std::make_shared<Model>();
+  Model& m = *model;
+  m.name = s.name;
+
+  // reference orbit (§1)
+  check.Exclusive({"physics.altitude_km", "physics.orbit_radius_km", "physics.flow_speed_mps"});
+  OrbitParams& o = m.orbit;
+  o.mu_m3_s2 = s.physics.mu_m3_s2;
+  if (s.physics.orbit_radius_km) {
+    o.r0_m = *s.physics.orbit_radius_km * kMPerKm;
+  } else if (s.physics.flow_speed_mps) {
+    o.r0_m = o.mu_m3_s2 / (*s.physics.flow_speed_mps * *s.physics.flow_speed_mps);
+  } else {
+    o.r0_m = (s.physics.earth_radius_km + s.physics.altitude_km) * kMPerKm;
+  }
+  const double earth_radius_m = s.physics.earth_radius_km * kMPerKm;
+  if (o.r0_m <= earth_radius_m) {
+    const std::string key =
+        s.physics.orbit_radius_km ? "physics.orbit_radius_km" : "physics.flow_speed_mps";
+    check.Error(key, "gives an orbit radius of " + FormatNumber(o.r0_m / kMPerKm) +
+                         " km, inside the Earth (earth_radius_km = " +
+                         FormatNumber(s.physics.earth_radius_km) + ")");
+  }
+  o.omega_rad_s = std::sqrt(o.mu_m3_s2 / (o.r0_m * o.r0_m * o.r0_m));
+  o.period_s = 2.0 * kPi / o.omega_rad_s;
+  o.flow_speed_mps = s.physics.flow_speed_mps.value_or(std::sqrt(o.mu_m3_s2 / o.r0_m));
+
+  // aerodynamics and satellites (§3, §5.2)
+  m.force_model = s.aero.force_model == "drag_only" ? ForceModel::kDragOnly : ForceModel::kPlate;
+  m.density_kg_m3 = s.aero.density_kg_m3;
+  m.surface = {s.aero.epsilon, s.aero.eta};
+  const double q_per_kg = m.density_kg_m3 * o.flow_speed_mps * o.flow_speed_mps;  // ρV²
+  const SatelliteSpec* sat_specs[2] = {&s.satellites.sat1, &s.satellites.sat2};
+  for (size_t i = 0; i < 2; ++i) {
+    const SatelliteSpec& in = *sat_specs[i];
+    SatelliteParams& out = m.sat[i];
+    out.mass_kg = in.mass_kg;
+    out.plate_area_m2 = in.plate_area_m2;
+    out.body_area_m2 = in.body_area_m2;
+    out.body_drag_coefficient = in.body_drag_coefficient;
+    out.k_mps2 = q_per_kg * in.plate_area_m2 / in.mass_kg;
+    out.body_accel_mps2 = 0.5 * q_per_kg * in.body_drag_coefficient * in.body_area_m2 / in.mass_kg;
+    out.slew.max_accel_rad_s2 = DegToRad(in.max_angular_accel_deg_s2);
+    if (in.max_angular_rate_deg_s) out.slew.max_rate_rad_s = DegToRad(*in.max_angular_rate_deg_s);
+    out.plate0 = AnglesDeg(in.theta0_deg, in.phi0_deg);
+  }
+  m.b_x_mps2 = -m.sat[0].k_mps2 * (1.0 - m.surface.epsilon);
+
+  // initial conditions (§2)
+  check.Exclusive({"initial.relative_state", "initial.relative_hcw_constants_m"});
+  Vector6d rel = Vector6d::Zero();
+  if (s.initial.relative_state) {
+    rel = Eigen::Map<const Vector6d>(s.initial.relative_state->data());
+  } else if (s.initial.relative_hcw_constants_m) {
+    rel = StateFromHcwConstants(Eigen::Map<const Vector6d>(s.initial.relative_hcw_constants_m->data()),
+                                o.omega_rad_s);
+  }
+  m.x0_O[0] = Eigen::Map<const Vector6d>(s.initial.sat1_state.data());
+  m.x0_O[1] = m.x0_O[0] + rel;
+
+  // time (§2): a duration becomes ceil(duration / step) ticks
+  check.Exclusive({"time.duration_s", "time.duration_orbits"});
+  m.step_s = s.time.step_s;
+  m.frame_interval_steps = s.time.frame_interval_steps;
+  const double duration_s = s.time.duration_s ? *s.time.duration_s
+                            : s.time.duration_orbits ? *s.time.duration_orbits * o.period_s
+                                                     : o.period_s;
+  const double ticks = std::ceil(duration_s / m.step_s - 1e-9);
+  if (ticks > static_cast<double>(kMaxTicks)) {
+    check.Error(s.time.duration_orbits ? "time.duration_orbits" : "time.duration_s",
+                "the run would take " + FormatNumber(ticks) + " steps of " +
+                    FormatNumber(m.step_s) + " s; at most " + std::to_string(kMaxTicks));
+  }
+  m.n_ticks = std::max<int64_t>(1, static_cast<int64_t>(std::min(ticks, double(kMaxTicks))));
+  m.phi_step = HcwTransition(o.omega_rad_s, m.step_s);
+  m.gamma_step = HcwForceInput(o.omega_rad_s, m.step_s);
+
+  // controller
+  const std::string& type = s.controller.type;
+  if (type == "none") {
+    m.controller = std::make_shared<FixedController>(
+        "none", std::array<PlateAngles, 2>{m.sat[0].plate0, m.sat[1].plate0});
+  } else if (type == "fixed") {
+    const FixedControllerSpec& f = s.controller.fixed;
+    m.controller = std::make_shared<FixedController>(
+        "fixed", std::array<PlateAngles, 2>{AnglesDeg(f.theta1_deg, f.phi1_deg),
+                                            AnglesDeg(f.theta2_deg, f.phi2_deg)});
+  } else if (type == "scripted") {
+    std::array<std::vector<Keyframe>, 2> keyframes;
+    const std::vector<KeyframeRow>* rows[2] = {&s.controller.scripted.sat1,
+                                               &s.controller.scripted.sat2};
+    for (size_t i = 0; i < 2; ++i) {
+      const std::string key = "controller.scripted.sat" + std::to_string(i + 1);
+      for (size_t j = 0; j < rows[i]->size(); ++j) {
+        const KeyframeRow& r = (*rows[i])[j];
+        const std::string row_key = key + "[" + std::to_string(j) + "]";
+        if (r[0] < 0.0) check.Error(row_key, "time must be >= 0, got " + FormatNumber(r[0]));
+        if (j > 0 && !(r[0] > (*rows[i])[j - 1][0])) {
+          check.Error(row_key, "times must increase, got " + FormatNumber(r[0]) + " after " +
+                                   FormatNumber((*rows[i])[j - 1][0]));
+        }
+        if (r[1] < 0.0 || r[1] > 90.0) {
+          check.Error(row_key, "theta must be in [0, 90] deg, got " + FormatNumber(r[1]));
+        }
+        keyframes[i].push_back({r[0], AnglesDeg(r[1], r[2])});
+      }
+    }
+    m.controller = std::make_shared<ScriptedController>(keyframes);
+  }
+
+  Loaded<std::shared_ptr<const Model>> result;
+  result.diagnostics = check.Take();
+  if (result.diagnostics.empty()) result.value = std::move(model);
+  return result;
+}
+
+}  // namespace aeroform

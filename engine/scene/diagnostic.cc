@@ -1,0 +1,19 @@
+#include "engine/scene/diagnostic.h"
+
+namespace aeroform {
+
+std::string Diagnostic::Format() const {
+  std::string s = file;
+  if (line > 0) s += ":" + std::to_string(line) + ":" + std::to_string(column);
+  s += ": ";
+  if (!key.empty()) s += key + ": ";
+  return s + message;
+}
+
+std::string FormatAll(const Diagnostics& diagnostics) {
+  std::string s;
+  for (const Diagnostic& d : diagnostics) s += d.Format() + "\n";
+  return s;
+}
+
+}  // namespace aeroform

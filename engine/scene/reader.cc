@@ -1,0 +1,334 @@
+// Scene parsing: toml++ document → SceneSpec, driven by the specs' Visit field lists.
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "engine/scene/format.h"
+#include "engine/scene/scene.h"
+
+namespace aeroform {
+namespace {
+
+constexpr std::string_view kOverridePrefix = "--set ";
+
+// What the user gave, in words for messages.
+std::string TypeName(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a floating-point number";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::date: return "a date";
+    case toml::node_type::time: return "a time";
+    case toml::node_type::date_time: return "a date-time";
+    default: return "nothing";
+  }
+}
+
+SourcePos PosOf(const toml::source_region& r) {
+  SourcePos p;
+  p.file = r.path ? *r.path : std::string();
+  if (p.file.rfind(kOverridePrefix, 0) != 0) {  // an override has no useful line:col
+    p.line = static_cast<int>(r.begin.line);
+    p.column = static_cast<int>(r.begin.column);
+  }
+  return p;
+}
+
+// State shared by all readers of one document.
+struct Context {
+  std::string file;
+  Diagnostics diagnostics;
+  std::map<std::string, SourcePos> sources;
+
+  void Error(const SourcePos& at, const std::string& key, std::string message) {
+    diagnostics.push_back({at.file.empty() ? file : at.file, at.line, at.column, key,
+                           std::move(message)});
+  }
+};
+
+// Reads one table into one spec struct; nested tables get their own reader.
+class Reader {
+ public:
+  Reader(const toml::table& table, std::string prefix, Context& ctx)
+      : table_(table), prefix_(std::move(prefix)), ctx_(ctx) {}
+
+  template <class T>
+  void Field(std::string_view key, T& value, const FieldMeta& meta) {
+    known_.push_back(key);
+    const toml::node* node = table_.get(key);
+    if (node == nullptr) return;
+    const std::string path = PathOf(key);
+    ctx_.sources[path] = PosOf(node->source());
+    Read(*node, path, meta, value);
+  }
+
+  template <class S>
+  void Section(std::string_view key, S& sub) {
+    known_.push_back(key);
+    const toml::node* node = table_.get(key);
+    if (node == nullptr) return;
+    const std::string path = PathOf(key);
+    ctx_.sources[path] = PosOf(node->source());
+    if (!node->is_table()) {
+      Error(*node, path, "expected a table, got " + TypeName(*node));
+      return;
+    }
+    Reader reader(*node->as_table(), path, ctx_);
+    sub.Visit(reader);
+    reader.CheckUnknown();
+  }
+
+  // Every key of the table that no field or section claimed is an error, with a hint.
+  void CheckUnknown() const {
+    for (auto&& [key, node] : table_) {
+      const std::string_view k = key.str();
+      if (std::find(known_.begin(), known_.end(), k) != known_.end()) continue;
+      std::string message = "unknown key";
+      std::string_view best;
+      int best_distance = 1 << 30;
+      for (const std::string_view candidate : known_) {
+        const int d = EditDistance(k, candidate);
+        if (d < best_distance) best_distance = d, best = candidate;
+      }
+      const int allowed = std::max<int>(2, static_cast<int>(k.size()) / 3);
+      if (!best.empty() && best_distance <= allowed) {
+        message += "; did you mean '" + std::string(best) + "'?";
+      } else {
+        message += "; expected one of";
+        for (size_t i = 0; i < known_.size(); ++i) {
+          message += (i ? ", " : " ") + std::string(known_[i]);
+        }
+      }
+      ctx_.Error(PosOf(key.source()), PathOf(k), message);
+    }
+  }
+
+ private:
+  std::string PathOf(std::string_view key) const {
+    return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
+  }
+
+  void Error(const toml::node& at, const std::string& path, std::string message) {
+    ctx_.Error(PosOf(at.source()), path, std::move(message));
+  }
+
+  bool ReadNumber(const toml::node& n, const std::string& path, const FieldMeta& meta,
+                  double& out) {
+    if (const auto* i = n.as_integer()) {
+      out = static_cast<double>(i->get());
+    } else if (const auto* f = n.as_floating_point()) {
+      out = f->get();
+    } else {
+      Error(n, path, "expected a number, got " + TypeName(n));
+      return false;
+    }
+    if (!std::isfinite(out)) {
+      Error(n, path, "must be a finite number, got " + FormatNumber(out));
+      return false;
+    }
+    if (!InRange(out, meta)) {
+      Error(n, path, "must be " + DescribeValid(meta) + ", got " + FormatNumber(out));
+      return false;
+    }
+    return true;
+  }
+
+  void Read(const toml::node& n, const std::string& path, const FieldMeta& meta, double& out) {
+    double v = 0.0;
+    if (ReadNumber(n, path, meta, v)) out = v;
+  }
+
+  void Read(const toml::node& n, const std::string& path, const FieldMeta& meta,
+            std::optional<double>& out) {
+    double v = 0.0;
+    if (ReadNumber(n, path, meta, v)) out = v;
+  }
+
+  void Read(const toml::node& n, const std::string& path, const FieldMeta& meta, int64_t& out) {
+    if (const auto* f = n.as_floating_point()) {
+      Error(n, path, "must be a whole number, got " + FormatNumber(f->get()));
+      return;
+    }
+    const auto* i = n.as_integer();
+    if (i == nullptr) {
+      Error(n, path, "expected a whole number, got " + TypeName(n));
+      return;
+    }
+    if (!InRange(static_cast<double>(i->get()), meta)) {
+      Error(n, path, "must be " + DescribeValid(meta) + ", got " + std::to_string(i->get()));
+      return;
+    }
+    out = i->get();
+  }
+
+  void Read(const toml::node& n, const std::string& path, const FieldMeta& meta,
+            std::string& out) {
+    const auto* s = n.as_string();
+    if (s == nullptr) {
+      Error(n, path, "expected a string, got " + TypeName(n));
+      return;
+    }
+    const std::string& v = s->get();
+    if (!meta.choices.empty() &&
+        std::find(meta.choices.begin(), meta.choices.end(), v) == meta.choices.end()) {
+      Error(n, path, "must be one of " + DescribeValid(meta) + "; got " + FormatTomlString(v));
+      return;
+    }
+    out = v;
+  }
+
+  // A fixed-length array of numbers; elements are checked against meta's range.
+  template <size_t N>
+  bool ReadArray(const toml::node& n, const std::string& path, const FieldMeta& meta,
+                 std::array<double, N>& out) {
+    const auto* a = n.as_array();
+    if (a == nullptr) {
+      Error(n, path, "expected an array of " + std::to_string(N) + " numbers, got " + TypeName(n));
+      return false;
+    }
+    if (a->size() != N) {
+      Error(n, path, "expected an array of " + std::to_string(N) + " numbers, got " +
+                         std::to_string(a->size()));
+      return false;
+    }
+    bool ok = true;
+    for (size_t i = 0; i < N; ++i) {
+      ok = ReadNumber((*a)[i], path + "[" + std::to_string(i) + "]", meta, out[i]) && ok;
+    }
+    return ok;
+  }
+
+  void Read(const toml::node& n, const std::string& path, const FieldMeta& meta, Vec6& out) {
+    Vec6 v{};
+    if (ReadArray(n, path, meta, v)) out = v;
+  }
+
+  void Read(const toml::node& n, const std::string& path, const FieldMeta& meta,
+            std::optional<Vec6>& out) {
+    Vec6 v{};
+    if (ReadArray(n, path, meta, v)) out = v;
+  }
+
+  void Read(const toml::node& n, const std::string& path, const FieldMeta& meta,
+            std::vector<KeyframeRow>& out) {
+    const auto* a = n.as_array();
+    if (a == nullptr) {
+      Error(n, path, "expected an array of [t_s, theta_deg, phi_deg] rows, got " + TypeName(n));
+      return;
+    }
+    std::vector<KeyframeRow> rows(a->size());
+    bool ok = true;
+    for (size_t i = 0; i < a->size(); ++i) {
+      const std::string row_path = path + "[" + std::to_string(i) + "]";
+      ctx_.sources[row_path] = PosOf((*a)[i].source());
+      ok = ReadArray((*a)[i], row_path, meta, rows[i]) && ok;
+    }
+    if (ok) out = std::move(rows);
+  }
+
+  const toml::table& table_;
+  std::string prefix_;
+  Context& ctx_;
+  std::vector<std::string_view> known_;
+};
+
+// Puts one "key.path=VALUE" into the document; false (with a diagnostic) if it cannot.
+bool ApplyOverride(toml::table& root, const std::string& text, Context& ctx) {
+  const std::string origin = std::string(kOverridePrefix) + text;
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    ctx.diagnostics.push_back({origin, 0, 0, "", "expected KEY=VALUE, e.g. physics.altitude_km=355"});
+    return false;
+  }
+  const std::string key = text.substr(0, eq), value = text.substr(eq + 1);
+  std::vector<std::string> parts;
+  for (size_t start = 0;;) {
+    const size_t dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  for (const std::string& p : parts) {
+    if (p.empty()) {
+      ctx.diagnostics.push_back({origin, 0, 0, key, "empty part in the key path"});
+      return false;
+    }
+  }
+  // the value in TOML syntax; anything that does not parse is a bare string (controller.type=lqr)
+  toml::table holder;
+  try {
+    holder = toml::parse("v = " + value, origin);
+  } catch (const toml::parse_error&) {
+    holder = toml::parse("v = " + FormatTomlString(value), origin);
+  }
+  toml::table* table = &root;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    toml::node* next = table->get(parts[i]);
+    if (next == nullptr) {
+      table->insert(parts[i], toml::table{});
+      next = table->get(parts[i]);
+    }
+    if (!next->is_table()) {
+      ctx.diagnostics.push_back({origin, 0, 0, key,
+                                 "'" + parts[i] + "' is " + TypeName(*next) + ", not a table"});
+      return false;
+    }
+    table = next->as_table();
+  }
+  holder.get("v")->visit([&](auto&& node) { table->insert_or_assign(parts.back(), std::move(node)); });
+  return true;
+}
+
+}  // namespace
+
+Loaded<ParsedScene> ParseScene(std::string_view text, const std::string& file,
+                               std::span<const std::string> overrides) {
+  Context ctx;
+  ctx.file = file;
+  Loaded<ParsedScene> result;
+  toml::table root;
+  try {
+    root = toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    const SourcePos at = PosOf(e.source());
+    result.diagnostics.push_back({file, at.line, at.column, "", std::string(e.description())});
+    return result;
+  }
+  for (const std::string& o : overrides) ApplyOverride(root, o, ctx);
+
+  ParsedScene scene;
+  scene.file = file;
+  Reader reader(root, "", ctx);
+  scene.spec.Visit(reader);
+  reader.CheckUnknown();
+  if (scene.spec.name.empty()) {
+    // the file's stem
+    const size_t slash = file.find_last_of('/');
+    std::string stem = slash == std::string::npos ? file : file.substr(slash + 1);
+    const size_t dot = stem.find_last_of('.');
+    if (dot != std::string::npos && dot > 0) stem.resize(dot);
+    scene.spec.name = stem;
+  }
+  scene.sources = std::move(ctx.sources);
+  result.diagnostics = std::move(ctx.diagnostics);
+  if (result.diagnostics.empty()) result.value = std::move(scene);
+  return result;
+}
+
+Loaded<ParsedScene> LoadScene(const std::string& path, std::span<const std::string> overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    Loaded<ParsedScene> result;
+    result.diagnostics.push_back({path, 0, 0, "", "cannot open the scene file"});
+    return result;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseScene(text.str(), path, overrides);
+}
+
+}  // namespace aeroform

@@ -1,0 +1,55 @@
+#pragma once
+// Scene files: TOML → SceneSpec (parse, with --set overrides) → const Model (compile).
+#include <map>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "engine/core/model.h"
+#include "engine/scene/diagnostic.h"
+#include "engine/scene/spec.h"
+
+namespace aeroform {
+
+/// Where a key was given: file (or "--set ..."), line and column (1-based).
+struct SourcePos {
+  std::string file;
+  int line = 0;
+  int column = 0;
+};
+
+/// A parsed scene: the spec and where each given key came from.
+struct ParsedScene {
+  std::string file;                          // the scene path as given
+  SceneSpec spec;
+  std::map<std::string, SourcePos> sources;  // dotted key path → where it was set
+};
+
+/// A parse or compile result: a value, or the diagnostics that explain why there is none.
+template <class T>
+struct Loaded {
+  std::optional<T> value;
+  Diagnostics diagnostics;
+  bool ok() const { return value.has_value(); }
+};
+
+/// Parses TOML text as the scene at `file`, then applies `overrides` ("key.path=VALUE", VALUE in
+/// TOML syntax or a bare string). Fails with diagnostics on any syntax, key, type or range error.
+Loaded<ParsedScene> ParseScene(std::string_view text, const std::string& file,
+                               std::span<const std::string> overrides = {});
+
+/// Reads and parses the scene file at `path` (see ParseScene).
+Loaded<ParsedScene> LoadScene(const std::string& path,
+                              std::span<const std::string> overrides = {});
+
+/// Validates consistency and derives every constant: the const Model of a run.
+Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene);
+
+/// The spec as a TOML document with every default filled in; it parses back to the same spec.
+std::string ResolvedToml(const SceneSpec& spec);
+
+/// The scene schema as a Markdown table (key, type, unit, default, valid values, meaning).
+std::string SchemaMarkdown();
+
+}  // namespace aeroform

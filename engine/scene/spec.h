@@ -1,0 +1,248 @@
+#pragma once
+// The scene spec: plain structs as parsed from a scene file, before compilation.
+//
+// Each struct's `Visit` is its one field list: it drives parsing, defaults (the member
+// initialisers), the resolved scene and the README's schema table.
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace aeroform {
+
+/// What a field means and which values are valid.
+struct FieldMeta {
+  std::string_view unit;  // e.g. "kg", "deg"; empty for dimensionless
+  std::string_view doc;   // one line for the schema
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_open = false;  // min itself is excluded
+  bool max_open = false;
+  std::span<const std::string_view> choices = {};  // for string fields: the allowed values
+};
+
+using Vec6 = std::array<double, 6>;
+/// One row of a scripted attitude list: [t_s, theta_deg, phi_deg].
+using KeyframeRow = std::array<double, 3>;
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+inline constexpr std::string_view kKinds[] = {"run"};
+inline constexpr std::string_view kPhysicsModels[] = {"linear"};
+inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
+inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted"};
+
+/// [physics]: the reference orbit (models.md §1).
+struct PhysicsSpec {
+  std::string model = "linear";
+  double mu_m3_s2 = 3.986004418e14;
+  double earth_radius_km = 6371.0;
+  double altitude_km = 340.0;
+  std::optional<double> orbit_radius_km;
+  std::optional<double> flow_speed_mps;
+  double j2 = 1082.6e-6;
+  double earth_radius_j2_km = 6378.0;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("model", model, {.doc = "dynamics of the relative motion: linear (HCW about O)",
+                             .choices = kPhysicsModels});
+    v.Field("mu_m3_s2", mu_m3_s2, {.unit = "m^3/s^2", .doc = "gravitational parameter μ",
+                                   .min = 0, .min_open = true});
+    v.Field("earth_radius_km", earth_radius_km,
+            {.unit = "km", .doc = "mean Earth radius R_E for the altitude", .min = 0,
+             .min_open = true});
+    v.Field("altitude_km", altitude_km,
+            {.unit = "km", .doc = "altitude h of the circular reference orbit, r0 = R_E + h",
+             .min = 0, .min_open = true});
+    v.Field("orbit_radius_km", orbit_radius_km,
+            {.unit = "km", .doc = "r0 directly (instead of altitude_km)", .min = 0,
+             .min_open = true});
+    v.Field("flow_speed_mps", flow_speed_mps,
+            {.unit = "m/s", .doc = "V directly, r0 = μ/V² (instead of altitude_km)", .min = 0,
+             .min_open = true});
+    v.Field("j2", j2, {.doc = "J2 (perturbed model)", .min = 0});
+    v.Field("earth_radius_j2_km", earth_radius_j2_km,
+            {.unit = "km", .doc = "equatorial radius in the J2 term", .min = 0, .min_open = true});
+  }
+};
+
+/// [aero]: the atmosphere and the plate surface (models.md §3).
+struct AeroSpec {
+  std::string force_model = "plate";
+  double density_kg_m3 = 1e-11;
+  double epsilon = 0.1;
+  double eta = 0.1;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("force_model", force_model,
+            {.doc = "plate: (K-6) with lift; drag_only: §3.1, u = sin α2 − sin α1",
+             .choices = kForceModels});
+    v.Field("density_kg_m3", density_kg_m3,
+            {.unit = "kg/m^3", .doc = "air density ρ (constant)", .min = 0});
+    v.Field("epsilon", epsilon, {.doc = "ε of (K-6)", .min = 0, .max = 1});
+    v.Field("eta", eta, {.doc = "η = ν/V of (K-6)", .min = 0});
+  }
+};
+
+/// [satellites.satN]: one satellite (models.md §3, §5.2).
+struct SatelliteSpec {
+  double mass_kg = 26.0;
+  double plate_area_m2 = 0.6;
+  double body_area_m2 = 0.1;
+  double body_drag_coefficient = 2.2;
+  double theta0_deg = 0.0;
+  double phi0_deg = 90.0;
+  double max_angular_accel_deg_s2 = 1.0;
+  std::optional<double> max_angular_rate_deg_s;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("mass_kg", mass_kg, {.unit = "kg", .doc = "mass m", .min = 0, .min_open = true});
+    v.Field("plate_area_m2", plate_area_m2,
+            {.unit = "m^2", .doc = "plate area S", .min = 0, .min_open = true});
+    v.Field("body_area_m2", body_area_m2,
+            {.unit = "m^2", .doc = "body cross section S0", .min = 0});
+    v.Field("body_drag_coefficient", body_drag_coefficient,
+            {.doc = "body C_D in ½ρV²C_D S0", .min = 0});
+    v.Field("theta0_deg", theta0_deg,
+            {.unit = "deg", .doc = "initial plate θ (0 edge-on, 90 face-on)", .min = 0, .max = 90});
+    v.Field("phi0_deg", phi0_deg,
+            {.unit = "deg", .doc = "initial plate φ", .min = 0, .max = 360, .max_open = true});
+    v.Field("max_angular_accel_deg_s2", max_angular_accel_deg_s2,
+            {.unit = "deg/s^2", .doc = "plate angular-acceleration limit a_max", .min = 0,
+             .min_open = true});
+    v.Field("max_angular_rate_deg_s", max_angular_rate_deg_s,
+            {.unit = "deg/s", .doc = "plate angular-rate limit (none if absent)", .min = 0,
+             .min_open = true});
+  }
+};
+
+/// [satellites]
+struct SatellitesSpec {
+  SatelliteSpec sat1;
+  SatelliteSpec sat2;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Section("sat1", sat1);
+    v.Section("sat2", sat2);
+  }
+};
+
+/// [initial]: initial conditions (models.md §2).
+struct InitialSpec {
+  std::optional<Vec6> relative_state;
+  std::optional<Vec6> relative_hcw_constants_m;
+  Vec6 sat1_state{};
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("relative_state", relative_state,
+            {.unit = "m, m/s", .doc = "r2 − r1 at t = 0 as [x, y, z, x', y', z'] (default zero)"});
+    v.Field("relative_hcw_constants_m", relative_hcw_constants_m,
+            {.unit = "m", .doc = "the same as HCW constants [c1..c6] (instead of relative_state)"});
+    v.Field("sat1_state", sat1_state,
+            {.unit = "m, m/s", .doc = "satellite 1 about O at t = 0, [x, y, z, x', y', z']"});
+  }
+};
+
+/// [time]: steps and duration (models.md §2).
+struct TimeSpec {
+  double step_s = 1.0;
+  int64_t frame_interval_steps = 10;
+  std::optional<double> duration_s;
+  std::optional<double> duration_orbits;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("step_s", step_s,
+            {.unit = "s", .doc = "control and physics step", .min = 0, .min_open = true});
+    v.Field("frame_interval_steps", frame_interval_steps,
+            {.doc = "a frame every this many steps (whole number ≥ 1)", .min = 1});
+    v.Field("duration_s", duration_s,
+            {.unit = "s", .doc = "run length (default one orbit)", .min = 0, .min_open = true});
+    v.Field("duration_orbits", duration_orbits,
+            {.unit = "T_orb", .doc = "run length in orbits (instead of duration_s)", .min = 0,
+             .min_open = true});
+  }
+};
+
+/// [controller.fixed]
+struct FixedControllerSpec {
+  double theta1_deg = 45.0;
+  double phi1_deg = 90.0;
+  double theta2_deg = 0.0;
+  double phi2_deg = 90.0;
+
+  template <class V>
+  void Visit(V& v) {
+    constexpr FieldMeta theta{.unit = "deg", .doc = "commanded θ", .min = 0, .max = 90};
+    constexpr FieldMeta phi{.unit = "deg", .doc = "commanded φ", .min = 0, .max = 360,
+                            .max_open = true};
+    v.Field("theta1_deg", theta1_deg, theta);
+    v.Field("phi1_deg", phi1_deg, phi);
+    v.Field("theta2_deg", theta2_deg, theta);
+    v.Field("phi2_deg", phi2_deg, phi);
+  }
+};
+
+/// [controller.scripted]: lists of [t_s, theta_deg, phi_deg], linearly interpolated.
+struct ScriptedControllerSpec {
+  std::vector<KeyframeRow> sat1;
+  std::vector<KeyframeRow> sat2;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("sat1", sat1,
+            {.unit = "s, deg, deg", .doc = "satellite 1: [[t, θ, φ], ...], t increasing"});
+    v.Field("sat2", sat2,
+            {.unit = "s, deg, deg", .doc = "satellite 2: [[t, θ, φ], ...], t increasing"});
+  }
+};
+
+/// [controller]
+struct ControllerSpec {
+  std::string type = "none";
+  FixedControllerSpec fixed;
+  ScriptedControllerSpec scripted;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("type", type,
+            {.doc = "none (plates hold their initial attitude), fixed, scripted",
+             .choices = kControllerTypes});
+    v.Section("fixed", fixed);
+    v.Section("scripted", scripted);
+  }
+};
+
+/// A whole scene file.
+struct SceneSpec {
+  std::string name;  // default: the scene file's stem
+  std::string kind = "run";
+  PhysicsSpec physics;
+  AeroSpec aero;
+  SatellitesSpec satellites;
+  InitialSpec initial;
+  TimeSpec time;
+  ControllerSpec controller;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("name", name, {.doc = "scene name (default: the file's stem)"});
+    v.Field("kind", kind, {.doc = "run", .choices = kKinds});
+    v.Section("physics", physics);
+    v.Section("aero", aero);
+    v.Section("satellites", satellites);
+    v.Section("initial", initial);
+    v.Section("time", time);
+    v.Section("controller", controller);
+  }
+};
+
+}  // namespace aeroform

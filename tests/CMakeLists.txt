@@ -1,0 +1,15 @@
+# tests/ mirrors the source tree; labels: unit (anywhere), cli (runs the program)
+function(aeroform_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main aeroform_flags)
+  target_compile_definitions(${name} PRIVATE AEROFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             AEROFORM_BINARY="$<TARGET_FILE:aeroform>")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(engine)
+add_subdirectory(render)
+if(AEROFORM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
