@@ -18,6 +18,8 @@ PlateAngles AnglesOfNormal(const Eigen::Vector3d& n_O) {
   PlateAngles a;
   a.theta_rad = std::atan2(n.x(), std::hypot(n.y(), n.z()));
   double phi = std::atan2(n.z(), n.y());
+  // edge-on, φ and φ + π are the same plate: report the one in [0, π)
+  if (std::abs(n.x()) < 1e-12 && (phi < 0.0 || phi >= kPi)) phi += phi < 0.0 ? kPi : -kPi;
   if (phi < 0.0) phi += 2.0 * kPi;
   if (phi >= 2.0 * kPi) phi = 0.0;
   a.phi_rad = phi;

@@ -23,7 +23,8 @@ struct PlateSurface {
 /// Unit plate normal n_O of the angles (K-36).
 Eigen::Vector3d PlateNormal(const PlateAngles& angles);
 
-/// Angles of a normal n_O (either side); θ ∈ [0, π/2], φ ∈ [0, 2π), φ = 0 when face-on.
+/// Angles of a normal n_O (either side); θ ∈ [0, π/2], φ ∈ [0, 2π), φ = 0 when face-on and
+/// φ ∈ [0, π) when edge-on (θ = 0, where φ and φ + π are the same plate).
 PlateAngles AnglesOfNormal(const Eigen::Vector3d& n_O);
 
 /// p(θ) of (K-37): along-flow force per unit k.

@@ -30,7 +30,9 @@ AxisMotion AlongAxis(double s, double delta, double a, double v_max, double dt) 
   int count = 0;
   double total_s = 0.0;
   const double stop_rad = s > 0.0 ? s * s / (2.0 * a) : 0.0;
-  if (stop_rad > delta * (1.0 + 1e-12) + 1e-15) {
+  // rounding puts a braking plate a hair past its parabola; only a real overshoot brakes fully
+  constexpr double kOvershootRad = 1e-9;
+  if (stop_rad > delta + kOvershootRad) {
     // it cannot stop in time: brake for the whole step; the next step re-plans from beyond
     phases[count++] = {-a, dt};
     total_s = std::numeric_limits<double>::infinity();

@@ -1,5 +1,6 @@
 // Scene compilation: consistency checks and every derived constant, into a const Model.
 #include <cmath>
+#include <cstdio>
 
 #include "engine/core/controller.h"
 #include "engine/core/units.h"
@@ -34,15 +35,17 @@ class Checker {
     diagnostics_.push_back(std::move(d));
   }
 
-  // At most one of `keys` may be given.
-  void Exclusive(std::initializer_list<std::string> keys) {
-    const std::string* first = nullptr;
-    for (const std::string& k : keys) {
-      if (!Given(k)) continue;
-      if (first == nullptr) {
-        first = &k;
-      } else {
-        Error(k, "conflicts with " + *first + "; give only one of them");
+  // At most one key of each exclusive group may be given.
+  void Exclusive() {
+    for (const auto& group : kExclusiveKeys) {
+      std::string_view first;
+      for (const std::string_view k : group) {
+        if (k.empty() || !Given(std::string(k))) continue;
+        if (first.empty()) {
+          first = k;
+        } else {
+          Error(std::string(k), "conflicts with " + std::string(first) + "; give only one of them");
+        }
       }
     }
   }
@@ -68,7 +71,7 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
   m.name = s.name;
 
   // reference orbit (§1)
-  check.Exclusive({"physics.altitude_km", "physics.orbit_radius_km", "physics.flow_speed_mps"});
+  check.Exclusive();
   OrbitParams& o = m.orbit;
   o.mu_m3_s2 = s.physics.mu_m3_s2;
   if (s.physics.orbit_radius_km) {
@@ -76,7 +79,7 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
   } else if (s.physics.flow_speed_mps) {
     o.r0_m = o.mu_m3_s2 / (*s.physics.flow_speed_mps * *s.physics.flow_speed_mps);
   } else {
-    o.r0_m = (s.physics.earth_radius_km + s.physics.altitude_km) * kMPerKm;
+    o.r0_m = (s.physics.earth_radius_km + s.physics.altitude_km.value_or(340.0)) * kMPerKm;
   }
   const double earth_radius_m = s.physics.earth_radius_km * kMPerKm;
   if (o.r0_m <= earth_radius_m) {
@@ -112,7 +115,6 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
   m.b_x_mps2 = -m.sat[0].k_mps2 * (1.0 - m.surface.epsilon);
 
   // initial conditions (§2)
-  check.Exclusive({"initial.relative_state", "initial.relative_hcw_constants_m"});
   Vector6d rel = Vector6d::Zero();
   if (s.initial.relative_state) {
     rel = Eigen::Map<const Vector6d>(s.initial.relative_state->data());
@@ -124,7 +126,6 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
   m.x0_O[1] = m.x0_O[0] + rel;
 
   // time (§2): a duration becomes ceil(duration / step) ticks
-  check.Exclusive({"time.duration_s", "time.duration_orbits"});
   m.step_s = s.time.step_s;
   m.frame_interval_steps = s.time.frame_interval_steps;
   const double duration_s = s.time.duration_s ? *s.time.duration_s
@@ -132,13 +133,36 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
                                                      : o.period_s;
   const double ticks = std::ceil(duration_s / m.step_s - 1e-9);
   if (ticks > static_cast<double>(kMaxTicks)) {
+    char steps[32];
+    std::snprintf(steps, sizeof steps, "%.0f", ticks);
     check.Error(s.time.duration_orbits ? "time.duration_orbits" : "time.duration_s",
-                "the run would take " + FormatNumber(ticks) + " steps of " +
+                "the run would take " + std::string(steps) + " steps of " +
                     FormatNumber(m.step_s) + " s; at most " + std::to_string(kMaxTicks));
   }
   m.n_ticks = std::max<int64_t>(1, static_cast<int64_t>(std::min(ticks, double(kMaxTicks))));
   m.phi_step = HcwTransition(o.omega_rad_s, m.step_s);
   m.gamma_step = HcwForceInput(o.omega_rad_s, m.step_s);
+
+  // scripted attitudes, checked whatever the controller type
+  std::array<std::vector<Keyframe>, 2> keyframes;
+  const std::vector<KeyframeRow>* rows[2] = {&s.controller.scripted.sat1,
+                                             &s.controller.scripted.sat2};
+  for (size_t i = 0; i < 2; ++i) {
+    const std::string key = "controller.scripted.sat" + std::to_string(i + 1);
+    for (size_t j = 0; j < rows[i]->size(); ++j) {
+      const KeyframeRow& r = (*rows[i])[j];
+      const std::string row_key = key + "[" + std::to_string(j) + "]";
+      if (r[0] < 0.0) check.Error(row_key, "time must be >= 0, got " + FormatNumber(r[0]));
+      if (j > 0 && !(r[0] > (*rows[i])[j - 1][0])) {
+        check.Error(row_key, "times must increase, got " + FormatNumber(r[0]) + " after " +
+                                 FormatNumber((*rows[i])[j - 1][0]));
+      }
+      if (r[1] < 0.0 || r[1] > 90.0) {
+        check.Error(row_key, "theta must be in [0, 90] deg, got " + FormatNumber(r[1]));
+      }
+      keyframes[i].push_back({r[0], AnglesDeg(r[1], r[2])});
+    }
+  }
 
   // controller
   const std::string& type = s.controller.type;
@@ -151,25 +175,6 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
         "fixed", std::array<PlateAngles, 2>{AnglesDeg(f.theta1_deg, f.phi1_deg),
                                             AnglesDeg(f.theta2_deg, f.phi2_deg)});
   } else if (type == "scripted") {
-    std::array<std::vector<Keyframe>, 2> keyframes;
-    const std::vector<KeyframeRow>* rows[2] = {&s.controller.scripted.sat1,
-                                               &s.controller.scripted.sat2};
-    for (size_t i = 0; i < 2; ++i) {
-      const std::string key = "controller.scripted.sat" + std::to_string(i + 1);
-      for (size_t j = 0; j < rows[i]->size(); ++j) {
-        const KeyframeRow& r = (*rows[i])[j];
-        const std::string row_key = key + "[" + std::to_string(j) + "]";
-        if (r[0] < 0.0) check.Error(row_key, "time must be >= 0, got " + FormatNumber(r[0]));
-        if (j > 0 && !(r[0] > (*rows[i])[j - 1][0])) {
-          check.Error(row_key, "times must increase, got " + FormatNumber(r[0]) + " after " +
-                                   FormatNumber((*rows[i])[j - 1][0]));
-        }
-        if (r[1] < 0.0 || r[1] > 90.0) {
-          check.Error(row_key, "theta must be in [0, 90] deg, got " + FormatNumber(r[1]));
-        }
-        keyframes[i].push_back({r[0], AnglesDeg(r[1], r[2])});
-      }
-    }
     m.controller = std::make_shared<ScriptedController>(keyframes);
   }
 

@@ -1,4 +1,5 @@
 // Scene parsing: toml++ document → SceneSpec, driven by the specs' Visit field lists.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -26,6 +27,12 @@ std::string TypeName(const toml::node& n) {
     case toml::node_type::date_time: return "a date-time";
     default: return "nothing";
   }
+}
+
+// "> 0", "in [0, 90]": the valid range as it reads after "must be".
+std::string RangeWords(const FieldMeta& meta) {
+  const std::string valid = DescribeValid(meta);
+  return valid[0] == '[' || valid[0] == '(' ? "in " + valid : valid;
 }
 
 SourcePos PosOf(const toml::source_region& r) {
@@ -103,7 +110,7 @@ class Reader {
           message += (i ? ", " : " ") + std::string(known_[i]);
         }
       }
-      ctx_.Error(PosOf(key.source()), PathOf(k), message);
+      ctx_.Error(PosOf(key.source().path ? key.source() : node.source()), PathOf(k), message);
     }
   }
 
@@ -131,7 +138,7 @@ class Reader {
       return false;
     }
     if (!InRange(out, meta)) {
-      Error(n, path, "must be " + DescribeValid(meta) + ", got " + FormatNumber(out));
+      Error(n, path, "must be " + RangeWords(meta) + ", got " + FormatNumber(out));
       return false;
     }
     return true;
@@ -159,7 +166,7 @@ class Reader {
       return;
     }
     if (!InRange(static_cast<double>(i->get()), meta)) {
-      Error(n, path, "must be " + DescribeValid(meta) + ", got " + std::to_string(i->get()));
+      Error(n, path, "must be " + RangeWords(meta) + ", got " + std::to_string(i->get()));
       return;
     }
     out = i->get();
@@ -236,7 +243,21 @@ class Reader {
   std::vector<std::string_view> known_;
 };
 
-// Puts one "key.path=VALUE" into the document; false (with a diagnostic) if it cannot.
+// Moves every node of `from` into `into`, merging tables that both have.
+void Merge(toml::table& into, toml::table&& from) {
+  for (auto&& [key, node] : from) {
+    toml::node* existing = into.get(key.str());
+    if (existing != nullptr && existing->is_table() && node.is_table()) {
+      Merge(*existing->as_table(), std::move(*node.as_table()));
+    } else {
+      node.visit([&, &k = key](auto&& n) { into.insert_or_assign(k, std::move(n)); });
+    }
+  }
+}
+
+// Puts one "key.path=VALUE" into the document; false (with a diagnostic) if it cannot. The
+// override is parsed as the TOML line `key.path = VALUE` (a bare word becomes a string), so every
+// node it makes names the override as its source.
 bool ApplyOverride(toml::table& root, const std::string& text, Context& ctx) {
   const std::string origin = std::string(kOverridePrefix) + text;
   const size_t eq = text.find('=');
@@ -245,42 +266,38 @@ bool ApplyOverride(toml::table& root, const std::string& text, Context& ctx) {
     return false;
   }
   const std::string key = text.substr(0, eq), value = text.substr(eq + 1);
-  std::vector<std::string> parts;
-  for (size_t start = 0;;) {
-    const size_t dot = key.find('.', start);
-    parts.push_back(key.substr(start, dot - start));
-    if (dot == std::string::npos) break;
-    start = dot + 1;
-  }
-  for (const std::string& p : parts) {
-    if (p.empty()) {
-      ctx.diagnostics.push_back({origin, 0, 0, key, "empty part in the key path"});
-      return false;
-    }
-  }
-  // the value in TOML syntax; anything that does not parse is a bare string (controller.type=lqr)
-  toml::table holder;
+  toml::table line;
   try {
-    holder = toml::parse("v = " + value, origin);
+    line = toml::parse(key + " = " + value, origin);
   } catch (const toml::parse_error&) {
-    holder = toml::parse("v = " + FormatTomlString(value), origin);
-  }
-  toml::table* table = &root;
-  for (size_t i = 0; i + 1 < parts.size(); ++i) {
-    toml::node* next = table->get(parts[i]);
-    if (next == nullptr) {
-      table->insert(parts[i], toml::table{});
-      next = table->get(parts[i]);
-    }
-    if (!next->is_table()) {
-      ctx.diagnostics.push_back({origin, 0, 0, key,
-                                 "'" + parts[i] + "' is " + TypeName(*next) + ", not a table"});
+    try {
+      line = toml::parse(key + " = " + FormatTomlString(value), origin);
+    } catch (const toml::parse_error& e) {
+      ctx.diagnostics.push_back({origin, 0, 0, key, "not a key path: " + std::string(e.description())});
       return false;
     }
-    table = next->as_table();
   }
-  holder.get("v")->visit([&](auto&& node) { table->insert_or_assign(parts.back(), std::move(node)); });
+  // an override of one exclusive key replaces the others of its group
+  for (const auto& group : kExclusiveKeys) {
+    if (std::find(group.begin(), group.end(), key) == group.end()) continue;
+    for (const std::string_view other : group) {
+      if (other.empty() || other == key) continue;
+      const size_t dot = other.find('.');
+      if (toml::table* section = root[other.substr(0, dot)].as_table()) {
+        section->erase(other.substr(dot + 1));
+      }
+    }
+  }
+  Merge(root, std::move(line));
   return true;
+}
+
+// Fills what depends on other keys: the altitude yields to a directly given radius or speed.
+void Resolve(SceneSpec& spec, const std::map<std::string, SourcePos>& sources) {
+  PhysicsSpec& p = spec.physics;
+  if ((p.orbit_radius_km || p.flow_speed_mps) && !sources.count("physics.altitude_km")) {
+    p.altitude_km.reset();
+  }
 }
 
 }  // namespace
@@ -313,6 +330,7 @@ Loaded<ParsedScene> ParseScene(std::string_view text, const std::string& file,
     if (dot != std::string::npos && dot > 0) stem.resize(dot);
     scene.spec.name = stem;
   }
+  Resolve(scene.spec, ctx.sources);
   scene.sources = std::move(ctx.sources);
   result.diagnostics = std::move(ctx.diagnostics);
   if (result.diagnostics.empty()) result.value = std::move(scene);

@@ -35,12 +35,19 @@ inline constexpr std::string_view kPhysicsModels[] = {"linear"};
 inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
 inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted"};
 
+/// Keys of which a scene may give at most one; an override of one replaces the others.
+inline constexpr std::array<std::array<std::string_view, 3>, 3> kExclusiveKeys = {{
+    {"physics.altitude_km", "physics.orbit_radius_km", "physics.flow_speed_mps"},
+    {"initial.relative_state", "initial.relative_hcw_constants_m", ""},
+    {"time.duration_s", "time.duration_orbits", ""},
+}};
+
 /// [physics]: the reference orbit (models.md §1).
 struct PhysicsSpec {
   std::string model = "linear";
   double mu_m3_s2 = 3.986004418e14;
   double earth_radius_km = 6371.0;
-  double altitude_km = 340.0;
+  std::optional<double> altitude_km = 340.0;  // unset when a radius or speed is given
   std::optional<double> orbit_radius_km;
   std::optional<double> flow_speed_mps;
   double j2 = 1082.6e-6;
@@ -56,7 +63,7 @@ struct PhysicsSpec {
             {.unit = "km", .doc = "mean Earth radius R_E for the altitude", .min = 0,
              .min_open = true});
     v.Field("altitude_km", altitude_km,
-            {.unit = "km", .doc = "altitude h of the circular reference orbit, r0 = R_E + h",
+            {.unit = "km", .doc = "altitude h of the circular orbit, r0 = R_E + h (unless r0 or V is given)",
              .min = 0, .min_open = true});
     v.Field("orbit_radius_km", orbit_radius_km,
             {.unit = "km", .doc = "r0 directly (instead of altitude_km)", .min = 0,
@@ -235,7 +242,7 @@ struct SceneSpec {
   template <class V>
   void Visit(V& v) {
     v.Field("name", name, {.doc = "scene name (default: the file's stem)"});
-    v.Field("kind", kind, {.doc = "run", .choices = kKinds});
+    v.Field("kind", kind, {.doc = "what the scene is: a single run", .choices = kKinds});
     v.Section("physics", physics);
     v.Section("aero", aero);
     v.Section("satellites", satellites);

@@ -1,0 +1,34 @@
+# Shared by .ci/demo and .ci/test (sourced): install what is missing, then configure and build.
+set -euo pipefail
+
+AEROFORM_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+AEROFORM_PACKAGES=(
+  cmake g++ make pkg-config
+  libeigen3-dev libsundials-dev libosmesa6-dev libpng-dev
+  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libbenchmark-dev
+)
+
+# Installs the Debian packages that are not installed yet (as root, or with sudo).
+aeroform_install_missing() {
+  local missing=()
+  for p in "${AEROFORM_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "aeroform: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+    sudo="sudo"
+  fi
+  echo "aeroform: installing ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+# Configures and builds into $1 with the remaining arguments passed to cmake.
+aeroform_build() {
+  local dir="$1"; shift
+  cmake -S "$AEROFORM_ROOT" -B "$AEROFORM_ROOT/$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
+  cmake --build "$AEROFORM_ROOT/$dir" -j "$(nproc)"
+}

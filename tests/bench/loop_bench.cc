@@ -1,0 +1,47 @@
+// The fixed-step loop: one orbit of the demo scene at a 1 s step, without and with telemetry.
+#include <benchmark/benchmark.h>
+
+#include <sstream>
+
+#include "engine/core/sim.h"
+#include "engine/output/telemetry.h"
+#include "engine/scene/scene.h"
+
+namespace {
+
+std::shared_ptr<const aeroform::Model> DemoModel() {
+  auto parsed = aeroform::LoadScene(AEROFORM_SOURCE_DIR "/scenes/demo.toml");
+  if (!parsed.ok()) std::abort();
+  auto model = aeroform::CompileScene(*parsed.value);
+  if (!model.ok()) std::abort();
+  return *model.value;
+}
+
+void BM_OrbitNoIo(benchmark::State& st) {
+  const auto model = DemoModel();
+  aeroform::RunObserver none;
+  for (auto _ : st) {
+    const aeroform::RunResult r = aeroform::Run(*model, none, false);
+    benchmark::DoNotOptimize(r.final_state.sat[1].x_O.data());
+  }
+  st.counters["sim_s_per_wall_s"] = benchmark::Counter(
+      model->TimeOf(model->n_ticks) * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_OrbitNoIo)->Unit(benchmark::kMicrosecond);
+
+void BM_OrbitWithTelemetry(benchmark::State& st) {
+  const auto model = DemoModel();
+  for (auto _ : st) {
+    std::ostringstream out;
+    aeroform::TelemetryRecorder recorder(*model, &out);
+    aeroform::Run(*model, recorder, false);
+    benchmark::DoNotOptimize(out.str().size());
+  }
+  st.counters["sim_s_per_wall_s"] = benchmark::Counter(
+      model->TimeOf(model->n_ticks) * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_OrbitWithTelemetry)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

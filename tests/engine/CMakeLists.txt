@@ -1,0 +1,9 @@
+aeroform_test(engine_core_test LABEL unit
+  SOURCES core/hcw_test.cc core/plate_test.cc core/slew_test.cc core/sim_test.cc
+  LIBS aeroform_engine)
+aeroform_test(engine_scene_test LABEL unit
+  SOURCES scene/scene_test.cc
+  LIBS aeroform_scene)
+aeroform_test(engine_output_test LABEL unit
+  SOURCES output/output_test.cc
+  LIBS aeroform_output aeroform_scene)

@@ -1,0 +1,85 @@
+// Output files: atomic writes, unwritable folders, telemetry columns.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/output/files.h"
+#include "engine/output/telemetry.h"
+#include "engine/scene/scene.h"
+
+namespace aeroform {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("aeroform_output_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(Files, UncommittedFileLeavesNothing) {
+  const fs::path dir = TempDir("atomic");
+  {
+    AtomicFile f(dir / "a.txt");
+    f.stream() << "half";
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+  {
+    AtomicFile f(dir / "a.txt");
+    f.stream() << "whole";
+    f.Commit();
+  }
+  std::ifstream in(dir / "a.txt");
+  std::string text;
+  in >> text;
+  EXPECT_EQ(text, "whole");
+  EXPECT_FALSE(fs::exists(dir / "a.txt.tmp"));
+}
+
+TEST(Files, UnwritableOutputFolderIsAnIoError) {
+  const fs::path dir = TempDir("unwritable");
+  std::ofstream(dir / "file") << "x";
+  EXPECT_THROW(PrepareOutputDir(dir / "file" / "sub"), IoError);  // a path through a file
+  EXPECT_THROW(PrepareOutputDir("/proc/aeroform"), IoError);       // a read-only file system
+  EXPECT_NO_THROW(PrepareOutputDir(dir / "new" / "deeper"));
+}
+
+TEST(Telemetry, CoreColumnsArePresentAndRowsMatchTheHeader) {
+  const auto& cols = TelemetryColumns();
+  for (const char* name :
+       {"t_s", "rel_x_m", "rel_y_m", "rel_z_m", "rel_vx_mps", "rel_vy_mps", "rel_vz_mps",
+        "theta1_deg", "phi1_deg", "theta2_deg", "phi2_deg", "theta1_cmd_deg", "phi1_cmd_deg",
+        "theta2_cmd_deg", "phi2_cmd_deg", "u1", "u2", "u3", "u1_cmd", "u2_cmd", "u3_cmd", "u1_dem",
+        "u2_dem", "u3_dem", "du_x_mps2", "du_y_mps2", "du_z_mps2", "du_x_cmd_mps2",
+        "du_x_dem_mps2", "zone_radius_m", "zone_radius_t_m", "distance_m", "clearance_m",
+        "saturated", "unrealisable", "zone_violated"}) {
+    EXPECT_NE(std::find(cols.begin(), cols.end(), name), cols.end()) << name;
+  }
+  const auto parsed = ParseScene("[aero]\nforce_model = \"drag_only\"\n[time]\nduration_s = 3\n",
+                                 "t.toml");
+  ASSERT_TRUE(parsed.ok());
+  const auto model = CompileScene(*parsed.value);
+  ASSERT_TRUE(model.ok());
+  std::ostringstream out;
+  TelemetryRecorder recorder(**model.value, &out);
+  aeroform::Run(**model.value, recorder, false);
+  std::istringstream lines(out.str());
+  std::string line;
+  int count = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), static_cast<long>(cols.size() - 1));
+    if (count == 1) {
+      // drag-only: u2, u3 and the demand are empty cells
+      EXPECT_NE(line.find(",,,,"), std::string::npos) << line;
+    }
+    ++count;
+  }
+  EXPECT_EQ(count, 1 + 3);  // header and one row per step
+}
+
+}  // namespace
+}  // namespace aeroform

@@ -1,0 +1,111 @@
+// The aeroform program as a user runs it: exit codes, messages, outputs.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path Scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("aeroform_cli_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Runs `aeroform ARGS` in `cwd`, capturing both streams.
+Result Aeroform(const std::string& args, const fs::path& cwd = fs::temp_directory_path()) {
+  // ctest runs tests in parallel: capture into files named after this test
+  static int call = 0;
+  const std::string tag = std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                          "_" + std::to_string(++call);
+  const fs::path out = cwd / ("aeroform_" + tag + ".out"), err = cwd / ("aeroform_" + tag + ".err");
+  const std::string cmd = "cd '" + cwd.string() + "' && '" AEROFORM_BINARY "' " + args + " >'" +
+                          out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, Slurp(out), Slurp(err)};
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+const std::string kDemo = AEROFORM_SOURCE_DIR "/scenes/demo.toml";
+
+TEST(Cli, Version) {
+  const Result r = Aeroform("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out.rfind("aeroform ", 0), 0u) << r.out;
+}
+
+TEST(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(Aeroform("").code, 2);
+  EXPECT_EQ(Aeroform("fly scenes/x.toml").code, 2);
+  EXPECT_EQ(Aeroform("run").code, 2);
+}
+
+TEST(Cli, BadSceneExitsWithTwoAndWritesNothing) {
+  const fs::path dir = Scratch("bad");
+  std::ofstream(dir / "bad.toml") << "[satellites.sat1]\nmass_kg = -1\n";
+  const Result r = Aeroform("run bad.toml", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "bad.toml:2:11: satellites.sat1.mass_kg: must be > 0, got -1\n");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  const Result c = Aeroform("check bad.toml --set satellites.sat1.mass_kg=3", dir);
+  EXPECT_EQ(c.code, 0) << c.err;  // the override fixes it
+}
+
+TEST(Cli, UnwritableOutputExitsWithThree) {
+  const Result r = Aeroform("run '" + kDemo + "' -o /proc/aeroform-out");
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("/proc/aeroform-out"), std::string::npos) << r.err;
+}
+
+TEST(Cli, CheckPrintsTheResolvedSceneThatChecksAgain) {
+  const fs::path dir = Scratch("check");
+  const Result r = Aeroform("check '" + kDemo + "' --set physics.altitude_km=355", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("altitude_km = 355.0"), std::string::npos);
+  std::ofstream(dir / "resolved.toml") << r.out;
+  const Result again = Aeroform("check resolved.toml", dir);
+  EXPECT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(again.out, r.out);
+}
+
+TEST(Cli, RunWritesResolvedSceneTelemetryAndSummary) {
+  const fs::path dir = Scratch("run");
+  const Result r = Aeroform("run '" + kDemo + "' --set time.duration_s=100", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("out/demo/"), std::string::npos) << r.out;
+  const fs::path out = dir / "out" / "demo";
+  EXPECT_TRUE(fs::exists(out / "scene.resolved.toml"));
+  const std::string summary = Slurp(out / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"complete\""), std::string::npos) << summary;
+  const std::string telemetry = Slurp(out / "telemetry.csv");
+  EXPECT_EQ(std::count(telemetry.begin(), telemetry.end(), '\n'), 1 + 100);
+  for (const auto& entry : fs::directory_iterator(out)) {
+    EXPECT_NE(entry.path().extension(), ".tmp") << "left a temporary: " << entry.path();
+  }
+  // a second run gives identical telemetry
+  const std::string first = telemetry;
+  ASSERT_EQ(Aeroform("run '" + kDemo + "' --set time.duration_s=100 -q", dir).code, 0);
+  EXPECT_EQ(Slurp(out / "telemetry.csv"), first);
+}
+
+}  // namespace
