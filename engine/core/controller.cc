@@ -17,7 +17,27 @@ ControlCommand FixedController::Command(const Model&, const State&) const {
 }
 
 ScriptedController::ScriptedController(const std::array<std::vector<Keyframe>, 2>& keyframes)
-    : keyframes_(keyframes) {}
+    : keyframes_(keyframes) {
+  for (size_t i = 0; i < 2; ++i) {
+    for (const Keyframe& k : keyframes_[i]) normals_[i].push_back(PlateNormal(k.angles));
+  }
+}
+
+Eigen::Vector3d ScriptedController::NormalAt(int index, double t_s,
+                                             const PlateAngles& initial) const {
+  const std::vector<Keyframe>& k = keyframes_[static_cast<size_t>(index)];
+  const std::vector<Eigen::Vector3d>& n = normals_[static_cast<size_t>(index)];
+  if (k.empty()) return PlateNormal(initial);
+  if (t_s <= k.front().t_s) return n.front();
+  if (t_s >= k.back().t_s) return n.back();
+  const size_t hi = static_cast<size_t>(
+      std::upper_bound(k.begin(), k.end(), t_s,
+                       [](double t, const Keyframe& f) { return t < f.t_s; }) - k.begin());
+  const PlateAngles& a = k[hi - 1].angles;
+  const PlateAngles& b = k[hi].angles;
+  if (a.theta_rad == b.theta_rad && a.phi_rad == b.phi_rad) return n[hi];  // a held segment
+  return PlateNormal(AnglesAt(index, t_s, initial));
+}
 
 PlateAngles ScriptedController::AnglesAt(int index, double t_s, const PlateAngles& initial) const {
   const std::vector<Keyframe>& k = keyframes_[static_cast<size_t>(index)];
@@ -37,8 +57,7 @@ ControlCommand ScriptedController::Command(const Model& model, const State& stat
   const double t_s = model.TimeOf(state.tick);
   ControlCommand c;
   for (int i = 0; i < 2; ++i) {
-    c.n_cmd_O[static_cast<size_t>(i)] =
-        PlateNormal(AnglesAt(i, t_s, model.sat[static_cast<size_t>(i)].plate0));
+    c.n_cmd_O[static_cast<size_t>(i)] = NormalAt(i, t_s, model.sat[static_cast<size_t>(i)].plate0);
   }
   return c;
 }

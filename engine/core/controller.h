@@ -65,7 +65,12 @@ class ScriptedController final : public Controller {
   PlateAngles AnglesAt(int index, double t_s, const PlateAngles& initial) const;
 
  private:
+  // The commanded normal at t_s, or nothing before keyframes exist; held segments reuse the
+  // keyframe's normal instead of recomputing it.
+  Eigen::Vector3d NormalAt(int index, double t_s, const PlateAngles& initial) const;
+
   std::array<std::vector<Keyframe>, 2> keyframes_;
+  std::array<std::vector<Eigen::Vector3d>, 2> normals_;  // PlateNormal of each keyframe
 };
 
 }  // namespace aeroform

@@ -57,7 +57,9 @@ StepRecord Step(const Model& model, State& state) {
     SlewStep(model.sat[i].slew, cmd.n_cmd_O[i], model.step_s, s.plate);
     s.n_cmd_O = cmd.n_cmd_O[i];
     s.f_O = AeroForce(model, static_cast<int>(i), s.plate.n_O);
-    f_cmd_O[i] = AeroForce(model, static_cast<int>(i), cmd.n_cmd_O[i]);
+    // a plate that sits on its command gives the commanded force (either side is the same plate)
+    const bool on_command = s.plate.n_O == cmd.n_cmd_O[i] || s.plate.n_O == -cmd.n_cmd_O[i];
+    f_cmd_O[i] = on_command ? s.f_O : AeroForce(model, static_cast<int>(i), cmd.n_cmd_O[i]);
     rec.n_O[i] = s.plate.n_O;
     rec.slew_rate_rad_s[i] = s.plate.w_rad_s_O.norm();
   }

@@ -76,6 +76,7 @@ SlewStepInfo SlewStep(const SlewLimits& limits, const Eigen::Vector3d& n_cmd_O, 
   const Eigen::Vector3d n = att.n_O;
   const Eigen::Vector3d target = (n.dot(n_cmd_O) >= 0.0 ? n_cmd_O : Eigen::Vector3d(-n_cmd_O))
                                      .normalized();
+  if (n == target && att.w_rad_s_O.isZero(0.0)) return {0.0, true};  // holding: nothing to do
   const Eigen::Vector3d cross = n.cross(target);
   const double delta = std::atan2(cross.norm(), n.dot(target));
   const double budget = limits.max_accel_rad_s2 * dt;
@@ -108,7 +109,8 @@ SlewStepInfo SlewStep(const SlewLimits& limits, const Eigen::Vector3d& n_cmd_O, 
   if (m.arrived) {
     att.n_O = target;
   } else {
-    att.n_O = (Eigen::AngleAxisd(m.travel_rad, axis) * n).normalized();
+    // Rodrigues' rotation for an axis ⊥ n
+    att.n_O = (std::cos(m.travel_rad) * n + std::sin(m.travel_rad) * axis.cross(n)).normalized();
   }
   att.w_rad_s_O = m.speed_rad_s * axis + w_perp_new;
   info.arrived = m.arrived && w_perp_new.isZero(0.0);

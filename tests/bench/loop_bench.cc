@@ -2,6 +2,8 @@
 #include <benchmark/benchmark.h>
 
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "engine/core/sim.h"
 #include "engine/output/telemetry.h"
@@ -9,8 +11,11 @@
 
 namespace {
 
-std::shared_ptr<const aeroform::Model> DemoModel() {
-  auto parsed = aeroform::LoadScene(AEROFORM_SOURCE_DIR "/scenes/demo.toml");
+// The demo (plates turning all orbit long), or with `controller` set (e.g. "none": plates held).
+std::shared_ptr<const aeroform::Model> DemoModel(const std::string& controller = "") {
+  std::vector<std::string> overrides;
+  if (!controller.empty()) overrides.push_back("controller.type=" + controller);
+  auto parsed = aeroform::LoadScene(AEROFORM_SOURCE_DIR "/scenes/demo.toml", overrides);
   if (!parsed.ok()) std::abort();
   auto model = aeroform::CompileScene(*parsed.value);
   if (!model.ok()) std::abort();
@@ -28,6 +33,18 @@ void BM_OrbitNoIo(benchmark::State& st) {
       model->TimeOf(model->n_ticks) * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_OrbitNoIo)->Unit(benchmark::kMicrosecond);
+
+void BM_OrbitHeldPlatesNoIo(benchmark::State& st) {
+  const auto model = DemoModel("none");
+  aeroform::RunObserver none;
+  for (auto _ : st) {
+    const aeroform::RunResult r = aeroform::Run(*model, none, false);
+    benchmark::DoNotOptimize(r.final_state.sat[1].x_O.data());
+  }
+  st.counters["sim_s_per_wall_s"] = benchmark::Counter(
+      model->TimeOf(model->n_ticks) * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_OrbitHeldPlatesNoIo)->Unit(benchmark::kMicrosecond);
 
 void BM_OrbitWithTelemetry(benchmark::State& st) {
   const auto model = DemoModel();
