@@ -50,11 +50,11 @@ std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo&
   results["min_distance_time_s"] = info.min_distance_time_s;
   j["results"] = results;
 
-  const double total_s = info.simulation_s + info.rendering_s + info.encoding_s;
+  const double total_s = info.wall_s > 0 ? info.wall_s : info.simulation_s;
   j["timings"] = {{"simulation_s", info.simulation_s},
                   {"rendering_s", info.rendering_s},
-                  {"encoding_s", info.encoding_s},
-                  {"total_s", total_s},
+                  {"encoding_cpu_s", info.encoding_s},
+                  {"wall_s", total_s},
                   {"simulated_s_per_wall_s",
                    info.simulation_s > 0 ? m.TimeOf(run.ticks_done) / info.simulation_s : 0.0},
                   {"frames_per_s",

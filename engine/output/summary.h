@@ -17,9 +17,10 @@ struct SummaryInfo {
   double valid_until_s = 0.0;
   double min_distance_m = 0.0;
   double min_distance_time_s = 0.0;
-  double simulation_s = 0.0;        // wall time of the loop (with telemetry)
+  double simulation_s = 0.0;        // the loop with telemetry, rendering excluded
   double rendering_s = 0.0;
-  double encoding_s = 0.0;
+  double encoding_s = 0.0;        // CPU time of the encoder threads (beside the loop)
+  double wall_s = 0.0;            // the whole run
   std::string version;
 };
 

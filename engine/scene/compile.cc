@@ -178,6 +178,10 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
     m.controller = std::make_shared<ScriptedController>(keyframes);
   }
 
+  if (s.view.msaa_samples != 0 && s.view.msaa_samples != 4) {
+    check.Error("view.msaa_samples", "must be 0 or 4, got " + std::to_string(s.view.msaa_samples));
+  }
+
   Loaded<std::shared_ptr<const Model>> result;
   result.diagnostics = check.Take();
   if (result.diagnostics.empty()) result.value = std::move(model);

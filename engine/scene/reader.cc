@@ -172,6 +172,15 @@ class Reader {
     out = i->get();
   }
 
+  void Read(const toml::node& n, const std::string& path, const FieldMeta&, bool& out) {
+    const auto* b = n.as_boolean();
+    if (b == nullptr) {
+      Error(n, path, "expected true or false, got " + TypeName(n));
+      return;
+    }
+    out = b->get();
+  }
+
   void Read(const toml::node& n, const std::string& path, const FieldMeta& meta,
             std::string& out) {
     const auto* s = n.as_string();

@@ -228,6 +228,28 @@ struct ControllerSpec {
   }
 };
 
+/// [view]: how frames look.
+struct ViewSpec {
+  int64_t width_px = 1280;
+  int64_t height_px = 720;
+  bool antialias = true;
+  int64_t msaa_samples = 0;
+  int64_t png_compression_level = 1;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("width_px", width_px, {.unit = "px", .doc = "frame width", .min = 64, .max = 7680});
+    v.Field("height_px", height_px, {.unit = "px", .doc = "frame height", .min = 64, .max = 4320});
+    v.Field("antialias", antialias,
+            {.doc = "smooth edges: analytic coverage for lines, discs, text and polygon edges"});
+    v.Field("msaa_samples", msaa_samples,
+            {.doc = "multisampling on top (0 or 4; for 3-D meshes; slow in software GL)", .min = 0,
+             .max = 4});
+    v.Field("png_compression_level", png_compression_level,
+            {.doc = "zlib level of the frame PNGs (1 is fast, 9 is small)", .min = 0, .max = 9});
+  }
+};
+
 /// A whole scene file.
 struct SceneSpec {
   std::string name;  // default: the scene file's stem
@@ -238,6 +260,7 @@ struct SceneSpec {
   InitialSpec initial;
   TimeSpec time;
   ControllerSpec controller;
+  ViewSpec view;
 
   template <class V>
   void Visit(V& v) {
@@ -249,6 +272,7 @@ struct SceneSpec {
     v.Section("initial", initial);
     v.Section("time", time);
     v.Section("controller", controller);
+    v.Section("view", view);
   }
 };
 

@@ -7,6 +7,7 @@ namespace {
 
 std::string ValueText(double v) { return FormatTomlFloat(v); }
 std::string ValueText(int64_t v) { return std::to_string(v); }
+std::string ValueText(bool v) { return v ? "true" : "false"; }
 std::string ValueText(const std::string& v) { return FormatTomlString(v); }
 template <size_t N>
 std::string ValueText(const std::array<double, N>& v) {
@@ -52,6 +53,7 @@ class Writer {
 
 std::string TypeText(double) { return "number"; }
 std::string TypeText(int64_t) { return "integer"; }
+std::string TypeText(bool) { return "boolean"; }
 std::string TypeText(const std::string&) { return "string"; }
 std::string TypeText(const Vec6&) { return "6 numbers"; }
 std::string TypeText(const std::vector<KeyframeRow>&) { return "list of [t, θ, φ]"; }

@@ -1,4 +1,5 @@
 # the aeroform program (CLI11): thin glue over engine/ and render/
-add_executable(aeroform main.cc)
+add_executable(aeroform main.cc pipeline.cc)
 target_compile_definitions(aeroform PRIVATE AEROFORM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(aeroform PRIVATE aeroform_scene aeroform_output CLI11::CLI11 aeroform_flags)
+target_link_libraries(aeroform PRIVATE aeroform_scene aeroform_output aeroform_dashboard aeroform_gl
+                      aeroform_frames aeroform_image CLI11::CLI11 aeroform_flags)

@@ -4,11 +4,20 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
+#include <regex>
+#include <thread>
+
 #include "engine/core/sim.h"
 #include "engine/output/files.h"
+#include "render/cli/pipeline.h"
+#include "render/frames/frame_sink.h"
+#include "render/image/image.h"
 #include "engine/output/summary.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
@@ -43,34 +52,108 @@ int Check(const std::string& scene_path, const std::vector<std::string>& overrid
   return kExitOk;
 }
 
+// Options of `aeroform run` beyond the scene.
+struct RunOptions {
+  std::string out_dir;
+  bool render = true;
+  std::string frames;  // "A:B" or empty
+  int jobs = 0;        // encoder threads; 0: one per core
+  bool quiet = false;
+};
+
+// Parses "A:B" (half-open, 0-based) against the run's frame count; false with a message if bad.
+bool ParseFrameRange(const std::string& text, int64_t count, aeroform::cli::FrameRange& range,
+                     std::string& error) {
+  if (text.empty()) {
+    range = {0, count};
+    return true;
+  }
+  static const std::regex pattern(R"(^(\d+):(\d+)$)");
+  std::smatch m;
+  if (!std::regex_match(text, m, pattern)) {
+    error = "--frames " + text + ": expected A:B, e.g. --frames 0:100";
+    return false;
+  }
+  range = {std::stoll(m[1]), std::stoll(m[2])};
+  if (range.first >= range.last) {
+    error = "--frames " + text + ": A must be less than B";
+    return false;
+  }
+  if (range.first >= count) {
+    error = "--frames " + text + ": the run has " + std::to_string(count) + " frames (0:" +
+            std::to_string(count) + ")";
+    return false;
+  }
+  range.last = std::min(range.last, count);
+  return true;
+}
+
+// Removes frames a longer earlier run left beyond this run's last frame.
+void RemoveStaleFrames(const std::filesystem::path& frames_dir, int64_t count) {
+  static const std::regex name(R"(^frame_(\d{6,})\.png$)");
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(frames_dir, ec)) {
+    std::smatch m;
+    const std::string file = entry.path().filename().string();
+    if (std::regex_match(file, m, name) && std::stoll(m[1]) >= count) {
+      std::filesystem::remove(entry.path(), ec);
+    }
+  }
+}
+
 int RunScene(const std::string& scene_path, const std::vector<std::string>& overrides,
-             std::string out_dir, bool quiet) {
+             RunOptions options) {
   const auto loaded = Load(scene_path, overrides);
   if (!loaded) return kExitBadInput;
   const aeroform::ParsedScene& scene = loaded->first;
   const aeroform::Model& model = *loaded->second;
-  if (out_dir.empty()) {
-    out_dir = (std::filesystem::path("out") / std::filesystem::path(scene_path).stem()).string();
+  aeroform::cli::FrameRange range;
+  std::string range_error;
+  if (!ParseFrameRange(options.frames, model.FrameCount(), range, range_error)) {
+    std::cerr << "aeroform: " << range_error << "\n";
+    return kExitBadInput;
   }
-  const std::filesystem::path dir(out_dir);
+  if (options.out_dir.empty()) {
+    options.out_dir = (std::filesystem::path("out") / std::filesystem::path(scene_path).stem()).string();
+  }
+  const std::filesystem::path dir(options.out_dir);
+  const int jobs = options.jobs > 0 ? options.jobs
+                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   try {
     aeroform::PrepareOutputDir(dir);
     aeroform::WriteFileAtomic(dir / "scene.resolved.toml", aeroform::ResolvedToml(scene.spec));
 
+    std::unique_ptr<aeroform::cli::FramePipeline> frames;
+    if (options.render) {
+      aeroform::PrepareOutputDir(dir / "frames");
+      try {
+        frames = std::make_unique<aeroform::cli::FramePipeline>(scene.spec.view, dir / "frames", jobs);
+      } catch (const std::runtime_error& e) {
+        std::cerr << "aeroform: cannot render: " << e.what() << "\n";
+        return kExitRunFailed;
+      }
+    }
+
     // the loop, with telemetry streamed into a file that appears only when complete
     aeroform::AtomicFile telemetry(dir / "telemetry.csv");
-    aeroform::TelemetryRecorder recorder(model, &telemetry.stream());
+    aeroform::cli::RunOutputs outputs(model, &telemetry.stream(), frames.get(), range,
+                                      !options.quiet && isatty(STDERR_FILENO));
     const auto start = std::chrono::steady_clock::now();
-    const aeroform::RunResult run = aeroform::Run(model, recorder, /*frames=*/false);
+    const aeroform::RunResult run = aeroform::Run(model, outputs, options.render);
+    if (frames) frames->Finish();
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     aeroform::SummaryInfo info;
     info.scene_file = scene_path;
     info.kind = scene.spec.kind;
     info.version = AEROFORM_VERSION;
-    info.simulation_s = wall_s;
-    info.min_distance_m = recorder.min_distance_m();
-    info.min_distance_time_s = recorder.min_distance_time_s();
+    info.rendering_s = frames ? frames->render_seconds() : 0.0;
+    info.encoding_s = frames ? frames->encode_seconds() : 0.0;
+    info.simulation_s = wall_s - info.rendering_s;  // the encoders run beside the loop
+    info.wall_s = wall_s;
+    info.valid_frames = frames ? frames->written() : 0;
+    info.min_distance_m = outputs.telemetry().min_distance_m();
+    info.min_distance_time_s = outputs.telemetry().min_distance_time_s();
     info.valid_until_s = model.TimeOf(run.ticks_done);
     int code = kExitOk;
     switch (run.status) {
@@ -87,12 +170,14 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
         code = kExitRunFailed;
         break;
     }
+    if (frames && options.frames.empty()) RemoveStaleFrames(dir / "frames", model.FrameCount());
     aeroform::WriteFileAtomic(dir / "summary.json", aeroform::SummaryJson(model, run, info));
-    if (!quiet) {
+    if (!options.quiet) {
       std::cout << "aeroform: " << model.name << ": " << run.ticks_done << " steps ("
-                << model.TimeOf(run.ticks_done) << " s) in " << wall_s << " s\n"
-                << "results in " << dir.string() << "/: scene.resolved.toml telemetry.csv "
-                << "summary.json\n";
+                << model.TimeOf(run.ticks_done) << " s), " << info.valid_frames << " frames in "
+                << wall_s << " s\n"
+                << "results in " << dir.string() << "/: "
+                << (frames ? "frames/ " : "") << "telemetry.csv summary.json scene.resolved.toml\n";
     }
     if (code != kExitOk) std::cerr << "aeroform: " << info.message << "\n";
     return code;
@@ -102,6 +187,80 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
   }
 }
 
+// Compares two PNGs or two folders of them; 0 when they agree, 1 when not.
+int Compare(const std::string& a, const std::string& b, int tolerance, double max_fraction,
+            const std::string& diff) {
+  namespace fs = std::filesystem;
+  std::vector<std::pair<fs::path, fs::path>> pairs;
+  const bool dirs = fs::is_directory(a) && fs::is_directory(b);
+  if (dirs) {
+    std::set<std::string> names;
+    for (const std::string& d : {a, b}) {
+      for (const auto& e : fs::directory_iterator(d)) {
+        if (e.path().extension() == ".png") names.insert(e.path().filename().string());
+      }
+    }
+    for (const std::string& n : names) pairs.emplace_back(fs::path(a) / n, fs::path(b) / n);
+  } else if (fs::is_regular_file(a) && fs::is_regular_file(b)) {
+    pairs.emplace_back(a, b);
+  } else {
+    std::cerr << "aeroform: compare needs two PNG files or two folders, got '" << a << "' and '"
+              << b << "'\n";
+    return kExitBadInput;
+  }
+  if (dirs && !diff.empty()) {
+    try {
+      aeroform::PrepareOutputDir(diff);
+    } catch (const aeroform::IoError& e) {
+      std::cerr << "aeroform: " << e.what() << "\n";
+      return kExitIo;
+    }
+  }
+  int mismatches = 0;
+  for (const auto& [pa, pb] : pairs) {
+    const std::string name = dirs ? pa.filename().string() : pa.string() + " vs " + pb.string();
+    if (!fs::exists(pa) || !fs::exists(pb)) {
+      std::cout << name << ": only in " << (fs::exists(pa) ? a : b) << "\n";
+      ++mismatches;
+      continue;
+    }
+    aeroform::image::Difference d;
+    try {
+      d = aeroform::image::Compare(aeroform::image::ReadPng(pa.string()),
+                                   aeroform::image::ReadPng(pb.string()), tolerance);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "aeroform: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    const bool ok = d.same_size && d.differing_fraction <= max_fraction;
+    char line[256];
+    if (d.same_size) {
+      std::snprintf(line, sizeof line, "%s: max %d, mean %.4f, differing %.4f %% %s", name.c_str(),
+                    d.max_channel, d.mean_channel, 100.0 * d.differing_fraction, ok ? "ok" : "MISMATCH");
+    } else {
+      std::snprintf(line, sizeof line, "%s: sizes differ MISMATCH", name.c_str());
+    }
+    std::cout << line << "\n";
+    if (!ok) {
+      ++mismatches;
+      if (!diff.empty() && d.same_size) {
+        const fs::path out = dirs ? fs::path(diff) / ("diff_" + pa.filename().string()) : fs::path(diff);
+        try {
+          const auto bytes = aeroform::image::EncodePng(d.diff);
+          aeroform::WriteFileAtomic(out, std::string_view(reinterpret_cast<const char*>(bytes.data()),
+                                                          bytes.size()));
+        } catch (const std::exception& e) {
+          std::cerr << "aeroform: " << e.what() << "\n";
+          return kExitIo;
+        }
+      }
+    }
+  }
+  std::cout << pairs.size() - static_cast<size_t>(mismatches) << " agree, " << mismatches
+            << " differ\n";
+  return mismatches == 0 ? kExitOk : kExitRunFailed;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -109,16 +268,20 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("aeroform ") + AEROFORM_VERSION);
   app.require_subcommand(1);
 
-  std::string scene_path, out_dir;
+  std::string scene_path;
   std::vector<std::string> overrides;
-  bool no_render = false, quiet = false;
+  RunOptions run_options;
+  bool no_render = false;
 
   CLI::App* run = app.add_subcommand("run", "run a scene into an output folder");
   run->add_option("SCENE", scene_path, "scene file (TOML)")->required();
-  run->add_option("-o,--output", out_dir, "output folder (default out/<scene file stem>/)");
+  run->add_option("-o,--output", run_options.out_dir, "output folder (default out/<scene file stem>/)");
   run->add_option("--set", overrides, "override a scene key: KEY.PATH=VALUE (repeatable)");
   run->add_flag("--no-render", no_render, "skip frames (telemetry and summary only)");
-  run->add_flag("-q,--quiet", quiet, "print nothing but errors");
+  run->add_option("--frames", run_options.frames, "render frames A to B-1 only (the run is still whole)");
+  run->add_option("--jobs", run_options.jobs, "PNG encoder threads (default: one per core)")
+      ->check(CLI::PositiveNumber);
+  run->add_flag("-q,--quiet", run_options.quiet, "print nothing but errors");
 
   CLI::App* check = app.add_subcommand("check", "parse and validate a scene, print it resolved");
   check->add_option("SCENE", scene_path, "scene file (TOML)")->required();
@@ -126,13 +289,29 @@ int main(int argc, char** argv) {
 
   CLI::App* schema = app.add_subcommand("schema", "print the scene keys as a Markdown table");
 
+  std::string compare_a, compare_b, compare_diff;
+  int tolerance = 0;
+  double max_fraction = 0.0;
+  CLI::App* compare = app.add_subcommand("compare", "compare two PNGs or two folders of frames");
+  compare->add_option("A", compare_a, "expected image or folder")->required();
+  compare->add_option("B", compare_b, "actual image or folder")->required();
+  compare->add_option("--tolerance", tolerance, "per-channel difference allowed (0..255)")
+      ->check(CLI::Range(0, 255));
+  compare->add_option("--max-fraction", max_fraction, "share of pixels allowed to differ (0..1)")
+      ->check(CLI::Range(0.0, 1.0));
+  compare->add_option("--diff", compare_diff, "write diff images: a file, or a folder for folders");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitBadInput;
   }
-  if (run->parsed()) return RunScene(scene_path, overrides, out_dir, quiet);
+  if (run->parsed()) {
+    run_options.render = !no_render;
+    return RunScene(scene_path, overrides, run_options);
+  }
+  if (compare->parsed()) return Compare(compare_a, compare_b, tolerance, max_fraction, compare_diff);
   if (check->parsed()) return Check(scene_path, overrides);
   if (schema->parsed()) {
     std::cout << aeroform::SchemaMarkdown();

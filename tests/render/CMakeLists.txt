@@ -1,2 +1,7 @@
 aeroform_test(render_cli_test LABEL cli SOURCES cli/cli_test.cc LIBS)
 add_dependencies(render_cli_test aeroform)
+aeroform_test(render_gl_test LABEL gl SOURCES gl/renderer_test.cc LIBS aeroform_gl)
+aeroform_test(render_image_test LABEL unit SOURCES image/image_test.cc LIBS aeroform_image)
+aeroform_test(render_frames_test LABEL unit SOURCES frames/frame_sink_test.cc LIBS aeroform_frames)
+aeroform_test(render_golden_test LABEL golden SOURCES golden/golden_test.cc LIBS)
+add_dependencies(render_golden_test aeroform)

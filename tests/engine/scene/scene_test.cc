@@ -54,7 +54,9 @@ INSTANTIATE_TEST_SUITE_P(
                  "s.toml:2:1: satellites.sat1.mas_kg: unknown key; did you mean 'mass_kg'?\n"},
         BadInput{"unknown section", "[weather]\nwind = 1\n", {},
                  "s.toml:1:2: weather: unknown key; expected one of name, kind, physics, aero, "
-                 "satellites, initial, time, controller\n"},
+                 "satellites, initial, time, controller, view\n"},
+        BadInput{"boolean expected", "[view]\nantialias = 1\n", {},
+                 "s.toml:2:13: view.antialias: expected true or false, got an integer\n"},
         BadInput{"wrong type", "[physics]\naltitude_km = \"340\"\n", {},
                  "s.toml:2:15: physics.altitude_km: expected a number, got a string\n"},
         BadInput{"section given as a value", "physics = 3\n", {},

@@ -108,4 +108,53 @@ TEST(Cli, RunWritesResolvedSceneTelemetryAndSummary) {
   EXPECT_EQ(Slurp(out / "telemetry.csv"), first);
 }
 
+std::string Bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const std::string kShort = " --set time.duration_s=600 --set view.width_px=320 --set view.height_px=180";
+
+TEST(Cli, FrameRangesAndThreadCountsGiveIdenticalFrames) {
+  const fs::path dir = Scratch("frames");
+  ASSERT_EQ(Aeroform("run '" + kDemo + "' -q -o full" + kShort, dir).code, 0);
+  ASSERT_EQ(Aeroform("run '" + kDemo + "' -q -o part --jobs 1 --frames 20:45" + kShort, dir).code, 0);
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(dir / "full" / "frames")) {
+    ++frames;
+    const fs::path part = dir / "part" / "frames" / e.path().filename();
+    const int index = std::stoi(e.path().filename().string().substr(6, 6));
+    if (index >= 20 && index < 45) {
+      EXPECT_EQ(Bytes(part), Bytes(e.path())) << part;
+    } else {
+      EXPECT_FALSE(fs::exists(part)) << part;
+    }
+  }
+  EXPECT_EQ(frames, 61);  // 600 steps, a frame every 10, and frame 0
+  // the range run still writes the whole telemetry
+  EXPECT_EQ(Bytes(dir / "part" / "telemetry.csv"), Bytes(dir / "full" / "telemetry.csv"));
+  const Result bad = Aeroform("run '" + kDemo + "' -q -o x --frames 70:80" + kShort, dir);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err, "aeroform: --frames 70:80: the run has 61 frames (0:61)\n");
+}
+
+TEST(Cli, CompareReportsAndWritesDiffs) {
+  const fs::path dir = Scratch("compare");
+  ASSERT_EQ(Aeroform("run '" + kDemo + "' -q -o a" + kShort, dir).code, 0);
+  ASSERT_EQ(Aeroform("run '" + kDemo + "' -q -o b --set satellites.sat2.theta0_deg=30" + kShort, dir).code, 0);
+  const Result same = Aeroform("compare a/frames a/frames", dir);
+  EXPECT_EQ(same.code, 0) << same.out;
+  EXPECT_NE(same.out.find("61 agree, 0 differ"), std::string::npos) << same.out;
+  const Result one = Aeroform("compare a/frames/frame_000000.png b/frames/frame_000000.png --diff d.png", dir);
+  EXPECT_EQ(one.code, 1) << one.out;
+  EXPECT_NE(one.out.find("MISMATCH"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "d.png"));
+  const Result loose = Aeroform(
+      "compare a/frames/frame_000000.png b/frames/frame_000000.png --tolerance 255", dir);
+  EXPECT_EQ(loose.code, 0) << loose.out;
+  EXPECT_EQ(Aeroform("compare a/frames nothing", dir).code, 2);
+}
+
 }  // namespace

@@ -1,0 +1,70 @@
+#include "render/cli/pipeline.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace aeroform::cli {
+
+namespace {
+
+std::unique_ptr<gl::Context> MakeContext() {
+  std::string error;
+  auto ctx = gl::CreateOsMesaContext(&error);
+  if (!ctx) throw std::runtime_error(error);
+  return ctx;
+}
+
+}  // namespace
+
+FramePipeline::FramePipeline(const ViewSpec& view, const std::filesystem::path& frames_dir,
+                             int encoder_threads)
+    : context_(MakeContext()),
+      atlas_(std::make_unique<text::GlyphAtlas>(text::AssetsDir())),
+      dashboard_({static_cast<int>(view.width_px), static_cast<int>(view.height_px)}, *atlas_),
+      sink_(frames_dir, encoder_threads,
+            image::PngOptions{static_cast<int>(view.png_compression_level), false}) {
+  std::string error;
+  renderer_ = gl::Renderer::Create(static_cast<int>(view.width_px), static_cast<int>(view.height_px),
+                                   gl::Antialiasing{view.antialias, static_cast<int>(view.msaa_samples)},
+                                   *atlas_, &error);
+  if (!renderer_) throw std::runtime_error(error);
+}
+
+void FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
+  dashboard_.Observe(s);
+  if (s.frame < range.first || s.frame >= range.last) return;
+  const auto start = std::chrono::steady_clock::now();
+  renderer_->Draw(dashboard_.Compose(s));
+  image::Rgb8 frame;
+  frame.width = renderer_->width_px();
+  frame.height = renderer_->height_px();
+  renderer_->ReadRgb(frame.pixels);
+  render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  sink_.Submit(s.frame, std::move(frame));
+}
+
+RunOutputs::RunOutputs(const Model& model, std::ostream* telemetry, FramePipeline* frames,
+                       FrameRange range, bool progress)
+    : telemetry_(model, telemetry), frames_(frames), range_(range), progress_(progress),
+      start_(std::chrono::steady_clock::now()), last_print_(start_) {}
+
+bool RunOutputs::OnFrame(const Snapshot& s) {
+  if (frames_ == nullptr) return true;
+  frames_->OnFrame(s, range_);
+  const auto now = std::chrono::steady_clock::now();
+  const bool last = s.frame + 1 >= range_.last;
+  if (progress_ && s.frame >= range_.first && (now - last_print_ > std::chrono::milliseconds(250) || last)) {
+    last_print_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double done = static_cast<double>(s.frame - range_.first + 1);
+    const double total = static_cast<double>(range_.last - range_.first);
+    const double rate = elapsed > 0 ? done / elapsed : 0.0;
+    std::fprintf(stderr, "\raeroform: frame %lld/%lld  %.0f frames/s  ETA %.0f s   ",
+                 static_cast<long long>(s.frame + 1), static_cast<long long>(range_.last), rate,
+                 rate > 0 ? (total - done) / rate : 0.0);
+    if (last) std::fputc('\n', stderr);
+  }
+  return true;
+}
+
+}  // namespace aeroform::cli

@@ -1,0 +1,67 @@
+#pragma once
+// The run's outputs as one observer: telemetry rows and, when rendering, the frame pipeline
+// (snapshot → dashboard → GL → RGB → encoder threads → PNG files in order).
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "engine/core/sim.h"
+#include "engine/output/telemetry.h"
+#include "engine/scene/spec.h"
+#include "render/dashboard/dashboard.h"
+#include "render/frames/frame_sink.h"
+#include "render/gl/context.h"
+#include "render/gl/renderer.h"
+
+namespace aeroform::cli {
+
+/// Which frames to draw: [first, last) of the run's frames.
+struct FrameRange {
+  int64_t first = 0;
+  int64_t last = 0;
+};
+
+/// Sets up GL, fonts and the encoder; throws std::runtime_error (no GL, no fonts) or IoError.
+class FramePipeline {
+ public:
+  FramePipeline(const ViewSpec& view, const std::filesystem::path& frames_dir, int encoder_threads);
+
+  /// Adds the snapshot to the history and, if it is in `range`, draws and queues it.
+  void OnFrame(const Snapshot& snapshot, const FrameRange& range);
+  /// Waits for every frame to be written; throws IoError.
+  void Finish() { sink_.Finish(); }
+
+  int64_t written() const { return sink_.written(); }
+  double render_seconds() const { return render_s_; }
+  double encode_seconds() const { return sink_.encode_seconds(); }
+
+ private:
+  std::unique_ptr<gl::Context> context_;
+  std::unique_ptr<text::GlyphAtlas> atlas_;
+  std::unique_ptr<gl::Renderer> renderer_;
+  dashboard::Dashboard dashboard_;
+  frames::FrameSink sink_;
+  double render_s_ = 0.0;
+};
+
+/// Telemetry, frames and a progress line.
+class RunOutputs final : public RunObserver {
+ public:
+  RunOutputs(const Model& model, std::ostream* telemetry, FramePipeline* frames, FrameRange range,
+             bool progress);
+  bool OnStep(const StepRecord& record) override { return telemetry_.OnStep(record); }
+  bool OnFrame(const Snapshot& snapshot) override;
+
+  const TelemetryRecorder& telemetry() const { return telemetry_; }
+
+ private:
+  TelemetryRecorder telemetry_;
+  FramePipeline* frames_;
+  FrameRange range_;
+  bool progress_;
+  std::chrono::steady_clock::time_point start_, last_print_;
+};
+
+}  // namespace aeroform::cli

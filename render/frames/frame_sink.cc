@@ -1,0 +1,116 @@
+#include "render/frames/frame_sink.h"
+
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+
+#include "engine/output/files.h"
+
+namespace aeroform::frames {
+
+std::string FrameFileName(int64_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(index));
+  return name;
+}
+
+FrameSink::FrameSink(std::filesystem::path dir, int threads, image::PngOptions png)
+    : dir_(std::move(dir)), png_(png), capacity_(2 * static_cast<size_t>(std::max(1, threads))) {
+  for (int i = 0; i < std::max(1, threads); ++i) threads_.emplace_back([this] { Work(); });
+}
+
+FrameSink::~FrameSink() {
+  try {
+    Finish();
+  } catch (...) {
+  }
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  work_ready_.notify_all();
+  for (std::thread& t : threads_) t.join();
+}
+
+void FrameSink::ThrowIfFailed() {
+  if (failure_) std::rethrow_exception(failure_);
+}
+
+void FrameSink::Submit(int64_t index, image::Rgb8 frame) {
+  std::unique_lock lock(mutex_);
+  space_ready_.wait(lock, [&] { return queue_.size() < capacity_ || failure_; });
+  ThrowIfFailed();
+  if (next_to_write_ < 0) next_to_write_ = index;
+  queue_.emplace_back(index, std::move(frame));
+  ++in_flight_;
+  work_ready_.notify_one();
+}
+
+void FrameSink::Finish() {
+  std::unique_lock lock(mutex_);
+  done_.wait(lock, [&] { return in_flight_ == 0 || failure_; });
+  ThrowIfFailed();
+}
+
+int64_t FrameSink::written() const {
+  std::lock_guard lock(mutex_);
+  return written_;
+}
+
+double FrameSink::encode_seconds() const {
+  std::lock_guard lock(mutex_);
+  return encode_seconds_;
+}
+
+void FrameSink::Work() {
+  for (;;) {
+    std::pair<int64_t, image::Rgb8> job;
+    {
+      std::unique_lock lock(mutex_);
+      work_ready_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+      if (queue_.empty()) return;
+      job = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    space_ready_.notify_one();
+
+    // encode outside the lock, on this thread's CPU time
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<uint8_t> bytes;
+    std::exception_ptr error;
+    try {
+      bytes = image::EncodePng(job.second, png_);
+    } catch (const std::exception& e) {
+      error = std::make_exception_ptr(IoError("cannot encode frame " + std::to_string(job.first) +
+                                              ": " + e.what()));
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    std::unique_lock lock(mutex_);
+    encode_seconds_ += seconds;
+    if (error && !failure_) failure_ = error;
+    encoded_.emplace(job.first, std::move(bytes));
+    // write whatever is next in order; the lock keeps writes sequential
+    while (!failure_ && !encoded_.empty() && encoded_.begin()->first == next_to_write_) {
+      auto node = encoded_.extract(encoded_.begin());
+      try {
+        WriteFileAtomic(dir_ / FrameFileName(node.key()),
+                        std::string_view(reinterpret_cast<const char*>(node.mapped().data()),
+                                         node.mapped().size()));
+        ++written_;
+        ++next_to_write_;
+      } catch (const IoError&) {
+        failure_ = std::current_exception();
+      }
+    }
+    --in_flight_;
+    if (failure_) {
+      in_flight_ -= static_cast<int64_t>(queue_.size());  // queued frames will not be written
+      queue_.clear();
+      space_ready_.notify_all();
+    }
+    done_.notify_all();
+  }
+}
+
+}  // namespace aeroform::frames

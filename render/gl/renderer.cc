@@ -1,0 +1,507 @@
+#include "render/gl/renderer.h"
+
+#include <cmath>
+#include <variant>
+
+#include "render/gl/gl.h"
+
+namespace aeroform::gl {
+namespace {
+
+// 2-D: one vertex format for every shape; `kind` picks the coverage rule in the fragment shader.
+constexpr const char* kVertex2d = R"(#version 330 core
+layout(location = 0) in vec2 a_pos;
+layout(location = 1) in vec4 a_color;
+layout(location = 2) in vec2 a_local;
+layout(location = 3) in vec4 a_param;
+uniform vec2 u_size;
+out vec4 v_color;
+out vec2 v_local;
+flat out vec4 v_param;
+void main() {
+  gl_Position = vec4(a_pos.x / u_size.x * 2.0 - 1.0, 1.0 - a_pos.y / u_size.y * 2.0, 0.0, 1.0);
+  v_color = a_color;
+  v_local = a_local;
+  v_param = a_param;
+}
+)";
+
+// kind 0 fill; 1 line (local = across, along; param = half width, dash on, dash off);
+// 2 disc (local = offset from centre; param = radius, inner radius); 3 text (local = atlas uv)
+constexpr const char* kFragment2d = R"(#version 330 core
+in vec4 v_color;
+in vec2 v_local;
+flat in vec4 v_param;
+uniform sampler2D u_atlas;
+uniform int u_aa;
+out vec4 o_color;
+float edge(float inside) { return u_aa == 1 ? clamp(inside + 0.5, 0.0, 1.0) : step(0.0, inside); }
+void main() {
+  int kind = int(v_param.w + 0.5);
+  float cover = 1.0;
+  if (kind == 1) {
+    cover = edge(v_param.x - abs(v_local.x));
+    float period = v_param.y + v_param.z;
+    if (v_param.y > 0.0 && mod(v_local.y, period) > v_param.y) discard;
+  } else if (kind == 2) {
+    float r = length(v_local);
+    cover = edge(v_param.x - r);
+    if (v_param.y > 0.0) cover *= edge(r - v_param.y);
+  } else if (kind == 3) {
+    cover = texture(u_atlas, v_local).r;
+  }
+  if (cover <= 0.0) discard;
+  o_color = vec4(v_color.rgb, v_color.a * cover);
+}
+)";
+
+constexpr const char* kVertex3d = R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+layout(location = 1) in vec3 a_normal;
+uniform mat4 u_vp;
+out vec3 v_normal;
+void main() { gl_Position = u_vp * vec4(a_pos, 1.0); v_normal = a_normal; }
+)";
+
+constexpr const char* kFragment3d = R"(#version 330 core
+in vec3 v_normal;
+uniform vec4 u_color;
+out vec4 o_color;
+void main() {
+  vec3 n = normalize(v_normal);
+  float light = 0.35 + 0.65 * max(dot(n, normalize(vec3(0.4, -0.5, 0.75))), 0.0);
+  o_color = vec4(u_color.rgb * light, u_color.a);
+}
+)";
+
+struct Vertex2d {
+  float x, y;
+  float r, g, b, a;
+  float lx, ly;
+  float p0, p1, p2, kind;
+};
+
+GLuint Compile(GLenum type, const char* source, std::string* error) {
+  const GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &source, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    if (error) *error = std::string("shader: ") + log;
+    glDeleteShader(s);
+    return 0;
+  }
+  return s;
+}
+
+GLuint Link(const char* vs, const char* fs, std::string* error) {
+  const GLuint v = Compile(GL_VERTEX_SHADER, vs, error);
+  const GLuint f = v ? Compile(GL_FRAGMENT_SHADER, fs, error) : 0;
+  if (!f) return 0;
+  const GLuint p = glCreateProgram();
+  glAttachShader(p, v);
+  glAttachShader(p, f);
+  glLinkProgram(p);
+  glDeleteShader(v);
+  glDeleteShader(f);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    if (error) *error = "shader program did not link";
+    return 0;
+  }
+  return p;
+}
+
+// Turns 2-D shapes into vertices of the common format.
+class Tessellator {
+ public:
+  Tessellator(text::GlyphAtlas& atlas, std::vector<Vertex2d>& out, bool fringes)
+      : atlas_(atlas), out_(out), fringes_(fringes) {}
+
+  void operator()(const draw::Triangles& t) {
+    for (const draw::Vec2& p : t.corners) Push(p, t.color, {0, 0}, {0, 0, 0, 0});
+    if (!fringes_) return;
+    // smooth edges: a coverage ramp from inside to outside along every outer edge (edges that
+    // two triangles share are inner and get none)
+    const size_t n = t.corners.size() / 3;
+    auto shared = [&](const draw::Vec2& a, const draw::Vec2& b, size_t self) {
+      for (size_t k = 0; k < n; ++k) {
+        if (k == self) continue;
+        for (int e = 0; e < 3; ++e) {
+          const draw::Vec2& c = t.corners[3 * k + e];
+          const draw::Vec2& d = t.corners[3 * k + (e + 1) % 3];
+          if ((c == b && d == a) || (c == a && d == b)) return true;
+        }
+      }
+      return false;
+    };
+    for (size_t k = 0; k < n; ++k) {
+      const draw::Vec2* tri = &t.corners[3 * k];
+      const float area = (tri[1] - tri[0]).x() * (tri[2] - tri[0]).y() -
+                         (tri[1] - tri[0]).y() * (tri[2] - tri[0]).x();
+      for (int e = 0; e < 3; ++e) {
+        const draw::Vec2 a = tri[e], b = tri[(e + 1) % 3];
+        if (shared(a, b, k)) continue;
+        const draw::Vec2 d = (b - a).normalized();
+        // the outward normal depends on the winding
+        const draw::Vec2 out = area > 0 ? draw::Vec2(d.y(), -d.x()) : draw::Vec2(-d.y(), d.x());
+        // a pixel whose centre lies d outside the edge is clamp(0.5 − d) covered: the line rule
+        // with zero half width; pixel-aligned edges stay exact
+        const float param[4] = {0.0f, 0, 0, 1};
+        Quad({a, t.color, {0.0f, 0}}, {a + out, t.color, {1.0f, 0}},
+             {b + out, t.color, {1.0f, 0}}, {b, t.color, {0.0f, 0}}, param);
+      }
+    }
+  }
+
+  void operator()(const draw::Polyline& l) {
+    const size_t n = l.points.size();
+    if (n < 2) return;
+    const float hw = 0.5f * l.width_px;
+    const float pad = hw + 1.0f;  // room for the anti-aliased edge
+    float along = 0.0f;
+    const size_t segments = l.closed ? n : n - 1;
+    for (size_t i = 0; i < segments; ++i) {
+      const size_t j = (i + 1) % n;
+      const draw::Vec2 a = l.points[i], b = l.points[j];
+      const draw::Vec2 d = b - a;
+      const float len = d.norm();
+      if (len <= 0.0f) continue;
+      const draw::Vec2 u = d / len, nrm(-u.y(), u.x());
+      // square caps of half the width close the joints between segments
+      const draw::Vec2 a0 = a - u * hw, b0 = b + u * hw;
+      const draw::Color ca = l.point_colors.empty() ? l.color : l.point_colors[i];
+      const draw::Color cb = l.point_colors.empty() ? l.color : l.point_colors[j];
+      const float s0 = along - hw, s1 = along + len + hw;
+      const float param[4] = {hw, l.dash_on_px, l.dash_off_px, 1};
+      Quad({a0 + nrm * pad, ca, {pad, s0}}, {a0 - nrm * pad, ca, {-pad, s0}},
+           {b0 - nrm * pad, cb, {-pad, s1}}, {b0 + nrm * pad, cb, {pad, s1}}, param);
+      along += len;
+    }
+  }
+
+  void operator()(const draw::Disc& c) {
+    const float e = c.radius_px + 1.0f;
+    const float param[4] = {c.radius_px, c.inner_radius_px, 0, 2};
+    const draw::Vec2 o = c.center;
+    Quad({o + draw::Vec2(-e, -e), c.color, {-e, -e}}, {o + draw::Vec2(e, -e), c.color, {e, -e}},
+         {o + draw::Vec2(e, e), c.color, {e, e}}, {o + draw::Vec2(-e, e), c.color, {-e, e}}, param);
+  }
+
+  void operator()(const draw::Text& t) {
+    const int size = std::max(1, static_cast<int>(std::lround(t.size_px)));
+    const text::Metrics m = atlas_.Measure(t.font, size, t.utf8);
+    float x = t.pos.x(), baseline = t.pos.y();
+    if (t.halign == draw::Align::kCenter) x -= 0.5f * m.width;
+    if (t.halign == draw::Align::kEnd) x -= m.width;
+    if (t.valign == draw::Align::kStart) baseline += m.ascent;
+    if (t.valign == draw::Align::kCenter) baseline += 0.5f * (m.ascent - m.descent);
+    // whole pixels keep glyphs crisp: the atlas is sampled 1:1
+    int pen = static_cast<int>(std::lround(x));
+    const int base = static_cast<int>(std::lround(baseline));
+    const float inv = 1.0f / static_cast<float>(atlas_.size_px());
+    const float param[4] = {0, 0, 0, 3};
+    for (const char32_t cp : text::DecodeUtf8(t.utf8)) {
+      const text::Glyph& g = atlas_.Get(t.font, size, cp);
+      if (g.w > 0 && g.h > 0) {
+        const float x0 = static_cast<float>(pen + g.left), y0 = static_cast<float>(base - g.top);
+        const float x1 = x0 + static_cast<float>(g.w), y1 = y0 + static_cast<float>(g.h);
+        const float u0 = static_cast<float>(g.x) * inv, v0 = static_cast<float>(g.y) * inv;
+        const float u1 = static_cast<float>(g.x + g.w) * inv, v1 = static_cast<float>(g.y + g.h) * inv;
+        Quad({{x0, y0}, t.color, {u0, v0}}, {{x1, y0}, t.color, {u1, v0}},
+             {{x1, y1}, t.color, {u1, v1}}, {{x0, y1}, t.color, {u0, v1}}, param);
+      }
+      pen += g.advance;
+    }
+  }
+
+  void operator()(const draw::Mesh&) {}  // drawn by the 3-D pass
+  void operator()(const draw::Fill&) {}  // a scissored clear
+
+ private:
+  struct Corner {
+    draw::Vec2 p;
+    draw::Color c;
+    draw::Vec2 local;
+  };
+  void Push(const draw::Vec2& p, const draw::Color& c, const draw::Vec2& local, const float* param) {
+    out_.push_back({p.x(), p.y(), c.r, c.g, c.b, c.a, local.x(), local.y(), param[0], param[1],
+                    param[2], param[3]});
+  }
+  void Push(const draw::Vec2& p, const draw::Color& c, const draw::Vec2& local,
+            std::initializer_list<float> param) {
+    Push(p, c, local, param.begin());
+  }
+  void Quad(const Corner& a, const Corner& b, const Corner& c, const Corner& d, const float* param) {
+    for (const Corner* k : {&a, &b, &c, &a, &c, &d}) Push(k->p, k->c, k->local, param);
+  }
+
+  text::GlyphAtlas& atlas_;
+  std::vector<Vertex2d>& out_;
+  bool fringes_;
+};
+
+}  // namespace
+
+struct Renderer::Gl {
+  GLuint draw_fbo = 0, resolve_fbo = 0;
+  GLuint draw_color = 0, draw_depth = 0, resolve_color = 0;
+  GLuint program2d = 0, program3d = 0;
+  GLuint vao2d = 0, vbo2d = 0, vao3d = 0, vbo3d = 0, ibo3d = 0;
+  GLuint atlas_texture = 0;
+  GLint u_size = -1, u_aa = -1, u_atlas = -1, u_vp = -1, u_color = -1;
+  std::vector<Vertex2d> vertices;
+  std::vector<uint8_t> rgba;
+
+  ~Gl() {
+    glDeleteFramebuffers(1, &draw_fbo);
+    glDeleteFramebuffers(1, &resolve_fbo);
+    glDeleteRenderbuffers(1, &draw_color);
+    glDeleteRenderbuffers(1, &draw_depth);
+    glDeleteRenderbuffers(1, &resolve_color);
+    glDeleteProgram(program2d);
+    glDeleteProgram(program3d);
+    glDeleteVertexArrays(1, &vao2d);
+    glDeleteVertexArrays(1, &vao3d);
+    glDeleteBuffers(1, &vbo2d);
+    glDeleteBuffers(1, &vbo3d);
+    glDeleteBuffers(1, &ibo3d);
+    glDeleteTextures(1, &atlas_texture);
+  }
+};
+
+Renderer::Renderer(int w, int h, Antialiasing aa, text::GlyphAtlas& atlas)
+    : gl_(std::make_unique<Gl>()), width_(w), height_(h), aa_(aa), atlas_(atlas) {}
+
+Renderer::~Renderer() = default;
+
+std::unique_ptr<Renderer> Renderer::Create(int w, int h, Antialiasing aa, text::GlyphAtlas& atlas,
+                                           std::string* error) {
+  std::unique_ptr<Renderer> r(new Renderer(w, h, aa, atlas));
+  if (!r->Init(error)) return nullptr;
+  return r;
+}
+
+bool Renderer::Init(std::string* error) {
+  Gl& g = *gl_;
+  // the framebuffer drawn into (multisampled with anti-aliasing) and the one read back
+  const GLsizei samples = aa_.msaa_samples;
+  glGenRenderbuffers(1, &g.draw_color);
+  glBindRenderbuffer(GL_RENDERBUFFER, g.draw_color);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width_, height_);
+  glGenRenderbuffers(1, &g.draw_depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, g.draw_depth);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width_, height_);
+  glGenFramebuffers(1, &g.draw_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.draw_fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.draw_color);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.draw_depth);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    if (error) *error = "the drawing framebuffer is incomplete";
+    return false;
+  }
+  if (samples > 0) {
+    glGenRenderbuffers(1, &g.resolve_color);
+    glBindRenderbuffer(GL_RENDERBUFFER, g.resolve_color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+    glGenFramebuffers(1, &g.resolve_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.resolve_color);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      if (error) *error = "the resolve framebuffer is incomplete";
+      return false;
+    }
+  }
+
+  g.program2d = Link(kVertex2d, kFragment2d, error);
+  g.program3d = g.program2d ? Link(kVertex3d, kFragment3d, error) : 0;
+  if (!g.program3d) return false;
+  g.u_size = glGetUniformLocation(g.program2d, "u_size");
+  g.u_aa = glGetUniformLocation(g.program2d, "u_aa");
+  g.u_atlas = glGetUniformLocation(g.program2d, "u_atlas");
+  g.u_vp = glGetUniformLocation(g.program3d, "u_vp");
+  g.u_color = glGetUniformLocation(g.program3d, "u_color");
+
+  glGenVertexArrays(1, &g.vao2d);
+  glBindVertexArray(g.vao2d);
+  glGenBuffers(1, &g.vbo2d);
+  glBindBuffer(GL_ARRAY_BUFFER, g.vbo2d);
+  const GLsizei stride = sizeof(Vertex2d);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(0));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(2 * sizeof(float)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(8 * sizeof(float)));
+
+  glGenVertexArrays(1, &g.vao3d);
+  glBindVertexArray(g.vao3d);
+  glGenBuffers(1, &g.vbo3d);
+  glGenBuffers(1, &g.ibo3d);
+  glBindBuffer(GL_ARRAY_BUFFER, g.vbo3d);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo3d);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(0));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                        reinterpret_cast<void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
+
+  glGenTextures(1, &g.atlas_texture);
+  glBindTexture(GL_TEXTURE_2D, g.atlas_texture);
+  // nearest: glyphs are placed on whole pixels and sampled 1:1
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas_.size_px(), atlas_.size_px(), 0, GL_RED,
+               GL_UNSIGNED_BYTE, atlas_.pixels().data());
+  if (glGetError() != GL_NO_ERROR) {
+    if (error) *error = "GL error during set-up";
+    return false;
+  }
+  return true;
+}
+
+void Renderer::Draw(const draw::DrawList& list) {
+  Gl& g = *gl_;
+  glBindFramebuffer(GL_FRAMEBUFFER, g.draw_fbo);
+  glViewport(0, 0, width_, height_);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(list.background.r, list.background.g, list.background.b, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable(GL_SCISSOR_TEST);
+
+  auto scissor = [&](const draw::Rect& r) {
+    const int x0 = static_cast<int>(std::floor(r.x)), y0 = static_cast<int>(std::floor(r.y));
+    const int x1 = static_cast<int>(std::ceil(r.x + r.w)), y1 = static_cast<int>(std::ceil(r.y + r.h));
+    glScissor(x0, height_ - y1, x1 - x0, y1 - y0);
+  };
+
+  // 2-D shapes are batched until the clip changes or a mesh comes
+  draw::Rect batch_clip{};
+  Tessellator tess(atlas_, g.vertices, aa_.analytic);
+  g.vertices.clear();
+  auto flush = [&] {
+    if (g.vertices.empty()) return;
+    if (atlas_.TakeDirty()) {
+      glBindTexture(GL_TEXTURE_2D, g.atlas_texture);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, atlas_.size_px(), atlas_.size_px(), GL_RED,
+                      GL_UNSIGNED_BYTE, atlas_.pixels().data());
+    }
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glUseProgram(g.program2d);
+    glUniform2f(g.u_size, static_cast<float>(width_), static_cast<float>(height_));
+    glUniform1i(g.u_aa, aa_.analytic ? 1 : 0);
+    glUniform1i(g.u_atlas, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, g.atlas_texture);
+    glBindVertexArray(g.vao2d);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo2d);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.vertices.size() * sizeof(Vertex2d)),
+                 g.vertices.data(), GL_STREAM_DRAW);
+    scissor(batch_clip);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(g.vertices.size()));
+    g.vertices.clear();
+  };
+
+  for (const draw::Item& item : list.items) {
+    const auto same_clip = [&](const draw::Rect& r) {
+      return r.x == batch_clip.x && r.y == batch_clip.y && r.w == batch_clip.w && r.h == batch_clip.h;
+    };
+    if (const auto* mesh = std::get_if<draw::Mesh>(&item.shape)) {
+      flush();
+      std::vector<float> data;
+      data.reserve(mesh->positions.size() * 6);
+      for (size_t i = 0; i < mesh->positions.size(); ++i) {
+        data.insert(data.end(), {mesh->positions[i].x(), mesh->positions[i].y(), mesh->positions[i].z(),
+                                 mesh->normals[i].x(), mesh->normals[i].y(), mesh->normals[i].z()});
+      }
+      const draw::Rect& r = item.clip;
+      glViewport(static_cast<GLint>(r.x), static_cast<GLint>(static_cast<float>(height_) - r.y - r.h),
+                 static_cast<GLsizei>(r.w), static_cast<GLsizei>(r.h));
+      scissor(r);
+      glEnable(GL_DEPTH_TEST);
+      glDepthMask(mesh->color.a < 1.0f ? GL_FALSE : GL_TRUE);  // translucent: test, don't occlude
+      if (mesh->cull_back_faces) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
+      glUseProgram(g.program3d);
+      glUniformMatrix4fv(g.u_vp, 1, GL_FALSE, mesh->view_projection.data());
+      glUniform4f(g.u_color, mesh->color.r, mesh->color.g, mesh->color.b, mesh->color.a);
+      glBindVertexArray(g.vao3d);
+      glBindBuffer(GL_ARRAY_BUFFER, g.vbo3d);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+                   GL_STREAM_DRAW);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo3d);
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                   static_cast<GLsizeiptr>(mesh->indices.size() * sizeof(uint32_t)),
+                   mesh->indices.data(), GL_STREAM_DRAW);
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh->indices.size()), GL_UNSIGNED_INT, nullptr);
+      glDepthMask(GL_TRUE);
+      glViewport(0, 0, width_, height_);
+      continue;
+    }
+    if (const auto* fill = std::get_if<draw::Fill>(&item.shape)) {
+      // a scissored clear: far cheaper in llvmpipe than shading the same pixels
+      flush();
+      const draw::Rect& c = item.clip;
+      const draw::Rect& r = fill->rect;
+      const float x0 = std::max(c.x, r.x), y0 = std::max(c.y, r.y);
+      const float x1 = std::min(c.x + c.w, r.x + r.w), y1 = std::min(c.y + c.h, r.y + r.h);
+      if (x1 > x0 && y1 > y0) {
+        scissor({x0, y0, x1 - x0, y1 - y0});
+        glClearColor(fill->color.r, fill->color.g, fill->color.b, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+      }
+      continue;
+    }
+    if (!same_clip(item.clip)) {
+      flush();
+      batch_clip = item.clip;
+    }
+    std::visit(tess, item.shape);
+  }
+  flush();
+  glBindVertexArray(0);
+}
+
+void Renderer::ReadRgb(std::vector<uint8_t>& rgb) {
+  Gl& g = *gl_;
+  glDisable(GL_SCISSOR_TEST);
+  if (aa_.msaa_samples > 0) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.draw_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.resolve_fbo);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.resolve_fbo);
+  } else {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.draw_fbo);
+  }
+  const size_t w = static_cast<size_t>(width_), h = static_cast<size_t>(height_);
+  g.rgba.resize(w * h * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, g.rgba.data());
+  // GL's first row is the bottom one
+  rgb.resize(w * h * 3);
+  for (size_t y = 0; y < h; ++y) {
+    const uint8_t* src = g.rgba.data() + (h - 1 - y) * w * 4;
+    uint8_t* dst = rgb.data() + y * w * 3;
+    for (size_t x = 0; x < w; ++x) {
+      dst[3 * x] = src[4 * x];
+      dst[3 * x + 1] = src[4 * x + 1];
+      dst[3 * x + 2] = src[4 * x + 2];
+    }
+  }
+}
+
+}  // namespace aeroform::gl

@@ -1,0 +1,45 @@
+#pragma once
+// Draw list → pixels in an offscreen framebuffer. Assumes a current GL 3.3 core context.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/draw/draw_list.h"
+#include "render/text/text.h"
+
+namespace aeroform::gl {
+
+/// How edges are smoothed.
+struct Antialiasing {
+  bool analytic = true;  // coverage from the distance to the edge: lines, discs, text, polygons
+  int msaa_samples = 0;  // 0, or a multisampled framebuffer resolved by a blit (4 here)
+};
+
+/// Renders draw lists of one size into an offscreen framebuffer.
+class Renderer {
+ public:
+  /// nullptr and `error` set if the framebuffers or shaders cannot be made.
+  static std::unique_ptr<Renderer> Create(int width_px, int height_px, Antialiasing aa,
+                                          text::GlyphAtlas& atlas, std::string* error);
+  ~Renderer();
+
+  /// Draws `list` (its size must be the renderer's) into the framebuffer.
+  void Draw(const draw::DrawList& list);
+  /// The last frame as 8-bit RGB rows, top row first (3·width·height bytes).
+  void ReadRgb(std::vector<uint8_t>& rgb);
+
+  int width_px() const { return width_; }
+  int height_px() const { return height_; }
+
+ private:
+  Renderer(int width_px, int height_px, Antialiasing aa, text::GlyphAtlas& atlas);
+  bool Init(std::string* error);
+  struct Gl;
+  std::unique_ptr<Gl> gl_;
+  int width_, height_;
+  Antialiasing aa_;
+  text::GlyphAtlas& atlas_;
+};
+
+}  // namespace aeroform::gl

@@ -1,0 +1,107 @@
+#include "render/image/image.h"
+
+#include <png.h>
+
+#include <csetjmp>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <stdexcept>
+
+namespace aeroform::image {
+namespace {
+
+void AppendBytes(png_structp png, png_bytep data, png_size_t size) {
+  auto* out = static_cast<std::vector<uint8_t>*>(png_get_io_ptr(png));
+  out->insert(out->end(), data, data + size);
+}
+
+void NoFlush(png_structp) {}
+
+void Warn(png_structp, png_const_charp) {}
+
+}  // namespace
+
+std::vector<uint8_t> EncodePng(const Rgb8& img, const PngOptions& options) {
+  std::vector<uint8_t> out;
+  out.reserve(static_cast<size_t>(img.width) * static_cast<size_t>(img.height));
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, Warn);
+  png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    throw std::runtime_error("libpng: out of memory");
+  }
+  // libpng reports errors by longjmp; nothing with a destructor lives between here and there
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw std::runtime_error("libpng could not encode a frame");
+  }
+  png_set_write_fn(png, &out, AppendBytes, NoFlush);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, options.compression_level);
+  png_set_filter(png, 0, options.filter ? PNG_ALL_FILTERS : PNG_FILTER_NONE);
+  png_write_info(png, info);
+  const size_t stride = 3 * static_cast<size_t>(img.width);
+  for (int y = 0; y < img.height; ++y) {
+    png_write_row(png, const_cast<png_bytep>(img.pixels.data() + static_cast<size_t>(y) * stride));
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return out;
+}
+
+Rgb8 ReadPng(const std::string& path) {
+  png_image reader{};
+  reader.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&reader, path.c_str())) {
+    throw std::runtime_error("cannot read the PNG '" + path + "': " + reader.message);
+  }
+  reader.format = PNG_FORMAT_RGB;
+  Rgb8 img;
+  img.width = static_cast<int>(reader.width);
+  img.height = static_cast<int>(reader.height);
+  img.pixels.resize(PNG_IMAGE_SIZE(reader));
+  if (!png_image_finish_read(&reader, nullptr, img.pixels.data(), 0, nullptr)) {
+    const std::string message = reader.message;
+    png_image_free(&reader);
+    throw std::runtime_error("cannot decode the PNG '" + path + "': " + message);
+  }
+  return img;
+}
+
+Difference Compare(const Rgb8& a, const Rgb8& b, int tolerance) {
+  Difference d;
+  d.same_size = a.width == b.width && a.height == b.height;
+  if (!d.same_size) return d;
+  d.diff.width = a.width;
+  d.diff.height = a.height;
+  d.diff.pixels.resize(a.pixels.size());
+  const size_t n = static_cast<size_t>(a.width) * static_cast<size_t>(a.height);
+  size_t differing = 0;
+  double sum = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    int worst = 0;
+    for (size_t c = 0; c < 3; ++c) {
+      const int delta = std::abs(int(a.pixels[3 * i + c]) - int(b.pixels[3 * i + c]));
+      worst = std::max(worst, delta);
+      sum += delta;
+    }
+    d.max_channel = std::max(d.max_channel, worst);
+    uint8_t* out = &d.diff.pixels[3 * i];
+    if (worst > tolerance) {
+      ++differing;
+      out[0] = 255;
+      out[1] = out[2] = static_cast<uint8_t>(std::max(0, 160 - worst));
+    } else {
+      const auto grey = static_cast<uint8_t>((a.pixels[3 * i] + a.pixels[3 * i + 1] + a.pixels[3 * i + 2]) / 9);
+      out[0] = out[1] = out[2] = grey;
+    }
+  }
+  d.mean_channel = n ? sum / static_cast<double>(3 * n) : 0.0;
+  d.differing_fraction = n ? static_cast<double>(differing) / static_cast<double>(n) : 0.0;
+  return d;
+}
+
+}  // namespace aeroform::image

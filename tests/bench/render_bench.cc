@@ -1,0 +1,94 @@
+// Frames per stage at 1280×720 and 1920×1080, with and without anti-aliasing: compose (snapshot →
+// draw list), draw (GL, until finished), read back, encode (PNG level 1, no filter).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <memory>
+
+#include "render/gl/gl.h"
+#include "engine/core/sim.h"
+#include "engine/scene/scene.h"
+#include "render/dashboard/dashboard.h"
+#include "render/gl/context.h"
+#include "render/gl/renderer.h"
+#include "render/image/image.h"
+
+namespace {
+
+using namespace aeroform;
+
+// The demo run up to mid-orbit, with every frame observed (a realistic trail).
+struct Fixture {
+  std::shared_ptr<const Model> model;
+  std::unique_ptr<gl::Context> context;
+  std::unique_ptr<text::GlyphAtlas> atlas;
+  std::vector<Snapshot> snapshots;
+
+  Fixture() {
+    auto parsed = LoadScene(AEROFORM_SOURCE_DIR "/scenes/demo.toml");
+    model = *CompileScene(*parsed.value).value;
+    std::string error;
+    context = gl::CreateOsMesaContext(&error);
+    atlas = std::make_unique<text::GlyphAtlas>(text::AssetsDir());
+    State s = InitialState(*model);
+    for (int64_t f = 0; f < model->FrameCount() / 2; ++f) {
+      snapshots.push_back(MakeSnapshot(*model, s, f));
+      for (int k = 0; k < model->frame_interval_steps; ++k) Step(*model, s);
+    }
+  }
+};
+
+Fixture& Shared() {
+  static Fixture f;
+  return f;
+}
+
+void BM_Frame(benchmark::State& st) {
+  Fixture& fx = Shared();
+  const int w = static_cast<int>(st.range(0)), h = static_cast<int>(st.range(1));
+  // aa: 0 none, 1 analytic, 2 analytic and 4× multisampling
+  const gl::Antialiasing aa{st.range(2) >= 1, st.range(2) == 2 ? 4 : 0};
+  std::string error;
+  auto renderer = gl::Renderer::Create(w, h, aa, *fx.atlas, &error);
+  dashboard::Dashboard dash({w, h}, *fx.atlas);
+  for (const Snapshot& s : fx.snapshots) dash.Observe(s);
+  image::Rgb8 frame{w, h, {}};
+  double compose_s = 0, draw_s = 0, read_s = 0, encode_s = 0;
+  using clock = std::chrono::steady_clock;
+  for (auto _ : st) {
+    const auto t0 = clock::now();
+    draw::DrawList list = dash.Compose(fx.snapshots.back());
+    if (st.range(3) != 0) list.items.clear();  // the floor: clear, read back, encode
+    const auto t1 = clock::now();
+    renderer->Draw(list);
+    glFinish();
+    const auto t2 = clock::now();
+    renderer->ReadRgb(frame.pixels);
+    const auto t3 = clock::now();
+    benchmark::DoNotOptimize(image::EncodePng(frame).size());
+    const auto t4 = clock::now();
+    compose_s += std::chrono::duration<double>(t1 - t0).count();
+    draw_s += std::chrono::duration<double>(t2 - t1).count();
+    read_s += std::chrono::duration<double>(t3 - t2).count();
+    encode_s += std::chrono::duration<double>(t4 - t3).count();
+  }
+  const double n = static_cast<double>(st.iterations());
+  st.counters["compose_ms"] = 1e3 * compose_s / n;
+  st.counters["draw_ms"] = 1e3 * draw_s / n;
+  st.counters["read_ms"] = 1e3 * read_s / n;
+  st.counters["encode_ms"] = 1e3 * encode_s / n;
+}
+BENCHMARK(BM_Frame)
+    ->ArgNames({"w", "h", "aa", "empty"})
+    ->Args({1280, 720, 0, 1})
+    ->Args({1280, 720, 0, 0})
+    ->Args({1280, 720, 1, 0})
+    ->Args({1280, 720, 2, 0})
+    ->Args({1920, 1080, 0, 0})
+    ->Args({1920, 1080, 1, 0})
+    ->Args({1920, 1080, 2, 0})
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

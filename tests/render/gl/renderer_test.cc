@@ -1,0 +1,104 @@
+// The GL plumbing: exact pixels of an asymmetric image (catches a flipped origin), text, blending.
+#include "render/gl/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include "render/gl/context.h"
+
+namespace aeroform {
+namespace {
+
+struct Gl : ::testing::Test {
+  void SetUp() override {
+    std::string error;
+    context = gl::CreateOsMesaContext(&error);
+    ASSERT_TRUE(context) << error;
+    atlas = std::make_unique<text::GlyphAtlas>(text::AssetsDir());
+  }
+  std::array<int, 3> Pixel(const std::vector<uint8_t>& rgb, int w, int x, int y) {
+    const size_t i = 3 * (static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x));
+    return {rgb[i], rgb[i + 1], rgb[i + 2]};
+  }
+  std::unique_ptr<gl::Context> context;
+  std::unique_ptr<text::GlyphAtlas> atlas;
+};
+
+TEST_F(Gl, AsymmetricImageHasExactPixelsTopRowFirst) {
+  // red block top-left, green block bottom-right, blue triangle in the top-right corner
+  draw::DrawList list;
+  list.width_px = 64;
+  list.height_px = 32;
+  list.background = draw::Hex(0x000000);
+  list.items.push_back({list.Full(), draw::RectOf({0, 0, 16, 8}, draw::Hex(0xff0000))});
+  list.items.push_back({list.Full(), draw::Fill{{48, 24, 16, 8}, draw::Hex(0x00ff00)}});
+  list.items.push_back({list.Full(), draw::FanOf({{40, 0}, {64, 0}, {64, 12}}, draw::Hex(0x0000ff))});
+  for (const bool analytic : {false, true}) {
+    std::string error;
+    auto r = gl::Renderer::Create(64, 32, {analytic, 0}, *atlas, &error);
+    ASSERT_TRUE(r) << error;
+    r->Draw(list);
+    std::vector<uint8_t> rgb;
+    r->ReadRgb(rgb);
+    ASSERT_EQ(rgb.size(), 64u * 32u * 3u);
+    EXPECT_EQ(Pixel(rgb, 64, 2, 2), (std::array<int, 3>{255, 0, 0}));
+    EXPECT_EQ(Pixel(rgb, 64, 15, 7), (std::array<int, 3>{255, 0, 0}));
+    EXPECT_EQ(Pixel(rgb, 64, 16, 2), (std::array<int, 3>{0, 0, 0}));
+    EXPECT_EQ(Pixel(rgb, 64, 60, 30), (std::array<int, 3>{0, 255, 0}));
+    EXPECT_EQ(Pixel(rgb, 64, 2, 30), (std::array<int, 3>{0, 0, 0}));
+    EXPECT_EQ(Pixel(rgb, 64, 62, 1), (std::array<int, 3>{0, 0, 255}));
+    EXPECT_EQ(Pixel(rgb, 64, 42, 10), (std::array<int, 3>{0, 0, 0}));
+  }
+}
+
+TEST_F(Gl, TranslucentShapesBlendOverTheBackground) {
+  draw::DrawList list;
+  list.width_px = 32;
+  list.height_px = 32;
+  list.background = draw::Hex(0x000000);
+  list.items.push_back({list.Full(), draw::Disc{{16, 16}, 10, 0, draw::Hex(0xffffff, 0.5f)}});
+  std::string error;
+  auto r = gl::Renderer::Create(32, 32, {true, 0}, *atlas, &error);
+  ASSERT_TRUE(r) << error;
+  r->Draw(list);
+  std::vector<uint8_t> rgb;
+  r->ReadRgb(rgb);
+  const auto centre = Pixel(rgb, 32, 16, 16);
+  EXPECT_NEAR(centre[0], 128, 1);  // half of white over black
+  EXPECT_EQ(Pixel(rgb, 32, 1, 1), (std::array<int, 3>{0, 0, 0}));
+  // pixel (22, 23) has its centre 9.92 px from the centre: 58 % covered, between background and disc
+  const auto rim = Pixel(rgb, 32, 22, 23);
+  EXPECT_GT(rim[0], 0);
+  EXPECT_LT(rim[0], 128);
+}
+
+TEST_F(Gl, TextIsDrawnWhereMeasured) {
+  draw::DrawList list;
+  list.width_px = 200;
+  list.height_px = 40;
+  list.background = draw::Hex(0x000000);
+  list.items.push_back({list.Full(), draw::Text{{10, 10}, "aeroform 12", 16, draw::Hex(0xffffff)}});
+  std::string error;
+  auto r = gl::Renderer::Create(200, 40, {true, 0}, *atlas, &error);
+  ASSERT_TRUE(r) << error;
+  r->Draw(list);
+  std::vector<uint8_t> rgb;
+  r->ReadRgb(rgb);
+  const float width = atlas->Measure(draw::Font::kSans, 16, "aeroform 12").width;
+  int lit_min_x = 1000, lit_max_x = -1, lit_min_y = 1000, lit_max_y = -1;
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 0; x < 200; ++x) {
+      if (Pixel(rgb, 200, x, y)[0] > 64) {
+        lit_min_x = std::min(lit_min_x, x), lit_max_x = std::max(lit_max_x, x);
+        lit_min_y = std::min(lit_min_y, y), lit_max_y = std::max(lit_max_y, y);
+      }
+    }
+  }
+  EXPECT_GE(lit_min_x, 10);
+  EXPECT_LE(lit_max_x, 10 + static_cast<int>(width));
+  EXPECT_GT(lit_max_x, 10 + static_cast<int>(0.8f * width));
+  EXPECT_GE(lit_min_y, 10);               // the text's top is at y = 10
+  EXPECT_GE(lit_max_y - lit_min_y, 10);   // glyphs at least 12 px tall for 16 px text
+}
+
+}  // namespace
+}  // namespace aeroform

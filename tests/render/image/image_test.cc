@@ -1,0 +1,48 @@
+// PNG encoding round trip and image comparison.
+#include "render/image/image.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace aeroform::image {
+namespace {
+
+Rgb8 Pattern(int w, int h) {
+  Rgb8 img{w, h, std::vector<uint8_t>(static_cast<size_t>(3 * w * h))};
+  for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = static_cast<uint8_t>((i * 37) % 251);
+  return img;
+}
+
+TEST(Png, RoundTripsExactlyAtEveryLevel) {
+  const Rgb8 img = Pattern(37, 23);
+  const auto path = std::filesystem::temp_directory_path() / "aeroform_png_test.png";
+  for (const PngOptions o : {PngOptions{1, false}, PngOptions{6, true}, PngOptions{0, false}}) {
+    const std::vector<uint8_t> bytes = EncodePng(img, o);
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+                                                static_cast<std::streamsize>(bytes.size()));
+    const Rgb8 back = ReadPng(path.string());
+    EXPECT_EQ(back.width, 37);
+    EXPECT_EQ(back.height, 23);
+    EXPECT_EQ(back.pixels, img.pixels);
+  }
+  EXPECT_THROW(ReadPng("/nonexistent.png"), std::runtime_error);
+}
+
+TEST(Compare, CountsPixelsBeyondTheTolerance) {
+  Rgb8 a = Pattern(10, 10), b = a;
+  b.pixels[0] = static_cast<uint8_t>(b.pixels[0] + 3);  // pixel 0 off by 3
+  b.pixels[3 * 50 + 2] = static_cast<uint8_t>(b.pixels[3 * 50 + 2] ^ 0x80);  // pixel 50 off a lot
+  const Difference strict = Compare(a, b, 0);
+  EXPECT_TRUE(strict.same_size);
+  EXPECT_DOUBLE_EQ(strict.differing_fraction, 0.02);
+  EXPECT_EQ(strict.max_channel, std::abs(int(a.pixels[152]) - int(b.pixels[152])));
+  EXPECT_DOUBLE_EQ(Compare(a, b, 3).differing_fraction, 0.01);
+  EXPECT_EQ(Compare(a, b, 0).diff.pixels[3 * 50], 255);  // marked red
+  EXPECT_DOUBLE_EQ(Compare(a, a, 0).differing_fraction, 0.0);
+  EXPECT_FALSE(Compare(a, Pattern(10, 11), 0).same_size);
+}
+
+}  // namespace
+}  // namespace aeroform::image
