@@ -5,7 +5,7 @@ AEROFORM_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 AEROFORM_PACKAGES=(
   cmake g++ make pkg-config
   libeigen3-dev libsundials-dev libosmesa6-dev libpng-dev
-  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfreetype-dev
   libgtest-dev libbenchmark-dev
 )
 

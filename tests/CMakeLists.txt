@@ -5,7 +5,11 @@ function(aeroform_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main aeroform_flags)
   target_compile_definitions(${name} PRIVATE AEROFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              AEROFORM_BINARY="$<TARGET_FILE:aeroform>")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+  set(env "")
+  if(AEROFORM_SANITIZE)
+    set(env "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp")
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} ENVIRONMENT "${env}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(engine)

@@ -10,7 +10,6 @@
 
 #include <unistd.h>
 
-#include <regex>
 #include <thread>
 
 #include "engine/core/sim.h"
@@ -68,13 +67,15 @@ bool ParseFrameRange(const std::string& text, int64_t count, aeroform::cli::Fram
     range = {0, count};
     return true;
   }
-  static const std::regex pattern(R"(^(\d+):(\d+)$)");
-  std::smatch m;
-  if (!std::regex_match(text, m, pattern)) {
+  const size_t colon = text.find(':');
+  const auto digits = [](const std::string& s) {
+    return !s.empty() && s.size() < 12 && s.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (colon == std::string::npos || !digits(text.substr(0, colon)) || !digits(text.substr(colon + 1))) {
     error = "--frames " + text + ": expected A:B, e.g. --frames 0:100";
     return false;
   }
-  range = {std::stoll(m[1]), std::stoll(m[2])};
+  range = {std::stoll(text.substr(0, colon)), std::stoll(text.substr(colon + 1))};
   if (range.first >= range.last) {
     error = "--frames " + text + ": A must be less than B";
     return false;
@@ -90,14 +91,15 @@ bool ParseFrameRange(const std::string& text, int64_t count, aeroform::cli::Fram
 
 // Removes frames a longer earlier run left beyond this run's last frame.
 void RemoveStaleFrames(const std::filesystem::path& frames_dir, int64_t count) {
-  static const std::regex name(R"(^frame_(\d{6,})\.png$)");
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(frames_dir, ec)) {
-    std::smatch m;
     const std::string file = entry.path().filename().string();
-    if (std::regex_match(file, m, name) && std::stoll(m[1]) >= count) {
-      std::filesystem::remove(entry.path(), ec);
-    }
+    // frame_NNNNNN.png, six or more digits
+    const std::string digits = file.size() > 10 ? file.substr(6, file.size() - 10) : "";
+    const bool is_frame = file.rfind("frame_", 0) == 0 && file.size() >= 16 &&
+                          file.compare(file.size() - 4, 4, ".png") == 0 &&
+                          digits.find_first_not_of("0123456789") == std::string::npos;
+    if (is_frame && std::stoll(digits) >= count) std::filesystem::remove(entry.path(), ec);
   }
 }
 
