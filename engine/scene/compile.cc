@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "engine/atmosphere/sun.h"
 #include "engine/core/controller.h"
 #include "engine/core/units.h"
 #include "engine/scene/format.h"
@@ -178,6 +179,15 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
     m.controller = std::make_shared<ScriptedController>(keyframes);
   }
 
+  if (!ParseEpoch(s.atmosphere.epoch)) {
+    check.Error("atmosphere.epoch", "expected an ISO 8601 UTC date, e.g. \"2012-01-01T00:00:00Z\" "
+                                    "(years 1900-2100), got " + FormatTomlString(s.atmosphere.epoch));
+  }
+  if (s.physics.model == "linear" && s.atmosphere.model != "constant") {
+    check.Error("atmosphere.model", "the linear model flies in the constant aero.density_kg_m3; " +
+                                        FormatTomlString(s.atmosphere.model) +
+                                        " needs the perturbed model");
+  }
   if (s.view.msaa_samples != 0 && s.view.msaa_samples != 4) {
     check.Error("view.msaa_samples", "must be 0 or 4, got " + std::to_string(s.view.msaa_samples));
   }

@@ -34,6 +34,7 @@ inline constexpr std::string_view kKinds[] = {"run"};
 inline constexpr std::string_view kPhysicsModels[] = {"linear"};
 inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
 inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted"};
+inline constexpr std::string_view kDensityModels[] = {"constant", "exponential", "gost2004"};
 
 /// Keys of which a scene may give at most one; an override of one replaces the others.
 inline constexpr std::array<std::array<std::string_view, 3>, 3> kExclusiveKeys = {{
@@ -93,6 +94,35 @@ struct AeroSpec {
             {.unit = "kg/m^3", .doc = "air density ρ (constant)", .min = 0});
     v.Field("epsilon", epsilon, {.doc = "ε of (K-6)", .min = 0, .max = 1});
     v.Field("eta", eta, {.doc = "η = ν/V of (K-6)", .min = 0});
+  }
+};
+
+/// [atmosphere]: the density model and its inputs (models.md §7); the linear model flies in the
+/// constant aero.density_kg_m3.
+struct AtmosphereSpec {
+  std::string model = "constant";
+  std::string epoch = "2012-01-01T00:00:00Z";
+  double f107 = 125.0;
+  double f81 = 125.0;
+  double kp = 2.0;
+  bool kp_three_hour = false;
+  double reference_height_km = 340.0;
+  double scale_height_km = 50.0;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("model", model,
+            {.doc = "constant (aero.density_kg_m3), exponential, gost2004 (GOST R 25645.166-2004)",
+             .choices = kDensityModels});
+    v.Field("epoch", epoch, {.unit = "UTC", .doc = "epoch of t = 0, ISO 8601"});
+    v.Field("f107", f107, {.unit = "sfu", .doc = "F10.7 of the previous day", .min = 0, .min_open = true});
+    v.Field("f81", f81, {.unit = "sfu", .doc = "81-day mean F10.7", .min = 0, .min_open = true});
+    v.Field("kp", kp, {.doc = "geomagnetic index Kp (daily), or kpp (3-hour)", .min = 0, .max = 9});
+    v.Field("kp_three_hour", kp_three_hour, {.doc = "kp is the 3-hour kpp"});
+    v.Field("reference_height_km", reference_height_km,
+            {.unit = "km", .doc = "exponential: height of aero.density_kg_m3", .min = 0});
+    v.Field("scale_height_km", scale_height_km,
+            {.unit = "km", .doc = "exponential: scale height H", .min = 0, .min_open = true});
   }
 };
 
@@ -256,6 +286,7 @@ struct SceneSpec {
   std::string kind = "run";
   PhysicsSpec physics;
   AeroSpec aero;
+  AtmosphereSpec atmosphere;
   SatellitesSpec satellites;
   InitialSpec initial;
   TimeSpec time;
@@ -268,6 +299,7 @@ struct SceneSpec {
     v.Field("kind", kind, {.doc = "what the scene is: a single run", .choices = kKinds});
     v.Section("physics", physics);
     v.Section("aero", aero);
+    v.Section("atmosphere", atmosphere);
     v.Section("satellites", satellites);
     v.Section("initial", initial);
     v.Section("time", time);

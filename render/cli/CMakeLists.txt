@@ -2,4 +2,5 @@
 add_executable(aeroform main.cc pipeline.cc)
 target_compile_definitions(aeroform PRIVATE AEROFORM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(aeroform PRIVATE aeroform_scene aeroform_output aeroform_dashboard aeroform_gl
-                      aeroform_frames aeroform_image CLI11::CLI11 aeroform_flags)
+                      aeroform_frames aeroform_image aeroform_atmosphere nlohmann_json::nlohmann_json
+                      CLI11::CLI11 aeroform_flags)

@@ -12,7 +12,12 @@
 
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
+#include "engine/atmosphere/density.h"
+#include "engine/core/assets.h"
 #include "engine/core/sim.h"
+#include "engine/core/units.h"
 #include "engine/output/files.h"
 #include "render/cli/pipeline.h"
 #include "render/frames/frame_sink.h"
@@ -263,6 +268,85 @@ int Compare(const std::string& a, const std::string& b, int tolerance, double ma
   return mismatches == 0 ? kExitOk : kExitRunFailed;
 }
 
+// Options of `aeroform density`.
+struct DensityOptions {
+  std::optional<double> altitude_km;
+  double lat_deg = 0.0, lon_deg = 0.0;
+  std::vector<double> ecef_m, eci_m;
+  std::string epoch = "2012-01-01T00:00:00Z";
+  std::string model = "gost2004";
+  aeroform::DensitySettings settings;
+  std::optional<double> kpp;
+};
+
+// Evaluates the density and prints it as JSON; 2 for bad input.
+int Density(DensityOptions o) {
+  const auto epoch = aeroform::ParseEpoch(o.epoch);
+  if (!epoch) {
+    std::cerr << "aeroform density: --epoch " << o.epoch
+              << ": expected an ISO 8601 UTC date, e.g. 2012-01-01T00:00:00Z (years 1900-2100)\n";
+    return kExitBadInput;
+  }
+  aeroform::DensityPoint point;
+  if (o.altitude_km) {
+    point.geodetic = {aeroform::DegToRad(o.lat_deg), aeroform::DegToRad(o.lon_deg), *o.altitude_km * 1000.0};
+  } else if (!o.ecef_m.empty()) {
+    point.kind = aeroform::DensityPoint::Kind::kEcef;
+    point.r_m = {o.ecef_m[0], o.ecef_m[1], o.ecef_m[2]};
+  } else if (!o.eci_m.empty()) {
+    point.kind = aeroform::DensityPoint::Kind::kEci;
+    point.r_m = {o.eci_m[0], o.eci_m[1], o.eci_m[2]};
+  } else {
+    std::cerr << "aeroform density: give the point: --altitude-km (with --lat-deg, --lon-deg), "
+                 "--ecef-m X,Y,Z or --eci-m X,Y,Z\n";
+    return kExitBadInput;
+  }
+  if (o.kpp) {
+    o.settings.weather.kp = *o.kpp;
+    o.settings.weather.three_hour = true;
+  }
+  o.settings.model = o.model == "constant"      ? aeroform::DensityModel::kConstant
+                     : o.model == "exponential" ? aeroform::DensityModel::kExponential
+                                                : aeroform::DensityModel::kGost2004;
+  std::optional<aeroform::Gost2004Tables> tables;
+  if (o.settings.model == aeroform::DensityModel::kGost2004) {
+    try {
+      tables = aeroform::LoadGost2004(aeroform::AssetsDir() + "/gost2004");
+    } catch (const std::runtime_error& e) {
+      std::cerr << "aeroform density: " << e.what() << "\n";
+      return kExitIo;
+    }
+  }
+  const aeroform::DensityAnswer a =
+      aeroform::EvaluateDensity(o.settings, tables ? &*tables : nullptr, point, *epoch);
+  if (!a.result) {
+    std::cerr << "aeroform density: " << a.error << "\n";
+    return kExitBadInput;
+  }
+  const aeroform::DensityResult& r = *a.result;
+  const bool gost = o.settings.model == aeroform::DensityModel::kGost2004;
+  nlohmann::ordered_json j;
+  j["model"] = o.model;
+  j["rho_kg_m3"] = r.rho_kg_m3;
+  j["rho_night_kg_m3"] = r.rho_night_kg_m3;
+  for (const auto& [key, value] : {std::pair{"K0", r.k0}, std::pair{"K1", r.k1}, std::pair{"K2", r.k2},
+                                   std::pair{"K3", r.k3}, std::pair{"K4", r.k4}}) {
+    j[key] = gost && r.height_km >= 120.0 ? nlohmann::ordered_json(value) : nlohmann::ordered_json();
+  }
+  j["F0"] = gost ? nlohmann::ordered_json(r.f0) : nlohmann::ordered_json();
+  j["geodetic_height_km"] = a.geodetic.height_m / 1000.0;
+  j["geodetic_lat_deg"] = aeroform::RadToDeg(a.geodetic.lat_rad);
+  j["geodetic_lon_deg"] = aeroform::RadToDeg(a.geodetic.lon_rad);
+  j["sun_ra_deg"] = aeroform::RadToDeg(r.sun_ra_rad);
+  j["sun_dec_deg"] = aeroform::RadToDeg(r.sun_dec_rad);
+  j["epoch"] = o.epoch;
+  j["f107"] = o.settings.weather.f107;
+  j["f81"] = o.settings.weather.f81;
+  j[o.settings.weather.three_hour ? "kpp" : "kp"] = o.settings.weather.kp;
+  std::cout << j.dump(2) << "\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -303,6 +387,39 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   compare->add_option("--diff", compare_diff, "write diff images: a file, or a folder for folders");
 
+  DensityOptions density_options;
+  CLI::App* density = app.add_subcommand("density", "the atmosphere model at a point and epoch, as JSON");
+  auto* alt = density->add_option("--altitude-km", density_options.altitude_km,
+                                  "geodetic height above WGS-84 (with --lat-deg, --lon-deg)")
+                  ->check(CLI::Range(-100.0, 100000.0));
+  density->add_option("--lat-deg", density_options.lat_deg, "geodetic latitude (default 0)")
+      ->check(CLI::Range(-90.0, 90.0))->needs(alt);
+  density->add_option("--lon-deg", density_options.lon_deg, "longitude, east (default 0)")
+      ->check(CLI::Range(-360.0, 360.0))->needs(alt);
+  auto* ecef = density->add_option("--ecef-m", density_options.ecef_m, "Earth-fixed position X,Y,Z in m")
+                   ->delimiter(',')->expected(3)->excludes(alt);
+  density->add_option("--eci-m", density_options.eci_m, "inertial position X,Y,Z in m (true of date)")
+      ->delimiter(',')->expected(3)->excludes(alt)->excludes(ecef);
+  density->add_option("--epoch", density_options.epoch, "UTC, ISO 8601 (default 2012-01-01T00:00:00Z)");
+  density->add_option("--f107", density_options.settings.weather.f107, "F10.7 of the previous day, sfu (default 125)")
+      ->check(CLI::Range(1.0, 1000.0));
+  density->add_option("--f81", density_options.settings.weather.f81, "81-day mean F10.7, sfu (default 125)")
+      ->check(CLI::Range(1.0, 1000.0));
+  auto* kp = density->add_option("--kp", density_options.settings.weather.kp, "daily Kp (default 2)")
+                 ->check(CLI::Range(0.0, 9.0));
+  density->add_option("--kpp", density_options.kpp, "3-hour kpp instead of the daily Kp")
+      ->check(CLI::Range(0.0, 9.0))->excludes(kp);
+  density->add_option("--model", density_options.model, "gost2004 (default), exponential or constant")
+      ->check(CLI::IsMember({"gost2004", "exponential", "constant"}));
+  density->add_option("--density-kg-m3", density_options.settings.constant_kg_m3,
+                      "constant model: ρ; exponential: ρ at the reference height (default 1e-11)")
+      ->check(CLI::PositiveNumber);
+  density->add_option("--reference-height-km", density_options.settings.reference_height_km,
+                      "exponential model: reference height (default 340)");
+  density->add_option("--scale-height-km", density_options.settings.scale_height_km,
+                      "exponential model: scale height (default 50)")
+      ->check(CLI::PositiveNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -313,6 +430,7 @@ int main(int argc, char** argv) {
     run_options.render = !no_render;
     return RunScene(scene_path, overrides, run_options);
   }
+  if (density->parsed()) return Density(density_options);
   if (compare->parsed()) return Compare(compare_a, compare_b, tolerance, max_fraction, compare_diff);
   if (check->parsed()) return Check(scene_path, overrides);
   if (schema->parsed()) {

@@ -1,5 +1,4 @@
 # aeroform_text: glyph atlas from the shipped DejaVu fonts (FreeType)
 find_package(Freetype REQUIRED)
 add_library(aeroform_text STATIC text.cc)
-target_link_libraries(aeroform_text PUBLIC aeroform_draw PRIVATE Freetype::Freetype aeroform_flags)
-target_compile_definitions(aeroform_text PRIVATE AEROFORM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(aeroform_text PUBLIC aeroform_draw aeroform_engine PRIVATE Freetype::Freetype aeroform_flags)

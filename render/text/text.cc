@@ -9,11 +9,6 @@
 
 namespace aeroform::text {
 
-std::string AssetsDir() {
-  const char* env = std::getenv("AEROFORM_ASSETS");
-  return env != nullptr && *env != '\0' ? env : AEROFORM_ASSETS_DIR;
-}
-
 std::u32string DecodeUtf8(std::string_view s) {
   std::u32string out;
   for (size_t i = 0; i < s.size();) {

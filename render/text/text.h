@@ -9,12 +9,12 @@
 #include <tuple>
 #include <vector>
 
+#include "engine/core/assets.h"
 #include "render/draw/draw_list.h"
 
 namespace aeroform::text {
 
-/// The assets folder: $AEROFORM_ASSETS if set, else the source tree's assets/.
-std::string AssetsDir();
+using aeroform::AssetsDir;
 
 /// Decodes UTF-8 (invalid bytes become U+FFFD).
 std::u32string DecodeUtf8(std::string_view utf8);

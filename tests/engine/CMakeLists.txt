@@ -7,3 +7,6 @@ aeroform_test(engine_scene_test LABEL unit
 aeroform_test(engine_output_test LABEL unit
   SOURCES output/output_test.cc
   LIBS aeroform_output aeroform_scene)
+aeroform_test(engine_atmosphere_test LABEL unit
+  SOURCES atmosphere/gost2004_test.cc
+  LIBS aeroform_atmosphere)

@@ -54,7 +54,15 @@ INSTANTIATE_TEST_SUITE_P(
                  "s.toml:2:1: satellites.sat1.mas_kg: unknown key; did you mean 'mass_kg'?\n"},
         BadInput{"unknown section", "[weather]\nwind = 1\n", {},
                  "s.toml:1:2: weather: unknown key; expected one of name, kind, physics, aero, "
-                 "satellites, initial, time, controller, view\n"},
+                 "atmosphere, satellites, initial, time, controller, view\n"},
+        BadInput{"bad epoch", "[atmosphere]\nepoch = \"2012-02-30\"\n", {},
+                 "s.toml:2:9: atmosphere.epoch: expected an ISO 8601 UTC date, e.g. "
+                 "\"2012-01-01T00:00:00Z\" (years 1900-2100), got \"2012-02-30\"\n"},
+        BadInput{"density model for the linear model", "[atmosphere]\nmodel = \"gost2004\"\n", {},
+                 "s.toml:2:9: atmosphere.model: the linear model flies in the constant "
+                 "aero.density_kg_m3; \"gost2004\" needs the perturbed model\n"},
+        BadInput{"msaa samples", "[view]\nmsaa_samples = 2\n", {},
+                 "s.toml:2:16: view.msaa_samples: must be 0 or 4, got 2\n"},
         BadInput{"boolean expected", "[view]\nantialias = 1\n", {},
                  "s.toml:2:13: view.antialias: expected true or false, got an integer\n"},
         BadInput{"wrong type", "[physics]\naltitude_km = \"340\"\n", {},

@@ -140,6 +140,31 @@ TEST(Cli, FrameRangesAndThreadCountsGiveIdenticalFrames) {
   EXPECT_EQ(bad.err, "aeroform: --frames 70:80: the run has 61 frames (0:61)\n");
 }
 
+TEST(Cli, DensityAnswersAsJsonAndRejectsBadInput) {
+  const Result r = Aeroform("density --altitude-km 340 --lat-deg 51.7 --lon-deg 37.6 --epoch 2012-01-01T12:00:00Z");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* key : {"\"rho_kg_m3\"", "\"rho_night_kg_m3\"", "\"K0\"", "\"K1\"", "\"K2\"", "\"K3\"",
+                          "\"K4\"", "\"F0\": 125.0", "\"geodetic_height_km\": 340", "\"sun_ra_deg\"",
+                          "\"sun_dec_deg\""}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
+  }
+  // the same point given as Earth-fixed coordinates: the same answer
+  const Result e = Aeroform("density --ecef-m 6718137,0,0 --epoch 2012-01-01T12:00:00Z");
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_NE(e.out.find("\"geodetic_height_km\": 340.0"), std::string::npos) << e.out;
+  const Result high = Aeroform("density --altitude-km 2000");
+  EXPECT_EQ(high.code, 2);
+  EXPECT_EQ(high.err, "aeroform density: the GOST model is defined up to 1500 km; the point is at 2000.000 km\n");
+  EXPECT_EQ(Aeroform("density --altitude-km 2000 --model exponential").code, 0);
+  const Result date = Aeroform("density --altitude-km 300 --epoch 2012-13-01");
+  EXPECT_EQ(date.code, 2);
+  EXPECT_NE(date.err.find("--epoch 2012-13-01"), std::string::npos) << date.err;
+  EXPECT_EQ(Aeroform("density").code, 2);
+  EXPECT_EQ(Aeroform("density --altitude-km 300 --kp 12").code, 2);
+  EXPECT_EQ(Aeroform("density --altitude-km 300 --kp 2 --kpp 3").code, 2);
+  EXPECT_EQ(Aeroform("density --altitude-km 300 --ecef-m 1,2,3").code, 2);
+}
+
 TEST(Cli, CompareReportsAndWritesDiffs) {
   const fs::path dir = Scratch("compare");
   ASSERT_EQ(Aeroform("run '" + kDemo + "' -q -o a" + kShort, dir).code, 0);

@@ -1,0 +1,189 @@
+#include "engine/atmosphere/gost2004.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/core/units.h"
+
+namespace aeroform {
+namespace {
+
+constexpr double kEarthRate_rad_s = 7.292115e-5;  // ω_E of the standard
+
+// Rows of a CSV table: '#' lines are comments; the first other line is the header.
+std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open the density table '" + path + "'");
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF files
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    rows.push_back(std::move(cells));
+  }
+  return rows;
+}
+
+double Number(const std::string& cell, const std::string& path, size_t row) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(cell, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != cell.size()) {
+    throw std::runtime_error(path + ": row " + std::to_string(row) + ": not a number: '" + cell + "'");
+  }
+  return v;
+}
+
+// A table of name, then one value per F0 level.
+template <class Key>
+std::map<Key, std::array<double, 7>> ReadByF0(const std::string& path, Key (*key)(const std::string&)) {
+  const auto rows = ReadCsv(path);
+  std::map<Key, std::array<double, 7>> out;
+  for (size_t r = 1; r < rows.size(); ++r) {
+    if (rows[r].size() != 8) {
+      throw std::runtime_error(path + ": row " + std::to_string(r) + ": expected 8 columns");
+    }
+    std::array<double, 7> v{};
+    for (size_t i = 0; i < 7; ++i) v[i] = Number(rows[r][i + 1], path, r);
+    out[key(rows[r][0])] = v;
+  }
+  return out;
+}
+
+std::string AsName(const std::string& s) { return s; }
+char AsGroup(const std::string& s) { return s.empty() ? '?' : s[0]; }
+
+double Poly(const std::map<std::string, std::array<double, 7>>& band, const char* prefix, int degree,
+            int f0, double h) {
+  double sum = 0.0, power = 1.0;
+  for (int i = 0; i <= degree; ++i, power *= h) {
+    sum += band.at(prefix + std::to_string(i))[static_cast<size_t>(f0)] * power;
+  }
+  return sum;
+}
+
+// The band holding coefficient group `g` at height h.
+const std::map<std::string, std::array<double, 7>>& Band(const Gost2004Tables& t, char g, int f0, double h) {
+  return h > t.switch_km.at(g)[static_cast<size_t>(f0)] ? t.upper : t.lower;
+}
+
+}  // namespace
+
+Gost2004Tables LoadGost2004(const std::string& dir) {
+  Gost2004Tables t;
+  t.lower = ReadByF0<std::string>(dir + "/gost2004_table2_lower_band.csv", AsName);
+  t.upper = ReadByF0<std::string>(dir + "/gost2004_table3_upper_band.csv", AsName);
+  t.switch_km = ReadByF0<char>(dir + "/gost2004_switch_heights_km.csv", AsGroup);
+  for (const char g : {'a', 'b', 'c', 'd', 'e', 'l'}) {
+    if (!t.switch_km.count(g)) throw std::runtime_error(dir + ": no switch height for group " + g);
+  }
+  for (const auto* band : {&t.lower, &t.upper}) {
+    for (const char* name : {"a6", "b4", "c4", "d4", "e8", "et8", "l4", "n2", "phi1_rad"}) {
+      if (!band->count(name)) throw std::runtime_error(dir + ": coefficient " + name + " missing");
+    }
+  }
+  const std::string a_path = dir + "/gost2004_table1_A_semiannual.csv";
+  const auto a_rows = ReadCsv(a_path);
+  if (a_rows.size() != 10) throw std::runtime_error(a_path + ": expected A_0..A_8");
+  for (size_t r = 1; r < a_rows.size(); ++r) t.semiannual[r - 1] = Number(a_rows[r].at(1), a_path, r);
+  const std::string s_path = dir + "/gost2004_below120km_static.csv";
+  const auto s_rows = ReadCsv(s_path);
+  for (size_t r = 1; r < s_rows.size(); ++r) {
+    if (s_rows[r].size() != 5) throw std::runtime_error(s_path + ": row " + std::to_string(r) + ": expected 5 columns");
+    t.below_120km.push_back({Number(s_rows[r][0], s_path, r), Number(s_rows[r][1], s_path, r),
+                             Number(s_rows[r][2], s_path, r), Number(s_rows[r][3], s_path, r),
+                             Number(s_rows[r][4], s_path, r)});
+  }
+  return t;
+}
+
+int Gost2004F0Index(double f81) {
+  int best = 0;
+  for (int i = 1; i < 7; ++i) {
+    if (std::abs(f81 - Gost2004Tables::kF0[static_cast<size_t>(i)]) <
+        std::abs(f81 - Gost2004Tables::kF0[static_cast<size_t>(best)])) {
+      best = i;
+    }
+  }
+  return best;
+}
+
+Gost2004Polynomials Gost2004HeightPolynomials(const Gost2004Tables& t, int f0, double h) {
+  Gost2004Polynomials p;
+  p.rho_night_kg_m3 = 1.58868e-8 * std::exp(Poly(Band(t, 'a', f0, h), "a", 6, f0, h));
+  p.k0_prime = Poly(Band(t, 'l', f0, h), "l", 4, f0, h);
+  p.k1_prime = Poly(Band(t, 'c', f0, h), "c", 4, f0, h);
+  p.k2_prime = Poly(Band(t, 'd', f0, h), "d", 4, f0, h);
+  p.k3_prime = Poly(Band(t, 'b', f0, h), "b", 4, f0, h);
+  p.k4_prime = Poly(Band(t, 'e', f0, h), "e", 4, f0, h);
+  return p;
+}
+
+double Gost2004K4Second(const Gost2004Tables& t, int f0, double h, double kp, bool three_hour) {
+  const auto& band = Band(t, 'e', f0, h);
+  const char* prefix = three_hour ? "et" : "e";
+  double sum = 0.0, power = 1.0;
+  for (int i = 5; i <= 8; ++i, power *= kp) {
+    sum += band.at(prefix + std::to_string(i))[static_cast<size_t>(f0)] * power;
+  }
+  return sum;
+}
+
+DensityResult Gost2004Density(const Gost2004Tables& t, const SpaceWeather& w, double h,
+                              const Eigen::Vector3d& r_E, const Epoch& epoch) {
+  DensityResult out;
+  out.height_km = h;
+  const SunDirection sun = SunPosition(epoch.JulianDate());
+  out.sun_ra_rad = sun.ra_rad;
+  out.sun_dec_rad = sun.dec_rad;
+  const int f0 = Gost2004F0Index(w.f81);
+  out.f0 = Gost2004Tables::kF0[static_cast<size_t>(f0)];
+
+  if (h < 120.0) {
+    // the static layers below 120 km
+    const Gost2004Tables::StaticLayer* layer = &t.below_120km.front();
+    for (const auto& l : t.below_120km) {
+      if (h >= l.h0_km) layer = &l;
+    }
+    const double dh = h - layer->h0_km;
+    out.rho_kg_m3 = out.rho_night_kg_m3 =
+        layer->a_kg_m3 * std::exp(layer->k1_per_km * dh + layer->k2_per_km2 * dh * dh);
+    return out;
+  }
+
+  const Gost2004Polynomials p = Gost2004HeightPolynomials(t, f0, h);
+  out.rho_night_kg_m3 = p.rho_night_kg_m3;
+  out.k0 = 1.0 + p.k0_prime * (w.f81 - out.f0) / out.f0;
+
+  // the diurnal bulge: its direction lags the sub-solar point by φ1 in longitude
+  const auto& c_band = Band(t, 'c', f0, h);
+  const double phi1 = c_band.at("phi1_rad")[static_cast<size_t>(f0)];
+  const double n = c_band.at("n0")[static_cast<size_t>(f0)] + c_band.at("n1")[static_cast<size_t>(f0)] * h +
+                   c_band.at("n2")[static_cast<size_t>(f0)] * h * h;
+  const double sidereal_0h = GmstRad(epoch.jd0);
+  const double beta = sun.ra_rad - sidereal_0h - kEarthRate_rad_s * epoch.ut_s + phi1;
+  const double cos_phi = (r_E.z() * std::sin(sun.dec_rad) +
+                          std::cos(sun.dec_rad) * (r_E.x() * std::cos(beta) + r_E.y() * std::sin(beta))) /
+                         r_E.norm();
+  const double cos_half = std::sqrt(std::max(0.0, 0.5 * (1.0 + cos_phi)));
+  out.k1 = p.k1_prime * std::pow(cos_half, n);
+
+  double a_d = 0.0, power = 1.0;
+  for (const double a : t.semiannual) a_d += a * power, power *= epoch.day_of_year;
+  out.k2 = p.k2_prime * a_d;
+  out.k3 = p.k3_prime * (w.f107 - w.f81) / (w.f81 + std::abs(w.f107 - w.f81));
+  out.k4 = p.k4_prime * Gost2004K4Second(t, f0, h, w.kp, w.three_hour);
+  out.rho_kg_m3 = out.rho_night_kg_m3 * out.k0 * (1.0 + out.k1 + out.k2 + out.k3 + out.k4);
+  return out;
+}
+
+}  // namespace aeroform
