@@ -22,8 +22,9 @@ std::shared_ptr<const aeroform::Model> DemoModel(const std::string& controller =
   return *model.value;
 }
 
-void BM_OrbitNoIo(benchmark::State& st) {
-  const auto model = DemoModel();
+// One orbit without I/O; `controller` empty: the demo's script (plates turning all orbit).
+void OrbitNoIo(benchmark::State& st, const std::string& controller) {
+  const auto model = DemoModel(controller);
   aeroform::RunObserver none;
   for (auto _ : st) {
     const aeroform::RunResult r = aeroform::Run(*model, none, false);
@@ -32,19 +33,8 @@ void BM_OrbitNoIo(benchmark::State& st) {
   st.counters["sim_s_per_wall_s"] = benchmark::Counter(
       model->TimeOf(model->n_ticks) * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_OrbitNoIo)->Unit(benchmark::kMicrosecond);
-
-void BM_OrbitHeldPlatesNoIo(benchmark::State& st) {
-  const auto model = DemoModel("none");
-  aeroform::RunObserver none;
-  for (auto _ : st) {
-    const aeroform::RunResult r = aeroform::Run(*model, none, false);
-    benchmark::DoNotOptimize(r.final_state.sat[1].x_O.data());
-  }
-  st.counters["sim_s_per_wall_s"] = benchmark::Counter(
-      model->TimeOf(model->n_ticks) * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
-}
-BENCHMARK(BM_OrbitHeldPlatesNoIo)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(OrbitNoIo, turning_plates, std::string())->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(OrbitNoIo, held_plates, std::string("none"))->Unit(benchmark::kMicrosecond);
 
 void BM_OrbitWithTelemetry(benchmark::State& st) {
   const auto model = DemoModel();
