@@ -36,6 +36,7 @@ void FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
   const auto start = std::chrono::steady_clock::now();
   renderer_->Draw(dashboard_.Compose(s));
   image::Rgb8 frame;
+  frame.pixels = sink_.TakeBuffer();
   frame.width = renderer_->width_px();
   frame.height = renderer_->height_px();
   renderer_->ReadRgb(frame.pixels);

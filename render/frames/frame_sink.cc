@@ -52,6 +52,14 @@ void FrameSink::Finish() {
   ThrowIfFailed();
 }
 
+std::vector<uint8_t> FrameSink::TakeBuffer() {
+  std::lock_guard lock(mutex_);
+  if (spare_pixels_.empty()) return {};
+  std::vector<uint8_t> b = std::move(spare_pixels_.back());
+  spare_pixels_.pop_back();
+  return b;
+}
+
 int64_t FrameSink::written() const {
   std::lock_guard lock(mutex_);
   return written_;
@@ -87,6 +95,7 @@ void FrameSink::Work() {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     std::unique_lock lock(mutex_);
+    if (spare_pixels_.size() < capacity_) spare_pixels_.push_back(std::move(job.second.pixels));
     encode_seconds_ += seconds;
     if (error && !failure_) failure_ = error;
     encoded_.emplace(job.first, std::move(bytes));

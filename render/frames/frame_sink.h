@@ -32,6 +32,10 @@ class FrameSink {
   /// Waits until every submitted frame is written; throws aeroform::IoError on the first failure.
   void Finish();
 
+  /// A pixel buffer to fill for the next frame: one the encoders are done with, if any, so that
+  /// frames reuse memory instead of faulting in new pages.
+  std::vector<uint8_t> TakeBuffer();
+
   /// Frames written so far (contiguous from the first index).
   int64_t written() const;
   /// Seconds of CPU spent encoding, summed over the threads.
@@ -47,6 +51,7 @@ class FrameSink {
   std::condition_variable work_ready_, space_ready_, done_;
   std::deque<std::pair<int64_t, image::Rgb8>> queue_;
   std::map<int64_t, std::vector<uint8_t>> encoded_;  // waiting for their turn to be written
+  std::vector<std::vector<uint8_t>> spare_pixels_;   // buffers the encoders are done with
   size_t capacity_;
   int64_t next_to_write_ = -1;
   int64_t written_ = 0;

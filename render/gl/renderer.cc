@@ -19,7 +19,8 @@ out vec4 v_color;
 out vec2 v_local;
 flat out vec4 v_param;
 void main() {
-  gl_Position = vec4(a_pos.x / u_size.x * 2.0 - 1.0, 1.0 - a_pos.y / u_size.y * 2.0, 0.0, 1.0);
+  // y down, and the top row at GL's row 0: read back, the rows come out top first
+  gl_Position = vec4(a_pos.x / u_size.x * 2.0 - 1.0, a_pos.y / u_size.y * 2.0 - 1.0, 0.0, 1.0);
   v_color = a_color;
   v_local = a_local;
   v_param = a_param;
@@ -60,7 +61,11 @@ layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_vp;
 out vec3 v_normal;
-void main() { gl_Position = u_vp * vec4(a_pos, 1.0); v_normal = a_normal; }
+void main() {
+  gl_Position = u_vp * vec4(a_pos, 1.0);
+  gl_Position.y = -gl_Position.y;  // the same flip as the 2-D pass
+  v_normal = a_normal;
+}
 )";
 
 constexpr const char* kFragment3d = R"(#version 330 core
@@ -255,7 +260,6 @@ struct Renderer::Gl {
   GLuint atlas_texture = 0;
   GLint u_size = -1, u_aa = -1, u_atlas = -1, u_vp = -1, u_color = -1;
   std::vector<Vertex2d> vertices;
-  std::vector<uint8_t> rgba;
 
   ~Gl() {
     glDeleteFramebuffers(1, &draw_fbo);
@@ -385,7 +389,7 @@ void Renderer::Draw(const draw::DrawList& list) {
   auto scissor = [&](const draw::Rect& r) {
     const int x0 = static_cast<int>(std::floor(r.x)), y0 = static_cast<int>(std::floor(r.y));
     const int x1 = static_cast<int>(std::ceil(r.x + r.w)), y1 = static_cast<int>(std::ceil(r.y + r.h));
-    glScissor(x0, height_ - y1, x1 - x0, y1 - y0);
+    glScissor(x0, y0, x1 - x0, y1 - y0);  // rows are flipped: GL's y is the image's y
   };
 
   // 2-D shapes are batched until the clip changes or a mesh comes
@@ -430,12 +434,13 @@ void Renderer::Draw(const draw::DrawList& list) {
                                  mesh->normals[i].x(), mesh->normals[i].y(), mesh->normals[i].z()});
       }
       const draw::Rect& r = item.clip;
-      glViewport(static_cast<GLint>(r.x), static_cast<GLint>(static_cast<float>(height_) - r.y - r.h),
-                 static_cast<GLsizei>(r.w), static_cast<GLsizei>(r.h));
+      glViewport(static_cast<GLint>(r.x), static_cast<GLint>(r.y), static_cast<GLsizei>(r.w),
+                 static_cast<GLsizei>(r.h));
       scissor(r);
       glEnable(GL_DEPTH_TEST);
       glDepthMask(mesh->color.a < 1.0f ? GL_FALSE : GL_TRUE);  // translucent: test, don't occlude
       if (mesh->cull_back_faces) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
+      glFrontFace(GL_CW);  // the flip mirrors the winding
       glUseProgram(g.program3d);
       glUniformMatrix4fv(g.u_vp, 1, GL_FALSE, mesh->view_projection.data());
       glUniform4f(g.u_color, mesh->color.r, mesh->color.g, mesh->color.b, mesh->color.a);
@@ -487,21 +492,10 @@ void Renderer::ReadRgb(std::vector<uint8_t>& rgb) {
   } else {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, g.draw_fbo);
   }
-  const size_t w = static_cast<size_t>(width_), h = static_cast<size_t>(height_);
-  g.rgba.resize(w * h * 4);
+  // rendered with the top row first, so RGB comes straight out (no flip, no conversion pass)
+  rgb.resize(static_cast<size_t>(width_) * static_cast<size_t>(height_) * 3);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, g.rgba.data());
-  // GL's first row is the bottom one
-  rgb.resize(w * h * 3);
-  for (size_t y = 0; y < h; ++y) {
-    const uint8_t* src = g.rgba.data() + (h - 1 - y) * w * 4;
-    uint8_t* dst = rgb.data() + y * w * 3;
-    for (size_t x = 0; x < w; ++x) {
-      dst[3 * x] = src[4 * x];
-      dst[3 * x + 1] = src[4 * x + 1];
-      dst[3 * x + 2] = src[4 * x + 2];
-    }
-  }
+  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
 }
 
 }  // namespace aeroform::gl

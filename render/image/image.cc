@@ -24,7 +24,7 @@ void Warn(png_structp, png_const_charp) {}
 
 std::vector<uint8_t> EncodePng(const Rgb8& img, const PngOptions& options) {
   std::vector<uint8_t> out;
-  out.reserve(static_cast<size_t>(img.width) * static_cast<size_t>(img.height));
+  out.reserve(img.pixels.size() / 2);  // dark dashboards compress to well under half at level 1
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, Warn);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
   if (info == nullptr) {
