@@ -109,6 +109,10 @@ struct DrawList {
 /// Triangles of a convex polygon (a fan from its first corner).
 Triangles FanOf(const std::vector<Vec2>& polygon, Color color);
 
+/// A UV sphere mesh (e.g. a translucent forbidden zone in a 3-D view), outward normals.
+Mesh SphereMesh(const Eigen::Vector3f& center, float radius, Color color,
+                const Eigen::Matrix4f& view_projection, int segments = 24);
+
 /// A filled axis-aligned rectangle.
 Triangles RectOf(const Rect& r, Color color);
 

@@ -100,5 +100,70 @@ TEST_F(Gl, TextIsDrawnWhereMeasured) {
   EXPECT_GE(lit_max_y - lit_min_y, 10);   // glyphs at least 12 px tall for 16 px text
 }
 
+TEST_F(Gl, MeshesAreDepthTestedAndBackFacesCulled) {
+  // clip coordinates straight through (identity camera): x right, y up, as GL has them
+  draw::DrawList list;
+  list.width_px = 40;
+  list.height_px = 40;
+  list.background = draw::Hex(0x000000);
+  draw::Mesh front;
+  front.positions = {{-1, -1, 0.5f}, {1, -1, 0.5f}, {-1, 1, 0.5f}};  // counter-clockwise: faces us
+  front.normals.assign(3, Eigen::Vector3f(0, 0, 1));
+  front.indices = {0, 1, 2};
+  front.color = draw::Hex(0xff0000);
+  draw::Mesh back = front;
+  back.indices = {0, 2, 1};  // clockwise: culled
+  back.color = draw::Hex(0x00ff00);
+  back.positions = {{-1, -1, 0.0f}, {1, -1, 0.0f}, {-1, 1, 0.0f}};  // nearer, but facing away
+  list.items.push_back({list.Full(), front});
+  list.items.push_back({list.Full(), back});
+  std::string error;
+  auto r = gl::Renderer::Create(40, 40, {true, 0}, *atlas, &error);
+  ASSERT_TRUE(r) << error;
+  r->Draw(list);
+  std::vector<uint8_t> rgb;
+  r->ReadRgb(rgb);
+  // the lower-left half (clip y up is image y down) is lit red; the culled triangle left no green
+  const auto lower_left = Pixel(rgb, 40, 5, 34);
+  EXPECT_GT(lower_left[0], 100);
+  EXPECT_EQ(lower_left[1], 0);
+  EXPECT_EQ(Pixel(rgb, 40, 35, 5), (std::array<int, 3>{0, 0, 0}));
+  // a translucent sphere shows the background through it
+  draw::DrawList sphere;
+  sphere.width_px = sphere.height_px = 40;
+  sphere.background = draw::Hex(0x0000ff);
+  sphere.items.push_back({sphere.Full(), draw::SphereMesh({0, 0, 0}, 0.5f, draw::Hex(0xffffff, 0.5f),
+                                                          Eigen::Matrix4f::Identity())});
+  r->Draw(sphere);
+  r->ReadRgb(rgb);
+  const auto centre = Pixel(rgb, 40, 20, 20);
+  EXPECT_GT(centre[0], 40);
+  EXPECT_GT(centre[2], 100);
+  EXPECT_EQ(Pixel(rgb, 40, 2, 2), (std::array<int, 3>{0, 0, 255}));
+}
+
+TEST_F(Gl, DashedLinesLeaveGaps) {
+  draw::DrawList list;
+  list.width_px = 100;
+  list.height_px = 10;
+  list.background = draw::Hex(0x000000);
+  draw::Polyline dashed{{{0, 5}, {100, 5}}, 3.0f, draw::Hex(0xffffff)};
+  dashed.dash_on_px = 10;
+  dashed.dash_off_px = 10;
+  list.items.push_back({list.Full(), dashed});
+  std::string error;
+  auto r = gl::Renderer::Create(100, 10, {false, 0}, *atlas, &error);
+  ASSERT_TRUE(r) << error;
+  r->Draw(list);
+  std::vector<uint8_t> rgb;
+  r->ReadRgb(rgb);
+  // the dash pattern starts at the square cap, half a width before the first point
+  int lit = 0;
+  for (int x = 0; x < 100; ++x) lit += Pixel(rgb, 100, x, 5)[0] > 128;
+  EXPECT_NEAR(lit, 50, 3);
+  EXPECT_EQ(Pixel(rgb, 100, 5, 5)[0], 255);   // in the first dash
+  EXPECT_EQ(Pixel(rgb, 100, 12, 5)[0], 0);    // in the first gap
+}
+
 }  // namespace
 }  // namespace aeroform
