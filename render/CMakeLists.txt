@@ -1,6 +1,7 @@
 # render/: snapshots to pixels, and the aeroform program (the one place engine and render meet)
 add_subdirectory(draw)
 add_subdirectory(text)
+add_subdirectory(chart)
 add_subdirectory(gl)
 add_subdirectory(image)
 add_subdirectory(frames)

@@ -55,6 +55,10 @@ struct Model {
   Matrix6d phi_step = Matrix6d::Identity();    // HCW transition over one step
   Matrix63d gamma_step = Matrix63d::Zero();    // HCW force input over one step
   double b_x_mps2 = 0.0;                 // B_x = −ρCV²S/m of §3.1 (satellite 1)
+  double zone_radius_m = 0.0;            // forbidden zone in Oxz around satellite 1; 0: none
+  double zone_tolerance_m = 1e-3;        // violated when the clearance < −tolerance
+  bool has_reference = false;            // a reference relative orbit to draw
+  Vector6d reference_c_m = Vector6d::Zero();  // its HCW constants
   std::shared_ptr<const Controller> controller;
 
   /// Time of tick `tick` in s.

@@ -40,6 +40,15 @@ State InitialState(const Model& model) {
   return state;
 }
 
+ZoneStatus ZoneOf(const Model& model, const Vector6d& rel) {
+  ZoneStatus z;
+  z.radius_m = model.zone_radius_m;
+  z.distance_m = z.radius_m > 0.0 ? std::hypot(rel.x(), rel.z()) : rel.head<3>().norm();
+  z.clearance_m = z.distance_m - z.radius_m;
+  z.violated = z.radius_m > 0.0 && z.clearance_m < -model.zone_tolerance_m;
+  return z;
+}
+
 StepRecord Step(const Model& model, State& state) {
   StepRecord rec;
   rec.tick = state.tick;
@@ -81,6 +90,9 @@ StepRecord Step(const Model& model, State& state) {
   rec.u_dem = cmd.u_dem;
   rec.saturated = cmd.saturated;
   rec.unrealisable = cmd.unrealisable;
+  state.u = rec.u;
+  state.u_cmd = rec.u_cmd;
+  state.u_dem = rec.u_dem;
   rec.status = finite ? StepStatus::kOk : StepStatus::kNonFinite;
   return rec;
 }
@@ -106,6 +118,25 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
   }
   snap.rel_O = state.sat[1].x_O - state.sat[0].x_O;
   snap.du_mps2 = state.sat[1].f_O - state.sat[0].f_O;
+  snap.u = state.u;
+  snap.u_cmd = state.u_cmd;
+  snap.u_dem = state.u_dem;
+  snap.k_mps2 = model.sat[0].k_mps2;
+  snap.duration_s = model.TimeOf(model.n_ticks);
+  snap.period_s = model.orbit.period_s;
+  snap.zone = ZoneOf(model, snap.rel_O);
+  // one orbit of free motion from now, and the reference orbit, sampled for drawing
+  constexpr int kSamples = 160;
+  const double w = model.orbit.omega_rad_s;
+  const Vector6d c_now = HcwConstantsFromState(snap.rel_O, w);
+  for (int i = 0; i <= kSamples; ++i) {
+    const double t = model.orbit.period_s * i / kSamples;
+    snap.predicted_free_path.push_back(HcwFreeMotion(c_now, w, t).head<3>());
+    if (model.has_reference) {
+      snap.reference_path.push_back(HcwFreeMotion(model.reference_c_m, w, t).head<3>());
+    }
+  }
+  if (model.has_reference) snap.reference_now = HcwFreeMotion(model.reference_c_m, w, snap.t_s).head<3>();
   return snap;
 }
 

@@ -7,7 +7,9 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string_view>
+#include <vector>
 
 #include "engine/core/controller.h"
 #include "engine/core/hcw.h"
@@ -28,7 +30,22 @@ struct SatelliteState {
 struct State {
   int64_t tick = 0;
   std::array<SatelliteState, 2> sat;
+  // control of the last step in the model's units (NaN: none yet, or not produced)
+  Eigen::Vector3d u = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d u_cmd = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d u_dem = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
+
+/// The forbidden zone at one instant (models.md §4.1): distance in the Oxz plane against R.
+struct ZoneStatus {
+  double radius_m = 0.0;     // 0: no zone
+  double distance_m = 0.0;   // |r| in Oxz when there is a zone, else |r|
+  double clearance_m = 0.0;  // distance − radius
+  bool violated = false;
+};
+
+/// The zone status of a relative position.
+ZoneStatus ZoneOf(const Model& model, const Vector6d& rel_O);
 
 /// Whether a step left a usable state.
 enum class StepStatus { kOk, kNonFinite };
@@ -79,6 +96,18 @@ struct Snapshot {
   std::array<Satellite, 2> sat;
   Vector6d rel_O = Vector6d::Zero();  // r2 − r1, [m, m/s]
   Eigen::Vector3d du_mps2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d u, u_cmd, u_dem;    // control of the last step, model units (NaN: none)
+  double k_mps2 = 0.0;                // ρV²S/m of satellite 1: the scale of the plate forces
+  double duration_s = 0.0;            // of the whole run
+  double period_s = 0.0;              // T_orb
+  ZoneStatus zone;
+  // paths in frame O relative to satellite 1, [m]; empty when the scene has none
+  std::vector<Eigen::Vector3d> predicted_free_path;  // one orbit of free motion from now
+  std::vector<Eigen::Vector3d> reference_path;       // the whole reference orbit
+  std::vector<Eigen::Vector3d> planned_path;         // a controller's plan (avoidance)
+  std::optional<Eigen::Vector3d> reference_now;      // where the reference is now
+  std::optional<Eigen::Vector3d> entry_marker;       // first entry into the zone (avoidance)
+  std::optional<Eigen::Vector3d> tangency_marker;    // planned tangency point (avoidance)
 };
 
 /// The snapshot of `state` as frame `frame`.

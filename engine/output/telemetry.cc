@@ -51,7 +51,7 @@ std::string TelemetryHeader() {
   return s + "\n";
 }
 
-std::string TelemetryRow(const Model&, const StepRecord& r) {
+std::string TelemetryRow(const Model& model, const StepRecord& r) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   std::string row = FormatNumber(r.t_s);
   for (const Vector6d& x : r.x_O) {
@@ -74,14 +74,16 @@ std::string TelemetryRow(const Model&, const StepRecord& r) {
   Cells(row, r.du_mps2);
   Cells(row, r.du_cmd_mps2);
   Cells(row, r.du_dem_mps2);
-  // zone columns belong to the avoidance controller; without a zone only the distance exists
-  Cell(row, kNaN);
-  Cell(row, kNaN);
-  Cell(row, rel.head<3>().norm());
-  Cell(row, kNaN);
+  // without a zone only the distance exists (3-D); with one, the Oxz distance against it
+  const ZoneStatus z = ZoneOf(model, rel);
+  const bool zone = z.radius_m > 0.0;
+  Cell(row, zone ? z.radius_m : kNaN);
+  Cell(row, zone ? z.radius_m : kNaN);  // R(t): a fixed zone does not change
+  Cell(row, z.distance_m);
+  Cell(row, zone ? z.clearance_m : kNaN);
   row += r.saturated ? ",1" : ",0";
   row += r.unrealisable ? ",1" : ",0";
-  row += ",0";
+  row += z.violated ? ",1" : ",0";
   return row + "\n";
 }
 

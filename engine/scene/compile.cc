@@ -126,6 +126,14 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
   m.x0_O[0] = Eigen::Map<const Vector6d>(s.initial.sat1_state.data());
   m.x0_O[1] = m.x0_O[0] + rel;
 
+  // zone and reference orbit
+  m.zone_radius_m = s.zone.radius_m.value_or(0.0);
+  m.zone_tolerance_m = s.zone.violation_tolerance_m;
+  if (s.reference.hcw_constants_m) {
+    m.has_reference = true;
+    m.reference_c_m = Eigen::Map<const Vector6d>(s.reference.hcw_constants_m->data());
+  }
+
   // time (§2): a duration becomes ceil(duration / step) ticks
   m.step_s = s.time.step_s;
   m.frame_interval_steps = s.time.frame_interval_steps;

@@ -188,6 +188,32 @@ struct InitialSpec {
   }
 };
 
+/// [zone]: a forbidden zone around satellite 1 in the Oxz plane (models.md §4.1); the avoidance
+/// controller computes its radius, other scenes may fix one to show and check.
+struct ZoneSpec {
+  std::optional<double> radius_m;
+  double violation_tolerance_m = 1e-3;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("radius_m", radius_m,
+            {.unit = "m", .doc = "zone radius R (none if absent)", .min = 0, .min_open = true});
+    v.Field("violation_tolerance_m", violation_tolerance_m,
+            {.unit = "m", .doc = "violated when the clearance is below minus this", .min = 0});
+  }
+};
+
+/// [reference]: a free reference relative orbit to draw (and, later, to track).
+struct ReferenceSpec {
+  std::optional<Vec6> hcw_constants_m;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("hcw_constants_m", hcw_constants_m,
+            {.unit = "m", .doc = "reference relative orbit as HCW constants [c1..c6] (none if absent)"});
+  }
+};
+
 /// [time]: steps and duration (models.md §2).
 struct TimeSpec {
   double step_s = 1.0;
@@ -289,6 +315,8 @@ struct SceneSpec {
   AtmosphereSpec atmosphere;
   SatellitesSpec satellites;
   InitialSpec initial;
+  ZoneSpec zone;
+  ReferenceSpec reference;
   TimeSpec time;
   ControllerSpec controller;
   ViewSpec view;
@@ -302,6 +330,8 @@ struct SceneSpec {
     v.Section("atmosphere", atmosphere);
     v.Section("satellites", satellites);
     v.Section("initial", initial);
+    v.Section("zone", zone);
+    v.Section("reference", reference);
     v.Section("time", time);
     v.Section("controller", controller);
     v.Section("view", view);

@@ -1,22 +1,23 @@
 #include "render/dashboard/dashboard.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 
-#include <Eigen/Geometry>
-
 #include "engine/core/units.h"
+#include "render/chart/chart.h"
 
 namespace aeroform::dashboard {
 namespace {
 
+using draw::Align;
 using draw::Color;
 using draw::Hex;
 using draw::Vec2;
 
 // a dark theme
 const Color kPanel = Hex(0x161b26);
-const Color kGrid = Hex(0x2a3242);
+const Color kGrid = Hex(0x262e3d);
 const Color kAxis = Hex(0x5b6780);
 const Color kText = Hex(0xe6e9ef);
 const Color kMuted = Hex(0x9aa3b5);
@@ -24,6 +25,13 @@ const Color kSat1 = Hex(0x4fc3f7);
 const Color kSat2 = Hex(0xffb74d);
 const Color kPlate = Hex(0xc5cae9);
 const Color kFlow = Hex(0x5c7da8);
+const Color kZone = Hex(0x26a69a);
+const Color kViolated = Hex(0xef5350);
+const Color kPredicted = Hex(0x90a4ae);
+const Color kReference = Hex(0x9ccc65);
+const Color kPlanned = Hex(0xce93d8);
+const Color kDrag = Hex(0xff8a65);
+const Color kLift = Hex(0x81d4fa);
 
 // 1, 2, 5 × 10^k not below x
 double NiceStep(double x) {
@@ -40,165 +48,364 @@ std::string Format(const char* fmt, double v) {
   return buf;
 }
 
-// Maps frame O's x (along-track, right) and z (radial, up) to pixels.
-struct PlaneMap {
-  Vec2 center_px;
-  double px_per_m;
-  Vec2 operator()(double x_m, double z_m) const {
-    return {center_px.x() + static_cast<float>(x_m * px_per_m),
-            center_px.y() - static_cast<float>(z_m * px_per_m)};
+Vec2 OxzOf(const Eigen::Vector3d& v) { return {static_cast<float>(v.x()), static_cast<float>(-v.z())}; }
+
+// Items of one region of the frame.
+struct Painter {
+  draw::DrawList& list;
+  draw::Rect clip;
+  float u;  // layout unit: 1 px at 720p
+
+  template <class Shape>
+  void Add(Shape shape) { list.items.push_back({clip, std::move(shape)}); }
+  void Line(std::vector<Vec2> pts, float w, Color c, float dash_on = 0, float dash_off = 0) {
+    draw::Polyline l{std::move(pts), w * u, c};
+    l.dash_on_px = dash_on * u;
+    l.dash_off_px = dash_off * u;
+    Add(std::move(l));
+  }
+  void Label(Vec2 at, std::string s, float size, Color c, Align h = Align::kStart, Align v = Align::kStart,
+             draw::Font f = draw::Font::kSans) {
+    Add(draw::Text{at, std::move(s), size * u, c, f, h, v});
+  }
+  // an arrow from `from` along `d` (pixels) with a head
+  void Arrow(Vec2 from, Vec2 d, float w, Color c) {
+    const float len = d.norm();
+    if (len < 1.0f) return;
+    const Vec2 e = d / len, n(-e.y(), e.x());
+    const float head = std::min(len * 0.45f, 9.0f * u);
+    Line({from, from + d - e * head * 0.6f}, w, c);
+    Add(draw::FanOf({from + d, from + d - e * head + n * head * 0.5f, from + d - e * head - n * head * 0.5f}, c));
+  }
+  // the plate as a square of half size h (px) with normal n, seen in the Oxz plane
+  std::vector<Vec2> Plate(Vec2 at, const Eigen::Vector3d& n, float h) const {
+    Eigen::Vector3d e1 = n.cross(Eigen::Vector3d::UnitY());
+    if (e1.norm() < 1e-9) e1 = n.cross(Eigen::Vector3d::UnitX());
+    e1.normalize();
+    const Eigen::Vector3d e2 = n.cross(e1);
+    std::vector<Vec2> corners;
+    for (const auto& [a, b] : {std::pair{1, 1}, std::pair{1, -1}, std::pair{-1, -1}, std::pair{-1, 1}}) {
+      corners.push_back(at + OxzOf(a * e1 + b * e2) * h);
+    }
+    return corners;
+  }
+  void Body(Vec2 at, float r, Color c) {
+    std::vector<Vec2> octagon;
+    for (int k = 0; k < 8; ++k) {
+      const float a = static_cast<float>(kPi / 8 + k * kPi / 4);
+      octagon.push_back(at + r * Vec2(std::cos(a), std::sin(a)));
+    }
+    Add(draw::FanOf(octagon, c));
   }
 };
 
 }  // namespace
 
-Dashboard::Dashboard(const ViewOptions& view, text::GlyphAtlas& atlas) : view_(view), atlas_(atlas) {}
+Layout LayoutOf(const ViewOptions& view) {
+  const float w = static_cast<float>(view.width_px), h = static_cast<float>(view.height_px);
+  const float u = h / 720.0f, m = 10 * u;
+  Layout l;
+  l.header = {0, 0, w, 40 * u};
+  const float top = l.header.h + m, plots_h = 176 * u;
+  const float right_w = std::min(440 * u, 0.36f * w);
+  l.plots = {m, h - plots_h - m, w - 2 * m, plots_h};
+  l.formation = {m, top, w - right_w - 3 * m, l.plots.y - top - m};
+  l.close_up = {l.formation.x + l.formation.w + m, top, right_w, 0.56f * l.formation.h};
+  l.numbers = {l.close_up.x, l.close_up.y + l.close_up.h + m, right_w, l.formation.h - l.close_up.h - m};
+  return l;
+}
+
+Dashboard::Dashboard(const ViewOptions& view, text::GlyphAtlas& atlas)
+    : view_(view), layout_(LayoutOf(view)), atlas_(atlas) {}
 
 void Dashboard::Observe(const Snapshot& s) {
-  history_.push_back({s.t_s, s.rel_O.head<3>()});
-  extent_m_ = std::max({extent_m_, std::abs(s.rel_O.x()), std::abs(s.rel_O.z())});
+  Sample k;
+  k.t_s = s.t_s;
+  k.rel_O_m = s.rel_O.head<3>();
+  k.u = s.u;
+  k.u_cmd = s.u_cmd;
+  k.u_dem = s.u_dem;
+  k.theta1_deg = RadToDeg(s.sat[0].angles.theta_rad);
+  k.theta2_deg = RadToDeg(s.sat[1].angles.theta_rad);
+  k.theta1_cmd_deg = RadToDeg(s.sat[0].angles_cmd.theta_rad);
+  k.theta2_cmd_deg = RadToDeg(s.sat[1].angles_cmd.theta_rad);
+  k.distance_m = s.zone.distance_m;
+  k.zone_radius_m = s.zone.radius_m;
+  history_.push_back(k);
+  extent_m_ = std::max({extent_m_, std::abs(s.rel_O.x()), std::abs(s.rel_O.z()), s.zone.radius_m});
+  for (const auto& p : s.reference_path) extent_m_ = std::max({extent_m_, std::abs(p.x()), std::abs(p.z())});
+}
+
+double Dashboard::FormationScale() const {
+  const draw::Rect& v = layout_.formation;
+  return 0.5 * std::min(v.w, v.h) / (1.12 * extent_m_);
 }
 
 draw::DrawList Dashboard::Compose(const Snapshot& s) {
   draw::DrawList list;
   list.width_px = view_.width_px;
   list.height_px = view_.height_px;
-  const float u = static_cast<float>(view_.height_px) / 720.0f;  // layout unit: 1 px at 720p
-  const draw::Rect full = list.Full();
-  auto add = [&](const draw::Rect& clip, auto shape) { list.items.push_back({clip, std::move(shape)}); };
-  auto text = [&](const draw::Rect& clip, Vec2 pos, std::string str, float size, Color c,
-                  draw::Align h = draw::Align::kStart, draw::Align v = draw::Align::kStart,
-                  draw::Font f = draw::Font::kSans) {
-    add(clip, draw::Text{pos, std::move(str), size * u, c, f, h, v});
-  };
+  const float u = static_cast<float>(view_.height_px) / 720.0f;
+  Painter p{list, list.Full(), u};
 
   // header: scene, time, controller
-  const float header_h = 40 * u;
-  add(full, draw::Fill{{0, 0, full.w, header_h}, kPanel});
-  text(full, {16 * u, 20 * u}, std::string(s.scene_name), 18, kText, draw::Align::kStart,
-       draw::Align::kCenter, draw::Font::kSansBold);
-  text(full, {full.w - 16 * u, 20 * u},
-       Format("t = %.0f s", s.t_s) + Format("   (%.3f orbits)", s.t_orbits) + "   controller: " +
-           std::string(s.controller_name),
-       14, kMuted, draw::Align::kEnd, draw::Align::kCenter);
+  const draw::Rect& h = layout_.header;
+  p.Add(draw::Fill{h, kPanel});
+  p.Label({16 * u, 0.5f * h.h}, std::string(s.scene_name), 18, kText, Align::kStart, Align::kCenter,
+          draw::Font::kSansBold);
+  p.Label({h.w - 16 * u, 0.5f * h.h},
+          Format("t = %.0f s", s.t_s) + Format("  (%.3f orbits)", s.t_orbits) + "    controller: " +
+              std::string(s.controller_name),
+          15, kText, Align::kEnd, Align::kCenter);
 
-  // the formation view in the Oxz plane, centred on satellite 1
-  const float margin = 12 * u;
-  const draw::Rect view{margin, header_h + margin, full.w * 0.68f - 1.5f * margin,
-                        full.h - header_h - 2 * margin};
-  add(full, draw::Fill{view, kPanel});
-  const double half_span_m = 1.15 * extent_m_;
-  const double px_per_m = 0.5 * std::min(view.w, view.h) / half_span_m;
+  FormationView(s, list);
+  CloseUp(s, list);
+  Numbers(s, list);
+  Plots(s, list);
+  return list;
+}
+
+void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
+  const float u = static_cast<float>(view_.height_px) / 720.0f;
+  const draw::Rect& view = layout_.formation;
+  Painter full{list, list.Full(), u};
+  Painter p{list, view, u};
+  full.Add(draw::Fill{view, kPanel});
+  const double px_per_m = FormationScale();
   const Vec2 sat1_px{view.x + 0.5f * view.w, view.y + 0.5f * view.h};
-  const Eigen::Vector3d r1 = s.sat[0].r_O_m;
-  const PlaneMap map{sat1_px - Vec2(static_cast<float>(r1.x() * px_per_m),
-                                    static_cast<float>(-r1.z() * px_per_m)),
-                     px_per_m};
   const auto rel_px = [&](const Eigen::Vector3d& rel) {
-    return map(r1.x() + rel.x(), r1.z() + rel.z());
+    return Vec2(sat1_px + OxzOf(rel) * static_cast<float>(px_per_m));
   };
 
-  // grid with a scale bar
-  const double step_m = NiceStep(60.0 * u / px_per_m);
+  // metric grid through satellite 1, and a scale bar
+  const double step_m = NiceStep(55.0 * u / px_per_m);
   const float step_px = static_cast<float>(step_m * px_per_m);
-  for (float x = sat1_px.x() - std::floor((sat1_px.x() - view.x) / step_px) * step_px;
-       x <= view.x + view.w; x += step_px) {
-    add(view, draw::Polyline{{{x, view.y}, {x, view.y + view.h}}, 1.0f, kGrid});
+  for (float x = sat1_px.x() - std::floor((sat1_px.x() - view.x) / step_px) * step_px; x <= view.x + view.w;
+       x += step_px) {
+    p.Line({{x, view.y}, {x, view.y + view.h}}, 1.0f, kGrid);
   }
-  for (float y = sat1_px.y() - std::floor((sat1_px.y() - view.y) / step_px) * step_px;
-       y <= view.y + view.h; y += step_px) {
-    add(view, draw::Polyline{{{view.x, y}, {view.x + view.w, y}}, 1.0f, kGrid});
+  for (float y = sat1_px.y() - std::floor((sat1_px.y() - view.y) / step_px) * step_px; y <= view.y + view.h;
+       y += step_px) {
+    p.Line({{view.x, y}, {view.x + view.w, y}}, 1.0f, kGrid);
   }
-  const Vec2 bar0{view.x + 20 * u, view.y + view.h - 24 * u};
-  add(view, draw::Polyline{{bar0, bar0 + Vec2(step_px, 0)}, 3.0f * u, kText});
-  text(view, bar0 + Vec2(0.5f * step_px, -8 * u), Format("%g m", step_m), 13, kText,
-       draw::Align::kCenter, draw::Align::kEnd);
+  const Vec2 bar0{view.x + 18 * u, view.y + view.h - 18 * u};
+  p.Line({bar0, bar0 + Vec2(step_px, 0)}, 3.0f, kText);
+  p.Label(bar0 + Vec2(0.5f * step_px, -7 * u), Format("%g m", step_m), 13, kText, Align::kCenter, Align::kEnd);
 
-  // flow streaks: the oncoming air moves in −x
-  const float spacing = 90 * u;
-  const float phase = std::fmod(static_cast<float>(s.t_s) * 6.0f * u, spacing);
-  for (float y = view.y + 30 * u; y < view.y + view.h - 40 * u; y += 70 * u) {
-    for (float x = view.x + view.w - phase; x > view.x; x -= spacing) {
-      const float x0 = std::max(view.x, x - 26 * u);
-      add(view, draw::Polyline{{{x0, y}, {x, y}}, 1.5f * u, kFlow.WithAlpha(0.55f)});
+  // the oncoming air: streaks moving in −x
+  const float spacing = 96 * u, phase = std::fmod(static_cast<float>(s.t_s) * 8.0f * u, spacing);
+  int row = 0;
+  for (float y = view.y + 40 * u; y < view.y + view.h - 36 * u; y += 64 * u, ++row) {
+    for (float x = view.x + view.w + static_cast<float>(row % 2) * 0.5f * spacing - phase; x > view.x; x -= spacing) {
+      p.Line({{std::max(view.x, x - 24 * u), y}, {x, y}}, 1.5f, kFlow.WithAlpha(0.5f));
     }
   }
 
-  // axes through satellite 1
-  add(view, draw::Polyline{{sat1_px - Vec2(0, 0), sat1_px + Vec2(70 * u, 0)}, 2.0f * u, kAxis});
-  add(view, draw::Polyline{{sat1_px, sat1_px - Vec2(0, 70 * u)}, 2.0f * u, kAxis});
-  text(view, sat1_px + Vec2(76 * u, 0), "x along-track", 13, kMuted, draw::Align::kStart,
-       draw::Align::kCenter);
-  text(view, sat1_px - Vec2(0, 78 * u), "z radial", 13, kMuted, draw::Align::kCenter,
-       draw::Align::kEnd);
-  text(view, {view.x + 12 * u, view.y + 10 * u}, "Oxz plane, y (orbit normal) out of the page",
-       13, kMuted);
-  text(view, {view.x + view.w - 12 * u, view.y + 10 * u}, "flow ←", 13, kFlow.WithAlpha(1.0f),
-       draw::Align::kEnd);
+  // the forbidden zone around satellite 1, red when violated
+  if (s.zone.radius_m > 0.0) {
+    const float r = static_cast<float>(s.zone.radius_m * px_per_m);
+    const Color c = s.zone.violated ? kViolated : kZone;
+    p.Add(draw::Disc{sat1_px, r, 0.0f, c.WithAlpha(0.14f)});
+    p.Add(draw::Disc{sat1_px, r, r - 2.0f * u, c.WithAlpha(0.85f)});
+    p.Label(sat1_px + Vec2(0.72f * r, -0.72f * r) + Vec2(4 * u, -4 * u),
+            Format("zone R = %.1f m", s.zone.radius_m) + (s.zone.violated ? "  VIOLATED" : ""), 13, c,
+            Align::kStart, Align::kEnd);
+  }
 
-  // travelled trail of satellite 2 relative to satellite 1, fading into the past
+  // paths: reference orbit, predicted free motion, plan, the travelled trail (fading)
+  auto path = [&](const std::vector<Eigen::Vector3d>& pts, Color c, float w, float on, float off) {
+    std::vector<Vec2> px;
+    for (const auto& q : pts) px.push_back(rel_px(q));
+    if (px.size() >= 2) p.Line(std::move(px), w, c, on, off);
+  };
+  path(s.reference_path, kReference.WithAlpha(0.8f), 1.5f, 8, 5);
+  path(s.predicted_free_path, kPredicted.WithAlpha(0.7f), 1.5f, 3, 4);
+  path(s.planned_path, kPlanned, 2.0f, 10, 4);
   draw::Polyline trail;
-  trail.width_px = 2.0f * u;
+  trail.width_px = 2.5f * u;
   const size_t n = history_.size();
   for (size_t i = 0; i < n && history_[i].t_s <= s.t_s; ++i) {
     trail.points.push_back(rel_px(history_[i].rel_O_m));
     const float age = static_cast<float>(i + 1) / static_cast<float>(n);
-    trail.point_colors.push_back(kSat2.WithAlpha(0.15f + 0.75f * age));
+    trail.point_colors.push_back(kSat2.WithAlpha(0.12f + 0.8f * age));
   }
-  add(view, std::move(trail));
+  p.Add(std::move(trail));
+  if (s.reference_now) {
+    p.Add(draw::Disc{rel_px(*s.reference_now), 4.5f * u, 2.5f * u, kReference});
+  }
+  for (const auto& [marker, label] : {std::pair{&s.entry_marker, "entry"}, std::pair{&s.tangency_marker, "tangency"}}) {
+    if (!*marker) continue;
+    const Vec2 at = rel_px(**marker);
+    p.Add(draw::Disc{at, 5 * u, 0, kPlanned});
+    p.Label(at + Vec2(7 * u, 0), label, 12, kPlanned, Align::kStart, Align::kCenter);
+  }
 
-  // both satellites: an octagonal body and the plate as a square seen in the Oxz plane
-  const float body_r = 9 * u, plate_half = 26 * u;
+  // axes through satellite 1
+  p.Line({sat1_px, sat1_px + Vec2(64 * u, 0)}, 2.0f, kAxis);
+  p.Line({sat1_px, sat1_px - Vec2(0, 64 * u)}, 2.0f, kAxis);
+  p.Add(draw::Disc{sat1_px, 4 * u, 2 * u, kAxis});  // y out of the page
+  p.Label(sat1_px + Vec2(70 * u, 0), "x along-track", 13, kMuted, Align::kStart, Align::kCenter);
+  p.Label(sat1_px - Vec2(0, 70 * u), "z radial", 13, kMuted, Align::kCenter, Align::kEnd);
+  p.Label({view.x + 12 * u, view.y + 10 * u}, "formation, Oxz plane (y normal, out of the page)", 13, kMuted);
+  p.Label({view.x + view.w - 12 * u, view.y + 10 * u}, "← oncoming air", 13, kFlow.WithAlpha(1.0f), Align::kEnd);
+
+  // both satellites: octagonal body and plate glyph at the actual attitude; the control vector
+  const float body_r = 8 * u, plate_half = 24 * u;
   const Vec2 at[2] = {sat1_px, rel_px(s.rel_O.head<3>())};
   const Color colors[2] = {kSat1, kSat2};
   for (size_t i = 0; i < 2; ++i) {
-    const Eigen::Vector3d n_O = s.sat[i].n_O;
-    Eigen::Vector3d e1 = n_O.cross(Eigen::Vector3d::UnitY());
-    if (e1.norm() < 1e-9) e1 = n_O.cross(Eigen::Vector3d::UnitX());
-    e1.normalize();
-    const Eigen::Vector3d e2 = n_O.cross(e1);
-    std::vector<Vec2> plate;
-    for (const auto& [a, b] : {std::pair{1, 1}, std::pair{1, -1}, std::pair{-1, -1}, std::pair{-1, 1}}) {
-      const Eigen::Vector3d c = a * e1 + b * e2;
-      plate.push_back(at[i] + Vec2(static_cast<float>(c.x()), static_cast<float>(-c.z())) * plate_half);
-    }
-    add(view, draw::FanOf(plate, kPlate.WithAlpha(0.35f)));
+    const std::vector<Vec2> plate = p.Plate(at[i], s.sat[i].n_O, plate_half);
+    p.Add(draw::FanOf(plate, kPlate.WithAlpha(0.3f)));
     draw::Polyline outline{plate, 2.0f * u, kPlate};
     outline.closed = true;
-    add(view, std::move(outline));
-    std::vector<Vec2> octagon;
-    for (int k = 0; k < 8; ++k) {
-      const float a = static_cast<float>(kPi / 8 + k * kPi / 4);
-      octagon.push_back(at[i] + body_r * Vec2(std::cos(a), std::sin(a)));
-    }
-    add(view, draw::FanOf(octagon, colors[i]));
-    text(view, at[i] + Vec2(body_r + 6 * u, body_r + 4 * u), i == 0 ? "1" : "2", 14, colors[i],
-         draw::Align::kStart, draw::Align::kStart, draw::Font::kSansBold);
+    p.Add(std::move(outline));
+    p.Body(at[i], body_r, colors[i]);
+    p.Label(at[i] + Vec2(-body_r - 5 * u, body_r + 3 * u), i == 0 ? "1" : "2", 14, colors[i], Align::kEnd,
+            Align::kStart, draw::Font::kSansBold);
+  }
+  if (s.k_mps2 > 0.0 && s.du_mps2.norm() > 1e-3 * s.k_mps2) {
+    // f2 − f1 at satellite 2: 60 px for a force of k
+    const Vec2 d = OxzOf(s.du_mps2 / s.k_mps2) * 60.0f * u;
+    p.Arrow(at[1], d, 2.5f, kText);
+    p.Label(at[1] + d + Vec2(4 * u, 0), "f₂ − f₁", 12, kText, Align::kStart, Align::kCenter);
   }
 
-  // the numbers panel
-  const draw::Rect side{view.x + view.w + margin, view.y, full.w - view.x - view.w - 2 * margin, view.h};
-  add(full, draw::Fill{side, kPanel});
-  float y = side.y + 16 * u;
-  auto line = [&](const std::string& label, const std::string& value, Color c) {
-    text(side, {side.x + 16 * u, y}, label, 14, kMuted);
-    text(side, {side.x + side.w - 16 * u, y}, value, 14, c, draw::Align::kEnd, draw::Align::kStart,
-         draw::Font::kMono);
-    y += 24 * u;
+  // legend of the paths
+  float ly = view.y + view.h - 16 * u;
+  const float lx = view.x + view.w - 150 * u;
+  auto legend = [&](const char* label, Color c, float on, float off, bool show) {
+    if (!show) return;
+    p.Line({{lx, ly}, {lx + 26 * u, ly}}, 2.0f, c, on, off);
+    p.Label({lx + 32 * u, ly}, label, 12, kMuted, Align::kStart, Align::kCenter);
+    ly -= 18 * u;
   };
+  legend("travelled", kSat2, 0, 0, true);
+  legend("free motion, 1 orbit", kPredicted, 3, 4, !s.predicted_free_path.empty());
+  legend("reference orbit", kReference, 8, 5, !s.reference_path.empty());
+  legend("planned", kPlanned, 10, 4, !s.planned_path.empty());
+}
+
+void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {
+  const float u = static_cast<float>(view_.height_px) / 720.0f;
+  const draw::Rect& box = layout_.close_up;
+  Painter p{list, box, u};
+  Painter(list, list.Full(), u).Add(draw::Fill{box, kPanel});
+  p.Label({box.x + 12 * u, box.y + 10 * u}, "attitude close-up (Oxz)", 13, kMuted);
+  p.Label({box.x + box.w - 12 * u, box.y + 10 * u}, "← air", 13, kFlow.WithAlpha(1.0f), Align::kEnd);
+  const Color colors[2] = {kSat1, kSat2};
+  const float plate_half = std::min(0.16f * box.w, 0.26f * box.h);
   for (size_t i = 0; i < 2; ++i) {
-    const std::string k = std::to_string(i + 1);
-    line("θ" + k + " actual / cmd", Format("%5.1f", RadToDeg(s.sat[i].angles.theta_rad)) + " / " +
-                                        Format("%5.1f°", RadToDeg(s.sat[i].angles_cmd.theta_rad)),
-         colors[i]);
-    line("φ" + k + " actual / cmd", Format("%5.1f", RadToDeg(s.sat[i].angles.phi_rad)) + " / " +
-                                        Format("%5.1f°", RadToDeg(s.sat[i].angles_cmd.phi_rad)),
-         colors[i]);
+    const Vec2 c{box.x + box.w * (i == 0 ? 0.27f : 0.73f), box.y + 0.47f * box.h};
+    const Snapshot::Satellite& sat = s.sat[i];
+    // the flow arriving
+    for (float dy : {-0.55f, 0.0f, 0.55f}) {
+      const Vec2 from = c + Vec2(1.45f * plate_half, dy * plate_half);
+      p.Arrow(from, {-0.45f * plate_half, 0}, 1.5f, kFlow.WithAlpha(0.8f));
+    }
+    // commanded plate (dashed outline) and actual plate (filled), its normal
+    const std::vector<Vec2> cmd = p.Plate(c, sat.n_cmd_O, plate_half);
+    draw::Polyline cmd_outline{cmd, 1.5f * u, kMuted};
+    cmd_outline.closed = true;
+    cmd_outline.dash_on_px = 6 * u;
+    cmd_outline.dash_off_px = 4 * u;
+    p.Add(std::move(cmd_outline));
+    const std::vector<Vec2> act = p.Plate(c, sat.n_O, plate_half);
+    p.Add(draw::FanOf(act, kPlate.WithAlpha(0.35f)));
+    draw::Polyline act_outline{act, 2.5f * u, kPlate};
+    act_outline.closed = true;
+    p.Add(std::move(act_outline));
+    p.Body(c, 13 * u, colors[i]);
+    p.Arrow(c, OxzOf(sat.n_O) * 0.8f * plate_half, 2.0f, kPlate);
+    // the plate's force: drag along the flow, lift across it (in Oxz), 0.8·plate for a force of k
+    if (s.k_mps2 > 0.0) {
+      const double scale = 0.8 * plate_half / s.k_mps2;
+      const Vec2 drag{static_cast<float>(sat.f_O_mps2.x() * scale), 0};
+      const Vec2 lift{0, static_cast<float>(-sat.f_O_mps2.z() * scale)};
+      p.Arrow(c, drag, 2.5f, kDrag);
+      p.Arrow(c, lift, 2.5f, kLift);
+    }
+    p.Label({c.x(), box.y + box.h - 30 * u}, "satellite " + std::to_string(i + 1), 13, colors[i], Align::kCenter,
+            Align::kEnd, draw::Font::kSansBold);
+    p.Label({c.x(), box.y + box.h - 12 * u},
+            Format("θ %.1f°", RadToDeg(sat.angles.theta_rad)) + Format(" (cmd %.1f°)", RadToDeg(sat.angles_cmd.theta_rad)) +
+                Format("  φ %.1f°", RadToDeg(sat.angles.phi_rad)),
+            12, kText, Align::kCenter, Align::kEnd);
   }
+  // key to the arrows
+  const float ky = box.y + 38 * u;
+  p.Line({{box.x + 12 * u, ky}, {box.x + 30 * u, ky}}, 2.5f, kDrag);
+  p.Label({box.x + 34 * u, ky}, "drag", 12, kMuted, Align::kStart, Align::kCenter);
+  p.Line({{box.x + 76 * u, ky}, {box.x + 94 * u, ky}}, 2.5f, kLift);
+  p.Label({box.x + 98 * u, ky}, "lift", 12, kMuted, Align::kStart, Align::kCenter);
+  p.Line({{box.x + 132 * u, ky}, {box.x + 150 * u, ky}}, 1.5f, kMuted, 6, 4);
+  p.Label({box.x + 154 * u, ky}, "commanded", 12, kMuted, Align::kStart, Align::kCenter);
+}
+
+void Dashboard::Numbers(const Snapshot& s, draw::DrawList& list) {
+  const float u = static_cast<float>(view_.height_px) / 720.0f;
+  const draw::Rect& box = layout_.numbers;
+  Painter p{list, box, u};
+  Painter(list, list.Full(), u).Add(draw::Fill{box, kPanel});
+  float y = box.y + 12 * u;
+  auto line = [&](const std::string& label, const std::string& value, Color c) {
+    p.Label({box.x + 14 * u, y}, label, 14, kMuted);
+    p.Label({box.x + box.w - 14 * u, y}, value, 14, c, Align::kEnd, Align::kStart, draw::Font::kMono);
+    y += 22 * u;
+  };
+  const double dalpha = RadToDeg(s.sat[0].angles.theta_rad - s.sat[1].angles.theta_rad);
+  line("Δα = θ1 − θ2", Format("%+.1f°", dalpha), kText);
   line("distance |r|", Format("%.2f m", s.rel_O.head<3>().norm()), kText);
-  line("x, z of r", Format("%.1f, ", s.rel_O.x()) + Format("%.1f m", s.rel_O.z()), kText);
+  if (s.zone.radius_m > 0.0) {
+    line("clearance to the zone", Format("%+.2f m", s.zone.clearance_m), s.zone.violated ? kViolated : kZone);
+  }
+  line("r (x, z)", Format("%.1f, ", s.rel_O.x()) + Format("%.1f m", s.rel_O.z()), kText);
   line("|f2 − f1|", Format("%.3g m/s²", s.du_mps2.norm()), kText);
-  return list;
+  if (std::isfinite(s.u.x())) line("u realised", Format("%+.3f", s.u.x()), kText);
+}
+
+void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
+  const float u = static_cast<float>(view_.height_px) / 720.0f;
+  const draw::Rect& box = layout_.plots;
+  const float gap = 10 * u, w = (box.w - 2 * gap) / 3.0f;
+  const double t_end = std::max(s.duration_s, 1.0);
+  auto make = [&](int k, std::string title) {
+    chart::Chart c;
+    c.area = {box.x + static_cast<float>(k) * (w + gap), box.y, w, box.h};
+    c.title = std::move(title);
+    c.x_label = "t [s]";
+    c.x_min = 0.0;
+    c.x_max = t_end;
+    c.cursor_x = s.t_s;
+    c.font_px = 12.0f * u;
+    return c;
+  };
+  auto series = [&](const char* label, Color col, auto value, float on = 0, float off = 0) {
+    chart::Series ser{label, col, {}, 1.8f * u, on * u, off * u};
+    for (const Sample& k : history_) {
+      if (k.t_s > s.t_s) break;
+      ser.points.emplace_back(k.t_s, value(k));
+    }
+    return ser;
+  };
+  chart::Chart control = make(0, "control u1 (along-track)");
+  control.series.push_back(series("commanded", kMuted, [](const Sample& k) { return k.u_cmd.x(); }, 5, 3));
+  control.series.push_back(series("realised", kSat2, [](const Sample& k) { return k.u.x(); }));
+  bool has_demand = false;
+  for (const Sample& k : history_) has_demand = has_demand || std::isfinite(k.u_dem.x());
+  if (has_demand) control.series.push_back(series("demanded", kText, [](const Sample& k) { return k.u_dem.x(); }, 2, 3));
+  chart::Chart angles = make(1, "plate angle θ [deg]");
+  angles.y_min = 0.0;
+  angles.y_max = 90.0;
+  angles.series.push_back(series("θ1 cmd", kSat1.WithAlpha(0.6f), [](const Sample& k) { return k.theta1_cmd_deg; }, 5, 3));
+  angles.series.push_back(series("θ1", kSat1, [](const Sample& k) { return k.theta1_deg; }));
+  angles.series.push_back(series("θ2", kSat2, [](const Sample& k) { return k.theta2_deg; }));
+  chart::Chart distance = make(2, s.zone.radius_m > 0.0 ? "distance in Oxz and zone [m]" : "distance |r| [m]");
+  distance.y_min = 0.0;
+  distance.series.push_back(series("distance", kText, [](const Sample& k) { return k.distance_m; }));
+  if (s.zone.radius_m > 0.0) {
+    distance.series.push_back(series("zone R", kZone, [](const Sample& k) { return k.zone_radius_m; }, 6, 4));
+  }
+  for (const chart::Chart* c : {&control, &angles, &distance}) chart::Draw(*c, atlas_, list);
 }
 
 }  // namespace aeroform::dashboard

@@ -14,6 +14,12 @@ struct ViewOptions {
   int height_px = 720;
 };
 
+/// Where the parts of a frame go, in pixels (for tests and for the parts themselves).
+struct Layout {
+  draw::Rect header, formation, close_up, numbers, plots;
+};
+Layout LayoutOf(const ViewOptions& view);
+
 /// Builds frames. Feed every snapshot to Observe (in order, also those not drawn) so that trails
 /// and the view extent are the same whichever frames are drawn.
 class Dashboard {
@@ -25,15 +31,27 @@ class Dashboard {
   /// The frame of `snapshot` (observed already).
   draw::DrawList Compose(const Snapshot& snapshot);
 
+  /// Pixels per metre of the formation view (after the snapshots observed so far).
+  double FormationScale() const;
+
  private:
   struct Sample {
     double t_s;
     Eigen::Vector3d rel_O_m;
+    Eigen::Vector3d u, u_cmd, u_dem;
+    double theta1_deg, theta2_deg, theta1_cmd_deg, theta2_cmd_deg;
+    double distance_m, zone_radius_m;
   };
+  void FormationView(const Snapshot& s, draw::DrawList& list);
+  void CloseUp(const Snapshot& s, draw::DrawList& list);
+  void Numbers(const Snapshot& s, draw::DrawList& list);
+  void Plots(const Snapshot& s, draw::DrawList& list);
+
   ViewOptions view_;
+  Layout layout_;
   text::GlyphAtlas& atlas_;
   std::vector<Sample> history_;
-  double extent_m_ = 1.0;  // largest |x| or |z| seen, for the auto-fit
+  double extent_m_ = 1.0;  // largest |x| or |z| seen (trail, zone, reference), for the auto-fit
 };
 
 }  // namespace aeroform::dashboard

@@ -81,5 +81,33 @@ TEST(Telemetry, CoreColumnsArePresentAndRowsMatchTheHeader) {
   EXPECT_EQ(count, 1 + 3);  // header and one row per step
 }
 
+TEST(Telemetry, ZoneColumnsMeasureTheOxzDistanceAgainstTheRadius) {
+  // satellite 2 at 100 m radial, 30 m out of plane: 100 m in Oxz; a 150 m zone is violated
+  const auto parsed = ParseScene("[initial]\nrelative_state = [0, 30, 100, 0, 0, 0]\n[zone]\nradius_m = 150\n"
+                                 "[time]\nduration_s = 2\n", "z.toml");
+  ASSERT_TRUE(parsed.ok());
+  const auto model = CompileScene(*parsed.value);
+  ASSERT_TRUE(model.ok());
+  std::ostringstream out;
+  TelemetryRecorder recorder(**model.value, &out);
+  aeroform::Run(**model.value, recorder, false);
+  std::istringstream lines(out.str());
+  std::string header, row;
+  std::getline(lines, header);
+  std::getline(lines, row);
+  auto cell = [&](const std::string& name) {
+    std::istringstream h(header), r(row);
+    std::string hc, rc;
+    while (std::getline(h, hc, ',') && std::getline(r, rc, ',')) {
+      if (hc == name) return rc;
+    }
+    return std::string("?");
+  };
+  EXPECT_EQ(cell("zone_radius_m"), "150");
+  EXPECT_EQ(cell("distance_m"), "100");
+  EXPECT_EQ(cell("clearance_m"), "-50");
+  EXPECT_EQ(cell("zone_violated"), "1");
+}
+
 }  // namespace
 }  // namespace aeroform

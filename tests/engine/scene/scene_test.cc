@@ -54,7 +54,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "s.toml:2:1: satellites.sat1.mas_kg: unknown key; did you mean 'mass_kg'?\n"},
         BadInput{"unknown section", "[weather]\nwind = 1\n", {},
                  "s.toml:1:2: weather: unknown key; expected one of name, kind, physics, aero, "
-                 "atmosphere, satellites, initial, time, controller, view\n"},
+                 "atmosphere, satellites, initial, zone, reference, time, controller, view\n"},
         BadInput{"bad epoch", "[atmosphere]\nepoch = \"2012-02-30\"\n", {},
                  "s.toml:2:9: atmosphere.epoch: expected an ISO 8601 UTC date, e.g. "
                  "\"2012-01-01T00:00:00Z\" (years 1900-2100), got \"2012-02-30\"\n"},

@@ -1,0 +1,154 @@
+#include "render/chart/chart.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace aeroform::chart {
+namespace {
+
+const draw::Color kPanel = draw::Hex(0x161b26);
+const draw::Color kGrid = draw::Hex(0x283040);
+const draw::Color kAxis = draw::Hex(0x5b6780);
+const draw::Color kText = draw::Hex(0xe6e9ef);
+const draw::Color kMuted = draw::Hex(0x9aa3b5);
+
+std::string TickText(double v, double step) {
+  char buf[32];
+  if (std::abs(v) < 1e-12 * std::max(1.0, step)) v = 0.0;
+  if (std::abs(v) >= 1e5 || (std::abs(v) < 1e-3 && v != 0.0)) {
+    std::snprintf(buf, sizeof buf, "%.1e", v);
+  } else {
+    const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  }
+  return buf;
+}
+
+}  // namespace
+
+std::vector<double> NiceTicks(double lo, double hi, int max_ticks) {
+  std::vector<double> ticks;
+  if (!(hi > lo) || max_ticks < 1) return ticks;
+  const double raw = (hi - lo) / max_ticks;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = 10.0 * p;
+  for (double m : {1.0, 2.0, 5.0}) {
+    if (m * p >= raw) {
+      step = m * p;
+      break;
+    }
+  }
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step) ticks.push_back(t);
+  return ticks;
+}
+
+draw::Rect PlotArea(const Chart& c) {
+  const float f = c.font_px;
+  const float left = 4.6f * f, bottom = 2.9f * f, top = 1.9f * f, right = 0.8f * f;
+  return {c.area.x + left, c.area.y + top, c.area.w - left - right, c.area.h - top - bottom};
+}
+
+void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
+  const draw::Rect full = list.Full();
+  const draw::Rect plot = PlotArea(c);
+  const float f = c.font_px;
+  list.items.push_back({full, draw::Fill{c.area, kPanel}});
+
+  // y range from the data unless given
+  double y_lo = c.y_min.value_or(std::numeric_limits<double>::infinity());
+  double y_hi = c.y_max.value_or(-std::numeric_limits<double>::infinity());
+  if (!c.y_min || !c.y_max) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Series& s : c.series) {
+      for (const auto& p : s.points) {
+        if (std::isfinite(p.y())) lo = std::min(lo, p.y()), hi = std::max(hi, p.y());
+      }
+    }
+    for (const Band& b : c.bands) lo = std::min({lo, b.y0, b.y1}), hi = std::max({hi, b.y0, b.y1});
+    if (!std::isfinite(lo)) lo = 0.0, hi = 1.0;
+    if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) lo -= 0.5 * std::max(1e-9, std::abs(lo)), hi += 0.5 * std::max(1e-9, std::abs(hi));
+    const double pad = 0.08 * (hi - lo);
+    if (!c.y_min) y_lo = lo - pad;
+    if (!c.y_max) y_hi = hi + pad;
+  }
+  const auto X = [&](double x) {
+    return plot.x + static_cast<float>((x - c.x_min) / (c.x_max - c.x_min)) * plot.w;
+  };
+  const auto Y = [&](double y) {
+    return plot.y + plot.h - static_cast<float>((y - y_lo) / (y_hi - y_lo)) * plot.h;
+  };
+
+  // grid, ticks and labels
+  const std::vector<double> xt = NiceTicks(c.x_min, c.x_max, std::max(2, static_cast<int>(plot.w / (6 * f))));
+  const std::vector<double> yt = NiceTicks(y_lo, y_hi, std::max(2, static_cast<int>(plot.h / (2.2f * f))));
+  const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
+  for (double t : xt) {
+    const float x = X(t);
+    list.items.push_back({plot, draw::Polyline{{{x, plot.y}, {x, plot.y + plot.h}}, 1.0f, kGrid}});
+    list.items.push_back({full, draw::Text{{x, plot.y + plot.h + 0.35f * f}, TickText(t, xstep), f, kMuted,
+                                           draw::Font::kSans, draw::Align::kCenter, draw::Align::kStart}});
+  }
+  for (double t : yt) {
+    const float y = Y(t);
+    list.items.push_back({plot, draw::Polyline{{{plot.x, y}, {plot.x + plot.w, y}}, 1.0f, kGrid}});
+    list.items.push_back({full, draw::Text{{plot.x - 0.4f * f, y}, TickText(t, ystep), f, kMuted,
+                                           draw::Font::kSans, draw::Align::kEnd, draw::Align::kCenter}});
+  }
+  draw::Polyline frame{{{plot.x, plot.y}, {plot.x + plot.w, plot.y}, {plot.x + plot.w, plot.y + plot.h},
+                        {plot.x, plot.y + plot.h}},
+                       1.0f, kAxis};
+  frame.closed = true;
+  list.items.push_back({full, frame});
+  list.items.push_back({full, draw::Text{{plot.x + 0.5f * plot.w, c.area.y + c.area.h - 0.25f * f}, c.x_label, f,
+                                         kMuted, draw::Font::kSans, draw::Align::kCenter, draw::Align::kEnd}});
+  list.items.push_back({full, draw::Text{{c.area.x + 0.6f * f, c.area.y + 0.45f * f}, c.title, f, kText,
+                                         draw::Font::kSansBold}});
+
+  // bands, series, markers, cursor
+  for (const Band& b : c.bands) {
+    const float y0 = std::clamp(Y(b.y1), plot.y, plot.y + plot.h), y1 = std::clamp(Y(b.y0), plot.y, plot.y + plot.h);
+    list.items.push_back({plot, draw::RectOf({plot.x, y0, plot.w, y1 - y0}, b.color)});
+  }
+  for (const Series& s : c.series) {
+    draw::Polyline line{{}, s.width_px, s.color};
+    line.dash_on_px = s.dash_on_px;
+    line.dash_off_px = s.dash_off_px;
+    auto flush = [&] {
+      if (line.points.size() >= 2) list.items.push_back({plot, line});
+      line.points.clear();
+    };
+    for (const auto& p : s.points) {
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
+        flush();
+        continue;
+      }
+      line.points.push_back({X(p.x()), Y(p.y())});
+    }
+    flush();
+  }
+  for (const Marker& m : c.markers) {
+    list.items.push_back({plot, draw::Disc{{X(m.at.x()), Y(m.at.y())}, m.radius_px, 0.0f, m.color}});
+  }
+  if (c.cursor_x) {
+    const float x = X(*c.cursor_x);
+    list.items.push_back({plot, draw::Polyline{{{x, plot.y}, {x, plot.y + plot.h}}, 1.5f, kText.WithAlpha(0.6f)}});
+  }
+
+  // legend, right-aligned on the title row
+  float lx = c.area.x + c.area.w - 0.6f * f;
+  for (auto it = c.series.rbegin(); it != c.series.rend(); ++it) {
+    if (it->label.empty()) continue;
+    const float w = atlas.Measure(draw::Font::kSans, static_cast<int>(std::lround(f)), it->label).width;
+    list.items.push_back({full, draw::Text{{lx, c.area.y + 0.45f * f}, it->label, f, kMuted, draw::Font::kSans,
+                                           draw::Align::kEnd, draw::Align::kStart}});
+    lx -= w + 0.4f * f;
+    draw::Polyline swatch{{{lx - 1.6f * f, c.area.y + 1.05f * f}, {lx, c.area.y + 1.05f * f}}, 2.0f, it->color};
+    swatch.dash_on_px = it->dash_on_px;
+    swatch.dash_off_px = it->dash_off_px;
+    list.items.push_back({full, swatch});
+    lx -= 2.4f * f;
+  }
+}
+
+}  // namespace aeroform::chart

@@ -1,0 +1,59 @@
+#pragma once
+// Charts as draw-list items: axes, ticks, labels, legend, lines, markers, shaded bands, a cursor.
+// The dashboard's plot strip uses them; study outputs will use them for chart.png.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/draw/draw_list.h"
+#include "render/text/text.h"
+
+namespace aeroform::chart {
+
+/// A line through data points; NaN points break it.
+struct Series {
+  std::string label;
+  draw::Color color;
+  std::vector<Eigen::Vector2d> points;
+  float width_px = 1.5f;
+  float dash_on_px = 0.0f, dash_off_px = 0.0f;
+};
+
+/// A horizontal band of y values, shaded.
+struct Band {
+  double y0 = 0.0, y1 = 0.0;
+  draw::Color color;
+};
+
+/// A point marker.
+struct Marker {
+  Eigen::Vector2d at;
+  draw::Color color;
+  float radius_px = 3.5f;
+};
+
+/// One chart in a rectangle of the frame.
+struct Chart {
+  draw::Rect area;              // everything, labels included
+  std::string title;            // top left: what is plotted, with its unit
+  std::string x_label;          // below the axis, with its unit
+  double x_min = 0.0, x_max = 1.0;
+  std::optional<double> y_min, y_max;  // from the data (with a margin) when absent
+  std::vector<Series> series;
+  std::vector<Band> bands;
+  std::vector<Marker> markers;
+  std::optional<double> cursor_x;  // a vertical line, e.g. "now"
+  float font_px = 12.0f;
+};
+
+/// 1-2-5 ticks covering [lo, hi], at most about `max_ticks`.
+std::vector<double> NiceTicks(double lo, double hi, int max_ticks);
+
+/// The plot rectangle (inside the labels) of a chart.
+draw::Rect PlotArea(const Chart& chart);
+
+/// Appends the chart's items to `list`.
+void Draw(const Chart& chart, text::GlyphAtlas& atlas, draw::DrawList& list);
+
+}  // namespace aeroform::chart

@@ -1,0 +1,136 @@
+// The dashboard's draw list for known snapshots, without GL.
+#include "render/dashboard/dashboard.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/core/units.h"
+
+namespace aeroform::dashboard {
+namespace {
+
+// A snapshot as the engine would make it: satellite 2 at (x, z) = (−60, 80) m, plates at 30° and 90°.
+Snapshot Synthetic(double zone_radius_m, bool violated) {
+  Snapshot s;
+  s.scene_name = "synthetic";
+  s.controller_name = "scripted";
+  s.t_s = 1000.0;
+  s.duration_s = 5472.0;
+  s.period_s = 5471.3;
+  s.t_orbits = s.t_s / s.period_s;
+  s.k_mps2 = 1.37e-5;
+  s.rel_O << -60.0, 0.0, 80.0, 0.0, 0.0, 0.0;
+  const PlateAngles a1{DegToRad(30.0), DegToRad(90.0)}, a2{DegToRad(90.0), 0.0};
+  s.sat[0].n_O = s.sat[0].n_cmd_O = PlateNormal(a1);
+  s.sat[1].n_O = s.sat[1].n_cmd_O = PlateNormal(a2);
+  s.sat[0].angles = s.sat[0].angles_cmd = a1;
+  s.sat[1].angles = s.sat[1].angles_cmd = a2;
+  s.sat[0].f_O_mps2 = s.sat[1].f_O_mps2 = Eigen::Vector3d(-1e-5, 0, 2e-6);
+  s.du_mps2 = Eigen::Vector3d(3e-6, 0, 1e-6);
+  s.u = s.u_cmd = s.du_mps2 / s.k_mps2;
+  s.u_dem.setConstant(std::nan(""));
+  s.zone = {zone_radius_m, 100.0, 100.0 - zone_radius_m, violated};
+  return s;
+}
+
+struct DashboardTest : ::testing::Test {
+  text::GlyphAtlas atlas{text::AssetsDir()};
+};
+
+bool Inside(const draw::Rect& outer, const draw::Rect& r) {
+  return r.x >= outer.x && r.y >= outer.y && r.x + r.w <= outer.x + outer.w && r.y + r.h <= outer.y + outer.h;
+}
+
+TEST_F(DashboardTest, TheZoneCircleHasTheSceneScale) {
+  Dashboard d({1280, 720}, atlas);
+  const Snapshot s = Synthetic(40.0, false);
+  d.Observe(s);
+  const draw::DrawList list = d.Compose(s);
+  const Layout layout = LayoutOf({1280, 720});
+  int rings = 0;
+  for (const draw::Item& item : list.items) {
+    const auto* disc = std::get_if<draw::Disc>(&item.shape);
+    if (disc == nullptr || disc->inner_radius_px == 0.0f || disc->radius_px < 20.0f) continue;
+    ++rings;
+    EXPECT_NEAR(disc->radius_px, 40.0 * d.FormationScale(), 1e-3);
+    EXPECT_NEAR(disc->center.x(), layout.formation.x + 0.5f * layout.formation.w, 1e-3);  // at satellite 1
+    EXPECT_GT(disc->color.g, disc->color.r);  // teal while clear
+  }
+  EXPECT_EQ(rings, 1);
+  // the auto-fit keeps satellite 2 (x = −60 m, z = 80 m from satellite 1) inside the view
+  EXPECT_LT(80.0 * d.FormationScale(), 0.5 * layout.formation.h);
+  EXPECT_LT(60.0 * d.FormationScale(), 0.5 * layout.formation.w);
+}
+
+TEST_F(DashboardTest, AViolatedZoneTurnsRed) {
+  Dashboard d({1280, 720}, atlas);
+  const Snapshot s = Synthetic(150.0, true);
+  d.Observe(s);
+  bool red_ring = false;
+  for (const draw::Item& item : d.Compose(s).items) {
+    if (const auto* disc = std::get_if<draw::Disc>(&item.shape); disc && disc->inner_radius_px > 20.0f) {
+      red_ring = disc->color.r > 0.8f && disc->color.g < 0.5f;
+    }
+  }
+  EXPECT_TRUE(red_ring);
+}
+
+TEST_F(DashboardTest, PlateGlyphsAreAtLeast40PxAndEverythingIsInTheFrame) {
+  Dashboard d({1280, 720}, atlas);
+  const Snapshot s = Synthetic(40.0, false);
+  d.Observe(s);
+  const draw::DrawList list = d.Compose(s);
+  const Layout layout = LayoutOf({1280, 720});
+  int plates = 0, texts = 0;
+  for (const draw::Item& item : list.items) {
+    EXPECT_TRUE(Inside(list.Full(), item.clip));
+    if (const auto* t = std::get_if<draw::Text>(&item.shape)) {
+      ++texts;
+      EXPECT_GE(t->size_px, 12.0f) << t->utf8;  // the legibility floor at 720p
+      EXPECT_GE(t->pos.x(), 0.0f);
+      EXPECT_LE(t->pos.x(), 1280.0f);
+    }
+    const auto* l = std::get_if<draw::Polyline>(&item.shape);
+    if (l && l->closed && l->points.size() == 4 && Inside(layout.formation, item.clip) &&
+        item.clip.w == layout.formation.w) {
+      float longest = 0;
+      for (size_t i = 0; i < 4; ++i) longest = std::max(longest, (l->points[i] - l->points[(i + 1) % 4]).norm());
+      if (longest > 0) {
+        ++plates;
+        EXPECT_GE(longest, 40.0f);
+      }
+    }
+  }
+  EXPECT_EQ(plates, 2);  // both satellites' plates in the formation view
+  EXPECT_GT(texts, 30);
+}
+
+TEST_F(DashboardTest, OptionalElementsAppearWhenTheSnapshotHasThem) {
+  Dashboard d({1280, 720}, atlas);
+  Snapshot s = Synthetic(40.0, false);
+  d.Observe(s);
+  auto count = [&](const Snapshot& snap, const std::string& text) {
+    int n = 0;
+    for (const draw::Item& item : d.Compose(snap).items) {
+      if (const auto* t = std::get_if<draw::Text>(&item.shape); t && t->utf8 == text) ++n;
+    }
+    return n;
+  };
+  EXPECT_EQ(count(s, "planned"), 0);
+  EXPECT_EQ(count(s, "tangency"), 0);
+  s.planned_path = {{-60, 0, 80}, {-40, 0, 60}, {-30, 0, 40}};
+  s.tangency_marker = Eigen::Vector3d(-30, 0, 40);
+  s.entry_marker = Eigen::Vector3d(-10, 0, 20);
+  s.reference_path = {{0, 0, 100}, {100, 0, 0}, {0, 0, -100}};
+  EXPECT_EQ(count(s, "planned"), 1);  // its legend entry
+  EXPECT_EQ(count(s, "tangency"), 1);
+  EXPECT_EQ(count(s, "entry"), 1);
+  EXPECT_EQ(count(s, "reference orbit"), 1);
+  s.u_dem = Eigen::Vector3d(0.2, 0, 0);
+  d.Observe(s);
+  EXPECT_EQ(count(s, "demanded"), 1);  // the control plot shows a demand once there is one
+}
+
+}  // namespace
+}  // namespace aeroform::dashboard
