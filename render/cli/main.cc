@@ -134,7 +134,9 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     if (options.render) {
       aeroform::PrepareOutputDir(dir / "frames");
       try {
-        frames = std::make_unique<aeroform::cli::FramePipeline>(scene.spec.view, dir / "frames", jobs);
+        // a --frames run writes no contact sheet (product.md): it is not the whole run
+        frames = std::make_unique<aeroform::cli::FramePipeline>(
+            scene.spec.view, dir / "frames", jobs, options.frames.empty() ? model.FrameCount() : 0);
       } catch (const std::runtime_error& e) {
         std::cerr << "aeroform: cannot render: " << e.what() << "\n";
         return kExitRunFailed;
@@ -177,14 +179,18 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
         code = kExitRunFailed;
         break;
     }
-    if (frames && options.frames.empty()) RemoveStaleFrames(dir / "frames", model.FrameCount());
+    if (frames && options.frames.empty()) {
+      RemoveStaleFrames(dir / "frames", model.FrameCount());
+      if (run.status == aeroform::RunResult::Status::kComplete) frames->WriteContactSheet(dir);
+    }
     aeroform::WriteFileAtomic(dir / "summary.json", aeroform::SummaryJson(model, run, info));
     if (!options.quiet) {
       std::cout << "aeroform: " << model.name << ": " << run.ticks_done << " steps ("
                 << model.TimeOf(run.ticks_done) << " s), " << info.valid_frames << " frames in "
                 << wall_s << " s\n"
                 << "results in " << dir.string() << "/: "
-                << (frames ? "frames/ " : "") << "telemetry.csv summary.json scene.resolved.toml\n";
+                << (frames ? "frames/ " : "") << (frames && options.frames.empty() ? "contact_sheet.png " : "")
+                << "telemetry.csv summary.json scene.resolved.toml\n";
     }
     if (code != kExitOk) std::cerr << "aeroform: " << info.message << "\n";
     return code;

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "engine/output/files.h"
+
 namespace aeroform::cli {
 
 namespace {
@@ -17,7 +19,7 @@ std::unique_ptr<gl::Context> MakeContext() {
 }  // namespace
 
 FramePipeline::FramePipeline(const ViewSpec& view, const std::filesystem::path& frames_dir,
-                             int encoder_threads)
+                             int encoder_threads, int64_t contact_sheet_frames)
     : context_(MakeContext()),
       atlas_(std::make_unique<text::GlyphAtlas>(text::AssetsDir())),
       dashboard_({static_cast<int>(view.width_px), static_cast<int>(view.height_px)}, *atlas_),
@@ -28,6 +30,16 @@ FramePipeline::FramePipeline(const ViewSpec& view, const std::filesystem::path& 
                                    gl::Antialiasing{view.antialias, static_cast<int>(view.msaa_samples)},
                                    *atlas_, &error);
   if (!renderer_) throw std::runtime_error(error);
+  if (contact_sheet_frames > 0) {
+    sheet_.emplace(contact_sheet_frames, static_cast<int>(view.width_px), static_cast<int>(view.height_px));
+  }
+}
+
+void FramePipeline::WriteContactSheet(const std::filesystem::path& dir) {
+  if (!sheet_) return;
+  const auto bytes = image::EncodePng(sheet_->Compose(*atlas_), image::PngOptions{6, true});
+  WriteFileAtomic(dir / "contact_sheet.png",
+                  std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 void FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
@@ -40,6 +52,7 @@ void FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
   frame.width = renderer_->width_px();
   frame.height = renderer_->height_px();
   renderer_->ReadRgb(frame.pixels);
+  if (sheet_ && sheet_->Wants(s.frame)) sheet_->Add(s.frame, s.t_s, s.t_orbits, frame);
   render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sink_.Submit(s.frame, std::move(frame));
 }

@@ -11,6 +11,7 @@
 #include "engine/output/telemetry.h"
 #include "engine/scene/spec.h"
 #include "render/dashboard/dashboard.h"
+#include "render/frames/contact_sheet.h"
 #include "render/frames/frame_sink.h"
 #include "render/gl/context.h"
 #include "render/gl/renderer.h"
@@ -26,12 +27,17 @@ struct FrameRange {
 /// Sets up GL, fonts and the encoder; throws std::runtime_error (no GL, no fonts) or IoError.
 class FramePipeline {
  public:
-  FramePipeline(const ViewSpec& view, const std::filesystem::path& frames_dir, int encoder_threads);
+  /// With `contact_sheet_frames` > 0 (a full run of that many frames), thumbnails are kept for
+  /// contact_sheet.png.
+  FramePipeline(const ViewSpec& view, const std::filesystem::path& frames_dir, int encoder_threads,
+                int64_t contact_sheet_frames);
 
   /// Adds the snapshot to the history and, if it is in `range`, draws and queues it.
   void OnFrame(const Snapshot& snapshot, const FrameRange& range);
   /// Waits for every frame to be written; throws IoError.
   void Finish() { sink_.Finish(); }
+  /// Writes contact_sheet.png into `dir` (if the run keeps one); throws IoError.
+  void WriteContactSheet(const std::filesystem::path& dir);
 
   int64_t written() const { return sink_.written(); }
   double render_seconds() const { return render_s_; }
@@ -43,6 +49,7 @@ class FramePipeline {
   std::unique_ptr<gl::Renderer> renderer_;
   dashboard::Dashboard dashboard_;
   frames::FrameSink sink_;
+  std::optional<frames::ContactSheet> sheet_;
   double render_s_ = 0.0;
 };
 

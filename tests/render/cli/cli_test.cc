@@ -133,6 +133,8 @@ TEST(Cli, FrameRangesAndThreadCountsGiveIdenticalFrames) {
     }
   }
   EXPECT_EQ(frames, 61);  // 600 steps, a frame every 10, and frame 0
+  EXPECT_TRUE(fs::exists(dir / "full" / "contact_sheet.png"));
+  EXPECT_FALSE(fs::exists(dir / "part" / "contact_sheet.png"));  // a --frames run is not the whole run
   // the range run still writes the whole telemetry
   EXPECT_EQ(Bytes(dir / "part" / "telemetry.csv"), Bytes(dir / "full" / "telemetry.csv"));
   const Result bad = Aeroform("run '" + kDemo + "' -q -o x --frames 70:80" + kShort, dir);

@@ -1,6 +1,8 @@
 // PNG sequences: written in order, complete, the same bytes whatever the thread count.
 #include "render/frames/frame_sink.h"
 
+#include "render/frames/contact_sheet.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -47,6 +49,31 @@ TEST(FrameSink, WritesEveryFrameAndTheSameBytesForAnyThreadCount) {
     if (reference.empty()) reference = bytes;
     EXPECT_EQ(bytes, reference) << threads << " threads";
   }
+}
+
+TEST(ContactSheet, PicksEvenlySpacedFramesFromFirstToLast) {
+  EXPECT_EQ(ContactSheet::Picks(548, 12).front(), 0);
+  EXPECT_EQ(ContactSheet::Picks(548, 12).back(), 547);
+  EXPECT_EQ(ContactSheet::Picks(548, 12).size(), 12u);
+  EXPECT_EQ(ContactSheet::Picks(13, 12), (std::vector<int64_t>{0, 1, 2, 3, 4, 5, 7, 8, 9, 10, 11, 12}));
+  EXPECT_EQ(ContactSheet::Picks(3, 12), (std::vector<int64_t>{0, 1, 2}));
+  EXPECT_EQ(ContactSheet::Picks(1, 12), (std::vector<int64_t>{0}));
+  const auto p = ContactSheet::Picks(1000, 12);
+  for (size_t i = 1; i < p.size(); ++i) EXPECT_NEAR(static_cast<double>(p[i] - p[i - 1]), 999.0 / 11.0, 1.0);
+}
+
+TEST(ContactSheet, ThumbnailsAreBoxFilteredAndLaidOutOnAGrid) {
+  ContactSheet sheet(5, 48, 32, 12, 4);
+  text::GlyphAtlas atlas(text::AssetsDir());
+  image::Rgb8 white{48, 32, std::vector<uint8_t>(48 * 32 * 3, 255)};
+  for (int k = 0; k < 5; ++k) {
+    ASSERT_TRUE(sheet.Wants(k));
+    sheet.Add(k, 10.0 * k, 0.1 * k, white);
+  }
+  const image::Rgb8 s = sheet.Compose(atlas);
+  EXPECT_EQ(s.width, 4 * 12 + 5 * 12);  // four 12-px thumbnails and gaps
+  EXPECT_EQ(s.height, 2 * (8 + 24) + 3 * 12);
+  EXPECT_EQ(s.pixels[3 * static_cast<size_t>(12 * s.width + 12)], 255);  // inside the first thumbnail
 }
 
 TEST(FrameSink, AnUnwritableFolderIsAnIoErrorAndStopsTheRun) {

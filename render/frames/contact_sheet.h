@@ -1,0 +1,39 @@
+#pragma once
+// contact_sheet.png: a grid of evenly spaced frames of a run, each labelled with its time.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "render/image/image.h"
+#include "render/text/text.h"
+
+namespace aeroform::frames {
+
+/// Collects thumbnails while a run renders, then lays them out.
+class ContactSheet {
+ public:
+  /// For a run of `frame_count` frames of width×height; at most `cells` thumbnails, each 1/`shrink`.
+  ContactSheet(int64_t frame_count, int width_px, int height_px, int cells = 12, int shrink = 4);
+
+  /// Whether frame `index` is one of the sheet's.
+  bool Wants(int64_t index) const;
+  /// Keeps a box-filtered thumbnail of `frame` (which must be one the sheet wants).
+  void Add(int64_t index, double t_s, double t_orbits, const image::Rgb8& frame);
+  /// The sheet, with each thumbnail's time beneath it.
+  image::Rgb8 Compose(text::GlyphAtlas& atlas) const;
+
+  /// The frames a sheet of `cells` takes from `frame_count`: evenly spaced, first and last included.
+  static std::vector<int64_t> Picks(int64_t frame_count, int cells);
+
+ private:
+  struct Thumb {
+    int64_t index;
+    std::string label;
+    image::Rgb8 pixels;
+  };
+  std::vector<int64_t> picks_;
+  int thumb_w_, thumb_h_, shrink_;
+  std::vector<Thumb> thumbs_;
+};
+
+}  // namespace aeroform::frames
