@@ -34,6 +34,7 @@ inline constexpr std::string_view kKinds[] = {"run"};
 inline constexpr std::string_view kPhysicsModels[] = {"linear"};
 inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
 inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted"};
+inline constexpr std::string_view kCameras[] = {"oxz", "3d"};
 inline constexpr std::string_view kDensityModels[] = {"constant", "exponential", "gost2004"};
 
 /// Keys of which a scene may give at most one; an override of one replaces the others.
@@ -288,6 +289,9 @@ struct ControllerSpec {
 struct ViewSpec {
   int64_t width_px = 1280;
   int64_t height_px = 720;
+  std::string camera = "oxz";
+  double camera_azimuth_deg = 35.0;
+  double camera_elevation_deg = 25.0;
   bool antialias = true;
   int64_t msaa_samples = 0;
   int64_t png_compression_level = 1;
@@ -296,6 +300,13 @@ struct ViewSpec {
   void Visit(V& v) {
     v.Field("width_px", width_px, {.unit = "px", .doc = "frame width", .min = 64, .max = 7680});
     v.Field("height_px", height_px, {.unit = "px", .doc = "frame height", .min = 64, .max = 4320});
+    v.Field("camera", camera,
+            {.doc = "formation view: oxz (x right, z up, as the publications) or 3d", .choices = kCameras});
+    v.Field("camera_azimuth_deg", camera_azimuth_deg,
+            {.unit = "deg", .doc = "3d: camera turned about z from the +y (orbit normal) side", .min = -360,
+             .max = 360});
+    v.Field("camera_elevation_deg", camera_elevation_deg,
+            {.unit = "deg", .doc = "3d: camera above the x-y plane", .min = -89, .max = 89});
     v.Field("antialias", antialias,
             {.doc = "smooth edges: analytic coverage for lines, discs, text and polygon edges"});
     v.Field("msaa_samples", msaa_samples,

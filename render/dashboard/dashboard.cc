@@ -50,6 +50,25 @@ std::string Format(const char* fmt, double v) {
 
 Vec2 OxzOf(const Eigen::Vector3d& v) { return {static_cast<float>(v.x()), static_cast<float>(-v.z())}; }
 
+// An orthographic camera on frame O: screen right and up, and the direction toward the camera.
+// The Oxz preset is the camera on +y (right = x, up = z); the 3-D preset turns it.
+struct Camera {
+  Eigen::Vector3d right, up, toward;
+  static Camera Of(const ViewOptions& v) {
+    const double az = v.camera_3d ? DegToRad(v.camera_azimuth_deg) : 0.0;
+    const double el = v.camera_3d ? DegToRad(v.camera_elevation_deg) : 0.0;
+    Camera c;
+    c.toward = {-std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el)};
+    c.right = c.toward.cross(Eigen::Vector3d::UnitZ()).normalized();
+    c.up = c.right.cross(c.toward);
+    return c;
+  }
+  // screen offset (px per metre 1, y down) of a vector
+  Vec2 Dir(const Eigen::Vector3d& v) const {
+    return {static_cast<float>(v.dot(right)), static_cast<float>(-v.dot(up))};
+  }
+};
+
 // Items of one region of the frame.
 struct Painter {
   draw::DrawList& list;
@@ -78,14 +97,14 @@ struct Painter {
     Add(draw::FanOf({from + d, from + d - e * head + n * head * 0.5f, from + d - e * head - n * head * 0.5f}, c));
   }
   // the plate as a square of half size h (px) with normal n, seen in the Oxz plane
-  std::vector<Vec2> Plate(Vec2 at, const Eigen::Vector3d& n, float h) const {
+  std::vector<Vec2> Plate(Vec2 at, const Eigen::Vector3d& n, float h, const Camera& cam) const {
     Eigen::Vector3d e1 = n.cross(Eigen::Vector3d::UnitY());
     if (e1.norm() < 1e-9) e1 = n.cross(Eigen::Vector3d::UnitX());
     e1.normalize();
     const Eigen::Vector3d e2 = n.cross(e1);
     std::vector<Vec2> corners;
     for (const auto& [a, b] : {std::pair{1, 1}, std::pair{1, -1}, std::pair{-1, -1}, std::pair{-1, 1}}) {
-      corners.push_back(at + OxzOf(a * e1 + b * e2) * h);
+      corners.push_back(at + cam.Dir(a * e1 + b * e2) * h);
     }
     return corners;
   }
@@ -132,8 +151,12 @@ void Dashboard::Observe(const Snapshot& s) {
   k.distance_m = s.zone.distance_m;
   k.zone_radius_m = s.zone.radius_m;
   history_.push_back(k);
-  extent_m_ = std::max({extent_m_, std::abs(s.rel_O.x()), std::abs(s.rel_O.z()), s.zone.radius_m});
-  for (const auto& p : s.reference_path) extent_m_ = std::max({extent_m_, std::abs(p.x()), std::abs(p.z())});
+  // the view's half size must hold the trail, the zone and the reference orbit
+  const auto reach = [&](const Eigen::Vector3d& r) {
+    return view_.camera_3d ? r.norm() : std::max(std::abs(r.x()), std::abs(r.z()));
+  };
+  extent_m_ = std::max({extent_m_, reach(s.rel_O.head<3>()), s.zone.radius_m});
+  for (const auto& q : s.reference_path) extent_m_ = std::max(extent_m_, reach(q));
 }
 
 double Dashboard::FormationScale() const {
@@ -172,21 +195,32 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   Painter p{list, view, u};
   full.Add(draw::Fill{view, kPanel});
   const double px_per_m = FormationScale();
+  const Camera cam = Camera::Of(view_);
   const Vec2 sat1_px{view.x + 0.5f * view.w, view.y + 0.5f * view.h};
   const auto rel_px = [&](const Eigen::Vector3d& rel) {
-    return Vec2(sat1_px + OxzOf(rel) * static_cast<float>(px_per_m));
+    return Vec2(sat1_px + cam.Dir(rel) * static_cast<float>(px_per_m));
   };
 
-  // metric grid through satellite 1, and a scale bar
+  // metric grid through satellite 1 (the Oxz plane, or the x-y plane in 3-D), and a scale bar
   const double step_m = NiceStep(55.0 * u / px_per_m);
   const float step_px = static_cast<float>(step_m * px_per_m);
-  for (float x = sat1_px.x() - std::floor((sat1_px.x() - view.x) / step_px) * step_px; x <= view.x + view.w;
-       x += step_px) {
-    p.Line({{x, view.y}, {x, view.y + view.h}}, 1.0f, kGrid);
-  }
-  for (float y = sat1_px.y() - std::floor((sat1_px.y() - view.y) / step_px) * step_px; y <= view.y + view.h;
-       y += step_px) {
-    p.Line({{view.x, y}, {view.x + view.w, y}}, 1.0f, kGrid);
+  if (!view_.camera_3d) {
+    for (float x = sat1_px.x() - std::floor((sat1_px.x() - view.x) / step_px) * step_px; x <= view.x + view.w;
+         x += step_px) {
+      p.Line({{x, view.y}, {x, view.y + view.h}}, 1.0f, kGrid);
+    }
+    for (float y = sat1_px.y() - std::floor((sat1_px.y() - view.y) / step_px) * step_px; y <= view.y + view.h;
+         y += step_px) {
+      p.Line({{view.x, y}, {view.x + view.w, y}}, 1.0f, kGrid);
+    }
+  } else {
+    const int n_lines = static_cast<int>(std::ceil(1.2 * extent_m_ / step_m));
+    const double half = n_lines * step_m;
+    for (int k = -n_lines; k <= n_lines; ++k) {
+      const double a = k * step_m;
+      p.Line({rel_px({a, -half, 0}), rel_px({a, half, 0})}, 1.0f, kGrid);
+      p.Line({rel_px({-half, a, 0}), rel_px({half, a, 0})}, 1.0f, kGrid);
+    }
   }
   const Vec2 bar0{view.x + 18 * u, view.y + view.h - 18 * u};
   p.Line({bar0, bar0 + Vec2(step_px, 0)}, 3.0f, kText);
@@ -201,11 +235,24 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
     }
   }
 
-  // the forbidden zone around satellite 1, red when violated
+  // the forbidden zone around satellite 1, red when violated: a circle in Oxz, a sphere in 3-D
   if (s.zone.radius_m > 0.0) {
     const float r = static_cast<float>(s.zone.radius_m * px_per_m);
     const Color c = s.zone.violated ? kViolated : kZone;
-    p.Add(draw::Disc{sat1_px, r, 0.0f, c.WithAlpha(0.14f)});
+    if (view_.camera_3d) {
+      // the same orthographic camera as a matrix: metres → clip coordinates of the view
+      Eigen::Matrix4f vp = Eigen::Matrix4f::Zero();
+      const float sx = static_cast<float>(px_per_m) / (0.5f * view.w);
+      const float sy = static_cast<float>(px_per_m) / (0.5f * view.h);
+      const float sz = static_cast<float>(1.0 / (4.0 * std::max(extent_m_, s.zone.radius_m)));
+      vp.row(0).head<3>() = sx * cam.right.cast<float>().transpose();
+      vp.row(1).head<3>() = sy * cam.up.cast<float>().transpose();
+      vp.row(2).head<3>() = -sz * cam.toward.cast<float>().transpose();
+      vp(3, 3) = 1.0f;
+      p.Add(draw::SphereMesh(Eigen::Vector3f::Zero(), static_cast<float>(s.zone.radius_m), c.WithAlpha(0.3f), vp));
+    } else {
+      p.Add(draw::Disc{sat1_px, r, 0.0f, c.WithAlpha(0.14f)});
+    }
     p.Add(draw::Disc{sat1_px, r, r - 2.0f * u, c.WithAlpha(0.85f)});
     p.Label(sat1_px + Vec2(0.72f * r, -0.72f * r) + Vec2(4 * u, -4 * u),
             Format("zone R = %.1f m", s.zone.radius_m) + (s.zone.violated ? "  VIOLATED" : ""), 13, c,
@@ -241,12 +288,24 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   }
 
   // axes through satellite 1
-  p.Line({sat1_px, sat1_px + Vec2(64 * u, 0)}, 2.0f, kAxis);
-  p.Line({sat1_px, sat1_px - Vec2(0, 64 * u)}, 2.0f, kAxis);
-  p.Add(draw::Disc{sat1_px, 4 * u, 2 * u, kAxis});  // y out of the page
-  p.Label(sat1_px + Vec2(70 * u, 0), "x along-track", 13, kMuted, Align::kStart, Align::kCenter);
-  p.Label(sat1_px - Vec2(0, 70 * u), "z radial", 13, kMuted, Align::kCenter, Align::kEnd);
-  p.Label({view.x + 12 * u, view.y + 10 * u}, "formation, Oxz plane (y normal, out of the page)", 13, kMuted);
+  const struct { Eigen::Vector3d e; const char* label; } axes[3] = {
+      {Eigen::Vector3d::UnitX(), "x along-track"}, {Eigen::Vector3d::UnitY(), "y normal"},
+      {Eigen::Vector3d::UnitZ(), "z radial"}};
+  for (const auto& a : axes) {
+    const Vec2 d = cam.Dir(a.e) * 64.0f * u;
+    if (d.norm() < 8.0f * u) {
+      p.Add(draw::Disc{sat1_px, 4 * u, 2 * u, kAxis});  // pointing at the viewer
+      continue;
+    }
+    p.Arrow(sat1_px, d, 2.0f, kAxis);
+    const Vec2 at = sat1_px + d * 1.1f;
+    p.Label(at, a.label, 13, kMuted, d.x() > 8 * u ? Align::kStart : d.x() < -8 * u ? Align::kEnd : Align::kCenter,
+            d.y() < -8 * u ? Align::kEnd : d.y() > 8 * u ? Align::kStart : Align::kCenter);
+  }
+  p.Label({view.x + 12 * u, view.y + 10 * u},
+          view_.camera_3d ? "formation, 3-D view (grid in the x-y plane)"
+                          : "formation, Oxz plane (y normal, out of the page)",
+          13, kMuted);
   p.Label({view.x + view.w - 12 * u, view.y + 10 * u}, "← oncoming air", 13, kFlow.WithAlpha(1.0f), Align::kEnd);
 
   // both satellites: octagonal body and plate glyph at the actual attitude; the control vector
@@ -254,7 +313,7 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   const Vec2 at[2] = {sat1_px, rel_px(s.rel_O.head<3>())};
   const Color colors[2] = {kSat1, kSat2};
   for (size_t i = 0; i < 2; ++i) {
-    const std::vector<Vec2> plate = p.Plate(at[i], s.sat[i].n_O, plate_half);
+    const std::vector<Vec2> plate = p.Plate(at[i], s.sat[i].n_O, plate_half, cam);
     p.Add(draw::FanOf(plate, kPlate.WithAlpha(0.3f)));
     draw::Polyline outline{plate, 2.0f * u, kPlate};
     outline.closed = true;
@@ -265,14 +324,20 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   }
   if (s.k_mps2 > 0.0 && s.du_mps2.norm() > 1e-3 * s.k_mps2) {
     // f2 − f1 at satellite 2: 60 px for a force of k
-    const Vec2 d = OxzOf(s.du_mps2 / s.k_mps2) * 60.0f * u;
+    const Vec2 d = cam.Dir(s.du_mps2 / s.k_mps2) * 60.0f * u;
     p.Arrow(at[1], d, 2.5f, kText);
     p.Label(at[1] + d + Vec2(4 * u, 0), "f₂ − f₁", 12, kText, Align::kStart, Align::kCenter);
   }
 
   // legend of the paths
   float ly = view.y + view.h - 16 * u;
-  const float lx = view.x + view.w - 150 * u;
+  // right-aligned by the widest label, measured
+  const int legend_px = std::max(1, static_cast<int>(std::lround(12 * u)));
+  float widest = 0;
+  for (const char* label : {"travelled", "free motion, 1 orbit", "reference orbit", "planned"}) {
+    widest = std::max(widest, atlas_.Measure(draw::Font::kSans, legend_px, label).width);
+  }
+  const float lx = view.x + view.w - widest - 44 * u;
   auto legend = [&](const char* label, Color c, float on, float off, bool show) {
     if (!show) return;
     p.Line({{lx, ly}, {lx + 26 * u, ly}}, 2.0f, c, on, off);
@@ -293,6 +358,7 @@ void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {
   p.Label({box.x + 12 * u, box.y + 10 * u}, "attitude close-up (Oxz)", 13, kMuted);
   p.Label({box.x + box.w - 12 * u, box.y + 10 * u}, "← air", 13, kFlow.WithAlpha(1.0f), Align::kEnd);
   const Color colors[2] = {kSat1, kSat2};
+  const Camera oxz = Camera::Of({});
   const float plate_half = std::min(0.16f * box.w, 0.26f * box.h);
   for (size_t i = 0; i < 2; ++i) {
     const Vec2 c{box.x + box.w * (i == 0 ? 0.27f : 0.73f), box.y + 0.47f * box.h};
@@ -303,13 +369,13 @@ void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {
       p.Arrow(from, {-0.45f * plate_half, 0}, 1.5f, kFlow.WithAlpha(0.8f));
     }
     // commanded plate (dashed outline) and actual plate (filled), its normal
-    const std::vector<Vec2> cmd = p.Plate(c, sat.n_cmd_O, plate_half);
+    const std::vector<Vec2> cmd = p.Plate(c, sat.n_cmd_O, plate_half, oxz);
     draw::Polyline cmd_outline{cmd, 1.5f * u, kMuted};
     cmd_outline.closed = true;
     cmd_outline.dash_on_px = 6 * u;
     cmd_outline.dash_off_px = 4 * u;
     p.Add(std::move(cmd_outline));
-    const std::vector<Vec2> act = p.Plate(c, sat.n_O, plate_half);
+    const std::vector<Vec2> act = p.Plate(c, sat.n_O, plate_half, oxz);
     p.Add(draw::FanOf(act, kPlate.WithAlpha(0.35f)));
     draw::Polyline act_outline{act, 2.5f * u, kPlate};
     act_outline.closed = true;

@@ -12,6 +12,9 @@ namespace aeroform::dashboard {
 struct ViewOptions {
   int width_px = 1280;
   int height_px = 720;
+  bool camera_3d = false;           // false: the Oxz plane, x right and z up
+  double camera_azimuth_deg = 35.0;  // 3-D: turned about z from the +y side
+  double camera_elevation_deg = 25.0;
 };
 
 /// Where the parts of a frame go, in pixels (for tests and for the parts themselves).

@@ -132,5 +132,38 @@ TEST_F(DashboardTest, OptionalElementsAppearWhenTheSnapshotHasThem) {
   EXPECT_EQ(count(s, "demanded"), 1);  // the control plot shows a demand once there is one
 }
 
+TEST_F(DashboardTest, TheThreeDViewDrawsTheZoneAsASphereAndAllThreeAxes) {
+  ViewOptions v{1280, 720, true, 35.0, 25.0};
+  Dashboard d(v, atlas);
+  const Snapshot s = Synthetic(40.0, false);
+  d.Observe(s);
+  int meshes = 0, axis_labels = 0;
+  for (const draw::Item& item : d.Compose(s).items) {
+    if (const auto* m = std::get_if<draw::Mesh>(&item.shape)) {
+      ++meshes;
+      // the sphere's silhouette is the zone's ring: its radius in clip units × half the view width
+      const Eigen::Vector4f edge = m->view_projection * Eigen::Vector4f(40.0f * std::cos(0.3f), 0, 0, 1);
+      const Layout layout = LayoutOf(v);
+      EXPECT_NEAR(std::abs(edge.x()) * 0.5f * layout.formation.w,
+                  40.0 * std::cos(0.3) * d.FormationScale() * std::abs(std::cos(DegToRad(35.0))), 0.5);
+    }
+    if (const auto* t = std::get_if<draw::Text>(&item.shape)) {
+      axis_labels += t->utf8 == "x along-track" || t->utf8 == "y normal" || t->utf8 == "z radial";
+    }
+  }
+  EXPECT_EQ(meshes, 1);
+  EXPECT_EQ(axis_labels, 3);
+  // the Oxz preset shows y as a dot: two axis labels
+  Dashboard oxz({1280, 720}, atlas);
+  oxz.Observe(s);
+  int oxz_labels = 0;
+  for (const draw::Item& item : oxz.Compose(s).items) {
+    if (const auto* t = std::get_if<draw::Text>(&item.shape)) {
+      oxz_labels += t->utf8 == "x along-track" || t->utf8 == "y normal" || t->utf8 == "z radial";
+    }
+  }
+  EXPECT_EQ(oxz_labels, 2);
+}
+
 }  // namespace
 }  // namespace aeroform::dashboard
