@@ -93,6 +93,10 @@ StepRecord Step(const Model& model, State& state) {
   state.u = rec.u;
   state.u_cmd = rec.u_cmd;
   state.u_dem = rec.u_dem;
+  // the control is held over the step: its square integrates exactly
+  double u2 = 0.0;
+  for (int i = 0; i < 3; ++i) u2 += std::isnan(rec.u(i)) ? 0.0 : rec.u(i) * rec.u(i);
+  state.control_effort_s += u2 * model.step_s;
   rec.status = finite ? StepStatus::kOk : StepStatus::kNonFinite;
   return rec;
 }
@@ -122,6 +126,7 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
   snap.u_cmd = state.u_cmd;
   snap.u_dem = state.u_dem;
   snap.k_mps2 = model.sat[0].k_mps2;
+  snap.control_effort_s = state.control_effort_s;
   snap.duration_s = model.TimeOf(model.n_ticks);
   snap.period_s = model.orbit.period_s;
   snap.zone = ZoneOf(model, snap.rel_O);

@@ -34,6 +34,7 @@ struct State {
   Eigen::Vector3d u = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   Eigen::Vector3d u_cmd = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   Eigen::Vector3d u_dem = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  double control_effort_s = 0.0;  // ∫|u|² dt so far (u in the model's units; the thesis' −Q)
 };
 
 /// The forbidden zone at one instant (models.md §4.1): distance in the Oxz plane against R.
@@ -98,6 +99,7 @@ struct Snapshot {
   Eigen::Vector3d du_mps2 = Eigen::Vector3d::Zero();
   Eigen::Vector3d u, u_cmd, u_dem;    // control of the last step, model units (NaN: none)
   double k_mps2 = 0.0;                // ρV²S/m of satellite 1: the scale of the plate forces
+  double control_effort_s = 0.0;      // ∫|u|² dt so far
   double duration_s = 0.0;            // of the whole run
   double period_s = 0.0;              // T_orb
   ZoneStatus zone;

@@ -48,6 +48,7 @@ std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo&
   results["final_relative_hcw_constants_m"] = Array(HcwConstantsFromState(rel, m.orbit.omega_rad_s));
   results["min_distance_m"] = info.min_distance_m;
   results["min_distance_time_s"] = info.min_distance_time_s;
+  results["control_effort_s"] = run.final_state.control_effort_s;
   j["results"] = results;
 
   const double total_s = info.wall_s > 0 ? info.wall_s : info.simulation_s;

@@ -196,6 +196,9 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
                                         FormatTomlString(s.atmosphere.model) +
                                         " needs the perturbed model");
   }
+  if (s.view.plots.empty() || s.view.plots.size() > 4) {
+    check.Error("view.plots", "give 1 to 4 plots, got " + std::to_string(s.view.plots.size()));
+  }
   if (s.view.msaa_samples != 0 && s.view.msaa_samples != 4) {
     check.Error("view.msaa_samples", "must be 0 or 4, got " + std::to_string(s.view.msaa_samples));
   }

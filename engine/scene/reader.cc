@@ -197,6 +197,26 @@ class Reader {
     out = v;
   }
 
+  // A list of strings, each one of meta's choices.
+  void Read(const toml::node& n, const std::string& path, const FieldMeta& meta,
+            std::vector<std::string>& out) {
+    const auto* a = n.as_array();
+    if (a == nullptr) {
+      Error(n, path, "expected an array of strings, got " + TypeName(n));
+      return;
+    }
+    std::vector<std::string> values;
+    bool ok = true;
+    for (size_t i = 0; i < a->size(); ++i) {
+      std::string v;
+      const size_t before = ctx_.diagnostics.size();
+      Read((*a)[i], path + "[" + std::to_string(i) + "]", meta, v);
+      ok = ok && ctx_.diagnostics.size() == before;
+      values.push_back(v);
+    }
+    if (ok) out = std::move(values);
+  }
+
   // A fixed-length array of numbers; elements are checked against meta's range.
   template <size_t N>
   bool ReadArray(const toml::node& n, const std::string& path, const FieldMeta& meta,
@@ -301,12 +321,14 @@ bool ApplyOverride(toml::table& root, const std::string& text, Context& ctx) {
   return true;
 }
 
-// Fills what depends on other keys: the altitude yields to a directly given radius or speed.
+// Fills what depends on other keys: the altitude yields to a directly given radius or speed, and
+// the plot strip defaults to what suits the controller.
 void Resolve(SceneSpec& spec, const std::map<std::string, SourcePos>& sources) {
   PhysicsSpec& p = spec.physics;
   if ((p.orbit_radius_km || p.flow_speed_mps) && !sources.count("physics.altitude_km")) {
     p.altitude_km.reset();
   }
+  if (!sources.count("view.plots")) spec.view.plots = {"control", "angles", "distance"};
 }
 
 }  // namespace

@@ -35,6 +35,7 @@ inline constexpr std::string_view kPhysicsModels[] = {"linear"};
 inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
 inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted"};
 inline constexpr std::string_view kCameras[] = {"oxz", "3d"};
+inline constexpr std::string_view kPlots[] = {"control", "angles", "phi", "distance"};
 inline constexpr std::string_view kDensityModels[] = {"constant", "exponential", "gost2004"};
 
 /// Keys of which a scene may give at most one; an override of one replaces the others.
@@ -292,6 +293,7 @@ struct ViewSpec {
   std::string camera = "oxz";
   double camera_azimuth_deg = 35.0;
   double camera_elevation_deg = 25.0;
+  std::vector<std::string> plots = {"control", "angles", "distance"};  // per controller when not given
   bool antialias = true;
   int64_t msaa_samples = 0;
   int64_t png_compression_level = 1;
@@ -307,6 +309,9 @@ struct ViewSpec {
              .max = 360});
     v.Field("camera_elevation_deg", camera_elevation_deg,
             {.unit = "deg", .doc = "3d: camera above the x-y plane", .min = -89, .max = 89});
+    v.Field("plots", plots,
+            {.doc = "plot strip, left to right, 1 to 4 of the valid names (default: the controller's)",
+             .choices = kPlots});
     v.Field("antialias", antialias,
             {.doc = "smooth edges: analytic coverage for lines, discs, text and polygon edges"});
     v.Field("msaa_samples", msaa_samples,

@@ -43,6 +43,36 @@ std::vector<double> NiceTicks(double lo, double hi, int max_ticks) {
   return ticks;
 }
 
+std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> ContourSegments(const Contour& c, double level) {
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> out;
+  const size_t nx = c.xs.size(), ny = c.ys.size();
+  if (nx < 2 || ny < 2 || c.values.size() != nx * ny) return out;
+  const auto v = [&](size_t i, size_t j) { return c.values[j * nx + i]; };
+  for (size_t j = 0; j + 1 < ny; ++j) {
+    for (size_t i = 0; i + 1 < nx; ++i) {
+      // corners counter-clockwise from (i, j); crossings on the edges between them
+      const Eigen::Vector2d p[4] = {{c.xs[i], c.ys[j]}, {c.xs[i + 1], c.ys[j]}, {c.xs[i + 1], c.ys[j + 1]},
+                                    {c.xs[i], c.ys[j + 1]}};
+      const double f[4] = {v(i, j) - level, v(i + 1, j) - level, v(i + 1, j + 1) - level, v(i, j + 1) - level};
+      std::vector<Eigen::Vector2d> cross;
+      for (int e = 0; e < 4; ++e) {
+        const int k = (e + 1) % 4;
+        if ((f[e] < 0) != (f[k] < 0)) cross.push_back(p[e] + (p[k] - p[e]) * (f[e] / (f[e] - f[k])));
+      }
+      if (cross.size() == 2) {
+        out.emplace_back(cross[0], cross[1]);
+      } else if (cross.size() == 4) {
+        // a saddle: pair the crossings by the cell centre's side
+        const double centre = 0.25 * (f[0] + f[1] + f[2] + f[3]);
+        const bool joined = (centre < 0) == (f[0] < 0);
+        out.emplace_back(cross[0], cross[joined ? 3 : 1]);
+        out.emplace_back(cross[2], cross[joined ? 1 : 3]);
+      }
+    }
+  }
+  return out;
+}
+
 draw::Rect PlotArea(const Chart& c) {
   const float f = c.font_px;
   const float left = 4.6f * f, bottom = 2.9f * f, top = 1.9f * f, right = 0.8f * f;
@@ -127,6 +157,13 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
     }
     flush();
   }
+  for (const Contour& k : c.contours) {
+    for (const double level : k.levels) {
+      for (const auto& [a, b] : ContourSegments(k, level)) {
+        list.items.push_back({plot, draw::Polyline{{{X(a.x()), Y(a.y())}, {X(b.x()), Y(b.y())}}, k.width_px, k.color}});
+      }
+    }
+  }
   for (const Marker& m : c.markers) {
     list.items.push_back({plot, draw::Disc{{X(m.at.x()), Y(m.at.y())}, m.radius_px, 0.0f, m.color}});
   }
@@ -135,15 +172,28 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
     list.items.push_back({plot, draw::Polyline{{{x, plot.y}, {x, plot.y + plot.h}}, 1.5f, kText.WithAlpha(0.6f)}});
   }
 
-  // legend, right-aligned on the title row
-  float lx = c.area.x + c.area.w - 0.6f * f;
+  // legend: right-aligned on the title row, or inside the plot's top right when the title leaves
+  // no room for it
+  const int size = static_cast<int>(std::lround(f));
+  float legend_w = 0;
+  for (const Series& sr : c.series) {
+    if (!sr.label.empty()) legend_w += atlas.Measure(draw::Font::kSans, size, sr.label).width + 2.8f * f;
+  }
+  const float title_w = atlas.Measure(draw::Font::kSansBold, size, c.title).width;
+  const bool on_title_row = title_w + legend_w + 2.0f * f <= c.area.w;
+  float lx = on_title_row ? c.area.x + c.area.w - 0.6f * f : plot.x + plot.w - 0.4f * f;
+  const float ly = on_title_row ? c.area.y + 0.45f * f : plot.y + 0.35f * f;
+  if (!on_title_row && legend_w > 0) {
+    list.items.push_back({plot, draw::RectOf({lx - legend_w - 0.2f * f, ly - 0.2f * f, legend_w + 0.4f * f, 1.5f * f},
+                                             kPanel.WithAlpha(0.88f))});
+  }
   for (auto it = c.series.rbegin(); it != c.series.rend(); ++it) {
     if (it->label.empty()) continue;
-    const float w = atlas.Measure(draw::Font::kSans, static_cast<int>(std::lround(f)), it->label).width;
-    list.items.push_back({full, draw::Text{{lx, c.area.y + 0.45f * f}, it->label, f, kMuted, draw::Font::kSans,
-                                           draw::Align::kEnd, draw::Align::kStart}});
+    const float w = atlas.Measure(draw::Font::kSans, size, it->label).width;
+    list.items.push_back({full, draw::Text{{lx, ly}, it->label, f, kMuted, draw::Font::kSans, draw::Align::kEnd,
+                                           draw::Align::kStart}});
     lx -= w + 0.4f * f;
-    draw::Polyline swatch{{{lx - 1.6f * f, c.area.y + 1.05f * f}, {lx, c.area.y + 1.05f * f}}, 2.0f, it->color};
+    draw::Polyline swatch{{{lx - 1.6f * f, ly + 0.6f * f}, {lx, ly + 0.6f * f}}, 2.0f, it->color};
     swatch.dash_on_px = it->dash_on_px;
     swatch.dash_off_px = it->dash_off_px;
     list.items.push_back({full, swatch});

@@ -33,6 +33,18 @@ struct Marker {
   float radius_px = 3.5f;
 };
 
+/// Contour lines of a function sampled on a grid (row-major: values[j·xs.size() + i] at xs[i], ys[j]).
+struct Contour {
+  std::vector<double> xs, ys;
+  std::vector<double> values;
+  std::vector<double> levels;
+  draw::Color color;
+  float width_px = 1.2f;
+};
+
+/// The segments of the level-`level` line of `c` (marching squares, linear interpolation).
+std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> ContourSegments(const Contour& c, double level);
+
 /// One chart in a rectangle of the frame.
 struct Chart {
   draw::Rect area;              // everything, labels included
@@ -43,6 +55,7 @@ struct Chart {
   std::vector<Series> series;
   std::vector<Band> bands;
   std::vector<Marker> markers;
+  std::vector<Contour> contours;
   std::optional<double> cursor_x;  // a vertical line, e.g. "now"
   float font_px = 12.0f;
 };

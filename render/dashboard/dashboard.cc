@@ -148,6 +148,8 @@ void Dashboard::Observe(const Snapshot& s) {
   k.theta2_deg = RadToDeg(s.sat[1].angles.theta_rad);
   k.theta1_cmd_deg = RadToDeg(s.sat[0].angles_cmd.theta_rad);
   k.theta2_cmd_deg = RadToDeg(s.sat[1].angles_cmd.theta_rad);
+  k.phi1_deg = RadToDeg(s.sat[0].angles.phi_rad);
+  k.phi2_deg = RadToDeg(s.sat[1].angles.phi_rad);
   k.distance_m = s.zone.distance_m;
   k.zone_radius_m = s.zone.radius_m;
   history_.push_back(k);
@@ -427,16 +429,18 @@ void Dashboard::Numbers(const Snapshot& s, draw::DrawList& list) {
   line("r (x, z)", Format("%.1f, ", s.rel_O.x()) + Format("%.1f m", s.rel_O.z()), kText);
   line("|f2 − f1|", Format("%.3g m/s²", s.du_mps2.norm()), kText);
   if (std::isfinite(s.u.x())) line("u realised", Format("%+.3f", s.u.x()), kText);
+  line("J = ∫|u|² dt", Format("%.1f s", s.control_effort_s), kText);
 }
 
 void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
   const float u = static_cast<float>(view_.height_px) / 720.0f;
   const draw::Rect& box = layout_.plots;
-  const float gap = 10 * u, w = (box.w - 2 * gap) / 3.0f;
+  const int count = std::max<int>(1, static_cast<int>(view_.plots.size()));
+  const float gap = 10 * u, w = (box.w - static_cast<float>(count - 1) * gap) / static_cast<float>(count);
   const double t_end = std::max(s.duration_s, 1.0);
-  auto make = [&](int k, std::string title) {
+  auto make = [&](int slot, std::string title) {
     chart::Chart c;
-    c.area = {box.x + static_cast<float>(k) * (w + gap), box.y, w, box.h};
+    c.area = {box.x + static_cast<float>(slot) * (w + gap), box.y, w, box.h};
     c.title = std::move(title);
     c.x_label = "t [s]";
     c.x_min = 0.0;
@@ -445,7 +449,8 @@ void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
     c.font_px = 12.0f * u;
     return c;
   };
-  auto series = [&](const char* label, Color col, auto value, float on = 0, float off = 0) {
+  // one series of the history up to now
+  auto series = [&](const char* label, Color col, double (*value)(const Sample&), float on = 0, float off = 0) {
     chart::Series ser{label, col, {}, 1.8f * u, on * u, off * u};
     for (const Sample& k : history_) {
       if (k.t_s > s.t_s) break;
@@ -453,25 +458,41 @@ void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
     }
     return ser;
   };
-  chart::Chart control = make(0, "control u1 (along-track)");
-  control.series.push_back(series("commanded", kMuted, [](const Sample& k) { return k.u_cmd.x(); }, 5, 3));
-  control.series.push_back(series("realised", kSat2, [](const Sample& k) { return k.u.x(); }));
-  bool has_demand = false;
-  for (const Sample& k : history_) has_demand = has_demand || std::isfinite(k.u_dem.x());
-  if (has_demand) control.series.push_back(series("demanded", kText, [](const Sample& k) { return k.u_dem.x(); }, 2, 3));
-  chart::Chart angles = make(1, "plate angle θ [deg]");
-  angles.y_min = 0.0;
-  angles.y_max = 90.0;
-  angles.series.push_back(series("θ1 cmd", kSat1.WithAlpha(0.6f), [](const Sample& k) { return k.theta1_cmd_deg; }, 5, 3));
-  angles.series.push_back(series("θ1", kSat1, [](const Sample& k) { return k.theta1_deg; }));
-  angles.series.push_back(series("θ2", kSat2, [](const Sample& k) { return k.theta2_deg; }));
-  chart::Chart distance = make(2, s.zone.radius_m > 0.0 ? "distance in Oxz and zone [m]" : "distance |r| [m]");
-  distance.y_min = 0.0;
-  distance.series.push_back(series("distance", kText, [](const Sample& k) { return k.distance_m; }));
-  if (s.zone.radius_m > 0.0) {
-    distance.series.push_back(series("zone R", kZone, [](const Sample& k) { return k.zone_radius_m; }, 6, 4));
+  for (int slot = 0; slot < static_cast<int>(view_.plots.size()); ++slot) {
+    const std::string& name = view_.plots[static_cast<size_t>(slot)];
+    chart::Chart c;
+    if (name == "control") {
+      c = make(slot, "control u1 (along-track)");
+      c.series.push_back(series("commanded", kMuted, [](const Sample& k) { return k.u_cmd.x(); }, 5, 3));
+      c.series.push_back(series("realised", kSat2, [](const Sample& k) { return k.u.x(); }));
+      bool has_demand = false;
+      for (const Sample& k : history_) has_demand = has_demand || std::isfinite(k.u_dem.x());
+      if (has_demand) {
+        c.series.push_back(series("demanded", kText, [](const Sample& k) { return k.u_dem.x(); }, 2, 3));
+      }
+    } else if (name == "angles") {
+      c = make(slot, "plate angle θ [deg]");
+      c.y_min = 0.0;
+      c.y_max = 90.0;
+      c.series.push_back(series("θ1 cmd", kSat1.WithAlpha(0.6f), [](const Sample& k) { return k.theta1_cmd_deg; }, 5, 3));
+      c.series.push_back(series("θ1", kSat1, [](const Sample& k) { return k.theta1_deg; }));
+      c.series.push_back(series("θ2", kSat2, [](const Sample& k) { return k.theta2_deg; }));
+    } else if (name == "phi") {
+      c = make(slot, "plate angle φ [deg]");
+      c.y_min = 0.0;
+      c.y_max = 360.0;
+      c.series.push_back(series("φ1", kSat1, [](const Sample& k) { return k.phi1_deg; }));
+      c.series.push_back(series("φ2", kSat2, [](const Sample& k) { return k.phi2_deg; }));
+    } else {  // distance
+      c = make(slot, s.zone.radius_m > 0.0 ? "distance in Oxz and zone [m]" : "distance |r| [m]");
+      c.y_min = 0.0;
+      c.series.push_back(series("distance", kText, [](const Sample& k) { return k.distance_m; }));
+      if (s.zone.radius_m > 0.0) {
+        c.series.push_back(series("zone R", kZone, [](const Sample& k) { return k.zone_radius_m; }, 6, 4));
+      }
+    }
+    chart::Draw(c, atlas_, list);
   }
-  for (const chart::Chart* c : {&control, &angles, &distance}) chart::Draw(*c, atlas_, list);
 }
 
 }  // namespace aeroform::dashboard

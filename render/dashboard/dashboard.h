@@ -1,5 +1,6 @@
 #pragma once
 // Snapshots → a draw list: the frame a user sees. Draws from snapshots only, plus its own history.
+#include <string>
 #include <vector>
 
 #include "engine/core/sim.h"
@@ -15,6 +16,7 @@ struct ViewOptions {
   bool camera_3d = false;           // false: the Oxz plane, x right and z up
   double camera_azimuth_deg = 35.0;  // 3-D: turned about z from the +y side
   double camera_elevation_deg = 25.0;
+  std::vector<std::string> plots = {"control", "angles", "distance"};  // the strip, left to right
 };
 
 /// Where the parts of a frame go, in pixels (for tests and for the parts themselves).
@@ -42,7 +44,7 @@ class Dashboard {
     double t_s;
     Eigen::Vector3d rel_O_m;
     Eigen::Vector3d u, u_cmd, u_dem;
-    double theta1_deg, theta2_deg, theta1_cmd_deg, theta2_cmd_deg;
+    double theta1_deg, theta2_deg, theta1_cmd_deg, theta2_cmd_deg, phi1_deg, phi2_deg;
     double distance_m, zone_radius_m;
   };
   void FormationView(const Snapshot& s, draw::DrawList& list);

@@ -6,3 +6,4 @@ aeroform_test(render_frames_test LABEL unit SOURCES frames/frame_sink_test.cc LI
 aeroform_test(render_golden_test LABEL golden SOURCES golden/golden_test.cc LIBS)
 add_dependencies(render_golden_test aeroform)
 aeroform_test(render_dashboard_test LABEL unit SOURCES dashboard/dashboard_test.cc LIBS aeroform_dashboard)
+aeroform_test(render_chart_test LABEL unit SOURCES chart/chart_test.cc LIBS aeroform_chart)

@@ -61,6 +61,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"density model for the linear model", "[atmosphere]\nmodel = \"gost2004\"\n", {},
                  "s.toml:2:9: atmosphere.model: the linear model flies in the constant "
                  "aero.density_kg_m3; \"gost2004\" needs the perturbed model\n"},
+        BadInput{"unknown plot", "[view]\nplots = [\"control\", \"wind\"]\n", {},
+                 "s.toml:2:21: view.plots[1]: must be one of \"control\", \"angles\", \"phi\", "
+                 "\"distance\"; got \"wind\"\n"},
+        BadInput{"no plots", "[view]\nplots = []\n", {},
+                 "s.toml:2:9: view.plots: give 1 to 4 plots, got 0\n"},
         BadInput{"msaa samples", "[view]\nmsaa_samples = 2\n", {},
                  "s.toml:2:16: view.msaa_samples: must be 0 or 4, got 2\n"},
         BadInput{"boolean expected", "[view]\nantialias = 1\n", {},
