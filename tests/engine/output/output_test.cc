@@ -21,6 +21,18 @@ fs::path TempDir(const std::string& name) {
   return dir;
 }
 
+// The telemetry.csv text of a scene run.
+std::string TelemetryOf(const std::string& scene_text) {
+  const auto parsed = ParseScene(scene_text, "t.toml");
+  EXPECT_TRUE(parsed.ok()) << FormatAll(parsed.diagnostics);
+  const auto model = CompileScene(*parsed.value);
+  EXPECT_TRUE(model.ok()) << FormatAll(model.diagnostics);
+  std::ostringstream out;
+  TelemetryRecorder recorder(**model.value, &out);
+  aeroform::Run(**model.value, recorder, false);
+  return out.str();
+}
+
 TEST(Files, UncommittedFileLeavesNothing) {
   const fs::path dir = TempDir("atomic");
   {
@@ -59,15 +71,7 @@ TEST(Telemetry, CoreColumnsArePresentAndRowsMatchTheHeader) {
         "saturated", "unrealisable", "zone_violated"}) {
     EXPECT_NE(std::find(cols.begin(), cols.end(), name), cols.end()) << name;
   }
-  const auto parsed = ParseScene("[aero]\nforce_model = \"drag_only\"\n[time]\nduration_s = 3\n",
-                                 "t.toml");
-  ASSERT_TRUE(parsed.ok());
-  const auto model = CompileScene(*parsed.value);
-  ASSERT_TRUE(model.ok());
-  std::ostringstream out;
-  TelemetryRecorder recorder(**model.value, &out);
-  aeroform::Run(**model.value, recorder, false);
-  std::istringstream lines(out.str());
+  std::istringstream lines(TelemetryOf("[aero]\nforce_model = \"drag_only\"\n[time]\nduration_s = 3\n"));
   std::string line;
   int count = 0;
   while (std::getline(lines, line)) {
@@ -83,15 +87,8 @@ TEST(Telemetry, CoreColumnsArePresentAndRowsMatchTheHeader) {
 
 TEST(Telemetry, ZoneColumnsMeasureTheOxzDistanceAgainstTheRadius) {
   // satellite 2 at 100 m radial, 30 m out of plane: 100 m in Oxz; a 150 m zone is violated
-  const auto parsed = ParseScene("[initial]\nrelative_state = [0, 30, 100, 0, 0, 0]\n[zone]\nradius_m = 150\n"
-                                 "[time]\nduration_s = 2\n", "z.toml");
-  ASSERT_TRUE(parsed.ok());
-  const auto model = CompileScene(*parsed.value);
-  ASSERT_TRUE(model.ok());
-  std::ostringstream out;
-  TelemetryRecorder recorder(**model.value, &out);
-  aeroform::Run(**model.value, recorder, false);
-  std::istringstream lines(out.str());
+  std::istringstream lines(TelemetryOf(
+      "[initial]\nrelative_state = [0, 30, 100, 0, 0, 0]\n[zone]\nradius_m = 150\n[time]\nduration_s = 2\n"));
   std::string header, row;
   std::getline(lines, header);
   std::getline(lines, row);
