@@ -1,5 +1,6 @@
 # engine/: the simulation; never includes render/
 add_subdirectory(core)
 add_subdirectory(atmosphere)
+add_subdirectory(avoidance)
 add_subdirectory(scene)
 add_subdirectory(output)

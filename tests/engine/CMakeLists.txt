@@ -10,3 +10,6 @@ aeroform_test(engine_output_test LABEL unit
 aeroform_test(engine_atmosphere_test LABEL unit
   SOURCES atmosphere/gost2004_test.cc
   LIBS aeroform_atmosphere)
+aeroform_test(engine_avoidance_test LABEL unit
+  SOURCES avoidance/zone_test.cc
+  LIBS aeroform_avoidance)
