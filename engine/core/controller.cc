@@ -23,34 +23,37 @@ ScriptedController::ScriptedController(const std::array<std::vector<Keyframe>, 2
   }
 }
 
+ScriptedController::Bracket ScriptedController::Locate(int index, double t_s) const {
+  const std::vector<Keyframe>& k = keyframes_[static_cast<size_t>(index)];
+  if (t_s <= k.front().t_s) return {0, 0, 0.0};
+  if (t_s >= k.back().t_s) return {k.size() - 1, k.size() - 1, 0.0};
+  // first keyframe later than t_s; times are strictly increasing (checked by the compiler)
+  const size_t hi = static_cast<size_t>(
+      std::upper_bound(k.begin(), k.end(), t_s, [](double t, const Keyframe& f) { return t < f.t_s; }) -
+      k.begin());
+  return {hi - 1, hi, (t_s - k[hi - 1].t_s) / (k[hi].t_s - k[hi - 1].t_s)};
+}
+
 Eigen::Vector3d ScriptedController::NormalAt(int index, double t_s,
                                              const PlateAngles& initial) const {
   const std::vector<Keyframe>& k = keyframes_[static_cast<size_t>(index)];
-  const std::vector<Eigen::Vector3d>& n = normals_[static_cast<size_t>(index)];
   if (k.empty()) return PlateNormal(initial);
-  if (t_s <= k.front().t_s) return n.front();
-  if (t_s >= k.back().t_s) return n.back();
-  const size_t hi = static_cast<size_t>(
-      std::upper_bound(k.begin(), k.end(), t_s,
-                       [](double t, const Keyframe& f) { return t < f.t_s; }) - k.begin());
-  const PlateAngles& a = k[hi - 1].angles;
-  const PlateAngles& b = k[hi].angles;
-  if (a.theta_rad == b.theta_rad && a.phi_rad == b.phi_rad) return n[hi];  // a held segment
+  const Bracket b = Locate(index, t_s);
+  const PlateAngles& lo = k[b.lo].angles;
+  const PlateAngles& hi = k[b.hi].angles;
+  if (lo.theta_rad == hi.theta_rad && lo.phi_rad == hi.phi_rad) {
+    return normals_[static_cast<size_t>(index)][b.hi];  // on a keyframe or a held segment
+  }
   return PlateNormal(AnglesAt(index, t_s, initial));
 }
 
 PlateAngles ScriptedController::AnglesAt(int index, double t_s, const PlateAngles& initial) const {
   const std::vector<Keyframe>& k = keyframes_[static_cast<size_t>(index)];
   if (k.empty()) return initial;
-  if (t_s <= k.front().t_s) return k.front().angles;
-  if (t_s >= k.back().t_s) return k.back().angles;
-  // first keyframe later than t_s; times are strictly increasing (checked by the compiler)
-  const auto hi = std::upper_bound(k.begin(), k.end(), t_s,
-                                   [](double t, const Keyframe& f) { return t < f.t_s; });
-  const auto lo = hi - 1;
-  const double s = (t_s - lo->t_s) / (hi->t_s - lo->t_s);
-  return {lo->angles.theta_rad + s * (hi->angles.theta_rad - lo->angles.theta_rad),
-          lo->angles.phi_rad + s * (hi->angles.phi_rad - lo->angles.phi_rad)};
+  const Bracket b = Locate(index, t_s);
+  const PlateAngles& lo = k[b.lo].angles;
+  const PlateAngles& hi = k[b.hi].angles;
+  return {lo.theta_rad + b.s * (hi.theta_rad - lo.theta_rad), lo.phi_rad + b.s * (hi.phi_rad - lo.phi_rad)};
 }
 
 ControlCommand ScriptedController::Command(const Model& model, const State& state) const {

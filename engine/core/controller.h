@@ -65,8 +65,15 @@ class ScriptedController final : public Controller {
   PlateAngles AnglesAt(int index, double t_s, const PlateAngles& initial) const;
 
  private:
-  // The commanded normal at t_s, or nothing before keyframes exist; held segments reuse the
-  // keyframe's normal instead of recomputing it.
+  // Where t_s falls among satellite `index`'s (non-empty) keyframes: between lo and hi at
+  // fraction s, or on one keyframe (lo == hi) before the first and after the last.
+  struct Bracket {
+    size_t lo, hi;
+    double s;
+  };
+  Bracket Locate(int index, double t_s) const;
+  // The commanded normal at t_s; held segments reuse the keyframe's normal instead of
+  // recomputing it.
   Eigen::Vector3d NormalAt(int index, double t_s, const PlateAngles& initial) const;
 
   std::array<std::vector<Keyframe>, 2> keyframes_;
