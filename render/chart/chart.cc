@@ -27,18 +27,18 @@ std::string TickText(double v, double step) {
 
 }  // namespace
 
+double NiceStep(double x) {
+  const double p = std::pow(10.0, std::floor(std::log10(x)));
+  for (double m : {1.0, 2.0, 5.0}) {
+    if (m * p >= x) return m * p;
+  }
+  return 10.0 * p;
+}
+
 std::vector<double> NiceTicks(double lo, double hi, int max_ticks) {
   std::vector<double> ticks;
   if (!(hi > lo) || max_ticks < 1) return ticks;
-  const double raw = (hi - lo) / max_ticks;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = 10.0 * p;
-  for (double m : {1.0, 2.0, 5.0}) {
-    if (m * p >= raw) {
-      step = m * p;
-      break;
-    }
-  }
+  const double step = NiceStep((hi - lo) / max_ticks);
   for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step) ticks.push_back(t);
   return ticks;
 }

@@ -60,6 +60,9 @@ struct Chart {
   float font_px = 12.0f;
 };
 
+/// The smallest 1, 2 or 5 × 10^k that is at least x (> 0).
+double NiceStep(double x);
+
 /// 1-2-5 ticks covering [lo, hi], at most about `max_ticks`.
 std::vector<double> NiceTicks(double lo, double hi, int max_ticks);
 

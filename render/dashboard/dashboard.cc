@@ -33,15 +33,6 @@ const Color kPlanned = Hex(0xce93d8);
 const Color kDrag = Hex(0xff8a65);
 const Color kLift = Hex(0x81d4fa);
 
-// 1, 2, 5 × 10^k not below x
-double NiceStep(double x) {
-  const double p = std::pow(10.0, std::floor(std::log10(x)));
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (m * p >= x) return m * p;
-  }
-  return 10.0 * p;
-}
-
 std::string Format(const char* fmt, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, fmt, v);
@@ -204,7 +195,7 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   };
 
   // metric grid through satellite 1 (the Oxz plane, or the x-y plane in 3-D), and a scale bar
-  const double step_m = NiceStep(55.0 * u / px_per_m);
+  const double step_m = chart::NiceStep(55.0 * u / px_per_m);
   const float step_px = static_cast<float>(step_m * px_per_m);
   if (!view_.camera_3d) {
     for (float x = sat1_px.x() - std::floor((sat1_px.x() - view.x) / step_px) * step_px; x <= view.x + view.w;
