@@ -44,6 +44,10 @@ void WriteFileAtomic(const std::filesystem::path& path, std::string_view content
   file.Commit();
 }
 
+void WriteFileAtomic(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
+  WriteFileAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
 void PrepareOutputDir(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

@@ -1,10 +1,12 @@
 #pragma once
 // Output files that are complete or absent: temp file in the same folder, then rename.
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace aeroform {
 
@@ -37,6 +39,8 @@ class AtomicFile {
 
 /// Writes `contents` to `path` atomically; throws IoError.
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view contents);
+/// The same for bytes (e.g. an encoded PNG).
+void WriteFileAtomic(const std::filesystem::path& path, const std::vector<uint8_t>& bytes);
 
 /// Creates `dir` (and parents) and checks a file can be created in it; throws IoError.
 void PrepareOutputDir(const std::filesystem::path& dir);

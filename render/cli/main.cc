@@ -259,9 +259,7 @@ int Compare(const std::string& a, const std::string& b, int tolerance, double ma
       if (!diff.empty() && d.same_size) {
         const fs::path out = dirs ? fs::path(diff) / ("diff_" + pa.filename().string()) : fs::path(diff);
         try {
-          const auto bytes = aeroform::image::EncodePng(d.diff);
-          aeroform::WriteFileAtomic(out, std::string_view(reinterpret_cast<const char*>(bytes.data()),
-                                                          bytes.size()));
+          aeroform::WriteFileAtomic(out, aeroform::image::EncodePng(d.diff));
         } catch (const std::exception& e) {
           std::cerr << "aeroform: " << e.what() << "\n";
           return kExitIo;

@@ -39,9 +39,8 @@ FramePipeline::FramePipeline(const ViewSpec& view, const std::filesystem::path& 
 
 void FramePipeline::WriteContactSheet(const std::filesystem::path& dir) {
   if (!sheet_) return;
-  const auto bytes = image::EncodePng(sheet_->Compose(*atlas_), image::PngOptions{6, true});
   WriteFileAtomic(dir / "contact_sheet.png",
-                  std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+                  image::EncodePng(sheet_->Compose(*atlas_), image::PngOptions{6, true}));
 }
 
 void FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {

@@ -103,9 +103,7 @@ void FrameSink::Work() {
     while (!failure_ && !encoded_.empty() && encoded_.begin()->first == next_to_write_) {
       auto node = encoded_.extract(encoded_.begin());
       try {
-        WriteFileAtomic(dir_ / FrameFileName(node.key()),
-                        std::string_view(reinterpret_cast<const char*>(node.mapped().data()),
-                                         node.mapped().size()));
+        WriteFileAtomic(dir_ / FrameFileName(node.key()), node.mapped());
         ++written_;
         ++next_to_write_;
       } catch (const IoError&) {
