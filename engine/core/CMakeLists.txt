@@ -6,7 +6,8 @@ add_library(aeroform_engine STATIC
   number_text.cc
   plate.cc
   sim.cc
-  slew.cc)
+  slew.cc
+  zone.cc)
 target_include_directories(aeroform_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aeroform_engine PUBLIC Eigen3::Eigen PRIVATE aeroform_flags)
 target_compile_definitions(aeroform_engine PRIVATE AEROFORM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

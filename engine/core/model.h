@@ -3,6 +3,8 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <vector>
 #include <string>
 
 #include "engine/core/hcw.h"
@@ -12,6 +14,15 @@
 namespace aeroform {
 
 class Controller;
+struct AvoidanceReport;
+
+/// What a controller planned, for drawing: paths relative to satellite 1 in frame O, in m.
+struct PlanOverlay {
+  std::vector<Eigen::Vector3d> planned_path_O;
+  std::optional<Eigen::Vector3d> entry_point_O;     // where the free motion enters the zone
+  std::optional<Eigen::Vector3d> start_point_O;     // where the manoeuvre starts
+  std::optional<Eigen::Vector3d> tangency_point_O;  // where the plan touches the zone
+};
 
 /// Which aerodynamic force acts on the plates (models.md §3).
 enum class ForceModel {
@@ -57,9 +68,15 @@ struct Model {
   double b_x_mps2 = 0.0;                 // B_x = −ρCV²S/m of §3.1 (satellite 1)
   double zone_radius_m = 0.0;            // forbidden zone in Oxz around satellite 1; 0: none
   double zone_tolerance_m = 1e-3;        // violated when the clearance < −tolerance
+  // a zone from the navigation covariance (§4.1): R(t) = χ·sqrt(λ_max(P_xz(t))); χ = 0: fixed R
+  double zone_chi = 0.0;
+  Matrix6d zone_p0 = Matrix6d::Zero();
   bool has_reference = false;            // a reference relative orbit to draw
   Vector6d reference_c_m = Vector6d::Zero();  // its HCW constants
   std::shared_ptr<const Controller> controller;
+  std::shared_ptr<const AvoidanceReport> avoidance;  // the avoidance plan (§4), when planned
+  PlanOverlay overlay;
+  bool require_no_zone_violation = false;  // run.require_no_zone_violation
 
   /// Time of tick `tick` in s.
   double TimeOf(int64_t tick) const { return static_cast<double>(tick) * step_s; }

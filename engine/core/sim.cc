@@ -1,5 +1,7 @@
 #include "engine/core/sim.h"
 
+#include "engine/core/zone.h"
+
 #include <cmath>
 #include <limits>
 
@@ -23,7 +25,8 @@ Eigen::Vector3d AeroForce(const Model& model, int index, const Eigen::Vector3d& 
 }
 
 Eigen::Vector3d ControlOfForceDifference(const Model& model, const Eigen::Vector3d& du) {
-  if (model.force_model == ForceModel::kDragOnly) return {du.x() / model.b_x_mps2, kNaN, kNaN};
+  // + 0.0: no force is u = 0, not −0 (B_x < 0)
+  if (model.force_model == ForceModel::kDragOnly) return {du.x() / model.b_x_mps2 + 0.0, kNaN, kNaN};
   return du / model.sat[0].k_mps2;
 }
 
@@ -40,9 +43,13 @@ State InitialState(const Model& model) {
   return state;
 }
 
-ZoneStatus ZoneOf(const Model& model, const Vector6d& rel) {
+ZoneStatus ZoneOf(const Model& model, const Vector6d& rel, double t_s) {
   ZoneStatus z;
   z.radius_m = model.zone_radius_m;
+  z.radius_t_m = model.zone_chi > 0.0
+                     ? ZoneRadius(PropagateCovariance(model.zone_p0, model.orbit.omega_rad_s, t_s),
+                                  model.zone_chi)
+                     : z.radius_m;
   z.distance_m = z.radius_m > 0.0 ? std::hypot(rel.x(), rel.z()) : rel.head<3>().norm();
   z.clearance_m = z.distance_m - z.radius_m;
   z.violated = z.radius_m > 0.0 && z.clearance_m < -model.zone_tolerance_m;
@@ -129,7 +136,11 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
   snap.control_effort_s = state.control_effort_s;
   snap.duration_s = model.TimeOf(model.n_ticks);
   snap.period_s = model.orbit.period_s;
-  snap.zone = ZoneOf(model, snap.rel_O);
+  snap.zone = ZoneOf(model, snap.rel_O, snap.t_s);
+  snap.planned_path = model.overlay.planned_path_O;
+  snap.entry_marker = model.overlay.entry_point_O;
+  snap.start_marker = model.overlay.start_point_O;
+  snap.tangency_marker = model.overlay.tangency_point_O;
   // one orbit of free motion from now, and the reference orbit, sampled for drawing
   constexpr int kSamples = 160;
   const double w = model.orbit.omega_rad_s;

@@ -39,14 +39,15 @@ struct State {
 
 /// The forbidden zone at one instant (models.md §4.1): distance in the Oxz plane against R.
 struct ZoneStatus {
-  double radius_m = 0.0;     // 0: no zone
+  double radius_m = 0.0;     // 0: no zone; the radius used for control and violation
+  double radius_t_m = 0.0;   // R(t) of a covariance zone (= radius_m for a fixed one)
   double distance_m = 0.0;   // |r| in Oxz when there is a zone, else |r|
   double clearance_m = 0.0;  // distance − radius
   bool violated = false;
 };
 
-/// The zone status of a relative position.
-ZoneStatus ZoneOf(const Model& model, const Vector6d& rel_O);
+/// The zone status of a relative position at t_s.
+ZoneStatus ZoneOf(const Model& model, const Vector6d& rel_O, double t_s);
 
 /// Whether a step left a usable state.
 enum class StepStatus { kOk, kNonFinite };
@@ -109,6 +110,7 @@ struct Snapshot {
   std::vector<Eigen::Vector3d> planned_path;         // a controller's plan (avoidance)
   std::optional<Eigen::Vector3d> reference_now;      // where the reference is now
   std::optional<Eigen::Vector3d> entry_marker;       // first entry into the zone (avoidance)
+  std::optional<Eigen::Vector3d> start_marker;       // where the manoeuvre starts (avoidance)
   std::optional<Eigen::Vector3d> tangency_marker;    // planned tangency point (avoidance)
 };
 

@@ -1,7 +1,12 @@
 #include "engine/output/summary.h"
 
 #include <Eigen/Core>
+#include <cmath>
+#include <optional>
 #include <nlohmann/json.hpp>
+
+#include "engine/avoidance/avoidance.h"
+#include "engine/core/units.h"
 
 namespace aeroform {
 namespace {
@@ -10,6 +15,61 @@ nlohmann::ordered_json Array(const Vector6d& v) {
   nlohmann::ordered_json a = nlohmann::ordered_json::array();
   for (int i = 0; i < 6; ++i) a.push_back(v(i));
   return a;
+}
+
+nlohmann::ordered_json OrNull(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json();
+}
+
+// The named results of collision avoidance (product.md), null where they do not apply.
+void AvoidanceResults(const Model& m, const SummaryInfo& info, nlohmann::ordered_json& out) {
+  const AvoidanceReport& a = *m.avoidance;
+  const double period = m.orbit.period_s;
+  const bool entered = a.prediction.entered;
+  const LinearLawPlan* lin = a.linear ? &*a.linear : nullptr;
+  const bool flies = a.flies();
+  auto when = [](bool ok, double v) { return ok ? std::optional<double>(v) : std::nullopt; };
+  out["zone_radius_m"] = a.zone_radius_m;
+  out["entered"] = entered;
+  out["entry_time_s"] = OrNull(when(entered, a.prediction.entry_time_s));
+  out["closest_approach_m"] = a.prediction.closest_approach_m;
+  out["closest_approach_time_s"] = a.prediction.closest_approach_time_s;
+  out["lead_orbits"] = a.lead_orbits;
+  out["start_time_s"] = OrNull(when(entered, a.start_time_s));
+  out["start_time_clamped_to_zero"] = a.lead_clamped;
+  out["realisable"] = lin ? nlohmann::ordered_json(lin->realisable) : nlohmann::ordered_json();
+  out["solver"] = lin ? nlohmann::ordered_json(lin->solver) : nlohmann::ordered_json();
+  out["u0"] = OrNull(when(flies, lin ? lin->u0 : 0.0));
+  out["required_abs_u0"] = OrNull(lin && !lin->realisable ? lin->required_abs_u0 : std::nullopt);
+  out["delta_alpha_deg"] = OrNull(when(flies, flies ? RadToDeg(std::asin(std::abs(lin->u0))) : 0.0));
+  out["turning_satellite"] =
+      flies ? nlohmann::ordered_json(lin->u0 < 0.0 ? 1 : 2) : nlohmann::ordered_json();
+  const double t_T = flies ? lin->tangency_time_s : 0.0;
+  for (const auto& [key, value] :
+       {std::pair{"tangency_time_s", t_T}, std::pair{"maneuver_duration_s", t_T - a.start_time_s},
+        std::pair{"tangency_after_entry_s", t_T - a.prediction.entry_time_s}}) {
+    out[key] = OrNull(when(flies, value));
+    const std::string k(key);
+    if (k != "tangency_time_s") out[k.substr(0, k.size() - 2) + "_orbits"] = OrNull(when(flies, value / period));
+  }
+  out["tangency_state"] = flies ? Array(a.tangency_state_O) : nlohmann::ordered_json();
+  const std::optional<double> q_lin = when(flies, flies ? lin->q : 0.0);
+  const std::optional<double> q_free = when(flies, flies ? -a.optimal_free_t->control.cost_s : 0.0);
+  const std::optional<double> q_fixed = when(flies, flies ? -a.optimal_fixed_t->cost_s : 0.0);
+  for (const auto& [key, q] : {std::pair{"Q_linear", q_lin}, std::pair{"Q_optimal_free_T", q_free},
+                               std::pair{"Q_optimal_fixed_T", q_fixed}}) {
+    out[key] = OrNull(q);
+    out[std::string(key) + "_orbits"] = OrNull(q ? std::optional<double>(*q / period) : std::nullopt);
+  }
+  out["optimal_T_s"] =
+      OrNull(when(flies, flies ? a.start_time_s + a.optimal_free_t->control.tau_s : 0.0));
+  out["optimal_T_constrained"] =
+      flies ? nlohmann::ordered_json(a.optimal_free_t->constrained) : nlohmann::ordered_json();
+  out["planned_min_distance_m"] = OrNull(when(flies, a.planned_min_distance_m));
+  out["planned_min_distance_time_s"] = OrNull(when(flies, a.planned_min_distance_time_s));
+  out["planned_reenters_zone"] = flies ? nlohmann::ordered_json(a.planned_reenters_zone) : nlohmann::ordered_json();
+  out["flown_law"] = flies ? (a.fly_optimal ? "optimal_free_T" : "linear") : "none";
+  out["zone_violated"] = info.zone_violated;
 }
 
 }  // namespace
@@ -49,6 +109,11 @@ std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo&
   results["min_distance_m"] = info.min_distance_m;
   results["min_distance_time_s"] = info.min_distance_time_s;
   results["control_effort_s"] = run.final_state.control_effort_s;
+  if (m.avoidance) {
+    AvoidanceResults(m, info, results);
+    // the realised control, slew-limited, beside the plan's Q
+    results["Q_simulated"] = 0.0 - run.final_state.control_effort_s;
+  }
   j["results"] = results;
 
   const double total_s = info.wall_s > 0 ? info.wall_s : info.simulation_s;

@@ -17,6 +17,7 @@ struct SummaryInfo {
   double valid_until_s = 0.0;
   double min_distance_m = 0.0;
   double min_distance_time_s = 0.0;
+  bool zone_violated = false;
   double simulation_s = 0.0;        // the loop with telemetry, rendering excluded
   double rendering_s = 0.0;
   double encoding_s = 0.0;        // CPU time of the encoder threads (beside the loop)

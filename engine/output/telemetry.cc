@@ -75,10 +75,10 @@ std::string TelemetryRow(const Model& model, const StepRecord& r) {
   Cells(row, r.du_cmd_mps2);
   Cells(row, r.du_dem_mps2);
   // without a zone only the distance exists (3-D); with one, the Oxz distance against it
-  const ZoneStatus z = ZoneOf(model, rel);
+  const ZoneStatus z = ZoneOf(model, rel, r.t_s);
   const bool zone = z.radius_m > 0.0;
   Cell(row, zone ? z.radius_m : kNaN);
-  Cell(row, zone ? z.radius_m : kNaN);  // R(t): a fixed zone does not change
+  Cell(row, zone ? z.radius_t_m : kNaN);
   Cell(row, z.distance_m);
   Cell(row, zone ? z.clearance_m : kNaN);
   row += r.saturated ? ",1" : ",0";
@@ -97,8 +97,10 @@ TelemetryRecorder::TelemetryRecorder(const Model& model, std::ostream* out)
 }
 
 bool TelemetryRecorder::OnStep(const StepRecord& record) {
-  const double d = (record.x_O[1] - record.x_O[0]).head<3>().norm();
-  if (d < min_distance_m_) min_distance_m_ = d, min_distance_time_s_ = record.t_s;
+  // the distance of the telemetry's distance_m column: in Oxz against a chapter-1 zone
+  const ZoneStatus z = ZoneOf(model_, record.x_O[1] - record.x_O[0], record.t_s);
+  if (z.distance_m < min_distance_m_) min_distance_m_ = z.distance_m, min_distance_time_s_ = record.t_s;
+  zone_violated_ = zone_violated_ || z.violated;
   ++rows_;
   if (out_ == nullptr) return true;
   *out_ << TelemetryRow(model_, record);

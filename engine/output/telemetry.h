@@ -32,6 +32,7 @@ class TelemetryRecorder final : public RunObserver {
   double min_distance_m() const { return min_distance_m_; }
   double min_distance_time_s() const { return min_distance_time_s_; }
   int64_t rows() const { return rows_; }
+  bool zone_violated() const { return zone_violated_; }
 
  private:
   const Model& model_;
@@ -39,6 +40,7 @@ class TelemetryRecorder final : public RunObserver {
   double min_distance_m_;
   double min_distance_time_s_ = 0.0;
   int64_t rows_ = 0;
+  bool zone_violated_ = false;
 };
 
 }  // namespace aeroform

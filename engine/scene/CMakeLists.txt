@@ -5,4 +5,4 @@ add_library(aeroform_scene STATIC
   format.cc
   reader.cc
   writer.cc)
-target_link_libraries(aeroform_scene PUBLIC aeroform_engine aeroform_atmosphere PRIVATE tomlplusplus::tomlplusplus aeroform_flags)
+target_link_libraries(aeroform_scene PUBLIC aeroform_engine aeroform_atmosphere aeroform_avoidance PRIVATE tomlplusplus::tomlplusplus aeroform_flags)

@@ -3,7 +3,9 @@
 #include <cstdio>
 
 #include "engine/atmosphere/sun.h"
+#include "engine/avoidance/avoidance.h"
 #include "engine/core/controller.h"
+#include "engine/core/zone.h"
 #include "engine/core/units.h"
 #include "engine/scene/format.h"
 #include "engine/scene/scene.h"
@@ -52,6 +54,7 @@ class Checker {
   }
 
   Diagnostics Take() { return std::move(diagnostics_); }
+  bool Empty() const { return diagnostics_.empty(); }
 
  private:
   const ParsedScene& scene_;
@@ -126,9 +129,21 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
   m.x0_O[0] = Eigen::Map<const Vector6d>(s.initial.sat1_state.data());
   m.x0_O[1] = m.x0_O[0] + rel;
 
-  // zone and reference orbit
-  m.zone_radius_m = s.zone.radius_m.value_or(0.0);
+  // zone (§4.1) and reference orbit
   m.zone_tolerance_m = s.zone.violation_tolerance_m;
+  if (s.zone.model == "covariance") {
+    if (s.zone.radius_m) {
+      check.Error("zone.radius_m", "a covariance zone computes its radius; give zone.radius_m only "
+                                   "with zone.model = \"fixed\"");
+    }
+    m.zone_chi = std::sqrt(ChiSquare6Quantile(s.zone.probability_epsilon));
+    m.zone_p0 = InitialErrorCovariance(s.zone.sigma_position_m, s.zone.sigma_velocity_mps);
+    m.zone_radius_m = ZoneRadiusProfile(m.zone_p0, o.omega_rad_s, m.zone_chi,
+                                        s.zone.horizon_orbits * o.period_s, 1.0)
+                          .max_radius_m;
+  } else {
+    m.zone_radius_m = s.zone.radius_m.value_or(0.0);
+  }
   if (s.reference.hcw_constants_m) {
     m.has_reference = true;
     m.reference_c_m = Eigen::Map<const Vector6d>(s.reference.hcw_constants_m->data());
@@ -185,7 +200,31 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
                                             AnglesDeg(f.theta2_deg, f.phi2_deg)});
   } else if (type == "scripted") {
     m.controller = std::make_shared<ScriptedController>(keyframes);
+  } else if (type == "avoid_linear" || type == "avoid_optimal") {
+    // the plan of §4, made once from the state known at t = 0
+    if (m.force_model != ForceModel::kDragOnly) {
+      check.Error("controller.type", FormatTomlString(type) + " plans with the drag-only model of "
+                                     "§3.1; set aero.force_model = \"drag_only\"");
+    }
+    if (m.zone_radius_m <= 0.0) {
+      check.Error("controller.type", FormatTomlString(type) + " needs a forbidden zone: zone.model = "
+                                     "\"covariance\", or \"fixed\" with zone.radius_m");
+    }
+    if (check.Empty()) {
+      const auto plan = std::make_shared<const AvoidanceReport>(PlanAvoidance(
+          o.omega_rad_s, o.period_s, m.b_x_mps2, m.zone_radius_m, m.x0_O[1] - m.x0_O[0],
+          {s.controller.avoid.lead_orbits, type == "avoid_optimal"}));
+      m.avoidance = plan;
+      m.overlay.planned_path_O = plan->flies() ? plan->planned_path_O : std::vector<Eigen::Vector3d>{};
+      m.overlay.entry_point_O = plan->entry_point_O;
+      if (plan->flies()) {
+        m.overlay.start_point_O = plan->start_point_O;
+        m.overlay.tangency_point_O = plan->tangency_point_O;
+      }
+      m.controller = std::make_shared<AvoidanceController>(plan);
+    }
   }
+  m.require_no_zone_violation = s.run.require_no_zone_violation;
 
   if (!ParseEpoch(s.atmosphere.epoch)) {
     check.Error("atmosphere.epoch", "expected an ISO 8601 UTC date, e.g. \"2012-01-01T00:00:00Z\" "

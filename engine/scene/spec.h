@@ -33,9 +33,11 @@ inline constexpr double kInf = std::numeric_limits<double>::infinity();
 inline constexpr std::string_view kKinds[] = {"run"};
 inline constexpr std::string_view kPhysicsModels[] = {"linear"};
 inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
-inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted"};
+inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted", "avoid_linear",
+                                                        "avoid_optimal"};
+inline constexpr std::string_view kZoneModels[] = {"fixed", "covariance"};
 inline constexpr std::string_view kCameras[] = {"oxz", "3d"};
-inline constexpr std::string_view kPlots[] = {"control", "angles", "phi", "distance"};
+inline constexpr std::string_view kPlots[] = {"control", "angles", "phi", "distance", "clearance", "zone"};
 inline constexpr std::string_view kDensityModels[] = {"constant", "exponential", "gost2004"};
 
 /// Keys of which a scene may give at most one; an override of one replaces the others.
@@ -190,16 +192,36 @@ struct InitialSpec {
   }
 };
 
-/// [zone]: a forbidden zone around satellite 1 in the Oxz plane (models.md §4.1); the avoidance
-/// controller computes its radius, other scenes may fix one to show and check.
+/// [zone]: a forbidden zone around satellite 1 in the Oxz plane (models.md §4.1): a fixed radius,
+/// or the radius from the navigation covariance.
 struct ZoneSpec {
+  std::string model = "fixed";
   std::optional<double> radius_m;
+  double sigma_position_m = 0.01;
+  double sigma_velocity_mps = 1e-4;
+  double probability_epsilon = 1e-6;
+  double horizon_orbits = 1.0;
   double violation_tolerance_m = 1e-3;
 
   template <class V>
   void Visit(V& v) {
+    v.Field("model", model,
+            {.doc = "fixed: radius_m (no zone when absent); covariance: R = max R(t) over the horizon (§4.1)",
+             .choices = kZoneModels});
     v.Field("radius_m", radius_m,
-            {.unit = "m", .doc = "zone radius R (none if absent)", .min = 0, .min_open = true});
+            {.unit = "m", .doc = "fixed zone radius R", .min = 0, .min_open = true});
+    v.Field("sigma_position_m", sigma_position_m,
+            {.unit = "m", .doc = "covariance: position knowledge σ per axis at t = 0", .min = 0,
+             .min_open = true});
+    v.Field("sigma_velocity_mps", sigma_velocity_mps,
+            {.unit = "m/s", .doc = "covariance: velocity knowledge σ per axis at t = 0", .min = 0,
+             .min_open = true});
+    v.Field("probability_epsilon", probability_epsilon,
+            {.doc = "covariance: the error is outside the 6-D χ-ellipsoid with this probability",
+             .min = 0, .max = 1, .min_open = true, .max_open = true});
+    v.Field("horizon_orbits", horizon_orbits,
+            {.unit = "T_orb", .doc = "covariance: R is the maximum of R(t) over [0, horizon]", .min = 0,
+             .max = 100, .min_open = true});
     v.Field("violation_tolerance_m", violation_tolerance_m,
             {.unit = "m", .doc = "violated when the clearance is below minus this", .min = 0});
   }
@@ -270,19 +292,34 @@ struct ScriptedControllerSpec {
   }
 };
 
+/// [controller.avoid]: collision avoidance by differential drag (models.md §4.2–4.4).
+struct AvoidControllerSpec {
+  double lead_orbits = 0.3;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("lead_orbits", lead_orbits,
+            {.unit = "T_orb", .doc = "start the manoeuvre this long before the predicted entry", .min = 0,
+             .max = 1, .min_open = true});
+  }
+};
+
 /// [controller]
 struct ControllerSpec {
   std::string type = "none";
   FixedControllerSpec fixed;
   ScriptedControllerSpec scripted;
+  AvoidControllerSpec avoid;
 
   template <class V>
   void Visit(V& v) {
     v.Field("type", type,
-            {.doc = "none (plates hold their initial attitude), fixed, scripted",
+            {.doc = "none (plates hold their initial attitude), fixed, scripted, avoid_linear (§4.3), "
+                    "avoid_optimal (§4.4)",
              .choices = kControllerTypes});
     v.Section("fixed", fixed);
     v.Section("scripted", scripted);
+    v.Section("avoid", avoid);
   }
 };
 
@@ -322,6 +359,17 @@ struct ViewSpec {
   }
 };
 
+/// [run]: requirements checked after the run (exit code 1 when one fails).
+struct RunSpec {
+  bool require_no_zone_violation = false;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("require_no_zone_violation", require_no_zone_violation,
+            {.doc = "fail (exit 1) when the deputy entered the zone beyond its tolerance"});
+  }
+};
+
 /// A whole scene file.
 struct SceneSpec {
   std::string name;  // default: the scene file's stem
@@ -336,6 +384,7 @@ struct SceneSpec {
   TimeSpec time;
   ControllerSpec controller;
   ViewSpec view;
+  RunSpec run;
 
   template <class V>
   void Visit(V& v) {
@@ -351,6 +400,7 @@ struct SceneSpec {
     v.Section("time", time);
     v.Section("controller", controller);
     v.Section("view", view);
+    v.Section("run", run);
   }
 };
 

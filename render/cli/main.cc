@@ -163,6 +163,7 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     info.valid_frames = frames ? frames->written() : 0;
     info.min_distance_m = outputs.telemetry().min_distance_m();
     info.min_distance_time_s = outputs.telemetry().min_distance_time_s();
+    info.zone_violated = outputs.telemetry().zone_violated();
     info.valid_until_s = model.TimeOf(run.ticks_done);
     int code = kExitOk;
     switch (run.status) {
@@ -178,6 +179,10 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
                        std::to_string(info.valid_until_s) + " s";
         code = kExitRunFailed;
         break;
+    }
+    if (code == kExitOk && model.require_no_zone_violation && info.zone_violated) {
+      info.message = "the zone was violated (run.require_no_zone_violation = true)";
+      code = kExitRunFailed;
     }
     if (frames && options.frames.empty()) {
       RemoveStaleFrames(dir / "frames", model.FrameCount());

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <limits>
 
 #include "engine/core/units.h"
 #include "render/chart/chart.h"
@@ -143,6 +145,7 @@ void Dashboard::Observe(const Snapshot& s) {
   k.phi2_deg = RadToDeg(s.sat[1].angles.phi_rad);
   k.distance_m = s.zone.distance_m;
   k.zone_radius_m = s.zone.radius_m;
+  k.zone_radius_t_m = s.zone.radius_t_m;
   history_.push_back(k);
   // the view's half size must hold the trail, the zone and the reference orbit
   const auto reach = [&](const Eigen::Vector3d& r) {
@@ -252,32 +255,16 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
             Align::kStart, Align::kEnd);
   }
 
-  // paths: reference orbit, predicted free motion, plan, the travelled trail (fading)
-  auto path = [&](const std::vector<Eigen::Vector3d>& pts, Color c, float w, float on, float off) {
-    std::vector<Vec2> px;
-    for (const auto& q : pts) px.push_back(rel_px(q));
-    if (px.size() >= 2) p.Line(std::move(px), w, c, on, off);
-  };
-  path(s.reference_path, kReference.WithAlpha(0.8f), 1.5f, 8, 5);
-  path(s.predicted_free_path, kPredicted.WithAlpha(0.7f), 1.5f, 3, 4);
-  path(s.planned_path, kPlanned, 2.0f, 10, 4);
-  draw::Polyline trail;
-  trail.width_px = 2.5f * u;
-  const size_t n = history_.size();
-  for (size_t i = 0; i < n && history_[i].t_s <= s.t_s; ++i) {
-    trail.points.push_back(rel_px(history_[i].rel_O_m));
-    const float age = static_cast<float>(i + 1) / static_cast<float>(n);
-    trail.point_colors.push_back(kSat2.WithAlpha(0.12f + 0.8f * age));
-  }
-  p.Add(std::move(trail));
-  if (s.reference_now) {
-    p.Add(draw::Disc{rel_px(*s.reference_now), 4.5f * u, 2.5f * u, kReference});
-  }
-  for (const auto& [marker, label] : {std::pair{&s.entry_marker, "entry"}, std::pair{&s.tangency_marker, "tangency"}}) {
+  DrawPaths(s, list, view, rel_px);
+  for (const auto& [marker, label] : {std::pair{&s.entry_marker, "entry"}, std::pair{&s.start_marker, "start"},
+                                      std::pair{&s.tangency_marker, "tangency"}}) {
     if (!*marker) continue;
+    // labels point away from satellite 1, clear of the zone
     const Vec2 at = rel_px(**marker);
-    p.Add(draw::Disc{at, 5 * u, 0, kPlanned});
-    p.Label(at + Vec2(7 * u, 0), label, 12, kPlanned, Align::kStart, Align::kCenter);
+    const Vec2 out = (at - sat1_px).norm() > 1.0f ? Vec2((at - sat1_px).normalized()) : Vec2(1.0f, 0.0f);
+    p.Label(at + out * 8.0f * u, label, 12, kPlanned,
+            out.x() > 0.3f ? Align::kStart : out.x() < -0.3f ? Align::kEnd : Align::kCenter,
+            out.y() > 0.3f ? Align::kStart : out.y() < -0.3f ? Align::kEnd : Align::kCenter);
   }
 
   // axes through satellite 1
@@ -322,6 +309,10 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
     p.Label(at[1] + d + Vec2(4 * u, 0), "f₂ − f₁", 12, kText, Align::kStart, Align::kCenter);
   }
 
+  if (s.zone.radius_m > 0.0 && s.zone.radius_m * px_per_m < 0.08 * std::min(view.w, view.h)) {
+    ZoneInset(s, view, rel_px, list);
+  }
+
   // legend of the paths
   float ly = view.y + view.h - 16 * u;
   // right-aligned by the widest label, measured
@@ -341,6 +332,90 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   legend("free motion, 1 orbit", kPredicted, 3, 4, !s.predicted_free_path.empty());
   legend("reference orbit", kReference, 8, 5, !s.reference_path.empty());
   legend("planned", kPlanned, 10, 4, !s.planned_path.empty());
+}
+
+void Dashboard::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::Rect& clip,
+                          const std::function<Vec2(const Eigen::Vector3d&)>& rel_px) const {
+  const float u = static_cast<float>(view_.height_px) / 720.0f;
+  Painter p{list, clip, u};
+  // paths: reference orbit, predicted free motion, plan, the travelled trail (fading)
+  auto path = [&](const std::vector<Eigen::Vector3d>& pts, Color c, float w, float on, float off) {
+    std::vector<Vec2> px;
+    for (const auto& q : pts) px.push_back(rel_px(q));
+    if (px.size() >= 2) p.Line(std::move(px), w, c, on, off);
+  };
+  path(s.reference_path, kReference.WithAlpha(0.8f), 1.5f, 8, 5);
+  path(s.predicted_free_path, kPredicted.WithAlpha(0.7f), 1.5f, 3, 4);
+  path(s.planned_path, kPlanned, 2.0f, 10, 4);
+  draw::Polyline trail;
+  trail.width_px = 2.5f * u;
+  const size_t n = history_.size();
+  for (size_t i = 0; i < n && history_[i].t_s <= s.t_s; ++i) {
+    trail.points.push_back(rel_px(history_[i].rel_O_m));
+    const float age = static_cast<float>(i + 1) / static_cast<float>(n);
+    trail.point_colors.push_back(kSat2.WithAlpha(0.12f + 0.8f * age));
+  }
+  p.Add(std::move(trail));
+  if (s.reference_now) {
+    p.Add(draw::Disc{rel_px(*s.reference_now), 4.5f * u, 2.5f * u, kReference});
+  }
+  for (const auto* marker : {&s.entry_marker, &s.start_marker, &s.tangency_marker}) {
+    if (*marker) p.Add(draw::Disc{rel_px(**marker), 5 * u, 0, kPlanned});
+  }
+}
+
+void Dashboard::ZoneInset(const Snapshot& s, const draw::Rect& view,
+                          const std::function<Vec2(const Eigen::Vector3d&)>& formation_px,
+                          draw::DrawList& list) const {
+  // a close-up of the zone when the formation view draws it small: the skim is centimetres
+  const float u = static_cast<float>(view_.height_px) / 720.0f;
+  // in the corner of the view that hides the fewest of the trajectories' points (top right on a tie)
+  const float bw = 250 * u, bh = 196 * u;
+  const draw::Rect corners[4] = {{view.x + view.w - bw - 12 * u, view.y + 32 * u, bw, bh},
+                                 {view.x + 12 * u, view.y + 32 * u, bw, bh},
+                                 {view.x + view.w - bw - 12 * u, view.y + view.h - bh - 72 * u, bw, bh},
+                                 {view.x + 12 * u, view.y + view.h - bh - 40 * u, bw, bh}};
+  int fewest = std::numeric_limits<int>::max();
+  draw::Rect box = corners[0];
+  for (const draw::Rect& r : corners) {
+    int hidden = 0;
+    auto count = [&](const Eigen::Vector3d& q) {
+      const Vec2 at = formation_px(q);
+      hidden += at.x() >= r.x && at.x() <= r.x + r.w && at.y() >= r.y && at.y() <= r.y + r.h;
+    };
+    for (const auto& q : s.planned_path) count(q);
+    for (const auto& q : s.predicted_free_path) count(q);
+    for (const auto& q : s.reference_path) count(q);
+    for (const Sample& k : history_) {
+      if (k.t_s <= s.t_s) count(k.rel_O_m);
+    }
+    for (int i = 0; i < 20; ++i) count(s.rel_O.head<3>());  // satellite 2 and its labels weigh most
+    if (hidden < fewest) fewest = hidden, box = r;
+  }
+  Painter frame{list, view, u};
+  frame.Add(draw::Fill{box, kPanel});
+  Painter p{list, box, u};
+  const Color c = s.zone.violated ? kViolated : kZone;
+  const Vec2 centre{box.x + 0.5f * box.w, box.y + 0.55f * box.h};
+  const double px_per_m = 0.36 * std::min(box.w, box.h) / s.zone.radius_m;
+  const Camera cam = Camera::Of(view_);
+  const auto rel_px = [&](const Eigen::Vector3d& rel) {
+    return Vec2(centre + cam.Dir(rel) * static_cast<float>(px_per_m));
+  };
+  const float r = static_cast<float>(s.zone.radius_m * px_per_m);
+  p.Add(draw::Disc{centre, r, 0.0f, c.WithAlpha(0.14f)});
+  p.Add(draw::Disc{centre, r, r - 2.0f * u, c.WithAlpha(0.85f)});
+  DrawPaths(s, list, box, rel_px);
+  p.Body(centre, 5 * u, kSat1);
+  p.Body(rel_px(s.rel_O.head<3>()), 5 * u, kSat2);
+  p.Add(draw::RectOf({box.x, box.y, box.w, 22 * u}, kPanel.WithAlpha(0.9f)));  // under the labels
+  draw::Polyline border{{{box.x, box.y}, {box.x + box.w, box.y}, {box.x + box.w, box.y + box.h}, {box.x, box.y + box.h}},
+                        1.5f * u, kAxis};
+  border.closed = true;
+  p.Add(std::move(border));
+  p.Label({box.x + 8 * u, box.y + 6 * u}, "zone close-up", 12, kMuted);
+  p.Label({box.x + box.w - 8 * u, box.y + 6 * u}, Format("clearance %+.2f m", s.zone.clearance_m), 12, c,
+          Align::kEnd);
 }
 
 void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {
@@ -474,6 +549,20 @@ void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
       c.y_max = 360.0;
       c.series.push_back(series("φ1", kSat1, [](const Sample& k) { return k.phi1_deg; }));
       c.series.push_back(series("φ2", kSat2, [](const Sample& k) { return k.phi2_deg; }));
+    } else if (name == "clearance") {
+      // distance − R near the zone: the skim is a small fraction of the approach
+      c = make(slot, "clearance to the zone [m]");
+      double lowest = -1.0;
+      for (const Sample& k : history_) lowest = std::min(lowest, k.distance_m - k.zone_radius_m);
+      c.y_min = 1.15 * lowest;
+      c.y_max = std::max(1.0, 3.0 * s.zone.radius_m);
+      c.bands.push_back({*c.y_min, 0.0, kViolated.WithAlpha(0.16f)});
+      c.series.push_back(series("distance − R", kText, [](const Sample& k) { return k.distance_m - k.zone_radius_m; }));
+    } else if (name == "zone") {
+      c = make(slot, "zone radius [m]");
+      c.y_min = 0.0;
+      c.series.push_back(series("R(t)", kZone, [](const Sample& k) { return k.zone_radius_t_m; }));
+      c.series.push_back(series("R used", kText, [](const Sample& k) { return k.zone_radius_m; }, 6, 4));
     } else {  // distance
       c = make(slot, s.zone.radius_m > 0.0 ? "distance in Oxz and zone [m]" : "distance |r| [m]");
       c.y_min = 0.0;

@@ -1,6 +1,7 @@
 #pragma once
 // Snapshots → a draw list: the frame a user sees. Draws from snapshots only, plus its own history.
 #include <string>
+#include <functional>
 #include <vector>
 
 #include "engine/core/sim.h"
@@ -45,9 +46,16 @@ class Dashboard {
     Eigen::Vector3d rel_O_m;
     Eigen::Vector3d u, u_cmd, u_dem;
     double theta1_deg, theta2_deg, theta1_cmd_deg, theta2_cmd_deg, phi1_deg, phi2_deg;
-    double distance_m, zone_radius_m;
+    double distance_m, zone_radius_m, zone_radius_t_m;
   };
   void FormationView(const Snapshot& s, draw::DrawList& list);
+  // the trajectories and plan markers, through a projector of relative positions to pixels
+  void DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::Rect& clip,
+                 const std::function<draw::Vec2(const Eigen::Vector3d&)>& rel_px) const;
+  // a close-up of the zone in the corner of the formation view that hides least
+  void ZoneInset(const Snapshot& s, const draw::Rect& view,
+                 const std::function<draw::Vec2(const Eigen::Vector3d&)>& formation_px,
+                 draw::DrawList& list) const;
   void CloseUp(const Snapshot& s, draw::DrawList& list);
   void Numbers(const Snapshot& s, draw::DrawList& list);
   void Plots(const Snapshot& s, draw::DrawList& list);

@@ -1,5 +1,5 @@
 aeroform_test(engine_core_test LABEL unit
-  SOURCES core/hcw_test.cc core/plate_test.cc core/slew_test.cc core/sim_test.cc
+  SOURCES core/hcw_test.cc core/plate_test.cc core/slew_test.cc core/sim_test.cc core/zone_test.cc
   LIBS aeroform_engine)
 aeroform_test(engine_scene_test LABEL unit
   SOURCES scene/scene_test.cc
@@ -11,5 +11,5 @@ aeroform_test(engine_atmosphere_test LABEL unit
   SOURCES atmosphere/gost2004_test.cc
   LIBS aeroform_atmosphere)
 aeroform_test(engine_avoidance_test LABEL unit
-  SOURCES avoidance/zone_test.cc
+  SOURCES avoidance/avoidance_test.cc
   LIBS aeroform_avoidance)

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/avoidance/avoidance.h"
 #include "engine/output/files.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
@@ -104,6 +105,55 @@ TEST(Telemetry, ZoneColumnsMeasureTheOxzDistanceAgainstTheRadius) {
   EXPECT_EQ(cell("distance_m"), "100");
   EXPECT_EQ(cell("clearance_m"), "-50");
   EXPECT_EQ(cell("zone_violated"), "1");
+}
+
+}  // namespace
+}  // namespace aeroform
+
+namespace aeroform {
+namespace {
+
+// A scene file of the repository, compiled with overrides.
+std::shared_ptr<const Model> RepositoryScene(const std::string& stem, std::vector<std::string> overrides = {}) {
+  const auto parsed = LoadScene(AEROFORM_SOURCE_DIR "/scenes/" + stem + ".toml", overrides);
+  EXPECT_TRUE(parsed.ok()) << FormatAll(parsed.diagnostics);
+  const auto model = CompileScene(*parsed.value);
+  EXPECT_TRUE(model.ok()) << FormatAll(model.diagnostics);
+  return *model.value;
+}
+
+TEST(AvoidanceRun, WithInstantSlewsTheSimulationFliesThePlan) {
+  // with plates that turn at once, the realised control is the plan's mean over each step, so
+  // the simulated closest approach and ∫u² dt are the plan's (up to the held-step discretisation)
+  const auto model = RepositoryScene("k1_avoid_linear", {"satellites.sat1.max_angular_accel_deg_s2=1e9",
+                                                         "satellites.sat2.max_angular_accel_deg_s2=1e9"});
+  ASSERT_TRUE(model->avoidance && model->avoidance->flies());
+  TelemetryRecorder recorder(*model, nullptr);
+  const RunResult run = aeroform::Run(*model, recorder, false);
+  const AvoidanceReport& plan = *model->avoidance;
+  EXPECT_NEAR(recorder.min_distance_m(), plan.planned_min_distance_m, 1e-4);
+  EXPECT_NEAR(run.final_state.control_effort_s, -plan.linear->q, 1e-3 * -plan.linear->q);
+}
+
+TEST(AvoidanceRun, SlewLimitsMakeTheRealisedControlDifferFromThePlan) {
+  const auto model = RepositoryScene("k1_avoid_linear");
+  TelemetryRecorder recorder(*model, nullptr);
+  const RunResult run = aeroform::Run(*model, recorder, false);
+  const AvoidanceReport& plan = *model->avoidance;
+  // the plate needs seconds to reach α0 at t0: part of the first, strongest push is lost
+  EXPECT_LT(run.final_state.control_effort_s, -plan.linear->q);
+  EXPECT_LT(recorder.min_distance_m(), plan.planned_min_distance_m);
+}
+
+TEST(AvoidanceRun, NoEntryNoManoeuvre) {
+  const auto model = RepositoryScene("k1_avoid_linear_340km");
+  ASSERT_TRUE(model->avoidance);
+  EXPECT_FALSE(model->avoidance->prediction.entered);
+  EXPECT_FALSE(model->avoidance->flies());
+  TelemetryRecorder recorder(*model, nullptr);
+  const RunResult run = aeroform::Run(*model, recorder, false);
+  EXPECT_EQ(run.final_state.control_effort_s, 0.0);
+  EXPECT_NEAR(recorder.min_distance_m(), model->avoidance->prediction.closest_approach_m, 1e-3);
 }
 
 }  // namespace

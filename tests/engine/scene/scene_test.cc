@@ -54,7 +54,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "s.toml:2:1: satellites.sat1.mas_kg: unknown key; did you mean 'mass_kg'?\n"},
         BadInput{"unknown section", "[weather]\nwind = 1\n", {},
                  "s.toml:1:2: weather: unknown key; expected one of name, kind, physics, aero, "
-                 "atmosphere, satellites, initial, zone, reference, time, controller, view\n"},
+                 "atmosphere, satellites, initial, zone, reference, time, controller, view, run\n"},
         BadInput{"bad epoch", "[atmosphere]\nepoch = \"2012-02-30\"\n", {},
                  "s.toml:2:9: atmosphere.epoch: expected an ISO 8601 UTC date, e.g. "
                  "\"2012-01-01T00:00:00Z\" (years 1900-2100), got \"2012-02-30\"\n"},
@@ -63,7 +63,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "aero.density_kg_m3; \"gost2004\" needs the perturbed model\n"},
         BadInput{"unknown plot", "[view]\nplots = [\"control\", \"wind\"]\n", {},
                  "s.toml:2:21: view.plots[1]: must be one of \"control\", \"angles\", \"phi\", "
-                 "\"distance\"; got \"wind\"\n"},
+                 "\"distance\", \"clearance\", \"zone\"; got \"wind\"\n"},
         BadInput{"no plots", "[view]\nplots = []\n", {},
                  "s.toml:2:9: view.plots: give 1 to 4 plots, got 0\n"},
         BadInput{"msaa samples", "[view]\nmsaa_samples = 2\n", {},
@@ -87,8 +87,20 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"not finite", "[physics]\naltitude_km = nan\n", {},
                  "s.toml:2:15: physics.altitude_km: must be a finite number, got nan\n"},
         BadInput{"unknown controller", "[controller]\ntype = \"pid\"\n", {},
-                 "s.toml:2:8: controller.type: must be one of \"none\", \"fixed\", \"scripted\"; "
-                 "got \"pid\"\n"},
+                 "s.toml:2:8: controller.type: must be one of \"none\", \"fixed\", \"scripted\", "
+                 "\"avoid_linear\", \"avoid_optimal\"; got \"pid\"\n"},
+        BadInput{"avoidance with lift", "[controller]\ntype = \"avoid_linear\"\n[zone]\nmodel = \"covariance\"\n", {},
+                 "s.toml:2:8: controller.type: \"avoid_linear\" plans with the drag-only model of "
+                 "§3.1; set aero.force_model = \"drag_only\"\n"},
+        BadInput{"avoidance without a zone",
+                 "[aero]\nforce_model = \"drag_only\"\n[controller]\ntype = \"avoid_optimal\"\n", {},
+                 "s.toml:4:8: controller.type: \"avoid_optimal\" needs a forbidden zone: zone.model = "
+                 "\"covariance\", or \"fixed\" with zone.radius_m\n"},
+        BadInput{"covariance zone with a radius", "[zone]\nmodel = \"covariance\"\nradius_m = 5\n", {},
+                 "s.toml:3:12: zone.radius_m: a covariance zone computes its radius; give zone.radius_m "
+                 "only with zone.model = \"fixed\"\n"},
+        BadInput{"lead out of range", "[controller.avoid]\nlead_orbits = 0\n", {},
+                 "s.toml:2:15: controller.avoid.lead_orbits: must be in (0, 1], got 0\n"},
         BadInput{"unknown kind", "kind = \"race\"\n", {},
                  "s.toml:1:8: kind: must be one of \"run\"; got \"race\"\n"},
         BadInput{"short state", "[initial]\nrelative_state = [1, 2, 3]\n", {},

@@ -30,7 +30,7 @@ Snapshot Synthetic(double zone_radius_m, bool violated) {
   s.du_mps2 = Eigen::Vector3d(3e-6, 0, 1e-6);
   s.u = s.u_cmd = s.du_mps2 / s.k_mps2;
   s.u_dem.setConstant(std::nan(""));
-  s.zone = {zone_radius_m, 100.0, 100.0 - zone_radius_m, violated};
+  s.zone = {zone_radius_m, zone_radius_m, 100.0, 100.0 - zone_radius_m, violated};
   return s;
 }
 

@@ -1,4 +1,4 @@
-#include "engine/avoidance/zone.h"
+#include "engine/core/zone.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>

@@ -1,6 +1,6 @@
 // The forbidden zone (models.md §4.1) against the χ² tables, a Monte Carlo covariance and the
 // covariance's differential equation.
-#include "engine/avoidance/zone.h"
+#include "engine/core/zone.h"
 
 #include <gtest/gtest.h>
 
