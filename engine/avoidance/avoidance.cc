@@ -176,46 +176,10 @@ Admissibility CheckLinearLaw(const AvoidanceProblem& p, double u0, double t_T) {
   return a;
 }
 
-LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p) {
-  LinearLawPlan plan;
+// For fixed τ the end state is affine in u0, so x² + z² = R² is a quadratic in u0: follow both of
+// its branches over the window and bracket the zeros of x x' + z z' on each. Every (u0, T) found.
+std::vector<std::pair<double, double>> SearchTangencyRoots(const AvoidanceProblem& p) {
   const double R = p.zone_radius_m;
-  auto accept = [&](double u0, double t_T, const std::string& solver) {
-    plan.realisable = true;
-    plan.u0 = u0;
-    plan.tangency_time_s = t_T;
-    plan.s_T = LinearLawTangency(p, u0, t_T).s_T;
-    plan.q = -u0 * u0 * (t_T - p.t0_s) / 3.0;
-    plan.solver = solver;
-  };
-
-  // Newton (K-18) from (0, T0), stopping on a small step (K-19) with a small residual
-  double u0 = 0.0, t_T = p.entry_time_s;
-  bool converged = false;
-  for (int it = 0; it < 60 && std::isfinite(u0) && std::isfinite(t_T); ++it) {
-    plan.newton_iterations = it + 1;
-    if (!(t_T - p.t0_s > 0.0)) break;
-    const TangencyResidual r = LinearLawTangency(p, u0, t_T);
-    const Eigen::FullPivLU<Eigen::Matrix2d> lu(r.jacobian);
-    if (!lu.isInvertible()) break;
-    const Eigen::Vector2d step = lu.solve(r.f);
-    u0 -= step(0);
-    t_T -= step(1);
-    if (std::abs(step(0)) <= 1e-13 * std::max(1.0, std::abs(u0)) &&
-        std::abs(step(1)) <= 1e-10 * std::max(1.0, std::abs(t_T))) {
-      const TangencyResidual end = LinearLawTangency(p, u0, t_T);
-      converged = std::abs(end.f(0)) <= 1e-8 * R * R &&
-                  std::abs(end.f(1)) <= 1e-8 * R * R * p.omega_rad_s;
-      break;
-    }
-  }
-  if (converged && CheckLinearLaw(p, u0, t_T).ok()) {
-    accept(u0, t_T, "newton");
-    return plan;
-  }
-
-  // Newton landed on a non-physical root or none: for fixed τ the end state is affine in u0,
-  // so x² + z² = R² is a quadratic in u0; follow both of its branches over the window and
-  // bracket the zeros of x x' + z z' on each
   const double w = p.omega_rad_s;
   const Vector4d s_t0 = InPlaneOf(HcwTransition(w, p.t0_s) * p.rel0_O);
   auto branch = [&](double tau, int sign) -> std::optional<std::pair<double, double>> {
@@ -251,7 +215,47 @@ LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p) {
       tau_prev = tau;
     }
   }
+  return roots;
+}
+
+LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p, RootChoice choice) {
+  LinearLawPlan plan;
+  const double R = p.zone_radius_m;
+  auto accept = [&](double u0, double t_T, const std::string& solver) {
+    plan.realisable = true;
+    plan.u0 = u0;
+    plan.tangency_time_s = t_T;
+    plan.s_T = LinearLawTangency(p, u0, t_T).s_T;
+    plan.q = -u0 * u0 * (t_T - p.t0_s) / 3.0;
+    plan.solver = solver;
+  };
+
+  // Newton (K-18) from (0, T0), stopping on a small step (K-19) with a small residual
+  double u0 = 0.0, t_T = p.entry_time_s;
+  bool converged = false;
+  for (int it = 0; it < 60 && std::isfinite(u0) && std::isfinite(t_T); ++it) {
+    plan.newton_iterations = it + 1;
+    if (!(t_T - p.t0_s > 0.0)) break;
+    const TangencyResidual r = LinearLawTangency(p, u0, t_T);
+    const Eigen::FullPivLU<Eigen::Matrix2d> lu(r.jacobian);
+    if (!lu.isInvertible()) break;
+    const Eigen::Vector2d step = lu.solve(r.f);
+    u0 -= step(0);
+    t_T -= step(1);
+    if (std::abs(step(0)) <= 1e-13 * std::max(1.0, std::abs(u0)) &&
+        std::abs(step(1)) <= 1e-10 * std::max(1.0, std::abs(t_T))) {
+      const TangencyResidual end = LinearLawTangency(p, u0, t_T);
+      converged = std::abs(end.f(0)) <= 1e-8 * R * R &&
+                  std::abs(end.f(1)) <= 1e-8 * R * R * p.omega_rad_s;
+      break;
+    }
+  }
+  const bool newton_ok = converged && CheckLinearLaw(p, u0, t_T).ok();
+
+  const std::vector<std::pair<double, double>> roots = SearchTangencyRoots(p);
   plan.roots_found = static_cast<int>(roots.size());
+  // Newton's root when it is admissible (the thesis' method); else the admissible root with the
+  // smallest |u0|, which is reported either way
   std::optional<std::pair<double, double>> best;
   for (const auto& [ru0, rT] : roots) {
     const Admissibility a = CheckLinearLaw(p, ru0, rT);
@@ -262,7 +266,11 @@ LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p) {
       plan.required_abs_u0 = std::abs(ru0);
     }
   }
-  if (best) {
+  if (best) plan.smallest_abs_u0 = std::abs(best->first);
+  if (newton_ok && !(choice == RootChoice::kSmallest && best && std::abs(best->first) < std::abs(u0))) {
+    accept(u0, t_T, "newton");
+    plan.required_abs_u0.reset();
+  } else if (best) {
     accept(best->first, best->second, "root search");
     plan.required_abs_u0.reset();
   } else {
@@ -412,7 +420,7 @@ AvoidanceReport PlanAvoidance(double w, double period_s, double b_x, double radi
   p.window_s = period_s;
   r.start_time_s = p.t0_s;
   r.start_point_O = free_at(p.t0_s);
-  r.linear = PlanLinearLaw(p);
+  r.linear = PlanLinearLaw(p, settings.root_choice);
   if (!r.linear->realisable) return r;
 
   const LinearLawPlan& lin = *r.linear;

@@ -88,9 +88,13 @@ struct LinearLawPlan {
   double q = 0.0;                        // Q = −∫u² dt = −u0² (T − t0)/3, in s
   std::string solver;                    // "newton" or "root search" (Newton's root was not admissible)
   int newton_iterations = 0;
-  int roots_found = 0;                   // by the root search (0 when Newton's root was used)
+  int roots_found = 0;                   // by the root search
+  std::optional<double> smallest_abs_u0; // the admissible root with the smallest |u0|, if any
 };
-LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p);
+/// Which admissible root to fly: Newton's from (0, T0) (the thesis' method; the search's smallest
+/// |u0| when Newton's is not admissible), or the smallest |u0| of all.
+enum class RootChoice { kNewton, kSmallest };
+LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p, RootChoice choice = RootChoice::kNewton);
 
 /// The minimum-energy control from s(t0) to s_T in τ = T − t0 (models.md §4.4): u*(σ) =
 /// bᵀΦ(τ − σ)ᵀν with ν = W(τ)⁻¹(s_T − Φ(τ)s(t0)) and W the controllability Gramian. u* lies in
@@ -157,6 +161,7 @@ struct AvoidanceReport {
 struct AvoidanceSettings {
   double lead_orbits = 0.3;
   bool fly_optimal = false;
+  RootChoice root_choice = RootChoice::kNewton;
 };
 
 /// Predicts, plans both laws and samples the paths.

@@ -40,6 +40,7 @@ void AvoidanceResults(const Model& m, const SummaryInfo& info, nlohmann::ordered
   out["realisable"] = lin ? nlohmann::ordered_json(lin->realisable) : nlohmann::ordered_json();
   out["solver"] = lin ? nlohmann::ordered_json(lin->solver) : nlohmann::ordered_json();
   out["u0"] = OrNull(when(flies, lin ? lin->u0 : 0.0));
+  out["smallest_admissible_abs_u0"] = OrNull(lin ? lin->smallest_abs_u0 : std::nullopt);
   out["required_abs_u0"] = OrNull(lin && !lin->realisable ? lin->required_abs_u0 : std::nullopt);
   out["delta_alpha_deg"] = OrNull(when(flies, flies ? RadToDeg(std::asin(std::abs(lin->u0))) : 0.0));
   out["turning_satellite"] =

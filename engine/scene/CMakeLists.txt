@@ -4,5 +4,6 @@ add_library(aeroform_scene STATIC
   diagnostic.cc
   format.cc
   reader.cc
+  study.cc
   writer.cc)
 target_link_libraries(aeroform_scene PUBLIC aeroform_engine aeroform_atmosphere aeroform_avoidance PRIVATE tomlplusplus::tomlplusplus aeroform_flags)

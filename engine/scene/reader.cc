@@ -217,6 +217,22 @@ class Reader {
     if (ok) out = std::move(values);
   }
 
+  // A list of numbers, each checked against meta's range.
+  void Read(const toml::node& n, const std::string& path, const FieldMeta& meta,
+            std::vector<double>& out) {
+    const auto* a = n.as_array();
+    if (a == nullptr) {
+      Error(n, path, "expected an array of numbers, got " + TypeName(n));
+      return;
+    }
+    std::vector<double> values(a->size());
+    bool ok = true;
+    for (size_t i = 0; i < a->size(); ++i) {
+      ok = ReadNumber((*a)[i], path + "[" + std::to_string(i) + "]", meta, values[i]) && ok;
+    }
+    if (ok) out = std::move(values);
+  }
+
   // A fixed-length array of numbers; elements are checked against meta's range.
   template <size_t N>
   bool ReadArray(const toml::node& n, const std::string& path, const FieldMeta& meta,

@@ -30,7 +30,8 @@ using Vec6 = std::array<double, 6>;
 using KeyframeRow = std::array<double, 3>;
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
-inline constexpr std::string_view kKinds[] = {"run"};
+inline constexpr std::string_view kKinds[] = {"run", "study"};
+inline constexpr std::string_view kStudyTypes[] = {"sweep"};
 inline constexpr std::string_view kPhysicsModels[] = {"linear"};
 inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
 inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted", "avoid_linear",
@@ -293,14 +294,21 @@ struct ScriptedControllerSpec {
 };
 
 /// [controller.avoid]: collision avoidance by differential drag (models.md §4.2–4.4).
+inline constexpr std::string_view kRootChoices[] = {"newton", "smallest"};
+
 struct AvoidControllerSpec {
   double lead_orbits = 0.3;
+  std::string root = "newton";
 
   template <class V>
   void Visit(V& v) {
     v.Field("lead_orbits", lead_orbits,
             {.unit = "T_orb", .doc = "start the manoeuvre this long before the predicted entry", .min = 0,
              .max = 1, .min_open = true});
+    v.Field("root", root,
+            {.doc = "newton: Newton's root from (0, T0) if admissible (the thesis); smallest: the admissible "
+                    "root with the least |u0|",
+             .choices = kRootChoices});
   }
 };
 
@@ -370,6 +378,41 @@ struct RunSpec {
   }
 };
 
+/// [study]: a sweep of one key of a base scene (kind = "study"); writes study.csv and chart.png.
+struct StudySpec {
+  std::string type = "sweep";
+  std::string base;
+  std::string parameter;
+  std::vector<double> values;
+  std::optional<double> from;
+  std::optional<double> to;
+  int64_t count = 0;
+  std::vector<std::string> collect;
+  std::vector<std::string> chart;
+  std::string feasible;
+  std::string transition_label = "feasible from here";
+  std::vector<std::string> limits;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("type", type, {.doc = "sweep: the points of one key", .choices = kStudyTypes});
+    v.Field("base", base, {.doc = "the base scene file, relative to this file"});
+    v.Field("parameter", parameter, {.doc = "the swept key path of the base scene, e.g. controller.avoid.lead_orbits"});
+    v.Field("values", values, {.doc = "the points (or from, to, count)"});
+    v.Field("from", from, {.doc = "first point of an evenly spaced range"});
+    v.Field("to", to, {.doc = "last point of the range"});
+    v.Field("count", count, {.doc = "number of points of the range, at least 2 (0: none)", .min = 0, .max = 100000});
+    v.Field("collect", collect, {.doc = "summary.json result keys to collect, in study.csv order"});
+    v.Field("chart", chart, {.doc = "collected keys drawn in chart.png, one panel each (default: the numeric ones)"});
+    v.Field("feasible", feasible,
+            {.doc = "a collected true/false key: points where it is false are shaded in chart.png"});
+    v.Field("transition_label", transition_label,
+            {.doc = "the label of the line where `feasible` changes"});
+    v.Field("limits", limits,
+            {.doc = "horizontal limit lines in chart.png, \"KEY=VALUE\", e.g. \"delta_alpha_deg=90\""});
+  }
+};
+
 /// A whole scene file.
 struct SceneSpec {
   std::string name;  // default: the scene file's stem
@@ -385,11 +428,12 @@ struct SceneSpec {
   ControllerSpec controller;
   ViewSpec view;
   RunSpec run;
+  StudySpec study;
 
   template <class V>
   void Visit(V& v) {
     v.Field("name", name, {.doc = "scene name (default: the file's stem)"});
-    v.Field("kind", kind, {.doc = "what the scene is: a single run", .choices = kKinds});
+    v.Field("kind", kind, {.doc = "run: a single run; study: many runs of a base scene ([study])", .choices = kKinds});
     v.Section("physics", physics);
     v.Section("aero", aero);
     v.Section("atmosphere", atmosphere);
@@ -401,6 +445,7 @@ struct SceneSpec {
     v.Section("controller", controller);
     v.Section("view", view);
     v.Section("run", run);
+    v.Section("study", study);
   }
 };
 

@@ -20,6 +20,11 @@ std::string ValueText(const std::vector<std::string>& v) {
   for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + FormatTomlString(v[i]);
   return s + "]";
 }
+std::string ValueText(const std::vector<double>& v) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + FormatTomlFloat(v[i]);
+  return s + "]";
+}
 std::string ValueText(const std::vector<KeyframeRow>& rows) {
   std::string s = "[";
   for (size_t i = 0; i < rows.size(); ++i) s += (i ? ", " : "") + ValueText(rows[i]);
@@ -63,6 +68,7 @@ std::string TypeText(const std::string&) { return "string"; }
 std::string TypeText(const Vec6&) { return "6 numbers"; }
 std::string TypeText(const std::vector<KeyframeRow>&) { return "list of [t, θ, φ]"; }
 std::string TypeText(const std::vector<std::string>&) { return "list of strings"; }
+std::string TypeText(const std::vector<double>&) { return "list of numbers"; }
 
 // Writes one Markdown row per field.
 class SchemaWriter {

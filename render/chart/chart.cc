@@ -96,6 +96,7 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
       }
     }
     for (const Band& b : c.bands) lo = std::min({lo, b.y0, b.y1}), hi = std::max({hi, b.y0, b.y1});
+    for (const HLine& l : c.h_lines) lo = std::min(lo, l.y), hi = std::max(hi, l.y);
     if (!std::isfinite(lo)) lo = 0.0, hi = 1.0;
     if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) lo -= 0.5 * std::max(1e-9, std::abs(lo)), hi += 0.5 * std::max(1e-9, std::abs(hi));
     const double pad = 0.08 * (hi - lo);
@@ -139,6 +140,32 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
   for (const Band& b : c.bands) {
     const float y0 = std::clamp(Y(b.y1), plot.y, plot.y + plot.h), y1 = std::clamp(Y(b.y0), plot.y, plot.y + plot.h);
     list.items.push_back({plot, draw::RectOf({plot.x, y0, plot.w, y1 - y0}, b.color)});
+  }
+  for (const XBand& b : c.x_bands) {
+    const float x0 = std::clamp(X(b.x0), plot.x, plot.x + plot.w), x1 = std::clamp(X(b.x1), plot.x, plot.x + plot.w);
+    list.items.push_back({plot, draw::RectOf({x0, plot.y, x1 - x0, plot.h}, b.color)});
+  }
+  for (const VLine& v : c.v_lines) {
+    const float x = X(v.x);
+    draw::Polyline line{{{x, plot.y}, {x, plot.y + plot.h}}, 1.5f, v.color};
+    line.dash_on_px = 0.5f * f;
+    line.dash_off_px = 0.35f * f;
+    list.items.push_back({plot, line});
+    const bool right = x < plot.x + 0.6f * plot.w;
+    list.items.push_back({plot, draw::Text{{x + (right ? 0.4f : -0.4f) * f, plot.y + plot.h - 0.4f * f}, v.label, f,
+                                           v.color, draw::Font::kSans, right ? draw::Align::kStart : draw::Align::kEnd,
+                                           draw::Align::kEnd}});
+  }
+  for (const HLine& l : c.h_lines) {
+    const float y = Y(l.y);
+    draw::Polyline line{{{plot.x, y}, {plot.x + plot.w, y}}, 1.5f, l.color};
+    line.dash_on_px = 0.5f * f;
+    line.dash_off_px = 0.35f * f;
+    list.items.push_back({plot, line});
+    const bool below = y - plot.y < 1.6f * f;  // no room above the line
+    list.items.push_back({plot, draw::Text{{plot.x + plot.w - 0.4f * f, below ? y + 0.3f * f : y - 0.2f * f}, l.label,
+                                           f, l.color, draw::Font::kSans, draw::Align::kEnd,
+                                           below ? draw::Align::kStart : draw::Align::kEnd}});
   }
   for (const Series& s : c.series) {
     draw::Polyline line{{}, s.width_px, s.color};

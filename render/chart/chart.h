@@ -26,6 +26,26 @@ struct Band {
   draw::Color color;
 };
 
+/// A vertical band of x values, shaded over the plot's height.
+struct XBand {
+  double x0 = 0.0, x1 = 0.0;
+  draw::Color color;
+};
+
+/// A vertical line at x with a label beside its top.
+struct VLine {
+  double x = 0.0;
+  draw::Color color;
+  std::string label;
+};
+
+/// A horizontal line at y with a label above its right end; the y range includes it.
+struct HLine {
+  double y = 0.0;
+  draw::Color color;
+  std::string label;
+};
+
 /// A point marker.
 struct Marker {
   Eigen::Vector2d at;
@@ -54,6 +74,9 @@ struct Chart {
   std::optional<double> y_min, y_max;  // from the data (with a margin) when absent
   std::vector<Series> series;
   std::vector<Band> bands;
+  std::vector<XBand> x_bands;
+  std::vector<VLine> v_lines;
+  std::vector<HLine> h_lines;
   std::vector<Marker> markers;
   std::vector<Contour> contours;
   std::optional<double> cursor_x;  // a vertical line, e.g. "now"

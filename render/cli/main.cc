@@ -25,6 +25,9 @@
 #include "engine/output/summary.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
+#include "engine/scene/study.h"
+#include "engine/study/study.h"
+#include "render/dashboard/study_chart.h"
 
 namespace {
 
@@ -50,6 +53,16 @@ std::optional<std::pair<aeroform::ParsedScene, std::shared_ptr<const aeroform::M
 }
 
 int Check(const std::string& scene_path, const std::vector<std::string>& overrides) {
+  const auto parsed = aeroform::LoadScene(scene_path, overrides);
+  if (parsed.ok() && parsed.value->spec.kind == "study") {
+    const auto plan = aeroform::CompileStudy(*parsed.value);
+    if (!plan.ok()) {
+      std::cerr << aeroform::FormatAll(plan.diagnostics);
+      return kExitBadInput;
+    }
+    std::cout << aeroform::ResolvedToml(parsed.value->spec);
+    return kExitOk;
+  }
   const auto loaded = Load(scene_path, overrides);
   if (!loaded) return kExitBadInput;
   std::cout << aeroform::ResolvedToml(loaded->first.spec);
@@ -108,8 +121,81 @@ void RemoveStaleFrames(const std::filesystem::path& frames_dir, int64_t count) {
   }
 }
 
+// A study: every point a run of the base scene, then study.csv, chart.png and summary.json.
+int RunStudyScene(const aeroform::ParsedScene& scene, const std::string& scene_path, RunOptions options) {
+  const auto plan = aeroform::CompileStudy(scene);
+  if (!plan.ok()) {
+    std::cerr << aeroform::FormatAll(plan.diagnostics);
+    return kExitBadInput;
+  }
+  if (!options.frames.empty()) {
+    std::cerr << "aeroform: --frames is for runs; a study renders chart.png only\n";
+    return kExitBadInput;
+  }
+  const int jobs = options.jobs > 0 ? options.jobs
+                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const auto table = aeroform::RunStudy(*plan.value, jobs);
+  if (!table.ok()) {
+    std::cerr << aeroform::FormatAll(table.diagnostics);
+    return kExitBadInput;
+  }
+  if (options.out_dir.empty()) {
+    options.out_dir = (std::filesystem::path("out") / std::filesystem::path(scene_path).stem()).string();
+  }
+  const std::filesystem::path dir(options.out_dir);
+  const aeroform::StudyTable& t = *table.value;
+  try {
+    aeroform::PrepareOutputDir(dir);
+    aeroform::WriteFileAtomic(dir / "scene.resolved.toml", aeroform::ResolvedToml(scene.spec));
+    aeroform::WriteFileAtomic(dir / "study.csv", aeroform::StudyCsv(t));
+    if (options.render) {
+      const aeroform::dashboard::StudyChartOptions chart{
+          static_cast<int>(scene.spec.view.width_px), static_cast<int>(scene.spec.view.height_px),
+          plan.value->chart, plan.value->feasible, plan.value->transition_label, plan.value->limits};
+      try {
+        aeroform::WriteFileAtomic(
+            dir / "chart.png",
+            aeroform::cli::RenderPng([&](aeroform::text::GlyphAtlas& atlas) { return aeroform::dashboard::StudyChart(t, chart, atlas); },
+                                     chart.width_px, chart.height_px));
+      } catch (const std::runtime_error& e) {
+        std::cerr << "aeroform: cannot render: " << e.what() << "\n";
+        return kExitRunFailed;
+      }
+    }
+    nlohmann::ordered_json j;
+    j["status"] = "complete";
+    j["scene"] = {{"name", scene.spec.name}, {"kind", "study"}, {"file", scene_path}};
+    j["settings"] = {{"base", plan.value->base_file}, {"parameter", t.parameter}, {"points", t.x.size()},
+                     {"collect", t.columns}};
+    nlohmann::ordered_json transitions = nlohmann::ordered_json::array();
+    if (!plan.value->feasible.empty()) {
+      for (const auto& [a, b] : aeroform::FeasibilityTransitions(t, plan.value->feasible)) {
+        transitions.push_back({a, b});
+      }
+    }
+    j["results"] = {{"feasibility_transitions", transitions}};
+    j["timings"] = {{"wall_s", t.wall_s}, {"jobs", jobs}};
+    j["versions"] = {{"aeroform", AEROFORM_VERSION}};
+    aeroform::WriteFileAtomic(dir / "summary.json", j.dump(2) + "\n");
+  } catch (const aeroform::IoError& e) {
+    std::cerr << "aeroform: " << e.what() << "\n";
+    return kExitIo;
+  }
+  if (!options.quiet) {
+    std::cout << "aeroform: " << scene.spec.name << ": " << t.x.size() << " points of " << t.parameter << " in "
+              << t.wall_s << " s (" << jobs << " jobs)\n"
+              << "results in " << dir.string() << "/: study.csv " << (options.render ? "chart.png " : "")
+              << "summary.json scene.resolved.toml\n";
+  }
+  return kExitOk;
+}
+
 int RunScene(const std::string& scene_path, const std::vector<std::string>& overrides,
              RunOptions options) {
+  {
+    const auto parsed = aeroform::LoadScene(scene_path, overrides);
+    if (parsed.ok() && parsed.value->spec.kind == "study") return RunStudyScene(*parsed.value, scene_path, options);
+  }
   const auto loaded = Load(scene_path, overrides);
   if (!loaded) return kExitBadInput;
   const aeroform::ParsedScene& scene = loaded->first;
@@ -374,7 +460,7 @@ int main(int argc, char** argv) {
   run->add_option("--set", overrides, "override a scene key: KEY.PATH=VALUE (repeatable)");
   run->add_flag("--no-render", no_render, "skip frames (telemetry and summary only)");
   run->add_option("--frames", run_options.frames, "render frames A to B-1 only (the run is still whole)");
-  run->add_option("--jobs", run_options.jobs, "PNG encoder threads (default: one per core)")
+  run->add_option("--jobs", run_options.jobs, "PNG encoder threads, or a study's parallel points (default: one per core)")
       ->check(CLI::PositiveNumber);
   run->add_flag("-q,--quiet", run_options.quiet, "print nothing but errors");
 

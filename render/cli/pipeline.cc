@@ -58,6 +58,21 @@ void FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
   sink_.Submit(s.frame, std::move(frame));
 }
 
+std::vector<uint8_t> RenderPng(const std::function<draw::DrawList(text::GlyphAtlas&)>& compose, int width_px,
+                               int height_px) {
+  const auto context = MakeContext();
+  text::GlyphAtlas atlas(text::AssetsDir());
+  std::string error;
+  const auto renderer = gl::Renderer::Create(width_px, height_px, gl::Antialiasing{true, 0}, atlas, &error);
+  if (!renderer) throw std::runtime_error(error);
+  renderer->Draw(compose(atlas));
+  image::Rgb8 frame;
+  frame.width = width_px;
+  frame.height = height_px;
+  renderer->ReadRgb(frame.pixels);
+  return image::EncodePng(frame, image::PngOptions{6, false});
+}
+
 RunOutputs::RunOutputs(const Model& model, std::ostream* telemetry, FramePipeline* frames,
                        FrameRange range, bool progress)
     : telemetry_(model, telemetry), frames_(frames), range_(range), progress_(progress),

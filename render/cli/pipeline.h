@@ -2,6 +2,7 @@
 // The run's outputs as one observer: telemetry rows and, when rendering, the frame pipeline
 // (snapshot → dashboard → GL → RGB → encoder threads → PNG files in order).
 #include <chrono>
+#include <functional>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -52,6 +53,11 @@ class FramePipeline {
   std::optional<frames::ContactSheet> sheet_;
   double render_s_ = 0.0;
 };
+
+/// Renders one draw list offscreen (its own GL context) and encodes it as PNG; throws
+/// std::runtime_error when there is no GL.
+std::vector<uint8_t> RenderPng(const std::function<draw::DrawList(text::GlyphAtlas&)>& compose, int width_px,
+                               int height_px);
 
 /// Telemetry, frames and a progress line.
 class RunOutputs final : public RunObserver {

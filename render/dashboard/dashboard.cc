@@ -250,9 +250,10 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
       p.Add(draw::Disc{sat1_px, r, 0.0f, c.WithAlpha(0.14f)});
     }
     p.Add(draw::Disc{sat1_px, r, r - 2.0f * u, c.WithAlpha(0.85f)});
-    p.Label(sat1_px + Vec2(0.72f * r, -0.72f * r) + Vec2(4 * u, -4 * u),
+    // below right of the circle: the plan's markers sit on its upper side in the thesis' case
+    p.Label(sat1_px + Vec2(0.72f * r, 0.72f * r) + Vec2(4 * u, 4 * u),
             Format("zone R = %.1f m", s.zone.radius_m) + (s.zone.violated ? "  VIOLATED" : ""), 13, c,
-            Align::kStart, Align::kEnd);
+            Align::kStart, Align::kStart);
   }
 
   DrawPaths(s, list, view, rel_px);

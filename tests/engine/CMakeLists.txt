@@ -13,3 +13,6 @@ aeroform_test(engine_atmosphere_test LABEL unit
 aeroform_test(engine_avoidance_test LABEL unit
   SOURCES avoidance/avoidance_test.cc
   LIBS aeroform_avoidance)
+aeroform_test(engine_study_test LABEL unit
+  SOURCES study/study_test.cc
+  LIBS aeroform_study aeroform_avoidance)

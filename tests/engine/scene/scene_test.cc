@@ -54,7 +54,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "s.toml:2:1: satellites.sat1.mas_kg: unknown key; did you mean 'mass_kg'?\n"},
         BadInput{"unknown section", "[weather]\nwind = 1\n", {},
                  "s.toml:1:2: weather: unknown key; expected one of name, kind, physics, aero, "
-                 "atmosphere, satellites, initial, zone, reference, time, controller, view, run\n"},
+                 "atmosphere, satellites, initial, zone, reference, time, controller, view, run, study\n"},
         BadInput{"bad epoch", "[atmosphere]\nepoch = \"2012-02-30\"\n", {},
                  "s.toml:2:9: atmosphere.epoch: expected an ISO 8601 UTC date, e.g. "
                  "\"2012-01-01T00:00:00Z\" (years 1900-2100), got \"2012-02-30\"\n"},
@@ -102,7 +102,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"lead out of range", "[controller.avoid]\nlead_orbits = 0\n", {},
                  "s.toml:2:15: controller.avoid.lead_orbits: must be in (0, 1], got 0\n"},
         BadInput{"unknown kind", "kind = \"race\"\n", {},
-                 "s.toml:1:8: kind: must be one of \"run\"; got \"race\"\n"},
+                 "s.toml:1:8: kind: must be one of \"run\", \"study\"; got \"race\"\n"},
         BadInput{"short state", "[initial]\nrelative_state = [1, 2, 3]\n", {},
                  "s.toml:2:18: initial.relative_state: expected an array of 6 numbers, got 3\n"},
         BadInput{"state element type", "[initial]\nrelative_state = [1, 2, \"x\", 4, 5, 6]\n", {},

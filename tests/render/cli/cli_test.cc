@@ -1,6 +1,7 @@
 // The aeroform program as a user runs it: exit codes, messages, outputs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -182,6 +183,56 @@ TEST(Cli, CompareReportsAndWritesDiffs) {
       "compare a/frames/frame_000000.png b/frames/frame_000000.png --tolerance 255", dir);
   EXPECT_EQ(loose.code, 0) << loose.out;
   EXPECT_EQ(Aeroform("compare a/frames nothing", dir).code, 2);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, AvoidanceSceneReportsItsNamedResults) {
+  const fs::path dir = Scratch("avoid");
+  const Result r = Aeroform("run '" AEROFORM_SOURCE_DIR "/scenes/k1_avoid_linear.toml' --no-render -q -o '" +
+                            (dir / "out").string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string summary = Slurp(dir / "out" / "summary.json");
+  for (const char* key : {"zone_radius_m", "entered", "entry_time_s", "closest_approach_m", "closest_approach_time_s",
+                          "lead_orbits", "start_time_s", "realisable", "u0", "required_abs_u0", "delta_alpha_deg",
+                          "turning_satellite", "tangency_time_s", "maneuver_duration_s", "maneuver_duration_orbits",
+                          "tangency_after_entry_s", "tangency_after_entry_orbits", "tangency_state", "Q_linear",
+                          "Q_optimal_free_T", "Q_optimal_fixed_T", "optimal_T_s", "min_distance_m", "zone_violated"}) {
+    EXPECT_NE(summary.find("\"" + std::string(key) + "\":"), std::string::npos) << key;
+  }
+  // the slew-limited plate misses part of the first push: the deputy dips into the zone, and a
+  // scene that requires no violation fails with exit code 1
+  const Result strict = Aeroform("run '" AEROFORM_SOURCE_DIR "/scenes/k1_avoid_linear.toml' --no-render -q -o '" +
+                                 (dir / "strict").string() + "' --set run.require_no_zone_violation=true");
+  EXPECT_EQ(strict.code, 1);
+  EXPECT_NE(strict.err.find("the zone was violated"), std::string::npos) << strict.err;
+  EXPECT_TRUE(fs::exists(dir / "strict" / "summary.json"));
+}
+
+TEST(Cli, StudyWritesItsTableAndChart) {
+  const fs::path dir = Scratch("study");
+  const Result r = Aeroform("run '" AEROFORM_SOURCE_DIR "/scenes/k1_start_time_study.toml' -q --jobs 2 -o '" +
+                            (dir / "out").string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string csv = Slurp(dir / "out" / "study.csv");
+  EXPECT_EQ(csv.rfind("controller.avoid.lead_orbits,realisable,delta_alpha_deg,Q_linear,", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 51);
+  EXPECT_TRUE(fs::exists(dir / "out" / "chart.png"));
+  EXPECT_NE(Slurp(dir / "out" / "summary.json").find("feasibility_transitions"), std::string::npos);
+  // one job gives the same table
+  ASSERT_EQ(Aeroform("run '" AEROFORM_SOURCE_DIR "/scenes/k1_start_time_study.toml' -q --jobs 1 --no-render -o '" +
+                     (dir / "one").string() + "'").code, 0);
+  EXPECT_EQ(Slurp(dir / "one" / "study.csv"), csv);
+
+  // a result key the base scene does not have: exit 2, nothing written
+  const Result bad = Aeroform("run '" AEROFORM_SOURCE_DIR "/scenes/k1_start_time_study.toml' -q -o '" +
+                              (dir / "bad").string() + "' --set 'study.collect=[\"Qlin\"]' --set 'study.chart=[]'" +
+                              " --set 'study.feasible=\"\"' --set 'study.limits=[]'");
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("\"Qlin\" is not a result of the base scene"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "bad"));
 }
 
 }  // namespace

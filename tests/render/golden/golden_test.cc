@@ -29,10 +29,11 @@ int Run(const std::string& args, std::string* output = nullptr) {
 
 // Renders the golden scene at a size and compares (or refreshes) the frames of `subdir`.
 void CheckGolden(const std::string& subdir, int w, int h, const std::string& frames,
-                 int tolerance, double max_fraction, const std::string& extra = "") {
+                 int tolerance, double max_fraction, const std::string& extra = "",
+                 const std::string& scene = "golden.toml") {
   const fs::path out = fs::temp_directory_path() / ("aeroform_golden_" + subdir);
   fs::remove_all(out);
-  ASSERT_EQ(Run("run '" + (kGolden / "golden.toml").string() + "' -q -o '" + out.string() +
+  ASSERT_EQ(Run("run '" + (kGolden / scene).string() + "' -q -o '" + out.string() +
                 "' --set view.width_px=" + std::to_string(w) + " --set view.height_px=" +
                 std::to_string(h) + (frames.empty() ? "" : " --frames " + frames) + extra),
             0);
@@ -61,5 +62,8 @@ TEST(Golden, SmallFrames) { CheckGolden("small", 320, 180, "", 8, 0.005); }
 TEST(Golden, FullSizeFrame) { CheckGolden("full", 1280, 720, "5:6", 8, 0.005); }
 
 TEST(Golden, ThreeDViewFrame) { CheckGolden("small3d", 640, 360, "5:6", 8, 0.005, " --set view.camera=3d"); }
+
+// collision avoidance near the tangency: zone close-up inset, plan markers, clearance plot
+TEST(Golden, AvoidanceFrame) { CheckGolden("avoid", 1280, 720, "400:401", 8, 0.005, "", "avoid.toml"); }
 
 }  // namespace

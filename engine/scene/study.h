@@ -1,0 +1,31 @@
+#pragma once
+// Study scenes (kind = "study"): the points of a sweep over one key of a base scene.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/scene/scene.h"
+
+namespace aeroform {
+
+/// A checked study: where the base scene is, which key takes which values, what to collect.
+struct StudyPlan {
+  std::string name;
+  std::string base_file;                // resolved against the study file's folder
+  std::string parameter;                // key path in the base scene
+  std::vector<double> values;           // one per point, in point order
+  std::vector<std::string> collect;     // summary.json result keys
+  std::vector<std::string> chart;       // panels of chart.png (empty: the numeric collected keys)
+  std::string feasible;                 // a collected true/false key, or empty
+  std::string transition_label;
+  std::vector<std::pair<std::string, double>> limits;  // a horizontal line at value on key's panel
+
+  /// The --set override of point j.
+  std::string OverrideOf(size_t j) const;
+};
+
+/// Validates a kind = "study" scene: only name, kind, [study] and [view] (for the chart) may be
+/// given; the points come from `values` or `from`, `to`, `count`.
+Loaded<StudyPlan> CompileStudy(const ParsedScene& scene);
+
+}  // namespace aeroform

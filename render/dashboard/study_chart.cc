@@ -1,0 +1,107 @@
+#include "render/dashboard/study_chart.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "render/chart/chart.h"
+
+namespace aeroform::dashboard {
+namespace {
+
+using draw::Color;
+using draw::Hex;
+
+const Color kBackground = Hex(0x0f131b);
+const Color kText = Hex(0xe6e9ef);
+const Color kSeries[] = {Hex(0x4fc3f7), Hex(0xffb74d), Hex(0xce93d8), Hex(0x9ccc65)};
+const Color kInfeasible = Hex(0xef5350);
+
+size_t ColumnOf(const StudyTable& t, const std::string& key) {
+  return static_cast<size_t>(std::find(t.columns.begin(), t.columns.end(), key) - t.columns.begin());
+}
+
+std::string Shortest(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+}  // namespace
+
+draw::DrawList StudyChart(const StudyTable& t, const StudyChartOptions& o, text::GlyphAtlas& atlas) {
+  draw::DrawList list;
+  list.width_px = o.width_px;
+  list.height_px = o.height_px;
+  const float u = static_cast<float>(o.height_px) / 720.0f;
+  const float width = static_cast<float>(o.width_px), height = static_cast<float>(o.height_px);
+  list.items.push_back({list.Full(), draw::Fill{list.Full(), kBackground}});
+
+  std::vector<std::string> keys = o.keys;
+  if (keys.empty()) {
+    for (size_t c = 0; c < t.columns.size(); ++c) {
+      const bool numeric = std::any_of(t.rows.begin(), t.rows.end(), [&](const auto& row) {
+        return row[c].kind == StudyValue::Kind::kNumber;
+      });
+      if (numeric) keys.push_back(t.columns[c]);
+    }
+  }
+  list.items.push_back({list.Full(), draw::Text{{16 * u, 14 * u}, t.name + ": study of " + t.parameter, 18 * u,
+                                                kText, draw::Font::kSansBold}});
+
+  // infeasible points own the half-intervals to their neighbours
+  std::vector<chart::XBand> bands;
+  std::vector<chart::VLine> lines;
+  if (!o.feasible.empty()) {
+    const size_t c = ColumnOf(t, o.feasible);
+    for (size_t j = 0; j < t.rows.size(); ++j) {
+      const StudyValue& v = t.rows[j][c];
+      if (v.kind != StudyValue::Kind::kBool || v.flag) continue;
+      const double lo = j > 0 ? 0.5 * (t.x[j - 1] + t.x[j]) : t.x[j];
+      const double hi = j + 1 < t.x.size() ? 0.5 * (t.x[j] + t.x[j + 1]) : t.x[j];
+      bands.push_back({lo, hi, kInfeasible.WithAlpha(0.16f)});
+    }
+    for (const auto& [a, b] : FeasibilityTransitions(t, o.feasible)) {
+      lines.push_back({0.5 * (a + b), kInfeasible, o.transition_label + " ≈ " + Shortest(0.5 * (a + b))});
+    }
+  }
+
+  const float top = 48 * u, bottom = height - 12 * u, gap = 10 * u;
+  const int n = std::max<int>(1, static_cast<int>(keys.size()));
+  const float h = (bottom - top - static_cast<float>(n - 1) * gap) / static_cast<float>(n);
+  const auto [x_lo, x_hi] = std::minmax_element(t.x.begin(), t.x.end());
+  for (int k = 0; k < static_cast<int>(keys.size()); ++k) {
+    chart::Chart c;
+    c.area = {12 * u, top + static_cast<float>(k) * (h + gap), width - 24 * u, h};
+    c.title = keys[static_cast<size_t>(k)];
+    c.x_label = t.parameter;
+    c.x_min = *x_lo;
+    c.x_max = *x_hi > *x_lo ? *x_hi : *x_lo + 1.0;
+    c.font_px = 13.0f * u;
+    c.x_bands = bands;
+    c.v_lines = lines;
+    const Color color = kSeries[static_cast<size_t>(k) % 4];
+    chart::Series s{keys[static_cast<size_t>(k)], color, {}, 2.0f * u};
+    const size_t col = ColumnOf(t, keys[static_cast<size_t>(k)]);
+    for (size_t j = 0; j < t.rows.size(); ++j) {
+      const double y = t.rows[j][col].AsNumber();
+      s.points.emplace_back(t.x[j], y);
+      if (std::isfinite(y)) c.markers.push_back({{t.x[j], y}, color, 3.5f * u});
+    }
+    s.label.clear();  // one series a panel: the title names it
+    for (const auto& [key, value] : o.limits) {
+      if (key != keys[static_cast<size_t>(k)]) continue;
+      c.h_lines.push_back({value, kInfeasible, "limit " + Shortest(value)});
+    }
+    c.series.push_back(std::move(s));
+    chart::Draw(c, atlas, list);
+  }
+  if (!bands.empty()) {
+    list.items.push_back({list.Full(), draw::Text{{width - 16 * u, 14 * u},
+                                                  "shaded: " + o.feasible + " = false", 13 * u, kInfeasible,
+                                                  draw::Font::kSans, draw::Align::kEnd}});
+  }
+  return list;
+}
+
+}  // namespace aeroform::dashboard

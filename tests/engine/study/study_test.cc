@@ -1,0 +1,115 @@
+// Studies: point generation, bad input, and results that do not depend on the thread count and
+// equal single runs of the base scene.
+#include "engine/study/study.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/avoidance/avoidance.h"
+#include "engine/scene/scene.h"
+
+namespace aeroform {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A study file beside the repository's scenes (so that base = "k1_avoid_linear.toml" resolves).
+Loaded<StudyPlan> PlanOf(const std::string& study_text) {
+  const auto parsed = ParseScene(study_text, AEROFORM_SOURCE_DIR "/scenes/s.toml");
+  EXPECT_TRUE(parsed.ok()) << FormatAll(parsed.diagnostics);
+  return CompileStudy(*parsed.value);
+}
+
+const char* kStudy = R"(kind = "study"
+[study]
+base = "k1_avoid_linear.toml"
+parameter = "controller.avoid.lead_orbits"
+from = 0.2
+to = 0.5
+count = 7
+collect = ["realisable", "u0", "Q_linear", "solver"]
+feasible = "realisable"
+)";
+
+TEST(Study, RangePointsAreEvenAndRoundDecimal) {
+  const auto plan = PlanOf(kStudy);
+  ASSERT_TRUE(plan.ok()) << FormatAll(plan.diagnostics);
+  const std::vector<double> expect = {0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5};
+  EXPECT_EQ(plan.value->values, expect);
+  EXPECT_EQ(plan.value->OverrideOf(2), "controller.avoid.lead_orbits=0.3");
+}
+
+TEST(Study, BadStudiesSayWhatIsWrong) {
+  const std::string file = AEROFORM_SOURCE_DIR "/scenes/s.toml";
+  auto errors = [&](const std::string& text) {
+    const auto parsed = ParseScene(text, file);
+    if (!parsed.ok()) return FormatAll(parsed.diagnostics);
+    return FormatAll(CompileStudy(*parsed.value).diagnostics);
+  };
+  EXPECT_EQ(errors("kind = \"study\"\n[study]\nbase = \"nope.toml\"\nparameter = \"a.b\"\nvalues = [1]\n"
+                   "collect = [\"u0\"]\n"),
+            file + ":3:8: study.base: no such scene file: " + AEROFORM_SOURCE_DIR "/scenes/nope.toml\n");
+  EXPECT_EQ(errors("kind = \"study\"\n[physics]\naltitude_km = 300\n[study]\nbase = \"demo.toml\"\n"
+                   "parameter = \"a.b\"\nvalues = [1]\ncollect = [\"u0\"]\n"),
+            file + ":3:15: physics.altitude_km: a study holds only name, kind, [study] and [view]; give it "
+                   "in the base scene (demo.toml)\n");
+  EXPECT_EQ(errors("kind = \"study\"\n[study]\nbase = \"demo.toml\"\nparameter = \"a.b\"\nvalues = [1]\nfrom = 0\n"
+                   "collect = [\"u0\"]\n"),
+            file + ":5:10: study.values: give either values or from, to and count, not both\n");
+  EXPECT_EQ(errors("kind = \"study\"\n[study]\nbase = \"demo.toml\"\nparameter = \"a.b\"\nvalues = [1]\n"
+                   "collect = [\"u0\"]\nlimits = [\"u0>1\"]\n"),
+            file + ":7:10: study.limits: expected \"KEY=NUMBER\", e.g. \"delta_alpha_deg=90\", got \"u0>1\"\n");
+}
+
+TEST(Study, ResultsDoNotDependOnTheThreadCount) {
+  const auto plan = PlanOf(kStudy);
+  ASSERT_TRUE(plan.ok());
+  const auto one = RunStudy(*plan.value, 1);
+  const auto three = RunStudy(*plan.value, 3);
+  ASSERT_TRUE(one.ok() && three.ok()) << FormatAll(one.diagnostics);
+  EXPECT_EQ(StudyCsv(*one.value), StudyCsv(*three.value));
+  EXPECT_EQ(one.value->rows.size(), 7u);
+}
+
+TEST(Study, EachRowIsTheRunOfTheBaseSceneAtThatPoint) {
+  const auto plan = PlanOf(kStudy);
+  const auto table = RunStudy(*plan.value, 2);
+  ASSERT_TRUE(table.ok());
+  for (size_t j = 0; j < plan.value->values.size(); ++j) {
+    const std::vector<std::string> overrides = {plan.value->OverrideOf(j)};
+    const auto parsed = LoadScene(plan.value->base_file, overrides);
+    const auto model = CompileScene(*parsed.value);
+    ASSERT_TRUE(model.ok());
+    const AvoidanceReport& a = *(*model.value)->avoidance;
+    const std::vector<StudyValue>& row = table.value->rows[j];
+    ASSERT_EQ(row[0].kind, StudyValue::Kind::kBool);
+    EXPECT_EQ(row[0].flag, a.flies()) << j;
+    if (a.flies()) {
+      EXPECT_EQ(row[1].number, a.linear->u0) << j;
+      EXPECT_EQ(row[2].number, a.linear->q) << j;
+    } else {
+      EXPECT_EQ(row[1].kind, StudyValue::Kind::kNull) << j;
+    }
+    EXPECT_EQ(row[3].text, a.linear->solver) << j;
+  }
+  // the late leads are infeasible, the early ones feasible: one transition
+  EXPECT_EQ(FeasibilityTransitions(*table.value, "realisable").size(), 1u);
+}
+
+TEST(Study, AnUnknownResultKeyIsBadInput) {
+  std::string text = kStudy;
+  text.replace(text.find("\"solver\""), 8, "\"Qlin\"");
+  const auto plan = PlanOf(text);
+  ASSERT_TRUE(plan.ok());
+  const auto table = RunStudy(*plan.value, 2);
+  ASSERT_FALSE(table.ok());
+  EXPECT_NE(FormatAll(table.diagnostics).find("study.collect[3]: \"Qlin\" is not a result of the base scene"),
+            std::string::npos)
+      << FormatAll(table.diagnostics);
+}
+
+}  // namespace
+}  // namespace aeroform
