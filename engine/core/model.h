@@ -70,6 +70,7 @@ struct Model {
   double zone_tolerance_m = 1e-3;        // violated when the clearance < −tolerance
   // a zone from the navigation covariance (§4.1): R(t) = χ·sqrt(λ_max(P_xz(t))); χ = 0: fixed R
   double zone_chi = 0.0;
+  double zone_radius_time_s = 0.0;  // where R(t) peaks over the horizon (covariance zone)
   Matrix6d zone_p0 = Matrix6d::Zero();
   bool has_reference = false;            // a reference relative orbit to draw
   Vector6d reference_c_m = Vector6d::Zero();  // its HCW constants

@@ -110,6 +110,11 @@ std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo&
   results["min_distance_m"] = info.min_distance_m;
   results["min_distance_time_s"] = info.min_distance_time_s;
   results["control_effort_s"] = run.final_state.control_effort_s;
+  if (m.zone_radius_m > 0.0) {
+    results["zone_radius_m"] = m.zone_radius_m;
+    if (m.zone_chi > 0.0) results["zone_radius_max_time_s"] = m.zone_radius_time_s;
+    results["zone_violated"] = info.zone_violated;
+  }
   if (m.avoidance) {
     AvoidanceResults(m, info, results);
     // the realised control, slew-limited, beside the plan's Q

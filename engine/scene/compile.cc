@@ -138,9 +138,10 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
     }
     m.zone_chi = std::sqrt(ChiSquare6Quantile(s.zone.probability_epsilon));
     m.zone_p0 = InitialErrorCovariance(s.zone.sigma_position_m, s.zone.sigma_velocity_mps);
-    m.zone_radius_m = ZoneRadiusProfile(m.zone_p0, o.omega_rad_s, m.zone_chi,
-                                        s.zone.horizon_orbits * o.period_s, 1.0)
-                          .max_radius_m;
+    const ZoneProfile profile =
+        ZoneRadiusProfile(m.zone_p0, o.omega_rad_s, m.zone_chi, s.zone.horizon_orbits * o.period_s, 1.0);
+    m.zone_radius_m = profile.max_radius_m;
+    m.zone_radius_time_s = profile.max_time_s;
   } else {
     m.zone_radius_m = s.zone.radius_m.value_or(0.0);
   }
