@@ -98,7 +98,11 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
     for (const Band& b : c.bands) lo = std::min({lo, b.y0, b.y1}), hi = std::max({hi, b.y0, b.y1});
     for (const HLine& l : c.h_lines) lo = std::min(lo, l.y), hi = std::max(hi, l.y);
     if (!std::isfinite(lo)) lo = 0.0, hi = 1.0;
-    if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) lo -= 0.5 * std::max(1e-9, std::abs(lo)), hi += 0.5 * std::max(1e-9, std::abs(hi));
+    if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
+      // constant data: a range around it (±1 about zero, ±half of it otherwise)
+      const double half = std::abs(hi) > 1e-12 ? 0.5 * std::abs(hi) : 1.0;
+      lo -= half, hi += half;
+    }
     const double pad = 0.08 * (hi - lo);
     if (!c.y_min) y_lo = lo - pad;
     if (!c.y_max) y_hi = hi + pad;
