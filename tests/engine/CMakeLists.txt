@@ -16,3 +16,6 @@ aeroform_test(engine_avoidance_test LABEL unit
 aeroform_test(engine_study_test LABEL unit
   SOURCES study/study_test.cc
   LIBS aeroform_study aeroform_avoidance)
+aeroform_test(engine_formation_test LABEL unit
+  SOURCES formation/lqr_test.cc formation/allocation_test.cc
+  LIBS aeroform_formation)

@@ -1,0 +1,131 @@
+// Attitude allocation (models.md §5.1): round trips through the plate force, and the admissible
+// region against brute force over the (θ1, θ2) square.
+#include "engine/formation/allocation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iomanip>
+#include <random>
+
+#include "engine/core/units.h"
+
+namespace aeroform {
+namespace {
+
+const PlateSurface kSurface{0.1, 0.1};
+
+TEST(Allocation, RegionBoundsMatchBruteForce) {
+  const Allocator a(kSurface);
+  // every (θ1, θ2) on a fine grid: its ũ1 and L must lie inside the bounds of its ũ1, and the
+  // bounds are reached by some grid point to within the grid's resolution
+  const int n = 600;
+  const int bins = 24;
+  std::vector<double> lo(bins, 1e9), hi(bins, -1e9), centre(bins);
+  const double width = a.LimitU1() / bins;
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= n; ++j) {
+      const double t1 = kPi / 2 * i / n, t2 = kPi / 2 * j / n;
+      const double u1 = PlateP(t2, kSurface) - PlateP(t1, kSurface);
+      const double l = -(PlateG(t1, kSurface) + PlateG(t2, kSurface));
+      if ((i * 7 + j) % 11 == 0) {  // a sample of the grid against the exact bounds of its ũ1
+        const LateralBounds b = a.Bounds(u1);
+        ASSERT_GE(l, b.lo - 1e-9) << std::setprecision(17) << t1 << " " << t2 << " " << u1 << " " << b.lo;
+        ASSERT_LE(l, b.hi + 1e-9) << std::setprecision(17) << t1 << " " << t2 << " " << u1 << " " << b.hi;
+      }
+      // thin slices of ũ1 around bin centres
+      const int k = static_cast<int>(std::floor(std::abs(u1) / width));
+      if (k < bins && std::abs(std::abs(u1) - (k + 0.5) * width) < 5e-4) {
+        lo[k] = std::min(lo[k], l), hi[k] = std::max(hi[k], l);
+      }
+    }
+  }
+  // the square's edges θ2 = 0 and θ1 = π/2, where the curves end, finely
+  for (int i = 0; i <= 400000; ++i) {
+    const double t = kPi / 2 * i / 400000;
+    for (const auto& [t1, t2] : {std::pair{t, 0.0}, std::pair{kPi / 2, t}}) {
+      const double u1 = PlateP(t2, kSurface) - PlateP(t1, kSurface);
+      const double l = -(PlateG(t1, kSurface) + PlateG(t2, kSurface));
+      const int k = static_cast<int>(std::floor(std::abs(u1) / width));
+      if (k < bins && std::abs(std::abs(u1) - (k + 0.5) * width) < 5e-4) {
+        lo[k] = std::min(lo[k], l), hi[k] = std::max(hi[k], l);
+      }
+    }
+  }
+  for (int k = 1; k < bins - 1; ++k) {
+    const LateralBounds b = a.Bounds((k + 0.5) * width);
+    EXPECT_NEAR(hi[k], b.hi, 3e-3) << k;
+    EXPECT_NEAR(lo[k], b.lo, 3e-3) << k;
+    EXPECT_GT(b.lo, 0.0) << "the gap: " << k;
+  }
+  EXPECT_NEAR(a.Bounds(0.0).lo, 0.0, 1e-12);
+  EXPECT_NEAR(a.Bounds(0.0).hi, a.LimitLateral(), 1e-12);
+}
+
+TEST(Allocation, RealisableDemandsRoundTripThroughThePlateForce) {
+  const Allocator a(kSurface);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  int tried = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const double u1 = (2 * uni(rng) - 1) * a.LimitU1();
+    const LateralBounds b = a.Bounds(u1);
+    const double l = b.lo + uni(rng) * (b.hi - b.lo);
+    const double dir = 2 * kPi * uni(rng);
+    const Eigen::Vector3d demand(u1, l * std::cos(dir), l * std::sin(dir));
+    const Allocation al = a.Allocate(demand, AllocationMode::kThesis);
+    EXPECT_FALSE(al.saturated || al.unrealisable);
+    // evaluate (K-6) with the allocated normals: f2 − f1 over k is the demand
+    const Eigen::Vector3d e_v = Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d f1 = PlateForce(PlateNormal(al.sat1), e_v, 1.0, kSurface);
+    const Eigen::Vector3d f2 = PlateForce(PlateNormal(al.sat2), e_v, 1.0, kSurface);
+    ASSERT_LT((f2 - f1 - demand).norm(), 1e-9) << u1 << " " << l << " " << dir;
+    ++tried;
+  }
+  EXPECT_EQ(tried, 3000);
+}
+
+TEST(Allocation, SmallerThetaSumOfTheTwoSolutions) {
+  const Allocator a(kSurface);
+  const double u1 = 0.3;
+  const LateralBounds b = a.Bounds(u1);
+  const Allocation al = a.Allocate({u1, 0.5 * (b.lo + b.hi), 0.0}, AllocationMode::kThesis);
+  // brute force over θ2 on the curve: no pair with the same (ũ1, L) has a smaller θ1 + θ2
+  const double target = 0.5 * (b.lo + b.hi);
+  for (int i = 0; i <= 20000; ++i) {
+    const double t2 = (kPi / 2) * i / 20000;
+    const double p1 = PlateP(t2, kSurface) - u1;
+    if (p1 < PlateP(kPi / 2, kSurface)) break;
+    const double t1 = a.InverseP(p1);
+    const double l = -(PlateG(t1, kSurface) + PlateG(t2, kSurface));
+    if (std::abs(l - target) < 1e-4) {
+      EXPECT_GE(t1 + t2, al.sat1.theta_rad + al.sat2.theta_rad - 1e-3);
+    }
+  }
+}
+
+TEST(Allocation, SaturationRules) {
+  const Allocator a(kSurface);
+  // along-track beyond the limit: the limit with no lateral force
+  const Allocation over = a.Allocate({2.0, 0.1, 0.0}, AllocationMode::kThesis);
+  EXPECT_TRUE(over.saturated);
+  EXPECT_NEAR(over.u_tilde(0), a.LimitU1(), 1e-12);
+  EXPECT_NEAR(over.u_tilde.tail<2>().norm(), 0.0, 1e-12);
+  // lateral beyond the bound: ũ1 exact, the bound, the direction kept
+  const LateralBounds b = a.Bounds(0.4);
+  const Allocation wide = a.Allocate({0.4, 0.0, 5.0}, AllocationMode::kThesis);
+  EXPECT_TRUE(wide.saturated);
+  EXPECT_NEAR(wide.u_tilde(0), 0.4, 1e-9);
+  EXPECT_NEAR(wide.u_tilde(2), b.hi, 1e-9);
+  EXPECT_NEAR(wide.u_tilde(1), 0.0, 1e-12);
+  // inside the gap: the thesis takes L_max, the nearest mode L_min
+  const Allocation gap_thesis = a.Allocate({0.4, -1e-3, 0.0}, AllocationMode::kThesis);
+  const Allocation gap_nearest = a.Allocate({0.4, -1e-3, 0.0}, AllocationMode::kNearest);
+  EXPECT_TRUE(gap_thesis.unrealisable && gap_nearest.unrealisable);
+  EXPECT_NEAR(gap_thesis.u_tilde(1), -b.hi, 1e-9);
+  EXPECT_NEAR(gap_nearest.u_tilde(1), -b.lo, 1e-9);
+  EXPECT_NEAR(gap_nearest.u_tilde(0), 0.4, 1e-9);
+}
+
+}  // namespace
+}  // namespace aeroform
