@@ -15,6 +15,7 @@ namespace aeroform {
 
 class Controller;
 struct AvoidanceReport;
+struct LqrReport;
 
 /// What a controller planned, for drawing: paths relative to satellite 1 in frame O, in m.
 struct PlanOverlay {
@@ -76,6 +77,7 @@ struct Model {
   Vector6d reference_c_m = Vector6d::Zero();  // its HCW constants
   std::shared_ptr<const Controller> controller;
   std::shared_ptr<const AvoidanceReport> avoidance;  // the avoidance plan (§4), when planned
+  std::shared_ptr<const LqrReport> lqr;              // the LQR design (§5), when used
   PlanOverlay overlay;
   bool require_no_zone_violation = false;  // run.require_no_zone_violation
 

@@ -180,6 +180,7 @@ RunResult Run(const Model& model, RunObserver& observer, bool frames) {
       result.status = RunResult::Status::kStopped;
     }
   }
+  observer.OnEnd(state);
   result.ticks_done = state.tick;
   result.frames_done = frame;
   result.final_state = state;

@@ -125,6 +125,8 @@ class RunObserver {
   virtual bool OnStep(const StepRecord&) { return true; }
   /// Called at t = 0 and every frame_interval_steps ticks. Return false to stop the run.
   virtual bool OnFrame(const Snapshot&) { return true; }
+  /// Called once with the state the run ended in (also when it stopped early).
+  virtual void OnEnd(const State&) {}
 };
 
 /// How a run ended.

@@ -1,3 +1,3 @@
 # aeroform_formation: LQR formation control with drag and lift (thesis chapter 2); Eigen only
-add_library(aeroform_formation STATIC allocation.cc lqr.cc)
+add_library(aeroform_formation STATIC allocation.cc lqr.cc lqr_controller.cc)
 target_link_libraries(aeroform_formation PUBLIC aeroform_engine PRIVATE aeroform_flags)

@@ -7,6 +7,7 @@
 
 #include "engine/avoidance/avoidance.h"
 #include "engine/core/units.h"
+#include "engine/formation/lqr_controller.h"
 
 namespace aeroform {
 namespace {
@@ -73,6 +74,36 @@ void AvoidanceResults(const Model& m, const SummaryInfo& info, nlohmann::ordered
   out["zone_violated"] = info.zone_violated;
 }
 
+// The named results of LQR formation control (product.md).
+void LqrResults(const Model& m, const SummaryInfo& info, nlohmann::ordered_json& out) {
+  const LqrReport& l = *m.lqr;
+  nlohmann::ordered_json k = nlohmann::ordered_json::array();
+  for (int i = 0; i < 3; ++i) {
+    nlohmann::ordered_json row = nlohmann::ordered_json::array();
+    for (int j = 0; j < 6; ++j) row.push_back(l.solution.k(i, j));
+    k.push_back(row);
+  }
+  out["K"] = k;
+  nlohmann::ordered_json eig = nlohmann::ordered_json::array();
+  for (const auto& e : l.solution.closed_loop_eigenvalues) eig.push_back({e.real(), e.imag()});
+  out["closed_loop_eigenvalues"] = eig;
+  out["stability_degree"] = l.solution.stability_degree;
+  out["riccati_relative_residual"] = l.solution.residual;
+  out["limit_u1"] = l.limit_u1;
+  out["limit_lateral"] = l.limit_lateral;
+  nlohmann::ordered_json in_plane = nlohmann::ordered_json::array(), out_of_plane = in_plane, drift = in_plane;
+  for (const Vector6d& c : info.orbit_error_constants) {
+    in_plane.push_back(std::hypot(c(1), c(2)));
+    out_of_plane.push_back(std::hypot(c(4), c(5)));
+    drift.push_back(c(0));
+  }
+  out["error_amplitude_inplane_m"] = in_plane;
+  out["error_amplitude_outofplane_m"] = out_of_plane;
+  out["error_drift_c1_m"] = drift;
+  out["unrealised_fraction"] = info.unrealised_fraction;
+  out["J"] = info.j_mps2;
+}
+
 }  // namespace
 
 std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo& info) {
@@ -115,6 +146,7 @@ std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo&
     if (m.zone_chi > 0.0) results["zone_radius_max_time_s"] = m.zone_radius_time_s;
     results["zone_violated"] = info.zone_violated;
   }
+  if (m.lqr) LqrResults(m, info, results);
   if (m.avoidance) {
     AvoidanceResults(m, info, results);
     // the realised control, slew-limited, beside the plan's Q

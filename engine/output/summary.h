@@ -1,6 +1,7 @@
 #pragma once
 // summary.json: status, scene, settings, results, timings, versions (product.md).
 #include <string>
+#include <vector>
 
 #include "engine/core/model.h"
 #include "engine/core/sim.h"
@@ -18,6 +19,9 @@ struct SummaryInfo {
   double min_distance_m = 0.0;
   double min_distance_time_s = 0.0;
   bool zone_violated = false;
+  double unrealised_fraction = 0.0;               // share of steps saturated or unrealisable
+  double j_mps2 = 0.0;                            // ∫|f2 − f1|² dt
+  std::vector<Vector6d> orbit_error_constants;    // after each whole orbit (reference orbit)
   double simulation_s = 0.0;        // the loop with telemetry, rendering excluded
   double rendering_s = 0.0;
   double encoding_s = 0.0;        // CPU time of the encoder threads (beside the loop)

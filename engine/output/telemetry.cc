@@ -101,10 +101,28 @@ bool TelemetryRecorder::OnStep(const StepRecord& record) {
   const ZoneStatus z = ZoneOf(model_, record.x_O[1] - record.x_O[0], record.t_s);
   if (z.distance_m < min_distance_m_) min_distance_m_ = z.distance_m, min_distance_time_s_ = record.t_s;
   zone_violated_ = zone_violated_ || z.violated;
+  unrealised_ += record.saturated || record.unrealisable;
+  j_mps2_ += record.du_mps2.squaredNorm() * model_.step_s;
+  SampleOrbitError(record.t_s, record.x_O[1] - record.x_O[0]);
   ++rows_;
   if (out_ == nullptr) return true;
   *out_ << TelemetryRow(model_, record);
   return static_cast<bool>(*out_);
+}
+
+void TelemetryRecorder::OnEnd(const State& state) {
+  SampleOrbitError(model_.TimeOf(state.tick), state.sat[1].x_O - state.sat[0].x_O);
+}
+
+void TelemetryRecorder::SampleOrbitError(double t_s, const Vector6d& rel) {
+  if (!model_.has_reference) return;
+  const double next_s = static_cast<double>(orbit_error_constants_.size() + 1) * model_.orbit.period_s;
+  if (t_s + 1e-9 < next_s) return;
+  // the error is itself a free HCW motion (both are); its constants, referred back to t = 0 of
+  // the error's own clock, give the amplitudes c2, c3 (in-plane), c5, c6 and the drift c1
+  const double w = model_.orbit.omega_rad_s;
+  const Vector6d error = rel - HcwFreeMotion(model_.reference_c_m, w, t_s);
+  orbit_error_constants_.push_back(HcwConstantsFromState(error, w));
 }
 
 }  // namespace aeroform

@@ -6,6 +6,7 @@
 #include "engine/avoidance/avoidance.h"
 #include "engine/core/controller.h"
 #include "engine/core/zone.h"
+#include "engine/formation/lqr_controller.h"
 #include "engine/core/units.h"
 #include "engine/scene/format.h"
 #include "engine/scene/scene.h"
@@ -225,6 +226,23 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
       }
       m.controller = std::make_shared<AvoidanceController>(plan);
     }
+  } else if (type == "lqr") {
+    if (m.force_model != ForceModel::kPlate) {
+      check.Error("controller.type", "\"lqr\" allocates drag and lift (K-6); set aero.force_model = \"plate\"");
+    }
+    if (!m.has_reference) {
+      check.Error("controller.type", "\"lqr\" tracks a reference relative orbit: give reference.hcw_constants_m");
+    }
+    const LqrControllerSpec& l = s.controller.lqr;
+    const auto report = std::make_shared<const LqrReport>(DesignLqr(
+        o.omega_rad_s, l.r_x, l.r_yz, l.q, m.surface,
+        l.allocation == "nearest" ? AllocationMode::kNearest : AllocationMode::kThesis));
+    if (!report->solution.ok) {
+      check.Error("controller.lqr", "the Riccati equation has no stabilising solution to 1e-8 for these weights "
+                                    "(relative residual " + FormatNumber(report->solution.residual) + ")");
+    }
+    m.lqr = report;
+    m.controller = std::make_shared<LqrController>(report, m.surface);
   }
   m.require_no_zone_violation = s.run.require_no_zone_violation;
 

@@ -35,10 +35,12 @@ inline constexpr std::string_view kStudyTypes[] = {"sweep"};
 inline constexpr std::string_view kPhysicsModels[] = {"linear"};
 inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
 inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted", "avoid_linear",
-                                                        "avoid_optimal"};
+                                                        "avoid_optimal", "lqr"};
+inline constexpr std::string_view kAllocationModes[] = {"thesis", "nearest"};
 inline constexpr std::string_view kZoneModels[] = {"fixed", "covariance"};
 inline constexpr std::string_view kCameras[] = {"oxz", "3d"};
-inline constexpr std::string_view kPlots[] = {"control", "angles", "phi", "distance", "clearance", "zone"};
+inline constexpr std::string_view kPlots[] = {"control", "angles", "phi", "distance", "clearance", "zone",
+                                              "lateral", "error"};
 inline constexpr std::string_view kDensityModels[] = {"constant", "exponential", "gost2004"};
 
 /// Keys of which a scene may give at most one; an override of one replaces the others.
@@ -312,22 +314,45 @@ struct AvoidControllerSpec {
   }
 };
 
+/// [controller.lqr]: LQR formation control with drag and lift (models.md §5).
+struct LqrControllerSpec {
+  double r_x = 4.5e13;
+  double r_yz = 4e14;
+  double q = 1.0;
+  std::string allocation = "thesis";
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("r_x", r_x, {.unit = "s^4/m^2", .doc = "R weight of the along-track control u1 (m/s²)", .min = 0,
+                         .min_open = true});
+    v.Field("r_yz", r_yz, {.unit = "s^4/m^2", .doc = "R weight of the lateral controls u2, u3", .min = 0,
+                           .min_open = true});
+    v.Field("q", q, {.doc = "Q = q·I on the error state", .min = 0, .min_open = true});
+    v.Field("allocation", allocation,
+            {.doc = "inside the gap of the admissible region: thesis (largest lateral force, K-47) or "
+                    "nearest (the achievable force nearest the demand)",
+             .choices = kAllocationModes});
+  }
+};
+
 /// [controller]
 struct ControllerSpec {
   std::string type = "none";
   FixedControllerSpec fixed;
   ScriptedControllerSpec scripted;
   AvoidControllerSpec avoid;
+  LqrControllerSpec lqr;
 
   template <class V>
   void Visit(V& v) {
     v.Field("type", type,
             {.doc = "none (plates hold their initial attitude), fixed, scripted, avoid_linear (§4.3), "
-                    "avoid_optimal (§4.4)",
+                    "avoid_optimal (§4.4), lqr (§5)",
              .choices = kControllerTypes});
     v.Section("fixed", fixed);
     v.Section("scripted", scripted);
     v.Section("avoid", avoid);
+    v.Section("lqr", lqr);
   }
 };
 

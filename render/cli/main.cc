@@ -250,6 +250,9 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     info.min_distance_m = outputs.telemetry().min_distance_m();
     info.min_distance_time_s = outputs.telemetry().min_distance_time_s();
     info.zone_violated = outputs.telemetry().zone_violated();
+    info.unrealised_fraction = outputs.telemetry().unrealised_fraction();
+    info.j_mps2 = outputs.telemetry().j_mps2();
+    info.orbit_error_constants = outputs.telemetry().orbit_error_constants();
     info.valid_until_s = model.TimeOf(run.ticks_done);
     int code = kExitOk;
     switch (run.status) {

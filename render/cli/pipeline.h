@@ -65,6 +65,7 @@ class RunOutputs final : public RunObserver {
   RunOutputs(const Model& model, std::ostream* telemetry, FramePipeline* frames, FrameRange range,
              bool progress);
   bool OnStep(const StepRecord& record) override { return telemetry_.OnStep(record); }
+  void OnEnd(const State& state) override { telemetry_.OnEnd(state); }
   bool OnFrame(const Snapshot& snapshot) override;
 
   const TelemetryRecorder& telemetry() const { return telemetry_; }

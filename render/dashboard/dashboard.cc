@@ -144,6 +144,8 @@ void Dashboard::Observe(const Snapshot& s) {
   k.phi1_deg = RadToDeg(s.sat[0].angles.phi_rad);
   k.phi2_deg = RadToDeg(s.sat[1].angles.phi_rad);
   k.distance_m = s.zone.distance_m;
+  k.error_m = s.reference_now ? (s.rel_O.head<3>() - *s.reference_now).norm()
+                              : std::numeric_limits<double>::quiet_NaN();
   k.zone_radius_m = s.zone.radius_m;
   k.zone_radius_t_m = s.zone.radius_t_m;
   history_.push_back(k);
@@ -559,6 +561,16 @@ void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
       c.y_max = std::max(1.0, 3.0 * s.zone.radius_m);
       c.bands.push_back({*c.y_min, 0.0, kViolated.WithAlpha(0.16f)});
       c.series.push_back(series("distance − R", kText, [](const Sample& k) { return k.distance_m - k.zone_radius_m; }));
+    } else if (name == "lateral") {
+      c = make(slot, "lateral control ũ2, ũ3");
+      c.series.push_back(series("ũ2 dem", kSat1.WithAlpha(0.7f), [](const Sample& k) { return k.u_dem.y(); }, 5, 3));
+      c.series.push_back(series("ũ2", kSat1, [](const Sample& k) { return k.u.y(); }));
+      c.series.push_back(series("ũ3 dem", kSat2.WithAlpha(0.7f), [](const Sample& k) { return k.u_dem.z(); }, 5, 3));
+      c.series.push_back(series("ũ3", kSat2, [](const Sample& k) { return k.u.z(); }));
+    } else if (name == "error") {
+      c = make(slot, "error |r − r_ref| [m]");
+      c.y_min = 0.0;
+      c.series.push_back(series("error", kText, [](const Sample& k) { return k.error_m; }));
     } else if (name == "zone") {
       c = make(slot, "zone radius [m]");
       c.y_min = 0.0;

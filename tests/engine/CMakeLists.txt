@@ -19,3 +19,6 @@ aeroform_test(engine_study_test LABEL unit
 aeroform_test(engine_formation_test LABEL unit
   SOURCES formation/lqr_test.cc formation/allocation_test.cc
   LIBS aeroform_formation)
+aeroform_test(engine_formation_loop_test LABEL unit
+  SOURCES formation/closed_loop_test.cc
+  LIBS aeroform_scene aeroform_output aeroform_formation)
