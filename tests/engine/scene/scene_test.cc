@@ -63,7 +63,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "aero.density_kg_m3; \"gost2004\" needs the perturbed model\n"},
         BadInput{"unknown plot", "[view]\nplots = [\"control\", \"wind\"]\n", {},
                  "s.toml:2:21: view.plots[1]: must be one of \"control\", \"angles\", \"phi\", "
-                 "\"distance\", \"clearance\", \"zone\"; got \"wind\"\n"},
+                 "\"distance\", \"clearance\", \"zone\", \"lateral\", \"error\"; got \"wind\"\n"},
         BadInput{"no plots", "[view]\nplots = []\n", {},
                  "s.toml:2:9: view.plots: give 1 to 4 plots, got 0\n"},
         BadInput{"msaa samples", "[view]\nmsaa_samples = 2\n", {},
@@ -88,7 +88,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "s.toml:2:15: physics.altitude_km: must be a finite number, got nan\n"},
         BadInput{"unknown controller", "[controller]\ntype = \"pid\"\n", {},
                  "s.toml:2:8: controller.type: must be one of \"none\", \"fixed\", \"scripted\", "
-                 "\"avoid_linear\", \"avoid_optimal\"; got \"pid\"\n"},
+                 "\"avoid_linear\", \"avoid_optimal\", \"lqr\"; got \"pid\"\n"},
         BadInput{"avoidance with lift", "[controller]\ntype = \"avoid_linear\"\n[zone]\nmodel = \"covariance\"\n", {},
                  "s.toml:2:8: controller.type: \"avoid_linear\" plans with the drag-only model of "
                  "§3.1; set aero.force_model = \"drag_only\"\n"},
@@ -99,6 +99,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"covariance zone with a radius", "[zone]\nmodel = \"covariance\"\nradius_m = 5\n", {},
                  "s.toml:3:12: zone.radius_m: a covariance zone computes its radius; give zone.radius_m "
                  "only with zone.model = \"fixed\"\n"},
+        BadInput{"lqr without a reference", "[controller]\ntype = \"lqr\"\n", {},
+                 "s.toml:2:8: controller.type: \"lqr\" tracks a reference relative orbit: give "
+                 "reference.hcw_constants_m\n"},
         BadInput{"lead out of range", "[controller.avoid]\nlead_orbits = 0\n", {},
                  "s.toml:2:15: controller.avoid.lead_orbits: must be in (0, 1], got 0\n"},
         BadInput{"unknown kind", "kind = \"race\"\n", {},
