@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "engine/core/number_text.h"
 #include "engine/core/units.h"
 
 namespace aeroform {
@@ -142,6 +143,26 @@ Allocation Allocator::Allocate(const Eigen::Vector3d& u, AllocationMode mode) co
   const double g = PlateG(theta1, s_) + PlateG(theta2, s_);
   out.u_tilde = {PlateP(theta2, s_) - PlateP(theta1, s_), g * std::cos(phi2), g * std::sin(phi2)};
   return out;
+}
+
+RegionTable TabulateRegion(const Allocator& a, int points) {
+  RegionTable t;
+  for (int i = 0; i < points; ++i) {
+    const double u1 = a.LimitU1() * (2.0 * i / (points - 1) - 1.0);
+    const LateralBounds b = a.Bounds(u1);
+    t.u1.push_back(u1);
+    t.lateral_min.push_back(b.lo);
+    t.lateral_max.push_back(b.hi);
+  }
+  return t;
+}
+
+std::string RegionCsv(const RegionTable& t) {
+  std::string csv = "u1,lateral_min,lateral_max\n";
+  for (size_t i = 0; i < t.u1.size(); ++i) {
+    csv += FormatNumber(t.u1[i]) + "," + FormatNumber(t.lateral_min[i]) + "," + FormatNumber(t.lateral_max[i]) + "\n";
+  }
+  return csv;
 }
 
 }  // namespace aeroform

@@ -7,6 +7,8 @@
 // [L_min(ũ1), L_max(ũ1)], and L_min > 0 for 0 < |ũ1| < max|p|: small lateral demands cannot be
 // met exactly (the gap).
 #include <Eigen/Core>
+#include <string>
+#include <vector>
 
 #include "engine/core/plate.h"
 
@@ -60,5 +62,14 @@ class Allocator {
   double limit_u1_ = 0.0;
   double limit_lateral_ = 0.0;
 };
+
+/// The admissible region tabulated over ũ1 ∈ [−max|p|, max|p|] (symmetric in ũ1).
+struct RegionTable {
+  std::vector<double> u1, lateral_min, lateral_max;
+};
+RegionTable TabulateRegion(const Allocator& allocator, int points = 401);
+
+/// admissible_region.csv: u1, lateral_min, lateral_max (ũ units).
+std::string RegionCsv(const RegionTable& table);
 
 }  // namespace aeroform

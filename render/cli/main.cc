@@ -27,7 +27,9 @@
 #include "engine/scene/scene.h"
 #include "engine/scene/study.h"
 #include "engine/study/study.h"
+#include "render/dashboard/region_chart.h"
 #include "render/dashboard/study_chart.h"
+#include "engine/formation/lqr_controller.h"
 
 namespace {
 
@@ -272,6 +274,21 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     if (code == kExitOk && model.require_no_zone_violation && info.zone_violated) {
       info.message = "the zone was violated (run.require_no_zone_violation = true)";
       code = kExitRunFailed;
+    }
+    if (model.lqr && run.status == aeroform::RunResult::Status::kComplete) {
+      // the admissible region of the allocation, with this run's demands (thesis Fig. 11-13)
+      const aeroform::Allocator allocator(model.surface);
+      aeroform::dashboard::RegionChartInput region{model.name + ": admissible region of the control",
+                                                   aeroform::TabulateRegion(allocator), model.lqr->limit_u1,
+                                                   model.lqr->limit_lateral, outputs.demanded(), outputs.realised()};
+      aeroform::WriteFileAtomic(dir / "admissible_region.csv", aeroform::RegionCsv(region.region));
+      if (frames) {
+        aeroform::WriteFileAtomic(
+            dir / "admissible_region.png",
+            aeroform::cli::RenderPng([&](aeroform::text::GlyphAtlas& atlas) {
+              return aeroform::dashboard::RegionChart(region, 1280, 720, atlas);
+            }, 1280, 720));
+      }
     }
     if (frames && options.frames.empty()) {
       RemoveStaleFrames(dir / "frames", model.FrameCount());

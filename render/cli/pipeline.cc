@@ -75,8 +75,16 @@ std::vector<uint8_t> RenderPng(const std::function<draw::DrawList(text::GlyphAtl
 
 RunOutputs::RunOutputs(const Model& model, std::ostream* telemetry, FramePipeline* frames,
                        FrameRange range, bool progress)
-    : telemetry_(model, telemetry), frames_(frames), range_(range), progress_(progress),
+    : telemetry_(model, telemetry), sample_every_(model.frame_interval_steps), frames_(frames), range_(range), progress_(progress),
       start_(std::chrono::steady_clock::now()), last_print_(start_) {}
+
+bool RunOutputs::OnStep(const StepRecord& record) {
+  if (record.tick % sample_every_ == 0) {
+    demanded_.push_back(record.u_dem);
+    realised_.push_back(record.u);
+  }
+  return telemetry_.OnStep(record);
+}
 
 bool RunOutputs::OnFrame(const Snapshot& s) {
   if (frames_ == nullptr) return true;

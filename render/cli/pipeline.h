@@ -64,14 +64,19 @@ class RunOutputs final : public RunObserver {
  public:
   RunOutputs(const Model& model, std::ostream* telemetry, FramePipeline* frames, FrameRange range,
              bool progress);
-  bool OnStep(const StepRecord& record) override { return telemetry_.OnStep(record); }
+  bool OnStep(const StepRecord& record) override;
   void OnEnd(const State& state) override { telemetry_.OnEnd(state); }
   bool OnFrame(const Snapshot& snapshot) override;
 
   const TelemetryRecorder& telemetry() const { return telemetry_; }
+  /// The demanded and realised control (model units) every frame interval, for review charts.
+  const std::vector<Eigen::Vector3d>& demanded() const { return demanded_; }
+  const std::vector<Eigen::Vector3d>& realised() const { return realised_; }
 
  private:
   TelemetryRecorder telemetry_;
+  int64_t sample_every_ = 1;
+  std::vector<Eigen::Vector3d> demanded_, realised_;
   FramePipeline* frames_;
   FrameRange range_;
   bool progress_;

@@ -1,0 +1,66 @@
+#include "render/dashboard/region_chart.h"
+
+#include <cmath>
+
+#include "render/chart/chart.h"
+
+namespace aeroform::dashboard {
+namespace {
+
+using draw::Color;
+using draw::Hex;
+
+const Color kBackground = Hex(0x0f131b);
+const Color kText = Hex(0xe6e9ef);
+const Color kRegion = Hex(0x26a69a);
+const Color kLimit = Hex(0xef5350);
+const Color kDemanded = Hex(0xffb74d);
+const Color kRealised = Hex(0x4fc3f7);
+
+}  // namespace
+
+draw::DrawList RegionChart(const RegionChartInput& in, int width_px, int height_px, text::GlyphAtlas& atlas) {
+  draw::DrawList list;
+  list.width_px = width_px;
+  list.height_px = height_px;
+  const float u = static_cast<float>(height_px) / 720.0f;
+  list.items.push_back({list.Full(), draw::Fill{list.Full(), kBackground}});
+  list.items.push_back({list.Full(), draw::Text{{16 * u, 14 * u}, in.title, 18 * u, kText, draw::Font::kSansBold}});
+
+  chart::Chart c;
+  c.area = {12 * u, 48 * u, static_cast<float>(width_px) - 24 * u, static_cast<float>(height_px) - 60 * u};
+  c.title = "admissible lateral control |ũ⊥| against ũ1 (between the bounds)";
+  c.x_label = "ũ1 = p(θ2) − p(θ1)";
+  c.x_min = -1.08 * in.limit_u1;
+  c.x_max = 1.08 * in.limit_u1;
+  c.y_min = 0.0;
+  c.y_max = 1.15 * in.limit_lateral;
+  c.font_px = 13.0f * u;
+  chart::Series hi{"upper bound", kRegion, {}, 2.5f * u}, lo{"lower bound (the gap)", kRegion.WithAlpha(0.8f), {}, 2.0f * u, 6 * u, 4 * u};
+  for (size_t i = 0; i < in.region.u1.size(); ++i) {
+    hi.points.emplace_back(in.region.u1[i], in.region.lateral_max[i]);
+    lo.points.emplace_back(in.region.u1[i], in.region.lateral_min[i]);
+  }
+  chart::Series cylinder{"no-saturation cylinder", kLimit, {{-in.limit_u1, 0.0}, {-in.limit_u1, in.limit_lateral},
+                                                           {in.limit_u1, in.limit_lateral}, {in.limit_u1, 0.0}},
+                         1.5f * u, 5 * u, 4 * u};
+  chart::Series demanded{"demanded", kDemanded, {}, 0.0f}, realised{"realised", kRealised, {}, 0.0f};
+  for (const Eigen::Vector3d& d : in.demanded) {
+    const Eigen::Vector2d at(std::clamp(d(0), c.x_min, c.x_max), std::min(std::hypot(d(1), d(2)), *c.y_max));
+    c.markers.push_back({at, kDemanded.WithAlpha(0.55f), 2.0f * u});
+  }
+  for (const Eigen::Vector3d& r : in.realised) {
+    if (!r.allFinite()) continue;
+    c.markers.push_back({{r(0), std::hypot(r(1), r(2))}, kRealised.WithAlpha(0.7f), 1.6f * u});
+  }
+  // legend swatches for the marker sets: zero-width series carry only the label
+  demanded.points = {{std::nan(""), 0.0}};
+  realised.points = {{std::nan(""), 0.0}};
+  c.series = {hi, lo, cylinder};
+  if (!in.demanded.empty()) c.series.push_back(demanded);
+  if (!in.realised.empty()) c.series.push_back(realised);
+  chart::Draw(c, atlas, list);
+  return list;
+}
+
+}  // namespace aeroform::dashboard
