@@ -1,12 +1,64 @@
 #include "engine/formation/lqr_controller.h"
 
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <unsupported/Eigen/MatrixFunctions>
+
 #include "engine/core/model.h"
+#include "engine/core/units.h"
 #include "engine/core/sim.h"
 
 namespace aeroform {
 
+Matrix6d SelectionCovariance(double w, const SelectionSettings& s) {
+  // x' = −2ω z fully correlated (no drift, c1 = 0)
+  Matrix6d p = Matrix6d::Zero();
+  p(0, 0) = s.sigma_x_m * s.sigma_x_m;
+  p(1, 1) = s.sigma_y_m * s.sigma_y_m;
+  p(2, 2) = s.sigma_z_m * s.sigma_z_m;
+  p(3, 3) = 4.0 * w * w * s.sigma_z_m * s.sigma_z_m;
+  p(2, 3) = p(3, 2) = -2.0 * w * s.sigma_z_m * s.sigma_z_m;
+  p(4, 4) = s.sigma_vy_mps * s.sigma_vy_mps;
+  p(5, 5) = s.sigma_vz_mps * s.sigma_vz_mps;
+  return p;
+}
+
+namespace {
+
+double MaxRealPart(const Eigen::MatrixXd& m) {
+  return Eigen::EigenSolver<Eigen::MatrixXd>(m).eigenvalues().real().maxCoeff();
+}
+
+SaturationCheck CheckSaturation(double w, const LqrSolution& lqr, double k_mps2, double limit_u1,
+                                double limit_lateral, const SelectionSettings& sel) {
+  SaturationCheck c;
+  const Matrix6d f = HcwSystemMatrix(w) - LqrInputMatrix() * lqr.k;
+  // the closed loop decouples: x, z, x', z' and y, y'
+  const int in[4] = {0, 2, 3, 5}, out[2] = {1, 4};
+  Eigen::MatrixXd f_in(4, 4), f_out(2, 2);
+  for (int i = 0; i < 4; ++i) for (int j = 0; j < 4; ++j) f_in(i, j) = f(in[i], in[j]);
+  for (int i = 0; i < 2; ++i) for (int j = 0; j < 2; ++j) f_out(i, j) = f(out[i], out[j]);
+  c.stability_degree_inplane = -MaxRealPart(f_in);
+  c.stability_degree_outofplane = -MaxRealPart(f_out);
+  // P(t) = e^{Ft} P0 e^{Fᵀt} sampled every step over one orbit; P_ũ = K P Kᵀ / k²
+  const Matrix6d step = (f * sel.step_s).exp();
+  Matrix6d p = SelectionCovariance(w, sel);
+  const int n = static_cast<int>(std::ceil(2.0 * kPi / w / sel.step_s));
+  for (int i = 0; i <= n; ++i) {
+    const Eigen::Matrix3d pu = lqr.k * p * lqr.k.transpose() / (k_mps2 * k_mps2);
+    c.ratio_u1 = std::max(c.ratio_u1, sel.sigma_scale * std::sqrt(std::max(0.0, pu(0, 0))) / limit_u1);
+    const double lam = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(pu.bottomRightCorner<2, 2>()).eigenvalues()(1);
+    c.ratio_lateral = std::max(c.ratio_lateral, sel.sigma_scale * std::sqrt(std::max(0.0, lam)) / limit_lateral);
+    p = step * p * step.transpose();
+  }
+  c.saturates = c.ratio_u1 > 1.0 || c.ratio_lateral > 1.0;
+  return c;
+}
+
+}  // namespace
+
 LqrReport DesignLqr(double omega, double r_x, double r_yz, double q, const PlateSurface& surface,
-                    AllocationMode mode) {
+                    AllocationMode mode, double k_mps2, const SelectionSettings& selection) {
   LqrReport r;
   r.r_x = r_x;
   r.r_yz = r_yz;
@@ -16,6 +68,9 @@ LqrReport DesignLqr(double omega, double r_x, double r_yz, double q, const Plate
   r.limit_u1 = a.LimitU1();
   r.limit_lateral = a.LimitLateral();
   r.mode = mode;
+  if (r.solution.ok) {
+    r.saturation = CheckSaturation(omega, r.solution, k_mps2, r.limit_u1, r.limit_lateral, selection);
+  }
   return r;
 }
 

@@ -89,6 +89,11 @@ void LqrResults(const Model& m, const SummaryInfo& info, nlohmann::ordered_json&
   out["closed_loop_eigenvalues"] = eig;
   out["stability_degree"] = l.solution.stability_degree;
   out["riccati_relative_residual"] = l.solution.residual;
+  out["stability_degree_inplane"] = l.saturation.stability_degree_inplane;
+  out["stability_degree_outofplane"] = l.saturation.stability_degree_outofplane;
+  out["saturation_ratio_u1"] = l.saturation.ratio_u1;
+  out["saturation_ratio_lateral"] = l.saturation.ratio_lateral;
+  out["saturates"] = l.saturation.saturates;
   out["limit_u1"] = l.limit_u1;
   out["limit_lateral"] = l.limit_lateral;
   nlohmann::ordered_json in_plane = nlohmann::ordered_json::array(), out_of_plane = in_plane, drift = in_plane;

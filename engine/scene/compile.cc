@@ -165,7 +165,7 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
                 "the run would take " + std::string(steps) + " steps of " +
                     FormatNumber(m.step_s) + " s; at most " + std::to_string(kMaxTicks));
   }
-  m.n_ticks = std::max<int64_t>(1, static_cast<int64_t>(std::min(ticks, double(kMaxTicks))));
+  m.n_ticks = s.run.simulate ? std::max<int64_t>(1, static_cast<int64_t>(std::min(ticks, double(kMaxTicks)))) : 0;
   m.phi_step = HcwTransition(o.omega_rad_s, m.step_s);
   m.gamma_step = HcwForceInput(o.omega_rad_s, m.step_s);
 
@@ -234,9 +234,16 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
       check.Error("controller.type", "\"lqr\" tracks a reference relative orbit: give reference.hcw_constants_m");
     }
     const LqrControllerSpec& l = s.controller.lqr;
+    SelectionSettings sel;
+    sel.sigma_x_m = l.sigma_x_m;
+    sel.sigma_y_m = l.sigma_y_m;
+    sel.sigma_z_m = l.sigma_z_m;
+    sel.sigma_vy_mps = l.sigma_vy_mps;
+    sel.sigma_vz_mps = l.sigma_vz_mps;
+    sel.sigma_scale = l.sigma_scale;
     const auto report = std::make_shared<const LqrReport>(DesignLqr(
         o.omega_rad_s, l.r_x, l.r_yz, l.q, m.surface,
-        l.allocation == "nearest" ? AllocationMode::kNearest : AllocationMode::kThesis));
+        l.allocation == "nearest" ? AllocationMode::kNearest : AllocationMode::kThesis, m.sat[0].k_mps2, sel));
     if (!report->solution.ok) {
       check.Error("controller.lqr", "the Riccati equation has no stabilising solution to 1e-8 for these weights "
                                     "(relative residual " + FormatNumber(report->solution.residual) + ")");

@@ -32,6 +32,7 @@ using KeyframeRow = std::array<double, 3>;
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 inline constexpr std::string_view kKinds[] = {"run", "study"};
 inline constexpr std::string_view kStudyTypes[] = {"sweep"};
+inline constexpr std::string_view kSpacings[] = {"linear", "log"};
 inline constexpr std::string_view kPhysicsModels[] = {"linear"};
 inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
 inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted", "avoid_linear",
@@ -320,6 +321,12 @@ struct LqrControllerSpec {
   double r_yz = 4e14;
   double q = 1.0;
   std::string allocation = "thesis";
+  double sigma_x_m = 100.0;
+  double sigma_y_m = 10.0;
+  double sigma_z_m = 100.0;
+  double sigma_vy_mps = 0.01;
+  double sigma_vz_mps = 0.01;
+  double sigma_scale = 1.0;
 
   template <class V>
   void Visit(V& v) {
@@ -332,6 +339,16 @@ struct LqrControllerSpec {
             {.doc = "inside the gap of the admissible region: thesis (largest lateral force, K-47) or "
                     "nearest (the achievable force nearest the demand)",
              .choices = kAllocationModes});
+    constexpr FieldMeta sigma_m{.unit = "m", .doc = "selection (§5.3): initial error σ", .min = 0};
+    constexpr FieldMeta sigma_mps{.unit = "m/s", .doc = "selection (§5.3): initial error σ", .min = 0};
+    v.Field("sigma_x_m", sigma_x_m, sigma_m);
+    v.Field("sigma_y_m", sigma_y_m, sigma_m);
+    v.Field("sigma_z_m", sigma_z_m, {.unit = "m", .doc = "selection (§5.3): initial error σ; σ_x'0 = −2ω σ_z0, correlated", .min = 0});
+    v.Field("sigma_vy_mps", sigma_vy_mps, sigma_mps);
+    v.Field("sigma_vz_mps", sigma_vz_mps, sigma_mps);
+    v.Field("sigma_scale", sigma_scale,
+            {.doc = "selection (§5.3): σ multiple of the control ellipsoid checked against the limits", .min = 0,
+             .min_open = true});
   }
 };
 
@@ -395,11 +412,14 @@ struct ViewSpec {
 /// [run]: requirements checked after the run (exit code 1 when one fails).
 struct RunSpec {
   bool require_no_zone_violation = false;
+  bool simulate = true;
 
   template <class V>
   void Visit(V& v) {
     v.Field("require_no_zone_violation", require_no_zone_violation,
             {.doc = "fail (exit 1) when the deputy entered the zone beyond its tolerance"});
+    v.Field("simulate", simulate,
+            {.doc = "false: the design and its analysis only (no steps; one frame at t = 0)"});
   }
 };
 
@@ -412,21 +432,39 @@ struct StudySpec {
   std::optional<double> from;
   std::optional<double> to;
   int64_t count = 0;
+  std::string spacing = "linear";
+  std::string parameter2;
+  std::vector<double> values2;
+  std::optional<double> from2;
+  std::optional<double> to2;
+  int64_t count2 = 0;
+  std::string spacing2 = "linear";
   std::vector<std::string> collect;
   std::vector<std::string> chart;
   std::string feasible;
   std::string transition_label = "feasible from here";
   std::vector<std::string> limits;
+  std::string select;
+  std::string select_unless;
+  std::string tie_break;
+  double tie_tolerance = 1e-3;
 
   template <class V>
   void Visit(V& v) {
-    v.Field("type", type, {.doc = "sweep: the points of one key", .choices = kStudyTypes});
+    v.Field("type", type, {.doc = "sweep: the points of one key, or a grid of two", .choices = kStudyTypes});
     v.Field("base", base, {.doc = "the base scene file, relative to this file"});
     v.Field("parameter", parameter, {.doc = "the swept key path of the base scene, e.g. controller.avoid.lead_orbits"});
     v.Field("values", values, {.doc = "the points (or from, to, count)"});
     v.Field("from", from, {.doc = "first point of an evenly spaced range"});
     v.Field("to", to, {.doc = "last point of the range"});
     v.Field("count", count, {.doc = "number of points of the range, at least 2 (0: none)", .min = 0, .max = 100000});
+    v.Field("spacing", spacing, {.doc = "linear, or log (evenly spaced in log10; from and to > 0)", .choices = kSpacings});
+    v.Field("parameter2", parameter2, {.doc = "a second swept key: the points form a grid, parameter outermost"});
+    v.Field("values2", values2, {.doc = "its points (or from2, to2, count2)"});
+    v.Field("from2", from2, {.doc = "first point of the second range"});
+    v.Field("to2", to2, {.doc = "last point of the second range"});
+    v.Field("count2", count2, {.doc = "number of points of the second range (0: none)", .min = 0, .max = 100000});
+    v.Field("spacing2", spacing2, {.doc = "linear or log, for the second range", .choices = kSpacings});
     v.Field("collect", collect, {.doc = "summary.json result keys to collect, in study.csv order"});
     v.Field("chart", chart, {.doc = "collected keys drawn in chart.png, one panel each (default: the numeric ones)"});
     v.Field("feasible", feasible,
@@ -434,7 +472,11 @@ struct StudySpec {
     v.Field("transition_label", transition_label,
             {.doc = "the label of the line where `feasible` changes"});
     v.Field("limits", limits,
-            {.doc = "horizontal limit lines in chart.png, \"KEY=VALUE\", e.g. \"delta_alpha_deg=90\""});
+            {.doc = "limit lines (contours on a grid) in chart.png, \"KEY=VALUE\", e.g. \"delta_alpha_deg=90\""});
+    v.Field("select", select, {.doc = "a collected key to maximise over the points: summary.json gets best_*"});
+    v.Field("select_unless", select_unless, {.doc = "a collected true/false key: points where it is true are not selected"});
+    v.Field("tie_break", tie_break, {.doc = "a collected key maximised among points within tie_tolerance of the best"});
+    v.Field("tie_tolerance", tie_tolerance, {.doc = "relative tolerance of a tie in `select`", .min = 0});
   }
 };
 

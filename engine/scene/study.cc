@@ -11,7 +11,16 @@
 
 namespace aeroform {
 
-std::string StudyPlan::OverrideOf(size_t j) const { return parameter + "=" + FormatTomlFloat(values[j]); }
+std::vector<std::string> StudyPlan::OverridesOf(size_t j) const {
+  std::vector<std::string> out = {parameter + "=" + FormatTomlFloat(values[j])};
+  if (!parameter2.empty()) out.push_back(parameter2 + "=" + FormatTomlFloat(values2[j]));
+  return out;
+}
+
+std::string StudyPlan::PointText(size_t j) const {
+  const std::vector<std::string> o = OverridesOf(j);
+  return o.size() == 1 ? o[0] : o[0] + ", " + o[1];
+}
 
 Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
   const StudySpec& s = scene.spec.study;
@@ -55,26 +64,51 @@ Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
   }
   if (s.parameter.empty()) error("study.parameter", "give the swept key, e.g. controller.avoid.lead_orbits");
   plan.parameter = s.parameter;
-  const bool range = s.from || s.to || s.count > 0;
-  if (!s.values.empty() && range) {
-    error("study.values", "give either values or from, to and count, not both");
-  } else if (range) {
-    if (!s.from || !s.to || s.count < 2) {
-      error(!s.from ? "study.from" : !s.to ? "study.to" : "study.count",
-            "a range needs from, to and a count of at least 2");
-    } else {
-      for (int64_t j = 0; j < s.count; ++j) {
-        // a fixed set of points, rounded to 12 significant digits so that 0.01 + 5·0.01 is 0.06
-        const double v = *s.from + (*s.to - *s.from) * static_cast<double>(j) / static_cast<double>(s.count - 1);
-        char text[32];
-        std::snprintf(text, sizeof text, "%.12g", v);
-        plan.values.push_back(std::strtod(text, nullptr));
+  plan.parameter2 = s.parameter2;
+  // one axis: a list, or from, to, count (linear or log), rounded to 12 significant digits so that
+  // 0.01 + 5·0.01 is 0.06 and 10^12.025 prints as it parses
+  auto axis = [&](const std::string& suffix, const std::vector<double>& values, const std::optional<double>& from,
+                  const std::optional<double>& to, int64_t count, const std::string& spacing, bool& log) {
+    std::vector<double> points;
+    const std::string k = "study.";
+    const bool range = from || to || count > 0;
+    log = spacing == "log";
+    if (!values.empty() && range) {
+      error(k + "values" + suffix, "give either values" + suffix + " or from" + suffix + ", to" + suffix +
+                                       " and count" + suffix + ", not both");
+    } else if (range) {
+      if (!from || !to || count < 2) {
+        error(k + (!from ? "from" : !to ? "to" : "count") + suffix,
+              "a range needs from" + suffix + ", to" + suffix + " and a count" + suffix + " of at least 2");
+      } else if (log && !(*from > 0.0 && *to > 0.0)) {
+        error(k + "from" + suffix, "a log range needs from" + suffix + " and to" + suffix + " > 0");
+      } else {
+        for (int64_t j = 0; j < count; ++j) {
+          const double f = static_cast<double>(j) / static_cast<double>(count - 1);
+          const double v = log ? std::pow(10.0, std::log10(*from) + (std::log10(*to) - std::log10(*from)) * f)
+                               : *from + (*to - *from) * f;
+          char text[32];
+          std::snprintf(text, sizeof text, "%.12g", v);
+          points.push_back(std::strtod(text, nullptr));
+        }
       }
+    } else if (values.empty()) {
+      error(k + "values" + suffix, "give the points: values" + suffix + " = [...], or from" + suffix + ", to" +
+                                       suffix + " and count" + suffix);
+    } else {
+      points = values;
     }
-  } else if (s.values.empty()) {
-    error("study.values", "give the points: values = [...], or from, to and count");
+    return points;
+  };
+  plan.axis1 = axis("", s.values, s.from, s.to, s.count, s.spacing, plan.log1);
+  if (!s.parameter2.empty()) {
+    plan.axis2 = axis("2", s.values2, s.from2, s.to2, s.count2, s.spacing2, plan.log2);
+    for (double a : plan.axis1) {
+      for (double b : plan.axis2) plan.values.push_back(a), plan.values2.push_back(b);
+    }
   } else {
-    plan.values = s.values;
+    if (!s.values2.empty() || s.from2 || s.to2 || s.count2 > 0) error("study.parameter2", "give the second key of the grid");
+    plan.values = plan.axis1;
   }
   if (s.collect.empty()) error("study.collect", "give the summary.json result keys to collect");
   plan.collect = s.collect;
@@ -104,6 +138,16 @@ Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
     }
   }
   plan.transition_label = s.transition_label;
+  for (const auto& [key, name] : {std::pair{&s.select, "study.select"}, std::pair{&s.select_unless, "study.select_unless"},
+                                  std::pair{&s.tie_break, "study.tie_break"}}) {
+    if (!key->empty() && std::find(s.collect.begin(), s.collect.end(), *key) == s.collect.end()) {
+      error(name, FormatTomlString(*key) + " is not in study.collect");
+    }
+  }
+  plan.select = s.select;
+  plan.select_unless = s.select_unless;
+  plan.tie_break = s.tie_break;
+  plan.tie_tolerance = s.tie_tolerance;
   if (out.diagnostics.empty()) out.value = std::move(plan);
   return out;
 }

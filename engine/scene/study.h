@@ -14,14 +14,22 @@ struct StudyPlan {
   std::string base_file;                // resolved against the study file's folder
   std::string parameter;                // key path in the base scene
   std::vector<double> values;           // one per point, in point order
+  std::string parameter2;               // a second key (a grid), or empty
+  std::vector<double> values2;          // its value per point
+  std::vector<double> axis1, axis2;     // the grid's axes (axis1 = values for a sweep)
+  bool log1 = false, log2 = false;      // log-spaced axes (charts in log10)
   std::vector<std::string> collect;     // summary.json result keys
   std::vector<std::string> chart;       // panels of chart.png (empty: the numeric collected keys)
   std::string feasible;                 // a collected true/false key, or empty
   std::string transition_label;
   std::vector<std::pair<std::string, double>> limits;  // a horizontal line at value on key's panel
+  std::string select, select_unless, tie_break;
+  double tie_tolerance = 1e-3;
 
-  /// The --set override of point j.
-  std::string OverrideOf(size_t j) const;
+  /// The --set overrides of point j.
+  std::vector<std::string> OverridesOf(size_t j) const;
+  /// "key=value[, key2=value2]" of point j, for messages.
+  std::string PointText(size_t j) const;
 };
 
 /// Validates a kind = "study" scene: only name, kind, [study] and [view] (for the chart) may be

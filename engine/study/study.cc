@@ -44,7 +44,7 @@ PointOutcome RunPoint(const std::string& base_text, const StudyPlan& plan, size_
                       const std::vector<std::string>& base_overrides) {
   PointOutcome out;
   std::vector<std::string> overrides = base_overrides;
-  overrides.push_back(plan.OverrideOf(j));
+  for (const std::string& o : plan.OverridesOf(j)) overrides.push_back(o);
   const auto parsed = ParseScene(base_text, plan.base_file, overrides);
   if (!parsed.ok()) {
     out.diagnostics = parsed.diagnostics;
@@ -109,7 +109,7 @@ Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<s
 
   for (size_t j = 0; j < n; ++j) {
     for (Diagnostic d : outcomes[j].diagnostics) {
-      d.message += " (study point " + std::to_string(j) + ": " + plan.OverrideOf(j) + ")";
+      d.message += " (study point " + std::to_string(j) + ": " + plan.PointText(j) + ")";
       out.diagnostics.push_back(std::move(d));
     }
   }
@@ -128,6 +128,8 @@ Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<s
   table.name = plan.name;
   table.parameter = plan.parameter;
   table.x = plan.values;
+  table.parameter2 = plan.parameter2;
+  table.x2 = plan.values2;
   table.columns = plan.collect;
   for (const PointOutcome& o : outcomes) {
     std::vector<StudyValue> row;
@@ -140,11 +142,12 @@ Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<s
 }
 
 std::string StudyCsv(const StudyTable& t) {
-  std::string csv = t.parameter;
+  std::string csv = t.parameter + (t.parameter2.empty() ? "" : "," + t.parameter2);
   for (const std::string& c : t.columns) csv += "," + c;
   csv += "\n";
   for (size_t j = 0; j < t.rows.size(); ++j) {
     csv += FormatNumber(t.x[j]);
+    if (!t.parameter2.empty()) csv += "," + FormatNumber(t.x2[j]);
     for (const StudyValue& v : t.rows[j]) {
       csv += ",";
       switch (v.kind) {
@@ -157,6 +160,37 @@ std::string StudyCsv(const StudyTable& t) {
     csv += "\n";
   }
   return csv;
+}
+
+StudySelection SelectBest(const StudyTable& t, const StudyPlan& plan) {
+  StudySelection best;
+  auto column = [&](const std::string& key) -> int {
+    const auto it = std::find(t.columns.begin(), t.columns.end(), key);
+    return key.empty() || it == t.columns.end() ? -1 : static_cast<int>(it - t.columns.begin());
+  };
+  const int sel = column(plan.select), unless = column(plan.select_unless), tie = column(plan.tie_break);
+  if (sel < 0) return best;
+  auto allowed = [&](size_t j) {
+    if (unless >= 0) {
+      const StudyValue& u = t.rows[j][static_cast<size_t>(unless)];
+      if (u.kind != StudyValue::Kind::kBool || u.flag) return false;
+    }
+    return std::isfinite(t.rows[j][static_cast<size_t>(sel)].AsNumber());
+  };
+  double top = -std::numeric_limits<double>::infinity();
+  for (size_t j = 0; j < t.rows.size(); ++j) {
+    if (allowed(j)) top = std::max(top, t.rows[j][static_cast<size_t>(sel)].AsNumber());
+  }
+  if (!std::isfinite(top)) return best;
+  double best_tie = -std::numeric_limits<double>::infinity();
+  for (size_t j = 0; j < t.rows.size(); ++j) {
+    if (!allowed(j)) continue;
+    const double v = t.rows[j][static_cast<size_t>(sel)].AsNumber();
+    if (v < top - plan.tie_tolerance * std::abs(top)) continue;
+    const double tv = tie >= 0 ? t.rows[j][static_cast<size_t>(tie)].AsNumber() : v;
+    if (!best.found || tv > best_tie) best = {true, j, v}, best_tie = tv;  // first of equals wins
+  }
+  return best;
 }
 
 std::vector<std::pair<double, double>> FeasibilityTransitions(const StudyTable& t, const std::string& key) {

@@ -23,6 +23,8 @@ struct StudyTable {
   std::string name;
   std::string parameter;
   std::vector<double> x;               // the swept values
+  std::string parameter2;              // a grid's second key, or empty
+  std::vector<double> x2;
   std::vector<std::string> columns;    // the collected keys
   std::vector<std::vector<StudyValue>> rows;
   double wall_s = 0.0;
@@ -37,6 +39,15 @@ Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs,
 /// study.csv: the swept key, then the collected keys; numbers in shortest round-trip form,
 /// true/false, empty for null.
 std::string StudyCsv(const StudyTable& table);
+
+/// The best point of a study's selection: the largest `select` among points where `select_unless`
+/// is not true; of those within tie_tolerance (relative) of it, the largest `tie_break`.
+struct StudySelection {
+  bool found = false;
+  size_t point = 0;
+  double value = 0.0;
+};
+StudySelection SelectBest(const StudyTable& table, const StudyPlan& plan);
 
 /// The x intervals [x_a, x_b] between neighbouring points where column `key` (true/false) turns
 /// from false to true, in point order.

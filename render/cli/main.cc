@@ -151,9 +151,12 @@ int RunStudyScene(const aeroform::ParsedScene& scene, const std::string& scene_p
     aeroform::WriteFileAtomic(dir / "scene.resolved.toml", aeroform::ResolvedToml(scene.spec));
     aeroform::WriteFileAtomic(dir / "study.csv", aeroform::StudyCsv(t));
     if (options.render) {
-      const aeroform::dashboard::StudyChartOptions chart{
+      aeroform::dashboard::StudyChartOptions chart{
           static_cast<int>(scene.spec.view.width_px), static_cast<int>(scene.spec.view.height_px),
-          plan.value->chart, plan.value->feasible, plan.value->transition_label, plan.value->limits};
+          plan.value->chart, plan.value->feasible, plan.value->transition_label, plan.value->limits,
+          plan.value->axis1, plan.value->axis2, plan.value->log1, plan.value->log2, std::nullopt};
+      const aeroform::StudySelection best = aeroform::SelectBest(t, *plan.value);
+      if (best.found) chart.best = best.point;
       try {
         aeroform::WriteFileAtomic(
             dir / "chart.png",
@@ -176,6 +179,16 @@ int RunStudyScene(const aeroform::ParsedScene& scene, const std::string& scene_p
       }
     }
     j["results"] = {{"feasibility_transitions", transitions}};
+    if (!plan.value->select.empty()) {
+      // best_<last key segment> of each parameter and best_<select>, null when no point qualifies
+      const aeroform::StudySelection best = aeroform::SelectBest(t, *plan.value);
+      auto last = [](const std::string& key) { return key.substr(key.find_last_of('.') + 1); };
+      auto value = [&](double v) { return best.found ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
+      j["results"]["best_" + last(t.parameter)] = value(best.found ? t.x[best.point] : 0.0);
+      if (!t.parameter2.empty()) j["results"]["best_" + last(t.parameter2)] = value(best.found ? t.x2[best.point] : 0.0);
+      j["results"]["best_" + plan.value->select] = value(best.value);
+      j["results"]["best_point"] = best.found ? nlohmann::ordered_json(best.point) : nlohmann::ordered_json();
+    }
     j["timings"] = {{"wall_s", t.wall_s}, {"jobs", jobs}};
     j["versions"] = {{"aeroform", AEROFORM_VERSION}};
     aeroform::WriteFileAtomic(dir / "summary.json", j.dump(2) + "\n");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "render/chart/chart.h"
 
@@ -27,9 +28,77 @@ std::string Shortest(double v) {
   return buf;
 }
 
+// A grid study: contours of the charted keys over the two parameters (log10 axes when log-spaced).
+draw::DrawList GridChart(const StudyTable& t, const StudyChartOptions& o, text::GlyphAtlas& atlas) {
+  draw::DrawList list;
+  list.width_px = o.width_px;
+  list.height_px = o.height_px;
+  const float u = static_cast<float>(o.height_px) / 720.0f;
+  list.items.push_back({list.Full(), draw::Fill{list.Full(), kBackground}});
+  list.items.push_back({list.Full(), draw::Text{{16 * u, 14 * u}, t.name + ": study of " + t.parameter + " and " +
+                                                t.parameter2, 18 * u, kText, draw::Font::kSansBold}});
+  auto axis_value = [](double v, bool log) { return log ? std::log10(v) : v; };
+  chart::Chart c;
+  c.area = {12 * u, 48 * u, static_cast<float>(o.width_px) - 24 * u, static_cast<float>(o.height_px) - 60 * u};
+  c.x_label = (o.log1 ? "log10 " : "") + t.parameter;
+  c.title = (o.log2 ? "log10 " : "") + t.parameter2 + " (vertical)";
+  c.x_min = axis_value(o.axis1.front(), o.log1);
+  c.x_max = axis_value(o.axis1.back(), o.log1);
+  c.y_min = axis_value(o.axis2.front(), o.log2);
+  c.y_max = axis_value(o.axis2.back(), o.log2);
+  c.font_px = 13.0f * u;
+  std::vector<std::string> keys = o.keys;
+  const size_t n1 = o.axis1.size(), n2 = o.axis2.size();
+  for (size_t k = 0; k < keys.size(); ++k) {
+    chart::Contour contour;
+    for (double a : o.axis1) contour.xs.push_back(axis_value(a, o.log1));
+    for (double b : o.axis2) contour.ys.push_back(axis_value(b, o.log2));
+    contour.values.assign(n1 * n2, std::nan(""));
+    const size_t col = ColumnOf(t, keys[k]);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (size_t j = 0; j < t.rows.size() && j < n1 * n2; ++j) {
+      const double v = t.rows[j][col].AsNumber();
+      contour.values[(j % n2) * n1 + j / n2] = v;  // points run parameter2 fastest
+      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    for (const auto& [key, value] : o.limits) {
+      if (key == keys[k]) contour.levels.push_back(value);
+    }
+    std::string label = keys[k];
+    if (contour.levels.empty() && std::isfinite(lo) && hi > lo) {
+      if (lo > 0.0 && hi / lo > 20.0) {
+        // over decades: 1, 2, 5 × 10^k
+        for (int e = static_cast<int>(std::floor(std::log10(lo))); e <= static_cast<int>(std::ceil(std::log10(hi))); ++e) {
+          for (double m : {1.0, 2.0, 5.0}) {
+            const double level = m * std::pow(10.0, e);
+            if (level > lo && level < hi) contour.levels.push_back(level);
+          }
+        }
+      } else {
+        for (double level : chart::NiceTicks(lo, hi, 8)) contour.levels.push_back(level);
+      }
+      label += " (levels " + Shortest(contour.levels.front()) + " … " + Shortest(contour.levels.back()) + ")";
+    } else {
+      for (double level : contour.levels) label += " = " + Shortest(level);
+    }
+    contour.color = kSeries[k % 4];
+    contour.width_px = (contour.levels.size() <= 2 ? 2.2f : 1.2f) * u;
+    c.contours.push_back(std::move(contour));
+    c.series.push_back({label, kSeries[k % 4], {{std::nan(""), 0.0}}, 2.0f * u});
+  }
+  if (o.best) {
+    const size_t j = *o.best;
+    c.markers.push_back({{axis_value(t.x[j], o.log1), axis_value(t.x2[j], o.log2)}, kText, 5.0f * u});
+    c.series.push_back({"selected", kText, {{std::nan(""), 0.0}}, 2.0f * u});
+  }
+  chart::Draw(c, atlas, list);
+  return list;
+}
+
 }  // namespace
 
 draw::DrawList StudyChart(const StudyTable& t, const StudyChartOptions& o, text::GlyphAtlas& atlas) {
+  if (!t.parameter2.empty()) return GridChart(t, o, atlas);
   draw::DrawList list;
   list.width_px = o.width_px;
   list.height_px = o.height_px;

@@ -1,6 +1,7 @@
 #pragma once
 // chart.png of a study: one panel per charted key against the swept value, infeasible points
 // shaded and feasibility transitions marked.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,11 @@ struct StudyChartOptions {
   std::vector<std::string> keys;  // panels, top to bottom (empty: every numeric column)
   std::string feasible;           // a true/false column, or empty
   std::string transition_label;
-  std::vector<std::pair<std::string, double>> limits;  // horizontal lines: key, value
+  std::vector<std::pair<std::string, double>> limits;  // horizontal lines (contours on a grid): key, value
+  // a grid (two parameters): its axes, whether they are log-spaced, and the selected point
+  std::vector<double> axis1, axis2;
+  bool log1 = false, log2 = false;
+  std::optional<size_t> best;
 };
 
 /// The draw list of chart.png.

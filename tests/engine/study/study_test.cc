@@ -39,7 +39,7 @@ TEST(Study, RangePointsAreEvenAndRoundDecimal) {
   ASSERT_TRUE(plan.ok()) << FormatAll(plan.diagnostics);
   const std::vector<double> expect = {0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5};
   EXPECT_EQ(plan.value->values, expect);
-  EXPECT_EQ(plan.value->OverrideOf(2), "controller.avoid.lead_orbits=0.3");
+  EXPECT_EQ(plan.value->OverridesOf(2), std::vector<std::string>{"controller.avoid.lead_orbits=0.3"});
 }
 
 TEST(Study, BadStudiesSayWhatIsWrong) {
@@ -79,7 +79,7 @@ TEST(Study, EachRowIsTheRunOfTheBaseSceneAtThatPoint) {
   const auto table = RunStudy(*plan.value, 2);
   ASSERT_TRUE(table.ok());
   for (size_t j = 0; j < plan.value->values.size(); ++j) {
-    const std::vector<std::string> overrides = {plan.value->OverrideOf(j)};
+    const std::vector<std::string> overrides = plan.value->OverridesOf(j);
     const auto parsed = LoadScene(plan.value->base_file, overrides);
     const auto model = CompileScene(*parsed.value);
     ASSERT_TRUE(model.ok());
@@ -109,6 +109,61 @@ TEST(Study, AnUnknownResultKeyIsBadInput) {
   EXPECT_NE(FormatAll(table.diagnostics).find("study.collect[3]: \"Qlin\" is not a result of the base scene"),
             std::string::npos)
       << FormatAll(table.diagnostics);
+}
+
+}  // namespace
+}  // namespace aeroform
+
+namespace aeroform {
+namespace {
+
+TEST(Study, GridPointsRunTheSecondParameterFastestOnLogAxes) {
+  const auto plan = PlanOf(R"(kind = "study"
+[study]
+base = "k2_lqr_selection_base.toml"
+parameter = "controller.lqr.r_x"
+from = 1e12
+to = 1e16
+count = 161
+spacing = "log"
+parameter2 = "controller.lqr.r_yz"
+values2 = [1e13, 1e14]
+collect = ["stability_degree"]
+)");
+  ASSERT_TRUE(plan.ok()) << FormatAll(plan.diagnostics);
+  const StudyPlan& p = *plan.value;
+  ASSERT_EQ(p.values.size(), 322u);
+  EXPECT_EQ(p.values[0], 1e12);
+  EXPECT_EQ(p.values[1], 1e12);
+  EXPECT_EQ(p.values2[1], 1e14);
+  EXPECT_EQ(p.values[2], 1.05925372518e12);  // 10^12.025 to 12 digits
+  EXPECT_EQ(p.values.back(), 1e16);
+  EXPECT_EQ(p.OverridesOf(3),
+            (std::vector<std::string>{"controller.lqr.r_x=1059253725180.0", "controller.lqr.r_yz=1e+14"}));
+}
+
+TEST(Study, SelectionTakesTheBestAllowedPointAndBreaksTiesBySecondKey) {
+  StudyTable t;
+  t.parameter = "a";
+  t.x = {1, 2, 3, 4, 5};
+  t.columns = {"score", "bad", "tie"};
+  auto num = [](double v) { StudyValue s; s.kind = StudyValue::Kind::kNumber; s.number = v; return s; };
+  auto flag = [](bool b) { StudyValue s; s.kind = StudyValue::Kind::kBool; s.flag = b; return s; };
+  t.rows = {{num(1.0), flag(false), num(0.0)},
+            {num(9.0), flag(true), num(9.0)},     // best score, but excluded
+            {num(2.0), flag(false), num(1.0)},
+            {num(2.001), flag(false), num(0.5)},  // the top allowed score
+            {num(1.9995), flag(false), num(3.0)}};  // within 0.1 % of it, larger tie-break
+  StudyPlan plan;
+  plan.select = "score";
+  plan.select_unless = "bad";
+  plan.tie_break = "tie";
+  plan.tie_tolerance = 1e-3;
+  const StudySelection s = SelectBest(t, plan);
+  ASSERT_TRUE(s.found);
+  EXPECT_EQ(s.point, 4u);
+  plan.tie_tolerance = 1e-5;
+  EXPECT_EQ(SelectBest(t, plan).point, 3u);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -233,6 +234,34 @@ TEST(Cli, StudyWritesItsTableAndChart) {
   EXPECT_EQ(bad.code, 2) << bad.err;
   EXPECT_NE(bad.err.find("\"Qlin\" is not a result of the base scene"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(dir / "bad"));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, SelectedSceneCarriesTheWeightsTheSelectionStudyFinds) {
+  const fs::path dir = Scratch("selection");
+  const Result r = Aeroform("run '" AEROFORM_SOURCE_DIR "/scenes/k2_lqr_selection.toml' -q --no-render -o '" +
+                            (dir / "out").string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string summary = Slurp(dir / "out" / "summary.json");
+  auto number_after = [](const std::string& text, const std::string& key) {
+    const size_t at = text.find("\"" + key + "\":");
+    return at == std::string::npos ? std::nan("") : std::stod(text.substr(at + key.size() + 3));
+  };
+  const std::string scene = Slurp(AEROFORM_SOURCE_DIR "/scenes/k2_lqr_reconfiguration_selected.toml");
+  auto scene_value = [&](const std::string& key) {
+    const size_t at = scene.find("\n" + key + " = ");
+    return at == std::string::npos ? std::nan("") : std::stod(scene.substr(at + key.size() + 4));
+  };
+  EXPECT_EQ(number_after(summary, "best_r_x"), scene_value("r_x"));
+  EXPECT_EQ(number_after(summary, "best_r_yz"), scene_value("r_yz"));
+  // the thesis' own weights saturate the along-track control at 1σ (models.md §5.3)
+  const Result thesis = Aeroform("run '" AEROFORM_SOURCE_DIR "/scenes/k2_lqr_selection_base.toml' -q --no-render -o '" +
+                                 (dir / "thesis").string() + "'");
+  ASSERT_EQ(thesis.code, 0) << thesis.err;
+  EXPECT_NE(Slurp(dir / "thesis" / "summary.json").find("\"saturates\": true"), std::string::npos);
 }
 
 }  // namespace
