@@ -428,6 +428,7 @@ struct StudySpec {
   std::string type = "sweep";
   std::string base;
   std::string parameter;
+  std::vector<std::string> also;
   std::vector<double> values;
   std::optional<double> from;
   std::optional<double> to;
@@ -452,8 +453,10 @@ struct StudySpec {
   template <class V>
   void Visit(V& v) {
     v.Field("type", type, {.doc = "sweep: the points of one key, or a grid of two", .choices = kStudyTypes});
-    v.Field("base", base, {.doc = "the base scene file, relative to this file"});
+    v.Field("base", base, {.doc = "the base scene file, relative to this file; a study as base makes each point "
+                                   "that study, its best_* keys the point's results"});
     v.Field("parameter", parameter, {.doc = "the swept key path of the base scene, e.g. controller.avoid.lead_orbits"});
+    v.Field("also", also, {.doc = "further keys set to the same value as `parameter` (e.g. σ_x and σ_z)"});
     v.Field("values", values, {.doc = "the points (or from, to, count)"});
     v.Field("from", from, {.doc = "first point of an evenly spaced range"});
     v.Field("to", to, {.doc = "last point of the range"});

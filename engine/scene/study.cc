@@ -13,13 +13,16 @@ namespace aeroform {
 
 std::vector<std::string> StudyPlan::OverridesOf(size_t j) const {
   std::vector<std::string> out = {parameter + "=" + FormatTomlFloat(values[j])};
+  for (const std::string& key : also) out.push_back(key + "=" + FormatTomlFloat(values[j]));
   if (!parameter2.empty()) out.push_back(parameter2 + "=" + FormatTomlFloat(values2[j]));
   return out;
 }
 
 std::string StudyPlan::PointText(size_t j) const {
   const std::vector<std::string> o = OverridesOf(j);
-  return o.size() == 1 ? o[0] : o[0] + ", " + o[1];
+  std::string text;
+  for (const std::string& one : o) text += (text.empty() ? "" : ", ") + one;
+  return text;
 }
 
 Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
@@ -65,6 +68,7 @@ Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
   if (s.parameter.empty()) error("study.parameter", "give the swept key, e.g. controller.avoid.lead_orbits");
   plan.parameter = s.parameter;
   plan.parameter2 = s.parameter2;
+  plan.also = s.also;
   // one axis: a list, or from, to, count (linear or log), rounded to 12 significant digits so that
   // 0.01 + 5·0.01 is 0.06 and 10^12.025 prints as it parses
   auto axis = [&](const std::string& suffix, const std::vector<double>& values, const std::optional<double>& from,

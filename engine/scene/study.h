@@ -13,6 +13,7 @@ struct StudyPlan {
   std::string name;
   std::string base_file;                // resolved against the study file's folder
   std::string parameter;                // key path in the base scene
+  std::vector<std::string> also;        // keys set to the same value
   std::vector<double> values;           // one per point, in point order
   std::string parameter2;               // a second key (a grid), or empty
   std::vector<double> values2;          // its value per point

@@ -45,6 +45,24 @@ PointOutcome RunPoint(const std::string& base_text, const StudyPlan& plan, size_
   PointOutcome out;
   std::vector<std::string> overrides = base_overrides;
   for (const std::string& o : plan.OverridesOf(j)) overrides.push_back(o);
+  {
+    // a study as the base: the point is that study, with the overrides on its own base
+    const auto as_study = ParseScene(base_text, plan.base_file);
+    if (as_study.ok() && as_study.value->spec.kind == "study") {
+      const auto inner = CompileStudy(*as_study.value);
+      if (!inner.ok()) {
+        out.diagnostics = inner.diagnostics;
+        return out;
+      }
+      const auto table = RunStudy(*inner.value, 1, overrides);
+      if (!table.ok()) {
+        out.diagnostics = table.diagnostics;
+        return out;
+      }
+      out.results = nlohmann::json::parse(StudyResultsJson(*table.value, *inner.value));
+      return out;
+    }
+  }
   const auto parsed = ParseScene(base_text, plan.base_file, overrides);
   if (!parsed.ok()) {
     out.diagnostics = parsed.diagnostics;
@@ -191,6 +209,26 @@ StudySelection SelectBest(const StudyTable& t, const StudyPlan& plan) {
     if (!best.found || tv > best_tie) best = {true, j, v}, best_tie = tv;  // first of equals wins
   }
   return best;
+}
+
+std::string StudyResultsJson(const StudyTable& t, const StudyPlan& plan) {
+  nlohmann::ordered_json results;
+  nlohmann::ordered_json transitions = nlohmann::ordered_json::array();
+  if (!plan.feasible.empty()) {
+    for (const auto& [a, b] : FeasibilityTransitions(t, plan.feasible)) transitions.push_back({a, b});
+  }
+  results["feasibility_transitions"] = transitions;
+  if (!plan.select.empty()) {
+    // null when no point qualifies
+    const StudySelection best = SelectBest(t, plan);
+    auto last = [](const std::string& key) { return key.substr(key.find_last_of('.') + 1); };
+    auto value = [&](double v) { return best.found ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
+    results["best_" + last(t.parameter)] = value(best.found ? t.x[best.point] : 0.0);
+    if (!t.parameter2.empty()) results["best_" + last(t.parameter2)] = value(best.found ? t.x2[best.point] : 0.0);
+    results["best_" + plan.select] = value(best.value);
+    results["best_point"] = best.found ? nlohmann::ordered_json(best.point) : nlohmann::ordered_json();
+  }
+  return results.dump();
 }
 
 std::vector<std::pair<double, double>> FeasibilityTransitions(const StudyTable& t, const std::string& key) {

@@ -49,6 +49,10 @@ struct StudySelection {
 };
 StudySelection SelectBest(const StudyTable& table, const StudyPlan& plan);
 
+/// The "results" object of a study's summary.json, as JSON text: feasibility_transitions and,
+/// with a selection, best_<last segment of each parameter>, best_<select> and best_point.
+std::string StudyResultsJson(const StudyTable& table, const StudyPlan& plan);
+
 /// The x intervals [x_a, x_b] between neighbouring points where column `key` (true/false) turns
 /// from false to true, in point order.
 std::vector<std::pair<double, double>> FeasibilityTransitions(const StudyTable& table, const std::string& key);

@@ -172,23 +172,7 @@ int RunStudyScene(const aeroform::ParsedScene& scene, const std::string& scene_p
     j["scene"] = {{"name", scene.spec.name}, {"kind", "study"}, {"file", scene_path}};
     j["settings"] = {{"base", plan.value->base_file}, {"parameter", t.parameter}, {"points", t.x.size()},
                      {"collect", t.columns}};
-    nlohmann::ordered_json transitions = nlohmann::ordered_json::array();
-    if (!plan.value->feasible.empty()) {
-      for (const auto& [a, b] : aeroform::FeasibilityTransitions(t, plan.value->feasible)) {
-        transitions.push_back({a, b});
-      }
-    }
-    j["results"] = {{"feasibility_transitions", transitions}};
-    if (!plan.value->select.empty()) {
-      // best_<last key segment> of each parameter and best_<select>, null when no point qualifies
-      const aeroform::StudySelection best = aeroform::SelectBest(t, *plan.value);
-      auto last = [](const std::string& key) { return key.substr(key.find_last_of('.') + 1); };
-      auto value = [&](double v) { return best.found ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
-      j["results"]["best_" + last(t.parameter)] = value(best.found ? t.x[best.point] : 0.0);
-      if (!t.parameter2.empty()) j["results"]["best_" + last(t.parameter2)] = value(best.found ? t.x2[best.point] : 0.0);
-      j["results"]["best_" + plan.value->select] = value(best.value);
-      j["results"]["best_point"] = best.found ? nlohmann::ordered_json(best.point) : nlohmann::ordered_json();
-    }
+    j["results"] = nlohmann::ordered_json::parse(aeroform::StudyResultsJson(t, *plan.value));
     j["timings"] = {{"wall_s", t.wall_s}, {"jobs", jobs}};
     j["versions"] = {{"aeroform", AEROFORM_VERSION}};
     aeroform::WriteFileAtomic(dir / "summary.json", j.dump(2) + "\n");

@@ -168,3 +168,32 @@ TEST(Study, SelectionTakesTheBestAllowedPointAndBreaksTiesBySecondKey) {
 
 }  // namespace
 }  // namespace aeroform
+
+namespace aeroform {
+namespace {
+
+TEST(Study, AStudyAsBaseRunsThatStudyPerPoint) {
+  // σ = 100 m is the selection study's own setting: the nested point finds its weights, which
+  // k2_lqr_reconfiguration_selected.toml carries
+  const auto plan = PlanOf(R"(kind = "study"
+[study]
+base = "k2_lqr_selection.toml"
+parameter = "controller.lqr.sigma_x_m"
+also = ["controller.lqr.sigma_z_m"]
+values = [100.0]
+collect = ["best_r_x", "best_r_yz", "best_stability_degree"]
+)");
+  ASSERT_TRUE(plan.ok()) << FormatAll(plan.diagnostics);
+  EXPECT_EQ(plan.value->OverridesOf(0),
+            (std::vector<std::string>{"controller.lqr.sigma_x_m=100.0", "controller.lqr.sigma_z_m=100.0"}));
+  const auto table = RunStudy(*plan.value, 2);
+  ASSERT_TRUE(table.ok()) << FormatAll(table.diagnostics);
+  const auto selected = LoadScene(AEROFORM_SOURCE_DIR "/scenes/k2_lqr_reconfiguration_selected.toml");
+  ASSERT_TRUE(selected.ok());
+  EXPECT_EQ(table.value->rows[0][0].number, selected.value->spec.controller.lqr.r_x);
+  EXPECT_EQ(table.value->rows[0][1].number, selected.value->spec.controller.lqr.r_yz);
+  EXPECT_GT(table.value->rows[0][2].number, 0.0);
+}
+
+}  // namespace
+}  // namespace aeroform
