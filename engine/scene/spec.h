@@ -41,7 +41,7 @@ inline constexpr std::string_view kAllocationModes[] = {"thesis", "nearest"};
 inline constexpr std::string_view kZoneModels[] = {"fixed", "covariance"};
 inline constexpr std::string_view kCameras[] = {"oxz", "3d"};
 inline constexpr std::string_view kPlots[] = {"control", "angles", "phi", "distance", "clearance", "zone",
-                                              "lateral", "error"};
+                                              "lateral", "error", "hodograph"};
 inline constexpr std::string_view kDensityModels[] = {"constant", "exponential", "gost2004"};
 
 /// Keys of which a scene may give at most one; an override of one replaces the others.

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <tuple>
 
 #include "engine/core/units.h"
 #include "render/chart/chart.h"
@@ -148,6 +149,8 @@ void Dashboard::Observe(const Snapshot& s) {
                               : std::numeric_limits<double>::quiet_NaN();
   k.zone_radius_m = s.zone.radius_m;
   k.zone_radius_t_m = s.zone.radius_t_m;
+  k.n1_O = s.sat[0].n_O;
+  k.n2_O = s.sat[1].n_O;
   history_.push_back(k);
   // the view's half size must hold the trail, the zone and the reference orbit
   const auto reach = [&](const Eigen::Vector3d& r) {
@@ -567,6 +570,30 @@ void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
       c.series.push_back(series("ũ2", kSat1, [](const Sample& k) { return k.u.y(); }));
       c.series.push_back(series("ũ3 dem", kSat2.WithAlpha(0.7f), [](const Sample& k) { return k.u_dem.z(); }, 5, 3));
       c.series.push_back(series("ũ3", kSat2, [](const Sample& k) { return k.u.z(); }));
+    } else if (name == "hodograph") {
+      // the tips of both plate normals seen along the flow, over the last orbit: (n_y, n_z) is
+      // cos θ (cos φ, sin φ), so the radius is how edge-on a plate is and the angle its φ
+      c = make(slot, "normal hodograph (n_y, n_z), 1 orbit");
+      c.x_label = "n_y";
+      c.x_min = -1.15;
+      c.x_max = 1.15;
+      c.y_min = -1.1;
+      c.y_max = 1.1;
+      c.cursor_x.reset();
+      chart::Series circle{"", kGrid.WithAlpha(1.0f), {}, 1.2f * u};
+      for (int i = 0; i <= 96; ++i) circle.points.emplace_back(std::cos(2 * kPi * i / 96), std::sin(2 * kPi * i / 96));
+      c.series.push_back(std::move(circle));
+      const double since = s.t_s - s.period_s;
+      for (const auto& [label, color, pick] :
+           {std::tuple{"n1", kSat1, &Sample::n1_O}, std::tuple{"n2", kSat2, &Sample::n2_O}}) {
+        chart::Series tip{label, color, {}, 1.6f * u};
+        for (const Sample& k : history_) {
+          if (k.t_s > s.t_s) break;
+          if (k.t_s >= since) tip.points.emplace_back((k.*pick).y(), (k.*pick).z());
+        }
+        if (!tip.points.empty()) c.markers.push_back({tip.points.back(), color, 4.0f * u});
+        c.series.push_back(std::move(tip));
+      }
     } else if (name == "error") {
       c = make(slot, "error |r − r_ref| [m]");
       c.y_min = 0.0;

@@ -1,4 +1,5 @@
-// The fixed-step loop: one orbit of the demo scene at a 1 s step, without and with telemetry.
+// The fixed-step loop: one orbit of the demo scene at a 1 s step, without and with telemetry;
+// one orbit of the avoidance and LQR scenes; compiling (planning, designing) them.
 #include <benchmark/benchmark.h>
 
 #include <sstream>
@@ -48,6 +49,35 @@ void BM_OrbitWithTelemetry(benchmark::State& st) {
       model->TimeOf(model->n_ticks) * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_OrbitWithTelemetry)->Unit(benchmark::kMicrosecond);
+
+// One orbit of a repository scene without I/O (the avoidance plan and the LQR allocation per step).
+void SceneOrbit(benchmark::State& st, const std::string& stem) {
+  const std::vector<std::string> overrides = {"time.duration_orbits=1"};
+  auto parsed = aeroform::LoadScene(AEROFORM_SOURCE_DIR "/scenes/" + stem + ".toml", overrides);
+  if (!parsed.ok()) std::abort();
+  auto model = aeroform::CompileScene(*parsed.value);
+  if (!model.ok()) std::abort();
+  aeroform::RunObserver none;
+  for (auto _ : st) {
+    const aeroform::RunResult r = aeroform::Run(**model.value, none, false);
+    benchmark::DoNotOptimize(r.final_state.sat[1].x_O.data());
+  }
+}
+BENCHMARK_CAPTURE(SceneOrbit, avoid_linear, std::string("k1_avoid_linear"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(SceneOrbit, lqr, std::string("k2_lqr_reconfiguration"))->Unit(benchmark::kMillisecond);
+
+// Compiling a scene: for avoidance the whole plan (prediction, Newton, root search, optimum),
+// for LQR the Riccati solution and the covariance check of one selection-study point.
+void SceneCompile(benchmark::State& st, const std::string& stem) {
+  auto parsed = aeroform::LoadScene(AEROFORM_SOURCE_DIR "/scenes/" + stem + ".toml");
+  if (!parsed.ok()) std::abort();
+  for (auto _ : st) {
+    auto model = aeroform::CompileScene(*parsed.value);
+    benchmark::DoNotOptimize(model.value.has_value());
+  }
+}
+BENCHMARK_CAPTURE(SceneCompile, avoid_linear, std::string("k1_avoid_linear"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(SceneCompile, lqr_design, std::string("k2_lqr_selection_base"))->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
