@@ -9,32 +9,16 @@
 
 #include "engine/core/units.h"
 #include "render/chart/chart.h"
+#include "render/dashboard/theme.h"
 
 namespace aeroform::dashboard {
 namespace {
 
 using draw::Align;
 using draw::Color;
-using draw::Hex;
 using draw::Vec2;
 
-// a dark theme
-const Color kPanel = Hex(0x161b26);
-const Color kGrid = Hex(0x262e3d);
-const Color kAxis = Hex(0x5b6780);
-const Color kText = Hex(0xe6e9ef);
-const Color kMuted = Hex(0x9aa3b5);
-const Color kSat1 = Hex(0x4fc3f7);
-const Color kSat2 = Hex(0xffb74d);
-const Color kPlate = Hex(0xc5cae9);
-const Color kFlow = Hex(0x5c7da8);
-const Color kZone = Hex(0x26a69a);
-const Color kViolated = Hex(0xef5350);
-const Color kPredicted = Hex(0x90a4ae);
-const Color kReference = Hex(0x9ccc65);
-const Color kPlanned = Hex(0xce93d8);
-const Color kDrag = Hex(0xff8a65);
-const Color kLift = Hex(0x81d4fa);
+using namespace theme;  // NOLINT: the palette
 
 std::string Format(const char* fmt, double v) {
   char buf[64];

@@ -3,19 +3,17 @@
 #include <cmath>
 
 #include "render/chart/chart.h"
+#include "render/dashboard/theme.h"
 
 namespace aeroform::dashboard {
 namespace {
 
-using draw::Color;
-using draw::Hex;
-
-const Color kBackground = Hex(0x0f131b);
-const Color kText = Hex(0xe6e9ef);
-const Color kRegion = Hex(0x26a69a);
-const Color kLimit = Hex(0xef5350);
-const Color kDemanded = Hex(0xffb74d);
-const Color kRealised = Hex(0x4fc3f7);
+using theme::kBackground;
+using theme::kText;
+constexpr draw::Color kRegion = theme::kZone;
+constexpr draw::Color kLimit = theme::kViolated;
+constexpr draw::Color kDemanded = theme::kSat2;
+constexpr draw::Color kRealised = theme::kSat1;
 
 }  // namespace
 

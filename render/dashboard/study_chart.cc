@@ -6,17 +6,16 @@
 #include <limits>
 
 #include "render/chart/chart.h"
+#include "render/dashboard/theme.h"
 
 namespace aeroform::dashboard {
 namespace {
 
 using draw::Color;
-using draw::Hex;
-
-const Color kBackground = Hex(0x0f131b);
-const Color kText = Hex(0xe6e9ef);
-const Color kSeries[] = {Hex(0x4fc3f7), Hex(0xffb74d), Hex(0xce93d8), Hex(0x9ccc65)};
-const Color kInfeasible = Hex(0xef5350);
+using theme::kBackground;
+using theme::kText;
+constexpr Color kSeries[] = {theme::kSat1, theme::kSat2, theme::kPlanned, theme::kReference};
+constexpr Color kInfeasible = theme::kViolated;
 
 size_t ColumnOf(const StudyTable& t, const std::string& key) {
   return static_cast<size_t>(std::find(t.columns.begin(), t.columns.end(), key) - t.columns.begin());
