@@ -10,13 +10,15 @@
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
 
+#include <unistd.h>  // getpid: concurrent test runs on one machine use their own folders
+
 namespace aeroform {
 namespace {
 
 namespace fs = std::filesystem;
 
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("aeroform_output_test_" + name);
+  const fs::path dir = fs::temp_directory_path() / ("aeroform_output_test_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

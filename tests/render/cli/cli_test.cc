@@ -9,6 +9,8 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include <unistd.h>  // getpid: concurrent test runs on one machine use their own folders
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -26,7 +28,7 @@ std::string Slurp(const fs::path& p) {
 }
 
 fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("aeroform_cli_test_" + name);
+  const fs::path dir = fs::temp_directory_path() / ("aeroform_cli_test_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -37,7 +39,7 @@ Result Aeroform(const std::string& args, const fs::path& cwd = fs::temp_director
   // ctest runs tests in parallel: capture into files named after this test
   static int call = 0;
   const std::string tag = std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-                          "_" + std::to_string(++call);
+                          "_" + std::to_string(getpid()) + "_" + std::to_string(++call);
   const fs::path out = cwd / ("aeroform_" + tag + ".out"), err = cwd / ("aeroform_" + tag + ".err");
   const std::string cmd = "cd '" + cwd.string() + "' && '" AEROFORM_BINARY "' " + args + " >'" +
                           out.string() + "' 2>'" + err.string() + "'";

@@ -11,6 +11,8 @@
 
 #include "engine/output/files.h"
 
+#include <unistd.h>  // getpid: concurrent test runs on one machine use their own folders
+
 namespace aeroform::frames {
 namespace {
 
@@ -32,7 +34,7 @@ std::string Bytes(const fs::path& p) {
 TEST(FrameSink, WritesEveryFrameAndTheSameBytesForAnyThreadCount) {
   std::vector<std::string> reference;
   for (int threads : {1, 2, 4}) {
-    const fs::path dir = fs::temp_directory_path() / ("aeroform_sink_" + std::to_string(threads));
+    const fs::path dir = fs::temp_directory_path() / ("aeroform_sink_" + std::to_string(threads) + "_" + std::to_string(getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     {

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include <unistd.h>  // getpid: concurrent test runs on one machine use their own folders
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -31,7 +33,7 @@ int Run(const std::string& args, std::string* output = nullptr) {
 void CheckGolden(const std::string& subdir, int w, int h, const std::string& frames,
                  int tolerance, double max_fraction, const std::string& extra = "",
                  const std::string& scene = "golden.toml") {
-  const fs::path out = fs::temp_directory_path() / ("aeroform_golden_" + subdir);
+  const fs::path out = fs::temp_directory_path() / ("aeroform_golden_" + subdir + "_" + std::to_string(getpid()));
   fs::remove_all(out);
   ASSERT_EQ(Run("run '" + (kGolden / scene).string() + "' -q -o '" + out.string() +
                 "' --set view.width_px=" + std::to_string(w) + " --set view.height_px=" +
