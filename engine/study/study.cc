@@ -125,11 +125,20 @@ Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<s
   work();
   for (std::thread& t : threads) t.join();
 
+  // the first failing point's diagnostics, and how many more points failed (often all, alike)
+  size_t failed = 0;
   for (size_t j = 0; j < n; ++j) {
+    if (outcomes[j].diagnostics.empty()) continue;
+    if (failed++ > 0) continue;
     for (Diagnostic d : outcomes[j].diagnostics) {
       d.message += " (study point " + std::to_string(j) + ": " + plan.PointText(j) + ")";
       out.diagnostics.push_back(std::move(d));
     }
+  }
+  if (failed > 1) {
+    out.diagnostics.push_back({plan.name, 0, 0, "study",
+                               std::to_string(failed - 1) + " more of the " + std::to_string(n) +
+                                   " points failed too"});
   }
   if (!out.diagnostics.empty()) return out;
   for (size_t i = 0; i < plan.collect.size(); ++i) {

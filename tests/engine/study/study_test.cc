@@ -197,3 +197,21 @@ collect = ["best_r_x", "best_r_yz", "best_stability_degree"]
 
 }  // namespace
 }  // namespace aeroform
+
+namespace aeroform {
+namespace {
+
+TEST(Study, ABadSweptKeyIsReportedOnceWithTheCountOfFailingPoints) {
+  std::string text = kStudy;
+  text.replace(text.find("lead_orbits"), 11, "lead");
+  const auto plan = PlanOf(text);
+  ASSERT_TRUE(plan.ok());
+  const auto table = RunStudy(*plan.value, 2);
+  ASSERT_FALSE(table.ok());
+  ASSERT_EQ(table.diagnostics.size(), 2u) << FormatAll(table.diagnostics);
+  EXPECT_NE(table.diagnostics[0].message.find("(study point 0: controller.avoid.lead=0.2)"), std::string::npos);
+  EXPECT_EQ(table.diagnostics[1].message, "6 more of the 7 points failed too");
+}
+
+}  // namespace
+}  // namespace aeroform
