@@ -8,6 +8,7 @@
 
 #include "engine/core/model.h"
 #include "engine/core/plate.h"
+#include "engine/core/search.h"
 #include "engine/core/sim.h"
 #include "engine/core/units.h"
 
@@ -49,22 +50,6 @@ Matrix8d StateCostateStep(double omega_rad_s, double b_x_mps2, double dt_s) {
 }
 
 double InPlaneDistance(const Vector4d& s) { return std::hypot(s(0), s(2)); }
-
-// Bisection on a continuous function with f(lo), f(hi) of opposite signs.
-template <class F>
-double Bisect(F&& f, double lo, double hi, int iterations = 80) {
-  double f_lo = f(lo);
-  for (int i = 0; i < iterations && hi - lo > 1e-12 * std::max(1.0, std::abs(hi)); ++i) {
-    const double mid = 0.5 * (lo + hi);
-    const double f_mid = f(mid);
-    if ((f_mid < 0.0) == (f_lo < 0.0)) {
-      lo = mid, f_lo = f_mid;
-    } else {
-      hi = mid;
-    }
-  }
-  return 0.5 * (lo + hi);
-}
 
 }  // namespace
 
@@ -113,13 +98,8 @@ FreePrediction PredictFreeMotion(const Vector6d& rel0, double w, double radius_m
     }
   }
   // the minimum between the samples beside the closest one (golden section)
-  double lo = std::max(0.0, (closest - 1) * dt), hi = std::min(horizon_s, (closest + 1) * dt);
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  for (int i = 0; i < 100 && hi - lo > 1e-9; ++i) {
-    const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
-    if (distance(a) < distance(b)) hi = b; else lo = a;
-  }
-  const double t_min = 0.5 * (lo + hi);
+  const double t_min = GoldenMax([&](double t) { return -distance(t); }, std::max(0.0, (closest - 1) * dt),
+                                 std::min(horizon_s, (closest + 1) * dt), 100, 1e-9);
   if (distance(t_min) < out.closest_approach_m) {
     out.closest_approach_m = distance(t_min);
     out.closest_approach_time_s = t_min;

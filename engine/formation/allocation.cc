@@ -6,23 +6,13 @@
 #include <vector>
 
 #include "engine/core/number_text.h"
+#include "engine/core/search.h"
 #include "engine/core/units.h"
 
 namespace aeroform {
 namespace {
 
 constexpr int kSamples = 96;  // coarse samples of a curve before refining
-
-// The argmax of f on [lo, hi] by golden section (f unimodal there).
-template <class F>
-double GoldenMax(F&& f, double lo, double hi) {
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  for (int i = 0; i < 80 && hi - lo > 1e-14; ++i) {
-    const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
-    if (f(a) > f(b)) hi = b; else lo = a;
-  }
-  return 0.5 * (lo + hi);
-}
 
 }  // namespace
 
@@ -61,16 +51,22 @@ double Allocator::Lateral(double u1, double theta2) const {
   return -(PlateG(Theta1(u1, theta2), s_) + PlateG(theta2, s_));
 }
 
-LateralBounds Allocator::Bounds(double u1_signed) const {
-  const double u1 = std::min(std::abs(u1_signed), limit_u1_);
-  const double end = Theta2Max(u1);
+Allocator::CurveSamples Allocator::SampleCurve(double u1) const {
+  CurveSamples c;
+  c.end = Theta2Max(u1);
+  c.lateral.resize(kSamples + 1);
+  for (int i = 0; i <= kSamples; ++i) c.lateral[static_cast<size_t>(i)] = Lateral(u1, c.end * i / kSamples);
+  return c;
+}
+
+LateralBounds Allocator::BoundsOf(double u1, const CurveSamples& c) const {
+  const double end = c.end;
   LateralBounds b{std::numeric_limits<double>::infinity(), 0.0};
   int i_lo = 0, i_hi = 0;
-  std::vector<double> l(kSamples + 1);
   for (int i = 0; i <= kSamples; ++i) {
-    l[static_cast<size_t>(i)] = Lateral(u1, end * i / kSamples);
-    if (l[static_cast<size_t>(i)] < b.lo) b.lo = l[static_cast<size_t>(i)], i_lo = i;
-    if (l[static_cast<size_t>(i)] > b.hi) b.hi = l[static_cast<size_t>(i)], i_hi = i;
+    const double l = c.lateral[static_cast<size_t>(i)];
+    if (l < b.lo) b.lo = l, i_lo = i;
+    if (l > b.hi) b.hi = l, i_hi = i;
   }
   // refine each extremum between its neighbouring samples
   auto window = [&](int i) {
@@ -81,6 +77,11 @@ LateralBounds Allocator::Bounds(double u1_signed) const {
   const auto [a_lo, b_lo] = window(i_lo);
   b.lo = std::min(b.lo, Lateral(u1, GoldenMax([&](double t) { return -Lateral(u1, t); }, a_lo, b_lo)));
   return b;
+}
+
+LateralBounds Allocator::Bounds(double u1_signed) const {
+  const double u1 = std::min(std::abs(u1_signed), limit_u1_);
+  return BoundsOf(u1, SampleCurve(u1));
 }
 
 Allocation Allocator::Allocate(const Eigen::Vector3d& u, AllocationMode mode) const {
@@ -96,7 +97,9 @@ Allocation Allocator::Allocate(const Eigen::Vector3d& u, AllocationMode mode) co
     theta1 = kPi / 2.0;
     theta2 = 0.0;
   } else {
-    const LateralBounds b = Bounds(u1);
+    // one sampling of the ũ1 curve serves the bounds and the search for the target
+    const CurveSamples curve = SampleCurve(u1);
+    const LateralBounds b = BoundsOf(u1, curve);
     double target = lateral;
     if (lateral > b.hi) {
       out.saturated = true;
@@ -106,28 +109,22 @@ Allocation Allocator::Allocate(const Eigen::Vector3d& u, AllocationMode mode) co
       target = mode == AllocationMode::kThesis ? b.hi : b.lo;
     }
     // every θ2 on the curve with L(θ2) = target; of those the smallest θ1 + θ2
-    const double end = Theta2Max(u1);
+    const double end = curve.end;
     double best_sum = std::numeric_limits<double>::infinity();
     auto consider = [&](double t2) {
       const double t1 = Theta1(u1, t2);
       if (t1 + t2 < best_sum) best_sum = t1 + t2, theta1 = t1, theta2 = t2;
     };
     double best_gap = std::numeric_limits<double>::infinity(), nearest = 0.0;
-    double prev_t = 0.0, prev_f = Lateral(u1, 0.0) - target;
+    double prev_t = 0.0, prev_f = curve.lateral[0] - target;
     for (int i = 0; i <= kSamples; ++i) {
       const double t = end * i / kSamples;
-      const double f = Lateral(u1, t) - target;
+      const double f = curve.lateral[static_cast<size_t>(i)] - target;
       if (std::abs(f) < best_gap) best_gap = std::abs(f), nearest = t;
       if (f == 0.0) {
         consider(t);
       } else if (i > 0 && (f < 0.0) != (prev_f < 0.0) && prev_f != 0.0) {
-        double lo = prev_t, hi = t, f_lo = prev_f;
-        for (int k = 0; k < 60; ++k) {
-          const double mid = 0.5 * (lo + hi);
-          const double f_mid = Lateral(u1, mid) - target;
-          if ((f_mid < 0.0) == (f_lo < 0.0)) lo = mid, f_lo = f_mid; else hi = mid;
-        }
-        consider(0.5 * (lo + hi));
+        consider(Bisect([&](double tt) { return Lateral(u1, tt) - target; }, prev_t, t, 60, 0.0));
       }
       prev_t = t, prev_f = f;
     }

@@ -57,6 +57,13 @@ class Allocator {
   double Theta1(double u1, double theta2) const { return InverseP(PlateP(theta2, s_) - u1); }
   double Theta2Max(double u1) const;
   double Lateral(double u1, double theta2) const;
+  // L at evenly spaced θ2 over the curve [0, end] of ũ1 ≥ 0; the bounds refine its extrema
+  struct CurveSamples {
+    double end = 0.0;
+    std::vector<double> lateral;
+  };
+  CurveSamples SampleCurve(double u1) const;
+  LateralBounds BoundsOf(double u1, const CurveSamples& curve) const;
 
   PlateSurface s_;
   double limit_u1_ = 0.0;
