@@ -51,7 +51,7 @@ std::string TelemetryHeader() {
   return s + "\n";
 }
 
-std::string TelemetryRow(const Model& model, const StepRecord& r) {
+std::string TelemetryRow(const StepRecord& r, const ZoneStatus& z) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   std::string row = FormatNumber(r.t_s);
   for (const Vector6d& x : r.x_O) {
@@ -75,7 +75,6 @@ std::string TelemetryRow(const Model& model, const StepRecord& r) {
   Cells(row, r.du_cmd_mps2);
   Cells(row, r.du_dem_mps2);
   // without a zone only the distance exists (3-D); with one, the Oxz distance against it
-  const ZoneStatus z = ZoneOf(model, rel, r.t_s);
   const bool zone = z.radius_m > 0.0;
   Cell(row, zone ? z.radius_m : kNaN);
   Cell(row, zone ? z.radius_t_m : kNaN);
@@ -106,7 +105,7 @@ bool TelemetryRecorder::OnStep(const StepRecord& record) {
   SampleOrbitError(record.t_s, record.x_O[1] - record.x_O[0]);
   ++rows_;
   if (out_ == nullptr) return true;
-  *out_ << TelemetryRow(model_, record);
+  *out_ << TelemetryRow(record, z);
   return static_cast<bool>(*out_);
 }
 

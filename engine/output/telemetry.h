@@ -15,8 +15,9 @@ const std::vector<std::string>& TelemetryColumns();
 /// The header line (with newline).
 std::string TelemetryHeader();
 
-/// One row (with newline) for a step record; NaN values are written as empty cells.
-std::string TelemetryRow(const Model& model, const StepRecord& record);
+/// One row (with newline) for a step record and the zone status at its state (ZoneOf); NaN
+/// values are written as empty cells.
+std::string TelemetryRow(const StepRecord& record, const ZoneStatus& zone);
 
 }  // namespace aeroform
 
