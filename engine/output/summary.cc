@@ -111,6 +111,15 @@ void LqrResults(const Model& m, const SummaryInfo& info, nlohmann::ordered_json&
 
 }  // namespace
 
+void AddRunStatistics(const TelemetryRecorder& recorder, SummaryInfo& info) {
+  info.min_distance_m = recorder.min_distance_m();
+  info.min_distance_time_s = recorder.min_distance_time_s();
+  info.zone_violated = recorder.zone_violated();
+  info.unrealised_fraction = recorder.unrealised_fraction();
+  info.j_mps2 = recorder.j_mps2();
+  info.orbit_error_constants = recorder.orbit_error_constants();
+}
+
 std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo& info) {
   nlohmann::ordered_json j;
   j["status"] = info.status;

@@ -5,6 +5,7 @@
 
 #include "engine/core/model.h"
 #include "engine/core/sim.h"
+#include "engine/output/telemetry.h"
 
 namespace aeroform {
 
@@ -28,6 +29,9 @@ struct SummaryInfo {
   double wall_s = 0.0;            // the whole run
   std::string version;
 };
+
+/// Copies the run statistics the telemetry recorder kept (distance, zone, control) into `info`.
+void AddRunStatistics(const TelemetryRecorder& recorder, SummaryInfo& info);
 
 /// The summary as pretty-printed JSON (with a trailing newline).
 std::string SummaryJson(const Model& model, const RunResult& run, const SummaryInfo& info);

@@ -78,12 +78,7 @@ PointOutcome RunPoint(const std::string& base_text, const StudyPlan& plan, size_
   const RunResult run = Run(model, recorder, false);
   SummaryInfo info;
   info.scene_file = plan.base_file;
-  info.min_distance_m = recorder.min_distance_m();
-  info.min_distance_time_s = recorder.min_distance_time_s();
-  info.zone_violated = recorder.zone_violated();
-  info.unrealised_fraction = recorder.unrealised_fraction();
-  info.j_mps2 = recorder.j_mps2();
-  info.orbit_error_constants = recorder.orbit_error_constants();
+  AddRunStatistics(recorder, info);
   info.valid_until_s = model.TimeOf(run.ticks_done);
   if (run.status != RunResult::Status::kComplete) info.status = "failed";
   out.results = nlohmann::json::parse(SummaryJson(model, run, info))["results"];

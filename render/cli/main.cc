@@ -38,36 +38,39 @@ constexpr int kExitRunFailed = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitIo = 3;
 
-// Loads and compiles a scene; prints the diagnostics and returns nothing when it is bad.
-std::optional<std::pair<aeroform::ParsedScene, std::shared_ptr<const aeroform::Model>>> Load(
-    const std::string& path, const std::vector<std::string>& overrides) {
+// Reads and parses a scene; prints the diagnostics and returns nothing when it is bad.
+std::optional<aeroform::ParsedScene> Parse(const std::string& path, const std::vector<std::string>& overrides) {
   auto parsed = aeroform::LoadScene(path, overrides);
   if (!parsed.ok()) {
     std::cerr << aeroform::FormatAll(parsed.diagnostics);
     return std::nullopt;
   }
-  auto compiled = aeroform::CompileScene(*parsed.value);
+  return std::move(*parsed.value);
+}
+
+// Compiles a parsed run scene; prints the diagnostics and returns null when it is bad.
+std::shared_ptr<const aeroform::Model> Compile(const aeroform::ParsedScene& scene) {
+  auto compiled = aeroform::CompileScene(scene);
   if (!compiled.ok()) {
     std::cerr << aeroform::FormatAll(compiled.diagnostics);
-    return std::nullopt;
+    return nullptr;
   }
-  return std::make_pair(std::move(*parsed.value), std::move(*compiled.value));
+  return std::move(*compiled.value);
 }
 
 int Check(const std::string& scene_path, const std::vector<std::string>& overrides) {
-  const auto parsed = aeroform::LoadScene(scene_path, overrides);
-  if (parsed.ok() && parsed.value->spec.kind == "study") {
-    const auto plan = aeroform::CompileStudy(*parsed.value);
+  const auto parsed = Parse(scene_path, overrides);
+  if (!parsed) return kExitBadInput;
+  if (parsed->spec.kind == "study") {
+    const auto plan = aeroform::CompileStudy(*parsed);
     if (!plan.ok()) {
       std::cerr << aeroform::FormatAll(plan.diagnostics);
       return kExitBadInput;
     }
-    std::cout << aeroform::ResolvedToml(parsed.value->spec);
-    return kExitOk;
+  } else if (!Compile(*parsed)) {
+    return kExitBadInput;
   }
-  const auto loaded = Load(scene_path, overrides);
-  if (!loaded) return kExitBadInput;
-  std::cout << aeroform::ResolvedToml(loaded->first.spec);
+  std::cout << aeroform::ResolvedToml(parsed->spec);
   return kExitOk;
 }
 
@@ -191,14 +194,13 @@ int RunStudyScene(const aeroform::ParsedScene& scene, const std::string& scene_p
 
 int RunScene(const std::string& scene_path, const std::vector<std::string>& overrides,
              RunOptions options) {
-  {
-    const auto parsed = aeroform::LoadScene(scene_path, overrides);
-    if (parsed.ok() && parsed.value->spec.kind == "study") return RunStudyScene(*parsed.value, scene_path, options);
-  }
-  const auto loaded = Load(scene_path, overrides);
-  if (!loaded) return kExitBadInput;
-  const aeroform::ParsedScene& scene = loaded->first;
-  const aeroform::Model& model = *loaded->second;
+  const auto parsed = Parse(scene_path, overrides);
+  if (!parsed) return kExitBadInput;
+  if (parsed->spec.kind == "study") return RunStudyScene(*parsed, scene_path, options);
+  const auto compiled = Compile(*parsed);
+  if (!compiled) return kExitBadInput;
+  const aeroform::ParsedScene& scene = *parsed;
+  const aeroform::Model& model = *compiled;
   aeroform::cli::FrameRange range;
   std::string range_error;
   if (!ParseFrameRange(options.frames, model.FrameCount(), range, range_error)) {
@@ -246,12 +248,7 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     info.simulation_s = wall_s - info.rendering_s;  // the encoders run beside the loop
     info.wall_s = wall_s;
     info.valid_frames = frames ? frames->written() : 0;
-    info.min_distance_m = outputs.telemetry().min_distance_m();
-    info.min_distance_time_s = outputs.telemetry().min_distance_time_s();
-    info.zone_violated = outputs.telemetry().zone_violated();
-    info.unrealised_fraction = outputs.telemetry().unrealised_fraction();
-    info.j_mps2 = outputs.telemetry().j_mps2();
-    info.orbit_error_constants = outputs.telemetry().orbit_error_constants();
+    aeroform::AddRunStatistics(outputs.telemetry(), info);
     info.valid_until_s = model.TimeOf(run.ticks_done);
     int code = kExitOk;
     switch (run.status) {
