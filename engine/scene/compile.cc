@@ -24,19 +24,7 @@ class Checker {
   bool Given(const std::string& key) const { return scene_.sources.count(key) > 0; }
 
   void Error(const std::string& key, std::string message) {
-    std::string at = key;
-    while (!at.empty() && !Given(at)) {
-      const size_t dot = at.find_last_of(".[");
-      at = dot == std::string::npos ? std::string() : at.substr(0, dot);
-    }
-    Diagnostic d{scene_.file, 0, 0, key, std::move(message)};
-    if (!at.empty()) {
-      const SourcePos& p = scene_.sources.at(at);
-      d.file = p.file.empty() ? scene_.file : p.file;
-      d.line = p.line;
-      d.column = p.column;
-    }
-    diagnostics_.push_back(std::move(d));
+    diagnostics_.push_back(DiagnosticAt(scene_, key, std::move(message)));
   }
 
   // At most one key of each exclusive group may be given.
@@ -67,6 +55,22 @@ PlateAngles AnglesDeg(double theta_deg, double phi_deg) {
 }
 
 }  // namespace
+
+Diagnostic DiagnosticAt(const ParsedScene& scene, const std::string& key, std::string message) {
+  std::string at = key;
+  while (!at.empty() && !scene.sources.count(at)) {
+    const size_t dot = at.find_last_of(".[");
+    at = dot == std::string::npos ? std::string() : at.substr(0, dot);
+  }
+  Diagnostic d{scene.file, 0, 0, key, std::move(message)};
+  if (!at.empty()) {
+    const SourcePos& p = scene.sources.at(at);
+    d.file = p.file.empty() ? scene.file : p.file;
+    d.line = p.line;
+    d.column = p.column;
+  }
+  return d;
+}
 
 Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
   const SceneSpec& s = scene.spec;

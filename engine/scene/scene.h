@@ -43,6 +43,10 @@ Loaded<ParsedScene> ParseScene(std::string_view text, const std::string& file,
 Loaded<ParsedScene> LoadScene(const std::string& path,
                               std::span<const std::string> overrides = {});
 
+/// A diagnostic about `key`, located where the key, or its nearest given parent, was set (the
+/// file alone when neither was given).
+Diagnostic DiagnosticAt(const ParsedScene& scene, const std::string& key, std::string message);
+
 /// Validates consistency and derives every constant: the const Model of a run.
 Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene);
 

@@ -29,19 +29,7 @@ Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
   const StudySpec& s = scene.spec.study;
   Loaded<StudyPlan> out;
   auto error = [&](const std::string& key, const std::string& message) {
-    Diagnostic d{scene.file, 0, 0, key, message};
-    std::string at = key;
-    while (!at.empty() && !scene.sources.count(at)) {
-      const size_t dot = at.find_last_of('.');
-      at = dot == std::string::npos ? std::string() : at.substr(0, dot);
-    }
-    if (!at.empty()) {
-      const SourcePos& p = scene.sources.at(at);
-      d.file = p.file.empty() ? scene.file : p.file;
-      d.line = p.line;
-      d.column = p.column;
-    }
-    out.diagnostics.push_back(std::move(d));
+    out.diagnostics.push_back(DiagnosticAt(scene, key, message));
   };
 
   // the base scene holds the model; the study only says what to vary and collect
