@@ -3,12 +3,12 @@
 #include <cmath>
 
 #include "render/chart/chart.h"
+#include "render/dashboard/page.h"
 #include "render/dashboard/theme.h"
 
 namespace aeroform::dashboard {
 namespace {
 
-using theme::kBackground;
 using theme::kText;
 constexpr draw::Color kRegion = theme::kZone;
 constexpr draw::Color kLimit = theme::kViolated;
@@ -18,12 +18,8 @@ constexpr draw::Color kRealised = theme::kSat1;
 }  // namespace
 
 draw::DrawList RegionChart(const RegionChartInput& in, int width_px, int height_px, text::GlyphAtlas& atlas) {
-  draw::DrawList list;
-  list.width_px = width_px;
-  list.height_px = height_px;
+  draw::DrawList list = ChartPage(width_px, height_px, in.title);
   const float u = static_cast<float>(height_px) / 720.0f;
-  list.items.push_back({list.Full(), draw::Fill{list.Full(), kBackground}});
-  list.items.push_back({list.Full(), draw::Text{{16 * u, 14 * u}, in.title, 18 * u, kText, draw::Font::kSansBold}});
 
   chart::Chart c;
   c.area = {12 * u, 48 * u, static_cast<float>(width_px) - 24 * u, static_cast<float>(height_px) - 60 * u};

@@ -6,13 +6,13 @@
 #include <limits>
 
 #include "render/chart/chart.h"
+#include "render/dashboard/page.h"
 #include "render/dashboard/theme.h"
 
 namespace aeroform::dashboard {
 namespace {
 
 using draw::Color;
-using theme::kBackground;
 using theme::kText;
 constexpr Color kSeries[] = {theme::kSat1, theme::kSat2, theme::kPlanned, theme::kReference};
 constexpr Color kInfeasible = theme::kViolated;
@@ -29,13 +29,9 @@ std::string Shortest(double v) {
 
 // A grid study: contours of the charted keys over the two parameters (log10 axes when log-spaced).
 draw::DrawList GridChart(const StudyTable& t, const StudyChartOptions& o, text::GlyphAtlas& atlas) {
-  draw::DrawList list;
-  list.width_px = o.width_px;
-  list.height_px = o.height_px;
+  draw::DrawList list =
+      ChartPage(o.width_px, o.height_px, t.name + ": study of " + t.parameter + " and " + t.parameter2);
   const float u = static_cast<float>(o.height_px) / 720.0f;
-  list.items.push_back({list.Full(), draw::Fill{list.Full(), kBackground}});
-  list.items.push_back({list.Full(), draw::Text{{16 * u, 14 * u}, t.name + ": study of " + t.parameter + " and " +
-                                                t.parameter2, 18 * u, kText, draw::Font::kSansBold}});
   auto axis_value = [](double v, bool log) { return log ? std::log10(v) : v; };
   chart::Chart c;
   c.area = {12 * u, 48 * u, static_cast<float>(o.width_px) - 24 * u, static_cast<float>(o.height_px) - 60 * u};
@@ -98,12 +94,9 @@ draw::DrawList GridChart(const StudyTable& t, const StudyChartOptions& o, text::
 
 draw::DrawList StudyChart(const StudyTable& t, const StudyChartOptions& o, text::GlyphAtlas& atlas) {
   if (!t.parameter2.empty()) return GridChart(t, o, atlas);
-  draw::DrawList list;
-  list.width_px = o.width_px;
-  list.height_px = o.height_px;
+  draw::DrawList list = ChartPage(o.width_px, o.height_px, t.name + ": study of " + t.parameter);
   const float u = static_cast<float>(o.height_px) / 720.0f;
   const float width = static_cast<float>(o.width_px), height = static_cast<float>(o.height_px);
-  list.items.push_back({list.Full(), draw::Fill{list.Full(), kBackground}});
 
   std::vector<std::string> keys = o.keys;
   if (keys.empty()) {
@@ -114,8 +107,6 @@ draw::DrawList StudyChart(const StudyTable& t, const StudyChartOptions& o, text:
       if (numeric) keys.push_back(t.columns[c]);
     }
   }
-  list.items.push_back({list.Full(), draw::Text{{16 * u, 14 * u}, t.name + ": study of " + t.parameter, 18 * u,
-                                                kText, draw::Font::kSansBold}});
 
   // infeasible points own the half-intervals to their neighbours
   std::vector<chart::XBand> bands;
