@@ -34,6 +34,6 @@ LqrSolution SolveLqrKleinman(double omega_rad_s, const Vector6d& q_diag, const E
                              const Matrix36d& k0, int iterations = 60);
 
 /// X with FᵀX + XF + M = 0 (F stable), by the Kronecker form.
-Matrix6d SolveLyapunov(const Matrix6d& f_transpose_side, const Matrix6d& m);
+Matrix6d SolveLyapunov(const Matrix6d& f, const Matrix6d& m);
 
 }  // namespace aeroform

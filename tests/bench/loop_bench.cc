@@ -12,15 +12,19 @@
 
 namespace {
 
-// The demo (plates turning all orbit long), or with `controller` set (e.g. "none": plates held).
-std::shared_ptr<const aeroform::Model> DemoModel(const std::string& controller = "") {
-  std::vector<std::string> overrides;
-  if (!controller.empty()) overrides.push_back("controller.type=" + controller);
-  auto parsed = aeroform::LoadScene(AEROFORM_SOURCE_DIR "/scenes/demo.toml", overrides);
+// A repository scene compiled with overrides.
+std::shared_ptr<const aeroform::Model> SceneModel(const std::string& stem, const std::vector<std::string>& overrides = {}) {
+  auto parsed = aeroform::LoadScene(AEROFORM_SOURCE_DIR "/scenes/" + stem + ".toml", overrides);
   if (!parsed.ok()) std::abort();
   auto model = aeroform::CompileScene(*parsed.value);
   if (!model.ok()) std::abort();
   return *model.value;
+}
+
+// The demo (plates turning all orbit long), or with `controller` set (e.g. "none": plates held).
+std::shared_ptr<const aeroform::Model> DemoModel(const std::string& controller = "") {
+  if (controller.empty()) return SceneModel("demo");
+  return SceneModel("demo", {"controller.type=" + controller});
 }
 
 // One orbit without I/O; `controller` empty: the demo's script (plates turning all orbit).
@@ -52,14 +56,10 @@ BENCHMARK(BM_OrbitWithTelemetry)->Unit(benchmark::kMicrosecond);
 
 // One orbit of a repository scene without I/O (the avoidance plan and the LQR allocation per step).
 void SceneOrbit(benchmark::State& st, const std::string& stem) {
-  const std::vector<std::string> overrides = {"time.duration_orbits=1"};
-  auto parsed = aeroform::LoadScene(AEROFORM_SOURCE_DIR "/scenes/" + stem + ".toml", overrides);
-  if (!parsed.ok()) std::abort();
-  auto model = aeroform::CompileScene(*parsed.value);
-  if (!model.ok()) std::abort();
+  const auto model = SceneModel(stem, {"time.duration_orbits=1"});
   aeroform::RunObserver none;
   for (auto _ : st) {
-    const aeroform::RunResult r = aeroform::Run(**model.value, none, false);
+    const aeroform::RunResult r = aeroform::Run(*model, none, false);
     benchmark::DoNotOptimize(r.final_state.sat[1].x_O.data());
   }
 }
