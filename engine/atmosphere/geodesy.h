@@ -6,6 +6,9 @@
 
 namespace aeroform {
 
+/// The Earth's rotation rate ω_E (as in GOST R 25645.166-2004), rad/s.
+inline constexpr double kEarthRate_rad_s = 7.292115e-5;
+
 /// Geodetic latitude, longitude (rad) and height above the WGS-84 ellipsoid (m).
 struct Geodetic {
   double lat_rad = 0.0;

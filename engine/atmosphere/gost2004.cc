@@ -5,12 +5,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/atmosphere/geodesy.h"
 #include "engine/core/units.h"
 
 namespace aeroform {
 namespace {
 
-constexpr double kEarthRate_rad_s = 7.292115e-5;  // ω_E of the standard
 
 // Rows of a CSV table: '#' lines are comments; the first other line is the header.
 std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {

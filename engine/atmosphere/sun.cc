@@ -45,7 +45,19 @@ std::optional<Epoch> ParseEpoch(const std::string& s) {
   e.jd0 = static_cast<double>(jdn) - 0.5;
   e.ut_s = 3600.0 * h + 60.0 * mi + sec;
   e.day_of_year = d;
+  e.year = y;
   for (int m = 1; m < mo; ++m) e.day_of_year += days_in[m - 1];
+  return e;
+}
+
+Epoch EpochAfter(const Epoch& epoch, double dt_s) {
+  Epoch e = epoch;
+  e.ut_s += dt_s;
+  const double days = std::floor(e.ut_s / 86400.0);
+  e.ut_s -= days * 86400.0;
+  e.jd0 += days;
+  e.day_of_year += static_cast<int>(days);
+  while (e.day_of_year > (LeapYear(e.year) ? 366 : 365)) e.day_of_year -= LeapYear(e.year++) ? 366 : 365;
   return e;
 }
 

@@ -12,8 +12,12 @@ struct Epoch {
   double jd0 = 2451544.5;  // Julian date at 0 h UT of the day
   double ut_s = 0.0;       // seconds of the day, [0, 86400)
   int day_of_year = 1;     // 1 on 1 January
+  int year = 2000;
   double JulianDate() const { return jd0 + ut_s / 86400.0; }
 };
+
+/// The instant dt_s seconds after `epoch` (dt_s ≥ 0; UTC without leap seconds).
+Epoch EpochAfter(const Epoch& epoch, double dt_s);
 
 /// Parses "YYYY-MM-DDTHH:MM:SS[.fff][Z]" (or a space for T, or the date alone) as UTC, years
 /// 1900–2100; nothing when it is not such a date.

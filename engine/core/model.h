@@ -14,6 +14,7 @@
 namespace aeroform {
 
 class Controller;
+class Dynamics;
 struct AvoidanceReport;
 struct LqrReport;
 
@@ -76,6 +77,10 @@ struct Model {
   bool has_reference = false;            // a reference relative orbit to draw
   Vector6d reference_c_m = Vector6d::Zero();  // its HCW constants
   std::shared_ptr<const Controller> controller;
+  // the truth model (models.md §6); null: the linear HCW model of §2 about O
+  std::shared_ptr<const Dynamics> dynamics;
+  // the same scene on the linear model with the constant density, flown alongside for comparison
+  std::shared_ptr<const Model> linear_twin;
   std::shared_ptr<const AvoidanceReport> avoidance;  // the avoidance plan (§4), when planned
   std::shared_ptr<const LqrReport> lqr;              // the LQR design (§5), when used
   PlanOverlay overlay;

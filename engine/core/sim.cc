@@ -11,8 +11,6 @@ namespace {
 // e_v: the satellites move along +x through air at rest, so the flow comes from +x
 const Eigen::Vector3d kFlow_O = Eigen::Vector3d::UnitX();
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 }  // namespace
 
 Eigen::Vector3d AeroForce(const Model& model, int index, const Eigen::Vector3d& n_O) {
@@ -30,6 +28,16 @@ Eigen::Vector3d ControlOfForceDifference(const Model& model, const Eigen::Vector
   return du / model.sat[0].k_mps2;
 }
 
+namespace {
+
+// The aerodynamic force on satellite `index` with plate normal n_O at the state's instant.
+Eigen::Vector3d ForceAt(const Model& model, const State& state, size_t index, const Eigen::Vector3d& n_O) {
+  const int i = static_cast<int>(index);
+  return model.dynamics ? model.dynamics->AeroForce_O(model, state, i, n_O) : AeroForce(model, i, n_O);
+}
+
+}  // namespace
+
 State InitialState(const Model& model) {
   State state;
   for (size_t i = 0; i < 2; ++i) {
@@ -38,8 +46,10 @@ State InitialState(const Model& model) {
     s.plate.n_O = PlateNormal(model.sat[i].plate0);
     s.plate.w_rad_s_O.setZero();
     s.n_cmd_O = s.plate.n_O;
-    s.f_O = AeroForce(model, static_cast<int>(i), s.plate.n_O);
   }
+  if (model.dynamics) model.dynamics->Initialise(model, state);
+  for (size_t i = 0; i < 2; ++i) state.sat[i].f_O = ForceAt(model, state, i, state.sat[i].plate.n_O);
+  if (model.linear_twin) state.linear_twin.push_back(InitialState(*model.linear_twin));
   return state;
 }
 
@@ -61,6 +71,17 @@ StepRecord Step(const Model& model, State& state) {
   rec.tick = state.tick;
   rec.t_s = model.TimeOf(state.tick);
 
+  // the linear twin flies the same step on its own
+  if (!state.linear_twin.empty()) {
+    const StepRecord twin = Step(*model.linear_twin, state.linear_twin.front());
+    rec.linear_rel_O = twin.x_O[1] - twin.x_O[0];
+    rec.linear_du_mps2 = twin.du_mps2;
+  }
+  if (state.truth) {
+    rec.density_kg_m3 = state.truth->density_kg_m3;
+    rec.height_m = state.truth->height_m;
+  }
+
   // controller → commanded normals
   const ControlCommand cmd = model.controller->Command(model, state);
 
@@ -72,21 +93,24 @@ StepRecord Step(const Model& model, State& state) {
     rec.n_cmd_O[i] = cmd.n_cmd_O[i];
     SlewStep(model.sat[i].slew, cmd.n_cmd_O[i], model.step_s, s.plate);
     s.n_cmd_O = cmd.n_cmd_O[i];
-    s.f_O = AeroForce(model, static_cast<int>(i), s.plate.n_O);
+    s.f_O = ForceAt(model, state, i, s.plate.n_O);
     // a plate that sits on its command gives the commanded force (either side is the same plate)
     const bool on_command = s.plate.n_O == cmd.n_cmd_O[i] || s.plate.n_O == -cmd.n_cmd_O[i];
-    f_cmd_O[i] = on_command ? s.f_O : AeroForce(model, static_cast<int>(i), cmd.n_cmd_O[i]);
+    f_cmd_O[i] = on_command ? s.f_O : ForceAt(model, state, i, cmd.n_cmd_O[i]);
     rec.n_O[i] = s.plate.n_O;
     rec.slew_rate_rad_s[i] = s.plate.w_rad_s_O.norm();
   }
 
-  // both satellites about O; O carries the common-mode force (§2)
-  const Eigen::Vector3d f_mean_O = 0.5 * (state.sat[0].f_O + state.sat[1].f_O);
-  bool finite = true;
-  for (SatelliteState& s : state.sat) {
-    s.x_O = model.phi_step * s.x_O + model.gamma_step * (s.f_O - f_mean_O);
-    finite = finite && s.x_O.allFinite() && s.plate.n_O.allFinite();
+  bool moved = true;
+  if (model.dynamics) {
+    moved = model.dynamics->Advance(model, state, rec.error);
+  } else {
+    // both satellites about O; O carries the common-mode force (§2)
+    const Eigen::Vector3d f_mean_O = 0.5 * (state.sat[0].f_O + state.sat[1].f_O);
+    for (SatelliteState& s : state.sat) s.x_O = model.phi_step * s.x_O + model.gamma_step * (s.f_O - f_mean_O);
   }
+  bool finite = true;
+  for (const SatelliteState& s : state.sat) finite = finite && s.x_O.allFinite() && s.plate.n_O.allFinite();
   ++state.tick;
 
   rec.du_mps2 = state.sat[1].f_O - state.sat[0].f_O;
@@ -104,7 +128,7 @@ StepRecord Step(const Model& model, State& state) {
   double u2 = 0.0;
   for (int i = 0; i < 3; ++i) u2 += std::isnan(rec.u(i)) ? 0.0 : rec.u(i) * rec.u(i);
   state.control_effort_s += u2 * model.step_s;
-  rec.status = finite ? StepStatus::kOk : StepStatus::kNonFinite;
+  rec.status = !moved ? StepStatus::kDynamicsFailed : finite ? StepStatus::kOk : StepStatus::kNonFinite;
   return rec;
 }
 
@@ -137,6 +161,15 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
   snap.duration_s = model.TimeOf(model.n_ticks);
   snap.period_s = model.orbit.period_s;
   snap.zone = ZoneOf(model, snap.rel_O, snap.t_s);
+  snap.assumed_density_kg_m3 = model.density_kg_m3;
+  if (state.truth) {
+    snap.density_kg_m3 = state.truth->density_kg_m3;
+    snap.height_m = state.truth->height_m;
+  }
+  if (!state.linear_twin.empty()) {
+    const State& twin = state.linear_twin.front();
+    snap.linear_rel_O = twin.sat[1].x_O - twin.sat[0].x_O;
+  }
   snap.planned_path = model.overlay.planned_path_O;
   snap.entry_marker = model.overlay.entry_point_O;
   snap.start_marker = model.overlay.start_point_O;
@@ -169,7 +202,9 @@ RunResult Run(const Model& model, RunObserver& observer, bool frames) {
   while (result.status == RunResult::Status::kComplete && state.tick < model.n_ticks) {
     const StepRecord rec = Step(model, state);
     if (rec.status != StepStatus::kOk) {
-      result.status = RunResult::Status::kNonFinite;
+      result.status = rec.status == StepStatus::kDynamicsFailed ? RunResult::Status::kDynamicsFailed
+                                                               : RunResult::Status::kNonFinite;
+      result.error = rec.error;
       break;
     }
     if (!observer.OnStep(rec)) {

@@ -7,16 +7,21 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "engine/core/controller.h"
+#include "engine/core/dynamics.h"
 #include "engine/core/hcw.h"
 #include "engine/core/model.h"
 #include "engine/core/slew.h"
 
 namespace aeroform {
+
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// One satellite's mutable state.
 struct SatelliteState {
@@ -35,6 +40,8 @@ struct State {
   Eigen::Vector3d u_cmd = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   Eigen::Vector3d u_dem = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   double control_effort_s = 0.0;  // ∫|u|² dt so far (u in the model's units; the thesis' −Q)
+  std::optional<TruthState> truth;  // under a Dynamics (perturbed model) only
+  std::vector<State> linear_twin;   // the linear twin's state, when the model has one
 };
 
 /// The forbidden zone at one instant (models.md §4.1): distance in the Oxz plane against R.
@@ -50,7 +57,7 @@ struct ZoneStatus {
 ZoneStatus ZoneOf(const Model& model, const Vector6d& rel_O, double t_s);
 
 /// Whether a step left a usable state.
-enum class StepStatus { kOk, kNonFinite };
+enum class StepStatus { kOk, kNonFinite, kDynamicsFailed };
 
 /// Everything one step did, for telemetry: the state at the start of the step and the control
 /// held over it. Model-specific quantities a model does not produce are NaN.
@@ -65,7 +72,14 @@ struct StepRecord {
   Eigen::Vector3d du_mps2, du_cmd_mps2, du_dem_mps2;  // f2 − f1
   bool saturated = false;
   bool unrealisable = false;
+  // the perturbed model at t_s (NaN on the linear model)
+  std::array<double, 2> density_kg_m3{kNaN, kNaN};
+  std::array<double, 2> height_m{kNaN, kNaN};
+  // the linear twin at t_s (NaN without one): its relative state and force difference
+  Vector6d linear_rel_O = Vector6d::Constant(kNaN);
+  Eigen::Vector3d linear_du_mps2 = Eigen::Vector3d::Constant(kNaN);
   StepStatus status = StepStatus::kOk;
+  std::string error;  // why, when status is kDynamicsFailed
 };
 
 /// The initial state of the model (plates at rest at their initial attitudes).
@@ -104,6 +118,11 @@ struct Snapshot {
   double duration_s = 0.0;            // of the whole run
   double period_s = 0.0;              // T_orb
   ZoneStatus zone;
+  // the perturbed model (NaN on the linear one): density at and height of each satellite
+  std::array<double, 2> density_kg_m3{kNaN, kNaN};
+  std::array<double, 2> height_m{kNaN, kNaN};
+  double assumed_density_kg_m3 = 0.0;  // what the controller's linear model takes
+  std::optional<Vector6d> linear_rel_O;  // the linear twin's relative state now
   // paths in frame O relative to satellite 1, [m]; empty when the scene has none
   std::vector<Eigen::Vector3d> predicted_free_path;  // one orbit of free motion from now
   std::vector<Eigen::Vector3d> reference_path;       // the whole reference orbit
@@ -131,7 +150,8 @@ class RunObserver {
 
 /// How a run ended.
 struct RunResult {
-  enum class Status { kComplete, kStopped, kNonFinite } status = Status::kComplete;
+  enum class Status { kComplete, kStopped, kNonFinite, kDynamicsFailed } status = Status::kComplete;
+  std::string error;  // kDynamicsFailed: the truth model's reason
   State final_state;
   int64_t ticks_done = 0;
   int64_t frames_done = 0;

@@ -52,7 +52,6 @@ std::string TelemetryHeader() {
 }
 
 std::string TelemetryRow(const StepRecord& r, const ZoneStatus& z) {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   std::string row = FormatNumber(r.t_s);
   for (const Vector6d& x : r.x_O) {
     for (int i = 0; i < 6; ++i) Cell(row, x(i));

@@ -6,8 +6,10 @@
 #include "engine/avoidance/avoidance.h"
 #include "engine/core/controller.h"
 #include "engine/core/zone.h"
-#include "engine/formation/lqr_controller.h"
+#include "engine/core/assets.h"
 #include "engine/core/units.h"
+#include "engine/formation/lqr_controller.h"
+#include "engine/perturbed/perturbed.h"
 #include "engine/scene/format.h"
 #include "engine/scene/scene.h"
 
@@ -54,6 +56,54 @@ PlateAngles AnglesDeg(double theta_deg, double phi_deg) {
   return {DegToRad(theta_deg), DegToRad(phi_deg)};
 }
 
+// The GOST tables, read once per process (studies compile many scenes).
+std::shared_ptr<const Gost2004Tables> SharedGostTables() {
+  static const auto tables = std::make_shared<const Gost2004Tables>(LoadGost2004(AssetsDir() + "/gost2004"));
+  return tables;
+}
+
+// The truth model of §6 for a compiled (linear) model `m`: satellite 1 on its circular orbit,
+// satellite 2 from the relative state; the linear model stays as the controller's and the twin's.
+void CompilePerturbed(const SceneSpec& s, Model& m, Checker& check) {
+  const PhysicsSpec& p = s.physics;
+  if (m.x0_O[0] != Vector6d::Zero()) {
+    check.Error("initial.sat1_state", "the perturbed model centres on satellite 1: give only the relative state");
+  }
+  if (p.flow_speed_mps) {
+    check.Error("physics.flow_speed_mps", "the perturbed model takes the orbit's altitude_km or orbit_radius_km");
+  }
+  PerturbedSettings t;
+  t.gravity = {p.mu_m3_s2, p.j2, p.earth_radius_j2_km * kMPerKm};
+  t.aerodynamics = s.aero.enabled;
+  t.corotating_atmosphere = s.atmosphere.corotating;
+  const AtmosphereSpec& a = s.atmosphere;
+  t.density.model = a.model == "gost2004"      ? DensityModel::kGost2004
+                    : a.model == "exponential" ? DensityModel::kExponential
+                                               : DensityModel::kConstant;
+  t.density.constant_kg_m3 = s.aero.density_kg_m3;
+  t.density.reference_height_km = a.reference_height_km;
+  t.density.scale_height_km = a.scale_height_km;
+  t.density.weather = {a.f107, a.f81, a.kp, a.kp_three_hour};
+  if (t.density.model == DensityModel::kGost2004) {
+    try {
+      t.tables = SharedGostTables();
+    } catch (const std::exception& e) {
+      check.Error("atmosphere.model", std::string("cannot read the GOST tables: ") + e.what());
+    }
+  }
+  t.epoch = ParseEpoch(a.epoch).value_or(Epoch{});
+  t.rtol = p.rtol;
+  t.atol_m = p.atol_m;
+  t.atol_mps = p.atol_mps;
+  t.x0_I[0] = CircularOrbitState_I(m.orbit.r0_m, m.orbit.mu_m3_s2, DegToRad(p.inclination_deg),
+                                   DegToRad(p.raan_deg), DegToRad(p.argument_of_latitude_deg));
+  t.x0_I[1] = InertialOfRelative(t.x0_I[0], m.x0_O[1] - m.x0_O[0]);
+  if (!check.Empty()) return;
+  auto twin = std::make_shared<Model>(m);
+  m.linear_twin = std::move(twin);
+  m.dynamics = std::make_shared<const PerturbedDynamics>(std::move(t));
+}
+
 }  // namespace
 
 Diagnostic DiagnosticAt(const ParsedScene& scene, const std::string& key, std::string message) {
@@ -88,7 +138,9 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
   } else if (s.physics.flow_speed_mps) {
     o.r0_m = o.mu_m3_s2 / (*s.physics.flow_speed_mps * *s.physics.flow_speed_mps);
   } else {
-    o.r0_m = (s.physics.earth_radius_km + s.physics.altitude_km.value_or(340.0)) * kMPerKm;
+    // the perturbed model starts satellite 1 at |R1| = R_E,J2 + h (§6)
+    const double base_km = s.physics.model == "perturbed" ? s.physics.earth_radius_j2_km : s.physics.earth_radius_km;
+    o.r0_m = (base_km + s.physics.altitude_km.value_or(340.0)) * kMPerKm;
   }
   const double earth_radius_m = s.physics.earth_radius_km * kMPerKm;
   if (o.r0_m <= earth_radius_m) {
@@ -266,6 +318,11 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
                                         FormatTomlString(s.atmosphere.model) +
                                         " needs the perturbed model");
   }
+  if (s.physics.model == "linear" && !s.aero.enabled) {
+    check.Error("aero.enabled", "only the perturbed model's truth can fly without aerodynamics; "
+                                "set physics.model = \"perturbed\"");
+  }
+  if (s.physics.model == "perturbed") CompilePerturbed(s, m, check);
   if (s.view.plots.empty() || s.view.plots.size() > 4) {
     check.Error("view.plots", "give 1 to 4 plots, got " + std::to_string(s.view.plots.size()));
   }

@@ -33,7 +33,7 @@ inline constexpr double kInf = std::numeric_limits<double>::infinity();
 inline constexpr std::string_view kKinds[] = {"run", "study"};
 inline constexpr std::string_view kStudyTypes[] = {"sweep"};
 inline constexpr std::string_view kSpacings[] = {"linear", "log"};
-inline constexpr std::string_view kPhysicsModels[] = {"linear"};
+inline constexpr std::string_view kPhysicsModels[] = {"linear", "perturbed"};
 inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
 inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted", "avoid_linear",
                                                         "avoid_optimal", "lqr"};
@@ -61,10 +61,16 @@ struct PhysicsSpec {
   std::optional<double> flow_speed_mps;
   double j2 = 1082.6e-6;
   double earth_radius_j2_km = 6378.0;
+  double inclination_deg = 51.7;
+  double raan_deg = 0.0;
+  double argument_of_latitude_deg = 0.0;
+  double rtol = 1e-13;
+  double atol_m = 1e-7;
+  double atol_mps = 1e-10;
 
   template <class V>
   void Visit(V& v) {
-    v.Field("model", model, {.doc = "dynamics of the relative motion: linear (HCW about O)",
+    v.Field("model", model, {.doc = "truth: linear (HCW about O), or perturbed (inertial, J2, density model; §6)",
                              .choices = kPhysicsModels});
     v.Field("mu_m3_s2", mu_m3_s2, {.unit = "m^3/s^2", .doc = "gravitational parameter μ",
                                    .min = 0, .min_open = true});
@@ -72,7 +78,7 @@ struct PhysicsSpec {
             {.unit = "km", .doc = "mean Earth radius R_E for the altitude", .min = 0,
              .min_open = true});
     v.Field("altitude_km", altitude_km,
-            {.unit = "km", .doc = "altitude h of the circular orbit, r0 = R_E + h (unless r0 or V is given)",
+            {.unit = "km", .doc = "altitude h of the circular orbit, r0 = R_E + h (perturbed: R_E,J2 + h) unless r0 or V is given",
              .min = 0, .min_open = true});
     v.Field("orbit_radius_km", orbit_radius_km,
             {.unit = "km", .doc = "r0 directly (instead of altitude_km)", .min = 0,
@@ -83,12 +89,25 @@ struct PhysicsSpec {
     v.Field("j2", j2, {.doc = "J2 (perturbed model)", .min = 0});
     v.Field("earth_radius_j2_km", earth_radius_j2_km,
             {.unit = "km", .doc = "equatorial radius in the J2 term", .min = 0, .min_open = true});
+    v.Field("inclination_deg", inclination_deg,
+            {.unit = "deg", .doc = "perturbed: inclination of satellite 1's circular orbit", .min = 0, .max = 180});
+    v.Field("raan_deg", raan_deg,
+            {.unit = "deg", .doc = "perturbed: its right ascension of the ascending node at the epoch",
+             .min = -360, .max = 360});
+    v.Field("argument_of_latitude_deg", argument_of_latitude_deg,
+            {.unit = "deg", .doc = "perturbed: its argument of latitude at the epoch", .min = -360, .max = 360});
+    v.Field("rtol", rtol, {.doc = "perturbed: CVODE relative tolerance", .min = 1e-15, .max = 1e-3});
+    v.Field("atol_m", atol_m, {.unit = "m", .doc = "perturbed: CVODE absolute tolerance of positions",
+                               .min = 0, .min_open = true});
+    v.Field("atol_mps", atol_mps, {.unit = "m/s", .doc = "perturbed: CVODE absolute tolerance of velocities",
+                                   .min = 0, .min_open = true});
   }
 };
 
 /// [aero]: the atmosphere and the plate surface (models.md §3).
 struct AeroSpec {
   std::string force_model = "plate";
+  bool enabled = true;
   double density_kg_m3 = 1e-11;
   double epsilon = 0.1;
   double eta = 0.1;
@@ -98,8 +117,9 @@ struct AeroSpec {
     v.Field("force_model", force_model,
             {.doc = "plate: (K-6) with lift; drag_only: §3.1, u = sin α2 − sin α1",
              .choices = kForceModels});
+    v.Field("enabled", enabled, {.doc = "perturbed: false leaves the truth to gravity alone"});
     v.Field("density_kg_m3", density_kg_m3,
-            {.unit = "kg/m^3", .doc = "air density ρ (constant)", .min = 0});
+            {.unit = "kg/m^3", .doc = "air density ρ (constant); perturbed: what the controller assumes", .min = 0});
     v.Field("epsilon", epsilon, {.doc = "ε of (K-6)", .min = 0, .max = 1});
     v.Field("eta", eta, {.doc = "η = ν/V of (K-6)", .min = 0});
   }
@@ -114,6 +134,7 @@ struct AtmosphereSpec {
   double f81 = 125.0;
   double kp = 2.0;
   bool kp_three_hour = false;
+  bool corotating = false;
   double reference_height_km = 340.0;
   double scale_height_km = 50.0;
 
@@ -127,6 +148,7 @@ struct AtmosphereSpec {
     v.Field("f81", f81, {.unit = "sfu", .doc = "81-day mean F10.7", .min = 0, .min_open = true});
     v.Field("kp", kp, {.doc = "geomagnetic index Kp (daily), or kpp (3-hour)", .min = 0, .max = 9});
     v.Field("kp_three_hour", kp_three_hour, {.doc = "kp is the 3-hour kpp"});
+    v.Field("corotating", corotating, {.doc = "perturbed: the air turns with the Earth (default: at rest)"});
     v.Field("reference_height_km", reference_height_km,
             {.unit = "km", .doc = "exponential: height of aero.density_kg_m3", .min = 0});
     v.Field("scale_height_km", scale_height_km,

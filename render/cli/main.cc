@@ -264,6 +264,12 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
                        std::to_string(info.valid_until_s) + " s";
         code = kExitRunFailed;
         break;
+      case aeroform::RunResult::Status::kDynamicsFailed:
+        telemetry.Commit();  // every row written is valid
+        info.status = "failed";
+        info.message = "the truth model failed at t = " + std::to_string(info.valid_until_s) + " s: " + run.error;
+        code = kExitRunFailed;
+        break;
     }
     if (code == kExitOk && model.require_no_zone_violation && info.zone_violated) {
       info.message = "the zone was violated (run.require_no_zone_violation = true)";

@@ -22,3 +22,6 @@ aeroform_test(engine_formation_test LABEL unit
 aeroform_test(engine_formation_loop_test LABEL unit
   SOURCES formation/closed_loop_test.cc
   LIBS aeroform_scene aeroform_output aeroform_formation)
+aeroform_test(engine_perturbed_test LABEL unit
+  SOURCES perturbed/perturbed_test.cc
+  LIBS aeroform_scene aeroform_perturbed)

@@ -230,6 +230,22 @@ TEST(Epochs, ParseAndReject) {
   }
 }
 
+TEST(Epochs, AdvanceAgreesWithParsingTheLaterDate) {
+  // across a day, the end of a leap year and the end of an ordinary one
+  const struct { const char *from, *to; double dt_s; } cases[] = {
+      {"2012-01-01T00:00:00Z", "2012-01-02T01:00:00Z", 90000.0},
+      {"2012-12-31T23:00:00Z", "2013-01-01T01:00:00Z", 7200.0},
+      {"2013-12-31T12:00:00Z", "2014-01-02T12:00:00Z", 2 * 86400.0},
+  };
+  for (const auto& c : cases) {
+    const Epoch got = EpochAfter(*ParseEpoch(c.from), c.dt_s), want = *ParseEpoch(c.to);
+    EXPECT_EQ(got.jd0, want.jd0) << c.to;
+    EXPECT_NEAR(got.ut_s, want.ut_s, 1e-9) << c.to;
+    EXPECT_EQ(got.day_of_year, want.day_of_year) << c.to;
+    EXPECT_EQ(got.year, want.year) << c.to;
+  }
+}
+
 TEST(Geodesy, RoundTripsAndKnowsThePoles) {
   for (double lat : {-89.9, -45.0, 0.0, 30.0, 51.7, 89.99}) {
     for (double h_m : {0.0, 340e3, 1500e3}) {

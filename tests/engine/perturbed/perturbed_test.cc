@@ -1,0 +1,208 @@
+// The perturbed truth model (models.md §6) against conservation laws, the analytic J2 nodal
+// regression, HCW to first order, finite differences, and its own inverse.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "engine/core/sim.h"
+#include "engine/core/units.h"
+#include "engine/perturbed/cvode.h"
+#include "engine/perturbed/orbit.h"
+#include "engine/perturbed/perturbed.h"
+#include "engine/scene/scene.h"
+
+namespace aeroform {
+namespace {
+
+constexpr double kMu = 3.986004418e14;
+constexpr double kR1 = 6718e3;
+
+std::shared_ptr<const Model> Compile(const std::string& toml) {
+  const auto parsed = ParseScene(toml, "test.toml", {});
+  EXPECT_TRUE(parsed.ok()) << FormatAll(parsed.diagnostics);
+  const auto model = CompileScene(*parsed.value);
+  EXPECT_TRUE(model.ok()) << FormatAll(model.diagnostics);
+  return model.ok() ? *model.value : nullptr;
+}
+
+// A perturbed scene: gravity only unless `extra` says otherwise.
+std::string Scene(const std::string& extra) {
+  return "[physics]\nmodel = \"perturbed\"\n" + extra;
+}
+
+// Runs to the end and returns the final state.
+State RunToEnd(const Model& m) {
+  RunObserver none;
+  const RunResult r = aeroform::Run(m, none, false);
+  EXPECT_EQ(r.status, RunResult::Status::kComplete) << r.error;
+  return r.final_state;
+}
+
+TEST(Orbit, RelativeStateRoundTripsThroughInertial) {
+  const Vector6d x1 = CircularOrbitState_I(kR1, kMu, DegToRad(51.7), 0.3, 1.1);
+  Vector6d rel;
+  rel << 120.0, -15.0, 40.0, 0.05, 0.011, -0.2;
+  const Vector6d back = RelativeOfInertial(x1, InertialOfRelative(x1, rel));
+  EXPECT_LT((back - rel).head<3>().norm(), 1e-8);
+  EXPECT_LT((back - rel).tail<3>().norm(), 1e-11);
+}
+
+TEST(Orbit, RelativeVelocityIsTheRateOfTheRelativePositionInTheRotatingFrame) {
+  // two circular orbits given in closed form; central differences of r(t) = G(R2 − R1)
+  const double n1 = std::sqrt(kMu / (kR1 * kR1 * kR1));
+  const double r2 = kR1 + 150.0, n2 = std::sqrt(kMu / (r2 * r2 * r2));
+  auto states = [&](double t) {
+    return std::pair{CircularOrbitState_I(kR1, kMu, 0.9, 0.2, n1 * t),
+                     CircularOrbitState_I(r2, kMu, 0.9 + 1e-5, 0.2, n2 * t + 2e-5)};
+  };
+  for (double t : {0.0, 1000.0, 4000.0}) {
+    const double h = 0.5;
+    const auto [a1, a2] = states(t + h);
+    const auto [b1, b2] = states(t - h);
+    const Eigen::Vector3d rate =
+        (RelativeOfInertial(a1, a2).head<3>() - RelativeOfInertial(b1, b2).head<3>()) / (2 * h);
+    const auto [x1, x2] = states(t);
+    EXPECT_LT((RelativeOfInertial(x1, x2).tail<3>() - rate).norm(), 1e-6) << t;
+  }
+}
+
+TEST(Orbit, J2AccelerationIsTheGradientOfItsPotential) {
+  // the J2 parts alone (with and without J2), so that the central term's round-off stays out
+  const GravityParams g, central{g.mu_m3_s2, 0.0, g.radius_j2_m};
+  const Eigen::Vector3d r(4.1e6, -2.3e6, 4.9e6);
+  const Eigen::Vector3d a_j2 = GravityAccel_I(g, r) - GravityAccel_I(central, r);
+  auto j2_energy = [&](const Eigen::Vector3d& p) {
+    Vector6d x = Vector6d::Zero();
+    x.head<3>() = p;
+    return OrbitEnergy(g, x) - OrbitEnergy(central, x);
+  };
+  for (int k = 0; k < 3; ++k) {
+    const double h = 10.0;
+    const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(k);
+    // the energy is kinetic minus the potential: its negative gradient is the acceleration
+    const double grad = (j2_energy(r + e) - j2_energy(r - e)) / (2 * h);
+    EXPECT_NEAR(-grad, a_j2(k), 1e-7 * a_j2.norm()) << k;
+  }
+  EXPECT_GT(a_j2.norm(), 1e-3 * GravityAccel_I(g, r).norm());  // J2 is there
+}
+
+TEST(Cvode, AFailingRightHandSideIsAnErrorWithItsReason) {
+  Eigen::VectorXd y0(1), atol(1);
+  y0 << 1.0;
+  atol << 1e-9;
+  Cvode cvode([](double t, const double* y, double* ydot, std::string& error) {
+                ydot[0] = -y[0];
+                if (t > 2.0) {
+                  error = "beyond the table";
+                  return 1;
+                }
+                return 0;
+              },
+              0.0, y0, {1e-10, atol, 1000});
+  ASSERT_TRUE(cvode.Advance(1.0));
+  EXPECT_NEAR(cvode.y()(0), std::exp(-1.0), 1e-8);
+  EXPECT_FALSE(cvode.Advance(3.0));
+  EXPECT_NE(cvode.error().find("beyond the table"), std::string::npos) << cvode.error();
+}
+
+TEST(Perturbed, KeplerOrbitKeepsEnergyMomentumAndPositionOverAnOrbit) {
+  const auto m = Compile(Scene("j2 = 0\n[aero]\nenabled = false\n[time]\nduration_orbits = 1\n"));
+  ASSERT_TRUE(m);
+  const State end = RunToEnd(*m);
+  const GravityParams g{kMu, 0.0, 6378e3};
+  const Vector6d x0 = CircularOrbitState_I(kR1, kMu, DegToRad(51.7), 0.0, 0.0);
+  const Vector6d x = end.truth->x_I[0];
+  EXPECT_NEAR(OrbitEnergy(g, x) / OrbitEnergy(g, x0) - 1.0, 0.0, 1e-11);
+  const Eigen::Vector3d h0 = x0.head<3>().cross(x0.tail<3>()), h = x.head<3>().cross(x.tail<3>());
+  EXPECT_LT((h - h0).norm() / h0.norm(), 1e-11);
+  // the circular orbit in closed form at the run's end
+  const double n = std::sqrt(kMu / (kR1 * kR1 * kR1));
+  const double t_end = m->TimeOf(m->n_ticks);
+  const Vector6d exact = CircularOrbitState_I(kR1, kMu, DegToRad(51.7), 0.0, n * t_end);
+  EXPECT_LT((x - exact).head<3>().norm(), 1e-3);  // millimetres after an orbit
+}
+
+TEST(Perturbed, J2KeepsTheEnergyAndRegressesTheNodeAtTheSecularRate) {
+  const auto m = Compile(Scene("[aero]\nenabled = false\n[time]\nduration_s = 86400\nstep_s = 60\n"));
+  ASSERT_TRUE(m);
+  // a least-squares slope of the node over the day, sampled every step
+  State s = InitialState(*m);
+  const GravityParams g{kMu, 1082.6e-6, 6378e3};
+  const double e0 = OrbitEnergy(g, s.truth->x_I[0]);
+  double sum_t = 0, sum_w = 0, sum_tt = 0, sum_tw = 0;
+  int count = 0;
+  while (s.tick < m->n_ticks) {
+    ASSERT_EQ(Step(*m, s).status, StepStatus::kOk);
+    const double t = m->TimeOf(s.tick), w = RaanOf(s.truth->x_I[0]);
+    sum_t += t, sum_w += w, sum_tt += t * t, sum_tw += t * w, ++count;
+  }
+  EXPECT_NEAR(OrbitEnergy(g, s.truth->x_I[0]) / e0 - 1.0, 0.0, 1e-10);
+  const double slope = (count * sum_tw - sum_t * sum_w) / (count * sum_tt - sum_t * sum_t);
+  const double n = std::sqrt(kMu / (kR1 * kR1 * kR1));
+  const double secular = -1.5 * n * 1082.6e-6 * std::pow(6378e3 / kR1, 2) * std::cos(DegToRad(51.7));
+  EXPECT_NEAR(slope / secular, 1.0, 0.01);  // osculating vs mean elements: a percent
+}
+
+TEST(Perturbed, CloseSatellitesMoveAsHcwToFirstOrder) {
+  // closed relative orbits, gravity only: the difference from HCW is of second order in the
+  // size ρ, so doubling ρ quadruples it, and it stays a small fraction of ρ
+  auto difference_m = [](double scale) {
+    const Vector6d c = scale * (Vector6d() << 0, 0, 100, 0, 10, 0).finished();
+    std::string constants;
+    for (int i = 0; i < 6; ++i) constants += (i ? ", " : "") + std::to_string(c(i));
+    const auto m = Compile(Scene("j2 = 0\n[aero]\nenabled = false\n[time]\nduration_orbits = 1\n"
+                                 "[initial]\nrelative_hcw_constants_m = [" + constants + "]\n"));
+    const State end = RunToEnd(*m);
+    const Vector6d hcw = HcwFreeMotion(c, m->orbit.omega_rad_s, m->TimeOf(m->n_ticks));
+    return (end.sat[1].x_O - end.sat[0].x_O - hcw).head<3>().norm();
+  };
+  const double d100 = difference_m(1.0), d200 = difference_m(2.0);
+  EXPECT_NEAR(d200 / d100, 4.0, 0.1);
+  EXPECT_LT(d100, 1e-3 * 200.0);  // against the orbit's 200 m extent
+}
+
+TEST(Perturbed, ConstantDragTakesEnergyAtTheRateOfItsPower) {
+  // plates face-on in still air of constant density, no J2: dE/dt = a·v = −|a_drag| v
+  const auto m = Compile(Scene("j2 = 0\n[aero]\ndensity_kg_m3 = 1e-11\n[time]\nduration_s = 600\n"
+                               "[satellites.sat1]\ntheta0_deg = 90\n[satellites.sat2]\ntheta0_deg = 90\n"));
+  ASSERT_TRUE(m);
+  const State end = RunToEnd(*m);
+  const GravityParams g{kMu, 0.0, 6378e3};
+  const Vector6d x0 = CircularOrbitState_I(kR1, kMu, DegToRad(51.7), 0.0, 0.0);
+  const double v = std::sqrt(kMu / kR1);
+  const SatelliteParams& s = m->sat[0];
+  // face-on: −k[(1−ε) + 2ε + (1−ε)η] along the flow, plus the body's ½ C_D S0 share
+  const double k = 1e-11 * v * v * s.plate_area_m2 / s.mass_kg;
+  const double drag = k * (0.9 + 0.2 + 0.9 * 0.1) + 0.5 * 1e-11 * v * v * 2.2 * 0.1 / 26.0;
+  const double de = OrbitEnergy(g, end.truth->x_I[0]) - OrbitEnergy(g, x0);
+  EXPECT_NEAR(de / (-drag * v * 600.0), 1.0, 2e-3);
+}
+
+TEST(Perturbed, ARunStopsWithAClearErrorWhereTheDensityModelEnds) {
+  // an orbit above the GOST model's 1500 km
+  const auto m = Compile(Scene("altitude_km = 1600\n[atmosphere]\nmodel = \"gost2004\"\n[time]\nduration_s = 5\n"));
+  ASSERT_TRUE(m);
+  RunObserver none;
+  const RunResult r = aeroform::Run(*m, none, false);
+  EXPECT_EQ(r.status, RunResult::Status::kDynamicsFailed);
+  EXPECT_NE(r.error.find("1500 km"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("satellite 1"), std::string::npos) << r.error;
+}
+
+TEST(Perturbed, ACopiedStateStepsTheSameAsTheOriginal) {
+  // the integrator is shared by copies: a copy must not inherit the other's history
+  const auto m = Compile(Scene("[atmosphere]\nmodel = \"gost2004\"\n[time]\nduration_s = 50\n"
+                               "[initial]\nrelative_state = [0, 0, 50, 0, 0.1, 0]\n"));
+  ASSERT_TRUE(m);
+  State a = InitialState(*m);
+  for (int i = 0; i < 20; ++i) Step(*m, a);
+  State b = a;
+  for (int i = 0; i < 10; ++i) Step(*m, a);
+  for (int i = 0; i < 10; ++i) Step(*m, b);
+  // both are integrations of the same motion: they agree to the tolerance, not to 10 s of it
+  EXPECT_LT((a.truth->x_I[1] - b.truth->x_I[1]).head<3>().norm(), 1e-4);
+}
+
+}  // namespace
+}  // namespace aeroform
