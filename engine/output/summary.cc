@@ -18,6 +18,8 @@ nlohmann::ordered_json Array(const Vector6d& v) {
   return a;
 }
 
+std::optional<double> When(bool ok, double v) { return ok ? std::optional<double>(v) : std::nullopt; }
+
 nlohmann::ordered_json OrNull(const std::optional<double>& v) {
   return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json();
 }
@@ -29,46 +31,45 @@ void AvoidanceResults(const Model& m, const SummaryInfo& info, nlohmann::ordered
   const bool entered = a.prediction.entered;
   const LinearLawPlan* lin = a.linear ? &*a.linear : nullptr;
   const bool flies = a.flies();
-  auto when = [](bool ok, double v) { return ok ? std::optional<double>(v) : std::nullopt; };
   out["zone_radius_m"] = a.zone_radius_m;
   out["entered"] = entered;
-  out["entry_time_s"] = OrNull(when(entered, a.prediction.entry_time_s));
+  out["entry_time_s"] = OrNull(When(entered, a.prediction.entry_time_s));
   out["closest_approach_m"] = a.prediction.closest_approach_m;
   out["closest_approach_time_s"] = a.prediction.closest_approach_time_s;
   out["lead_orbits"] = a.lead_orbits;
-  out["start_time_s"] = OrNull(when(entered, a.start_time_s));
+  out["start_time_s"] = OrNull(When(entered, a.start_time_s));
   out["start_time_clamped_to_zero"] = a.lead_clamped;
   out["realisable"] = lin ? nlohmann::ordered_json(lin->realisable) : nlohmann::ordered_json();
   out["solver"] = lin ? nlohmann::ordered_json(lin->solver) : nlohmann::ordered_json();
-  out["u0"] = OrNull(when(flies, lin ? lin->u0 : 0.0));
+  out["u0"] = OrNull(When(flies, lin ? lin->u0 : 0.0));
   out["smallest_admissible_abs_u0"] = OrNull(lin ? lin->smallest_abs_u0 : std::nullopt);
   out["required_abs_u0"] = OrNull(lin && !lin->realisable ? lin->required_abs_u0 : std::nullopt);
-  out["delta_alpha_deg"] = OrNull(when(flies, flies ? RadToDeg(std::asin(std::abs(lin->u0))) : 0.0));
+  out["delta_alpha_deg"] = OrNull(When(flies, flies ? RadToDeg(std::asin(std::abs(lin->u0))) : 0.0));
   out["turning_satellite"] =
       flies ? nlohmann::ordered_json(lin->u0 < 0.0 ? 1 : 2) : nlohmann::ordered_json();
   const double t_T = flies ? lin->tangency_time_s : 0.0;
   for (const auto& [key, value] :
        {std::pair{"tangency_time_s", t_T}, std::pair{"maneuver_duration_s", t_T - a.start_time_s},
         std::pair{"tangency_after_entry_s", t_T - a.prediction.entry_time_s}}) {
-    out[key] = OrNull(when(flies, value));
+    out[key] = OrNull(When(flies, value));
     const std::string k(key);
-    if (k != "tangency_time_s") out[k.substr(0, k.size() - 2) + "_orbits"] = OrNull(when(flies, value / period));
+    if (k != "tangency_time_s") out[k.substr(0, k.size() - 2) + "_orbits"] = OrNull(When(flies, value / period));
   }
   out["tangency_state"] = flies ? Array(a.tangency_state_O) : nlohmann::ordered_json();
-  const std::optional<double> q_lin = when(flies, flies ? lin->q : 0.0);
-  const std::optional<double> q_free = when(flies, flies ? -a.optimal_free_t->control.cost_s : 0.0);
-  const std::optional<double> q_fixed = when(flies, flies ? -a.optimal_fixed_t->cost_s : 0.0);
+  const std::optional<double> q_lin = When(flies, flies ? lin->q : 0.0);
+  const std::optional<double> q_free = When(flies, flies ? -a.optimal_free_t->control.cost_s : 0.0);
+  const std::optional<double> q_fixed = When(flies, flies ? -a.optimal_fixed_t->cost_s : 0.0);
   for (const auto& [key, q] : {std::pair{"Q_linear", q_lin}, std::pair{"Q_optimal_free_T", q_free},
                                std::pair{"Q_optimal_fixed_T", q_fixed}}) {
     out[key] = OrNull(q);
     out[std::string(key) + "_orbits"] = OrNull(q ? std::optional<double>(*q / period) : std::nullopt);
   }
   out["optimal_T_s"] =
-      OrNull(when(flies, flies ? a.start_time_s + a.optimal_free_t->control.tau_s : 0.0));
+      OrNull(When(flies, flies ? a.start_time_s + a.optimal_free_t->control.tau_s : 0.0));
   out["optimal_T_constrained"] =
       flies ? nlohmann::ordered_json(a.optimal_free_t->constrained) : nlohmann::ordered_json();
-  out["planned_min_distance_m"] = OrNull(when(flies, a.planned_min_distance_m));
-  out["planned_min_distance_time_s"] = OrNull(when(flies, a.planned_min_distance_time_s));
+  out["planned_min_distance_m"] = OrNull(When(flies, a.planned_min_distance_m));
+  out["planned_min_distance_time_s"] = OrNull(When(flies, a.planned_min_distance_time_s));
   out["planned_reenters_zone"] = flies ? nlohmann::ordered_json(a.planned_reenters_zone) : nlohmann::ordered_json();
   out["flown_law"] = flies ? (a.fly_optimal ? "optimal_free_T" : "linear") : "none";
   out["zone_violated"] = info.zone_violated;
@@ -107,6 +108,33 @@ void LqrResults(const Model& m, const SummaryInfo& info, nlohmann::ordered_json&
   out["error_drift_c1_m"] = drift;
   out["unrealised_fraction"] = info.unrealised_fraction;
   out["J"] = info.j_mps2;
+  out["J_lqr"] = info.lqr_cost;
+  if (m.linear_twin) {
+    out["J_lqr_linear"] = info.lqr_cost_linear;
+    out["J_ratio"] = info.lqr_cost_linear > 0.0 ? nlohmann::ordered_json(info.lqr_cost / info.lqr_cost_linear)
+                                                : nlohmann::ordered_json();
+  }
+}
+
+// The perturbed model's results (§6): both satellites' inertial states, what the truth saw.
+void TruthResults(const Model& m, const RunResult& run, const SummaryInfo& info, nlohmann::ordered_json& out) {
+  const State start = InitialState(m);
+  for (size_t i = 0; i < 2; ++i) {
+    const std::string sat = "sat" + std::to_string(i + 1);
+    out[sat + "_initial_eci"] = Array(start.truth->x_I[i]);
+    out[sat + "_final_eci"] = Array(run.final_state.truth->x_I[i]);
+  }
+  const TruthStatistics& t = info.truth;
+  const bool any = run.ticks_done > 0;
+  out["sat1_height_min_m"] = OrNull(When(any, t.height1_min_m));
+  out["sat1_height_max_m"] = OrNull(When(any, t.height1_max_m));
+  out["sat1_density_min_kg_m3"] = OrNull(When(any, t.density1_min_kg_m3));
+  out["sat1_density_max_kg_m3"] = OrNull(When(any, t.density1_max_kg_m3));
+  out["sat1_density_mean_kg_m3"] = OrNull(When(any, t.density1_mean_kg_m3));
+  out["assumed_density_kg_m3"] = m.density_kg_m3;
+  out["linear_difference_max_m"] = t.linear_difference_max_m;
+  out["linear_difference_max_time_s"] = t.linear_difference_max_time_s;
+  out["linear_difference_final_m"] = t.linear_difference_final_m;
 }
 
 }  // namespace
@@ -118,6 +146,9 @@ void AddRunStatistics(const TelemetryRecorder& recorder, SummaryInfo& info) {
   info.unrealised_fraction = recorder.unrealised_fraction();
   info.j_mps2 = recorder.j_mps2();
   info.orbit_error_constants = recorder.orbit_error_constants();
+  info.lqr_cost = recorder.lqr_cost();
+  info.lqr_cost_linear = recorder.lqr_cost_linear();
+  info.truth = recorder.truth();
 }
 
 std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo& info) {
@@ -129,7 +160,7 @@ std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo&
   j["scene"] = {{"name", m.name}, {"kind", info.kind}, {"file", info.scene_file}};
 
   nlohmann::ordered_json settings;
-  settings["model"] = "linear";
+  settings["model"] = m.dynamics ? std::string(m.dynamics->Name()) : "linear";
   settings["force_model"] = m.force_model == ForceModel::kPlate ? "plate" : "drag_only";
   settings["controller"] = std::string(m.controller->Name());
   settings["orbit_radius_m"] = m.orbit.r0_m;
@@ -161,6 +192,7 @@ std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo&
     results["zone_violated"] = info.zone_violated;
   }
   if (m.lqr) LqrResults(m, info, results);
+  if (m.dynamics) TruthResults(m, run, info, results);
   if (m.avoidance) {
     AvoidanceResults(m, info, results);
     // the realised control, slew-limited, beside the plan's Q

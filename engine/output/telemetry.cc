@@ -1,9 +1,11 @@
 #include "engine/output/telemetry.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/core/number_text.h"
 #include "engine/core/units.h"
+#include "engine/formation/lqr_controller.h"
 
 namespace aeroform {
 namespace {
@@ -26,6 +28,9 @@ std::vector<std::string> MakeColumns() {
   }
   c.insert(c.end(), {"zone_radius_m", "zone_radius_t_m", "distance_m", "clearance_m", "saturated",
                      "unrealisable", "zone_violated"});
+  // the perturbed model: density at and geodetic height of each satellite, the linear twin
+  c.insert(c.end(), {"rho1_kg_m3", "rho2_kg_m3", "height1_m", "height2_m", "linear_rel_x_m",
+                     "linear_rel_y_m", "linear_rel_z_m"});
   return c;
 }
 
@@ -82,6 +87,9 @@ std::string TelemetryRow(const StepRecord& r, const ZoneStatus& z) {
   row += r.saturated ? ",1" : ",0";
   row += r.unrealisable ? ",1" : ",0";
   row += z.violated ? ",1" : ",0";
+  for (const double v : r.density_kg_m3) Cell(row, v);
+  for (const double v : r.height_m) Cell(row, v);
+  for (int i = 0; i < 3; ++i) Cell(row, r.linear_rel_O(i));
   return row + "\n";
 }
 
@@ -101,7 +109,27 @@ bool TelemetryRecorder::OnStep(const StepRecord& record) {
   zone_violated_ = zone_violated_ || z.violated;
   unrealised_ += record.saturated || record.unrealisable;
   j_mps2_ += record.du_mps2.squaredNorm() * model_.step_s;
-  SampleOrbitError(record.t_s, record.x_O[1] - record.x_O[0]);
+  const Vector6d rel = record.x_O[1] - record.x_O[0];
+  SampleOrbitError(record.t_s, rel);
+  if (model_.lqr) {
+    // the LQR's own cost ∫(eᵀQe + uᵀRu) dt, of the truth and of the linear twin
+    const Vector6d ref = HcwFreeMotion(model_.reference_c_m, model_.orbit.omega_rad_s, record.t_s);
+    auto cost = [&](const Vector6d& x, const Eigen::Vector3d& u) {
+      const Eigen::Vector3d r(model_.lqr->r_x, model_.lqr->r_yz, model_.lqr->r_yz);
+      return (model_.lqr->q * (x - ref).squaredNorm() + u.cwiseAbs2().dot(r)) * model_.step_s;
+    };
+    lqr_cost_ += cost(rel, record.du_mps2);
+    if (model_.linear_twin) lqr_cost_linear_ += cost(record.linear_rel_O, record.linear_du_mps2);
+  }
+  if (model_.dynamics) {
+    truth_.height1_min_m = std::min(truth_.height1_min_m, record.height_m[0]);
+    truth_.height1_max_m = std::max(truth_.height1_max_m, record.height_m[0]);
+    truth_.density1_min_kg_m3 = std::min(truth_.density1_min_kg_m3, record.density_kg_m3[0]);
+    truth_.density1_max_kg_m3 = std::max(truth_.density1_max_kg_m3, record.density_kg_m3[0]);
+    truth_.density1_mean_kg_m3 += (record.density_kg_m3[0] - truth_.density1_mean_kg_m3) / double(rows_ + 1);
+    const double d = (rel - record.linear_rel_O).head<3>().norm();
+    if (d > truth_.linear_difference_max_m) truth_.linear_difference_max_m = d, truth_.linear_difference_max_time_s = record.t_s;
+  }
   ++rows_;
   if (out_ == nullptr) return true;
   *out_ << TelemetryRow(record, z);
@@ -110,6 +138,11 @@ bool TelemetryRecorder::OnStep(const StepRecord& record) {
 
 void TelemetryRecorder::OnEnd(const State& state) {
   SampleOrbitError(model_.TimeOf(state.tick), state.sat[1].x_O - state.sat[0].x_O);
+  if (!state.linear_twin.empty()) {
+    const State& twin = state.linear_twin.front();
+    truth_.linear_difference_final_m =
+        (state.sat[1].x_O - state.sat[0].x_O - (twin.sat[1].x_O - twin.sat[0].x_O)).head<3>().norm();
+  }
 }
 
 void TelemetryRecorder::SampleOrbitError(double t_s, const Vector6d& rel) {

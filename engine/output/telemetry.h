@@ -1,5 +1,6 @@
 #pragma once
 // telemetry.csv: one row per control step, column names carry their units (product.md).
+#include <limits>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -23,6 +24,17 @@ std::string TelemetryRow(const StepRecord& record, const ZoneStatus& zone);
 
 namespace aeroform {
 
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// What the perturbed model's run saw (satellite 1's height and density; the linear twin).
+struct TruthStatistics {
+  double height1_min_m = kInfinity, height1_max_m = -kInfinity;
+  double density1_min_kg_m3 = kInfinity, density1_max_kg_m3 = -kInfinity, density1_mean_kg_m3 = 0.0;
+  double linear_difference_max_m = 0.0;  // max |r − r_linear| over the run
+  double linear_difference_max_time_s = 0.0;
+  double linear_difference_final_m = 0.0;
+};
+
 /// Streams telemetry rows into an open stream and keeps simple run statistics.
 class TelemetryRecorder final : public RunObserver {
  public:
@@ -39,6 +51,10 @@ class TelemetryRecorder final : public RunObserver {
   double unrealised_fraction() const { return rows_ > 0 ? static_cast<double>(unrealised_) / static_cast<double>(rows_) : 0.0; }
   /// ∫|f2 − f1|² dt of the realised control, (m/s²)² s.
   double j_mps2() const { return j_mps2_; }
+  /// ∫(eᵀQe + uᵀRu) dt of an LQR run (u the realised f2 − f1), and of its linear twin.
+  double lqr_cost() const { return lqr_cost_; }
+  double lqr_cost_linear() const { return lqr_cost_linear_; }
+  const TruthStatistics& truth() const { return truth_; }
   /// HCW constants of the error r − r_ref after each whole orbit (with a reference orbit).
   const std::vector<Vector6d>& orbit_error_constants() const { return orbit_error_constants_; }
 
@@ -51,6 +67,8 @@ class TelemetryRecorder final : public RunObserver {
   bool zone_violated_ = false;
   int64_t unrealised_ = 0;
   double j_mps2_ = 0.0;
+  double lqr_cost_ = 0.0, lqr_cost_linear_ = 0.0;
+  TruthStatistics truth_;
   std::vector<Vector6d> orbit_error_constants_;
   // the error constants at the first state at or after each whole orbit
   void SampleOrbitError(double t_s, const Vector6d& rel_O);

@@ -41,7 +41,8 @@ inline constexpr std::string_view kAllocationModes[] = {"thesis", "nearest"};
 inline constexpr std::string_view kZoneModels[] = {"fixed", "covariance"};
 inline constexpr std::string_view kCameras[] = {"oxz", "3d"};
 inline constexpr std::string_view kPlots[] = {"control", "angles", "phi", "distance", "clearance", "zone",
-                                              "lateral", "error", "hodograph"};
+                                              "lateral", "error", "hodograph", "density", "altitude",
+                                              "linear_difference"};
 inline constexpr std::string_view kDensityModels[] = {"constant", "exponential", "gost2004"};
 
 /// Keys of which a scene may give at most one; an override of one replaces the others.
@@ -467,6 +468,7 @@ struct StudySpec {
   std::string feasible;
   std::string transition_label = "feasible from here";
   std::vector<std::string> limits;
+  std::vector<std::string> set;
   std::string select;
   std::string select_unless;
   std::string tie_break;
@@ -498,6 +500,7 @@ struct StudySpec {
             {.doc = "the label of the line where `feasible` changes"});
     v.Field("limits", limits,
             {.doc = "limit lines (contours on a grid) in chart.png, \"KEY=VALUE\", e.g. \"delta_alpha_deg=90\""});
+    v.Field("set", set, {.doc = "\"KEY=VALUE\" settings of the base scene for every point, e.g. \"time.duration_orbits=4\""});
     v.Field("select", select, {.doc = "a collected key to maximise over the points: summary.json gets best_*"});
     v.Field("select_unless", select_unless, {.doc = "a collected true/false key: points where it is true are not selected"});
     v.Field("tie_break", tie_break, {.doc = "a collected key maximised among points within tie_tolerance of the best"});

@@ -10,18 +10,27 @@
 #include "engine/scene/format.h"
 
 namespace aeroform {
+namespace {
+
+// The swept keys' values at point j.
+std::vector<std::string> SweptOverrides(const StudyPlan& p, size_t j) {
+  std::vector<std::string> out = {p.parameter + "=" + FormatTomlFloat(p.values[j])};
+  for (const std::string& key : p.also) out.push_back(key + "=" + FormatTomlFloat(p.values[j]));
+  if (!p.parameter2.empty()) out.push_back(p.parameter2 + "=" + FormatTomlFloat(p.values2[j]));
+  return out;
+}
+
+}  // namespace
 
 std::vector<std::string> StudyPlan::OverridesOf(size_t j) const {
-  std::vector<std::string> out = {parameter + "=" + FormatTomlFloat(values[j])};
-  for (const std::string& key : also) out.push_back(key + "=" + FormatTomlFloat(values[j]));
-  if (!parameter2.empty()) out.push_back(parameter2 + "=" + FormatTomlFloat(values2[j]));
+  std::vector<std::string> out = SweptOverrides(*this, j);
+  out.insert(out.begin(), set.begin(), set.end());
   return out;
 }
 
 std::string StudyPlan::PointText(size_t j) const {
-  const std::vector<std::string> o = OverridesOf(j);
   std::string text;
-  for (const std::string& one : o) text += (text.empty() ? "" : ", ") + one;
+  for (const std::string& one : SweptOverrides(*this, j)) text += (text.empty() ? "" : ", ") + one;
   return text;
 }
 
@@ -130,6 +139,16 @@ Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
     }
   }
   plan.transition_label = s.transition_label;
+  for (const std::string& text : s.set) {
+    const size_t eq = text.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size()) {
+      error("study.set", "expected \"KEY=VALUE\", e.g. \"time.duration_orbits=4\", got " + FormatTomlString(text));
+    } else if (text.substr(0, eq) == s.parameter || text.substr(0, eq) == s.parameter2) {
+      error("study.set", FormatTomlString(text.substr(0, eq)) + " is swept; it cannot also be set");
+    } else {
+      plan.set.push_back(text);
+    }
+  }
   for (const auto& [key, name] : {std::pair{&s.select, "study.select"}, std::pair{&s.select_unless, "study.select_unless"},
                                   std::pair{&s.tie_break, "study.tie_break"}}) {
     if (!key->empty() && std::find(s.collect.begin(), s.collect.end(), *key) == s.collect.end()) {

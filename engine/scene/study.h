@@ -12,6 +12,7 @@ namespace aeroform {
 struct StudyPlan {
   std::string name;
   std::string base_file;                // resolved against the study file's folder
+  std::vector<std::string> set;         // "key=value" settings of the base for every point
   std::string parameter;                // key path in the base scene
   std::vector<std::string> also;        // keys set to the same value
   std::vector<double> values;           // one per point, in point order
@@ -27,7 +28,7 @@ struct StudyPlan {
   std::string select, select_unless, tie_break;
   double tie_tolerance = 1e-3;
 
-  /// The --set overrides of point j.
+  /// The --set overrides of point j: the study's settings, then the swept values.
   std::vector<std::string> OverridesOf(size_t j) const;
   /// "key=value[, key2=value2]" of point j, for messages.
   std::string PointText(size_t j) const;

@@ -121,7 +121,11 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
   for (double t : xt) {
     const float x = X(t);
     list.items.push_back({plot, draw::Polyline{{{x, plot.y}, {x, plot.y + plot.h}}, 1.0f, kGrid}});
-    list.items.push_back({full, draw::Text{{x, plot.y + plot.h + 0.35f * f}, TickText(t, xstep), f, kMuted,
+    // a label centred on its tick, but kept inside the chart's panel at either end
+    const std::string label = TickText(t, xstep);
+    const float half = 0.5f * atlas.Measure(draw::Font::kSans, static_cast<int>(std::lround(f)), label).width;
+    const float lx = std::clamp(x, c.area.x + half + 2.0f, c.area.x + c.area.w - half - 2.0f);
+    list.items.push_back({full, draw::Text{{lx, plot.y + plot.h + 0.35f * f}, label, f, kMuted,
                                            draw::Font::kSans, draw::Align::kCenter, draw::Align::kStart}});
   }
   for (double t : yt) {

@@ -135,6 +135,10 @@ void Dashboard::Observe(const Snapshot& s) {
   k.zone_radius_t_m = s.zone.radius_t_m;
   k.n1_O = s.sat[0].n_O;
   k.n2_O = s.sat[1].n_O;
+  k.density1_kg_m3 = s.density_kg_m3[0];
+  k.height1_m = s.height_m[0];
+  k.linear_difference_m = s.linear_rel_O ? (s.rel_O - *s.linear_rel_O).head<3>().norm()
+                                         : std::numeric_limits<double>::quiet_NaN();
   history_.push_back(k);
   // the view's half size must hold the trail, the zone and the reference orbit
   const auto reach = [&](const Eigen::Vector3d& r) {
@@ -582,6 +586,20 @@ void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
       c = make(slot, "error |r − r_ref| [m]");
       c.y_min = 0.0;
       c.series.push_back(series("error", kText, [](const Sample& k) { return k.error_m; }));
+    } else if (name == "density") {
+      // the truth's density at satellite 1 against the constant the controller assumes
+      c = make(slot, "density at satellite 1 [1e-12 kg/m³]");
+      c.y_min = 0.0;
+      c.series.push_back(series("truth", kText, [](const Sample& k) { return 1e12 * k.density1_kg_m3; }));
+      const double assumed = 1e12 * s.assumed_density_kg_m3;
+      c.series.push_back({"assumed", kZone, {{0.0, assumed}, {t_end, assumed}}, 1.8f * u, 6 * u, 4 * u});
+    } else if (name == "altitude") {
+      c = make(slot, "geodetic height of satellite 1 [km]");
+      c.series.push_back(series("", kText, [](const Sample& k) { return 1e-3 * k.height1_m; }));
+    } else if (name == "linear_difference") {
+      c = make(slot, "|r − r_linear| [m]");
+      c.y_min = 0.0;
+      c.series.push_back(series("", kText, [](const Sample& k) { return k.linear_difference_m; }));
     } else if (name == "zone") {
       c = make(slot, "zone radius [m]");
       c.y_min = 0.0;

@@ -48,6 +48,7 @@ class Dashboard {
     double theta1_deg, theta2_deg, theta1_cmd_deg, theta2_cmd_deg, phi1_deg, phi2_deg;
     double distance_m, zone_radius_m, zone_radius_t_m, error_m;
     Eigen::Vector3d n1_O, n2_O;  // plate normals
+    double density1_kg_m3, height1_m, linear_difference_m;  // the perturbed model (NaN otherwise)
   };
   void FormationView(const Snapshot& s, draw::DrawList& list);
   // the trajectories and plan markers, through a projector of relative positions to pixels

@@ -108,6 +108,9 @@ draw::DrawList StudyChart(const StudyTable& t, const StudyChartOptions& o, text:
     }
   }
 
+  // a log-spaced sweep is drawn over log10 of its parameter, as the grid charts are
+  const auto X = [&](double v) { return o.log1 ? std::log10(v) : v; };
+  const auto mid = [&](double a, double b) { return o.log1 ? std::sqrt(a * b) : 0.5 * (a + b); };
   // infeasible points own the half-intervals to their neighbours
   std::vector<chart::XBand> bands;
   std::vector<chart::VLine> lines;
@@ -116,12 +119,12 @@ draw::DrawList StudyChart(const StudyTable& t, const StudyChartOptions& o, text:
     for (size_t j = 0; j < t.rows.size(); ++j) {
       const StudyValue& v = t.rows[j][c];
       if (v.kind != StudyValue::Kind::kBool || v.flag) continue;
-      const double lo = j > 0 ? 0.5 * (t.x[j - 1] + t.x[j]) : t.x[j];
-      const double hi = j + 1 < t.x.size() ? 0.5 * (t.x[j] + t.x[j + 1]) : t.x[j];
-      bands.push_back({lo, hi, kInfeasible.WithAlpha(0.16f)});
+      const double lo = j > 0 ? mid(t.x[j - 1], t.x[j]) : t.x[j];
+      const double hi = j + 1 < t.x.size() ? mid(t.x[j], t.x[j + 1]) : t.x[j];
+      bands.push_back({X(lo), X(hi), kInfeasible.WithAlpha(0.16f)});
     }
     for (const auto& [a, b] : FeasibilityTransitions(t, o.feasible)) {
-      lines.push_back({0.5 * (a + b), kInfeasible, o.transition_label + " ≈ " + Shortest(0.5 * (a + b))});
+      lines.push_back({X(mid(a, b)), kInfeasible, o.transition_label + " ≈ " + Shortest(mid(a, b))});
     }
   }
 
@@ -133,9 +136,9 @@ draw::DrawList StudyChart(const StudyTable& t, const StudyChartOptions& o, text:
     chart::Chart c;
     c.area = {12 * u, top + static_cast<float>(k) * (h + gap), width - 24 * u, h};
     c.title = keys[static_cast<size_t>(k)];
-    c.x_label = t.parameter;
-    c.x_min = *x_lo;
-    c.x_max = *x_hi > *x_lo ? *x_hi : *x_lo + 1.0;
+    c.x_label = (o.log1 ? "log10 " : "") + t.parameter;
+    c.x_min = X(*x_lo);
+    c.x_max = *x_hi > *x_lo ? X(*x_hi) : X(*x_lo) + 1.0;
     c.font_px = 13.0f * u;
     c.x_bands = bands;
     c.v_lines = lines;
@@ -144,8 +147,8 @@ draw::DrawList StudyChart(const StudyTable& t, const StudyChartOptions& o, text:
     const size_t col = ColumnOf(t, keys[static_cast<size_t>(k)]);
     for (size_t j = 0; j < t.rows.size(); ++j) {
       const double y = t.rows[j][col].AsNumber();
-      s.points.emplace_back(t.x[j], y);
-      if (std::isfinite(y)) c.markers.push_back({{t.x[j], y}, color, 3.5f * u});
+      s.points.emplace_back(X(t.x[j]), y);
+      if (std::isfinite(y)) c.markers.push_back({{X(t.x[j]), y}, color, 3.5f * u});
     }
     s.label.clear();  // one series a panel: the title names it
     for (const auto& [key, value] : o.limits) {

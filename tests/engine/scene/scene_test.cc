@@ -63,7 +63,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "aero.density_kg_m3; \"gost2004\" needs the perturbed model\n"},
         BadInput{"unknown plot", "[view]\nplots = [\"control\", \"wind\"]\n", {},
                  "s.toml:2:21: view.plots[1]: must be one of \"control\", \"angles\", \"phi\", "
-                 "\"distance\", \"clearance\", \"zone\", \"lateral\", \"error\", \"hodograph\"; got \"wind\"\n"},
+                 "\"distance\", \"clearance\", \"zone\", \"lateral\", \"error\", \"hodograph\", \"density\", "
+                 "\"altitude\", \"linear_difference\"; got \"wind\"\n"},
         BadInput{"no plots", "[view]\nplots = []\n", {},
                  "s.toml:2:9: view.plots: give 1 to 4 plots, got 0\n"},
         BadInput{"msaa samples", "[view]\nmsaa_samples = 2\n", {},

@@ -62,6 +62,20 @@ TEST(Study, BadStudiesSayWhatIsWrong) {
   EXPECT_EQ(errors("kind = \"study\"\n[study]\nbase = \"demo.toml\"\nparameter = \"a.b\"\nvalues = [1]\n"
                    "collect = [\"u0\"]\nlimits = [\"u0>1\"]\n"),
             file + ":7:10: study.limits: expected \"KEY=NUMBER\", e.g. \"delta_alpha_deg=90\", got \"u0>1\"\n");
+  EXPECT_EQ(errors("kind = \"study\"\n[study]\nbase = \"demo.toml\"\nparameter = \"a.b\"\nvalues = [1]\n"
+                   "collect = [\"u0\"]\nset = [\"a.b=2\", \"time.step_s\"]\n"),
+            file + ":7:7: study.set: \"a.b\" is swept; it cannot also be set\n" + file +
+                ":7:7: study.set: expected \"KEY=VALUE\", e.g. \"time.duration_orbits=4\", got \"time.step_s\"\n");
+}
+
+TEST(Study, SettingsApplyToEveryPointBeforeTheSweptValue) {
+  std::string text = kStudy;
+  text += "set = [\"time.step_s=2\"]\n";
+  const auto plan = PlanOf(text);
+  ASSERT_TRUE(plan.ok()) << FormatAll(plan.diagnostics);
+  EXPECT_EQ(plan.value->OverridesOf(1),
+            (std::vector<std::string>{"time.step_s=2", "controller.avoid.lead_orbits=0.25"}));
+  EXPECT_EQ(plan.value->PointText(1), "controller.avoid.lead_orbits=0.25");
 }
 
 TEST(Study, ResultsDoNotDependOnTheThreadCount) {
