@@ -111,7 +111,7 @@ StepRecord Step(const Model& model, State& state) {
   }
   bool finite = true;
   for (const SatelliteState& s : state.sat) finite = finite && s.x_O.allFinite() && s.plate.n_O.allFinite();
-  ++state.tick;
+  if (moved) ++state.tick;  // a step the truth could not take leaves the state where it was
 
   rec.du_mps2 = state.sat[1].f_O - state.sat[0].f_O;
   rec.du_cmd_mps2 = f_cmd_O[1] - f_cmd_O[0];

@@ -5,6 +5,7 @@
 #include <sundials/sundials_context.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <cstdio>
 #include <stdexcept>
 
 namespace aeroform {
@@ -76,7 +77,11 @@ bool Cvode::Advance(double t_s) {
   realtype t_reached = m.t;
   const int flag = CVode(m.cvode, t_s, m.y, &t_reached, CV_NORMAL);
   if (flag < 0) {
-    if (!m.rhs_error.empty()) m.error = m.rhs_error + " (at t = " + std::to_string(t_reached) + " s)";
+    if (!m.rhs_error.empty()) {
+      char at[48];
+      std::snprintf(at, sizeof at, " (at t = %.9g s)", t_reached);
+      m.error = m.rhs_error + at;
+    }
     // the state CVODE returns on failure is its last successful one
     m.t = t_reached;
     return false;

@@ -20,7 +20,7 @@ struct PerturbedSettings {
   DensitySettings density;
   std::shared_ptr<const Gost2004Tables> tables;  // for the GOST model
   Epoch epoch;                        // of t = 0
-  double rtol = 1e-13;
+  double rtol = 1e-14;
   double atol_m = 1e-7;
   double atol_mps = 1e-10;
   std::array<Vector6d, 2> x0_I;       // initial inertial states

@@ -65,7 +65,7 @@ struct PhysicsSpec {
   double inclination_deg = 51.7;
   double raan_deg = 0.0;
   double argument_of_latitude_deg = 0.0;
-  double rtol = 1e-13;
+  double rtol = 1e-14;
   double atol_m = 1e-7;
   double atol_mps = 1e-10;
 

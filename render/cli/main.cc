@@ -16,6 +16,7 @@
 
 #include "engine/atmosphere/density.h"
 #include "engine/core/assets.h"
+#include "engine/core/number_text.h"
 #include "engine/core/sim.h"
 #include "engine/core/units.h"
 #include "engine/output/files.h"
@@ -267,7 +268,7 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
       case aeroform::RunResult::Status::kDynamicsFailed:
         telemetry.Commit();  // every row written is valid
         info.status = "failed";
-        info.message = "the truth model failed at t = " + std::to_string(info.valid_until_s) + " s: " + run.error;
+        info.message = "the truth model failed at t = " + aeroform::FormatNumber(info.valid_until_s) + " s: " + run.error;
         code = kExitRunFailed;
         break;
     }

@@ -24,4 +24,4 @@ aeroform_test(engine_formation_loop_test LABEL unit
   LIBS aeroform_scene aeroform_output aeroform_formation)
 aeroform_test(engine_perturbed_test LABEL unit
   SOURCES perturbed/perturbed_test.cc
-  LIBS aeroform_scene aeroform_perturbed)
+  LIBS aeroform_scene aeroform_perturbed aeroform_output)

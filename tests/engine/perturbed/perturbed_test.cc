@@ -4,9 +4,11 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdlib>
 
 #include "engine/core/sim.h"
 #include "engine/core/units.h"
+#include "engine/output/telemetry.h"
 #include "engine/perturbed/cvode.h"
 #include "engine/perturbed/orbit.h"
 #include "engine/perturbed/perturbed.h"
@@ -107,20 +109,26 @@ TEST(Cvode, AFailingRightHandSideIsAnErrorWithItsReason) {
 }
 
 TEST(Perturbed, KeplerOrbitKeepsEnergyMomentumAndPositionOverAnOrbit) {
-  const auto m = Compile(Scene("j2 = 0\n[aero]\nenabled = false\n[time]\nduration_orbits = 1\n"));
-  ASSERT_TRUE(m);
-  const State end = RunToEnd(*m);
-  const GravityParams g{kMu, 0.0, 6378e3};
-  const Vector6d x0 = CircularOrbitState_I(kR1, kMu, DegToRad(51.7), 0.0, 0.0);
-  const Vector6d x = end.truth->x_I[0];
-  EXPECT_NEAR(OrbitEnergy(g, x) / OrbitEnergy(g, x0) - 1.0, 0.0, 1e-11);
-  const Eigen::Vector3d h0 = x0.head<3>().cross(x0.tail<3>()), h = x.head<3>().cross(x.tail<3>());
-  EXPECT_LT((h - h0).norm() / h0.norm(), 1e-11);
-  // the circular orbit in closed form at the run's end
-  const double n = std::sqrt(kMu / (kR1 * kR1 * kR1));
-  const double t_end = m->TimeOf(m->n_ticks);
-  const Vector6d exact = CircularOrbitState_I(kR1, kMu, DegToRad(51.7), 0.0, n * t_end);
-  EXPECT_LT((x - exact).head<3>().norm(), 1e-3);  // millimetres after an orbit
+  // at each tolerance the invariants hold to what ~350 Adams steps of that tolerance allow
+  // (2000 × rtol), and at the default the position after an orbit is good to a millimetre
+  for (const char* rtol : {"1e-10", "1e-12", ""}) {
+    const std::string tolerance = *rtol ? std::string("rtol = ") + rtol + "\n" : "";
+    const auto m = Compile(Scene("j2 = 0\n" + tolerance + "[aero]\nenabled = false\n[time]\nduration_orbits = 1\n"));
+    ASSERT_TRUE(m);
+    const double bound = 2000.0 * (*rtol ? std::atof(rtol) : 1e-14);
+    const State end = RunToEnd(*m);
+    const GravityParams g{kMu, 0.0, 6378e3};
+    const Vector6d x0 = CircularOrbitState_I(kR1, kMu, DegToRad(51.7), 0.0, 0.0);
+    const Vector6d x = end.truth->x_I[0];
+    EXPECT_LT(std::abs(OrbitEnergy(g, x) / OrbitEnergy(g, x0) - 1.0), bound) << rtol;
+    const Eigen::Vector3d h0 = x0.head<3>().cross(x0.tail<3>()), h = x.head<3>().cross(x.tail<3>());
+    EXPECT_LT((h - h0).norm() / h0.norm(), bound) << rtol;
+    if (*rtol) continue;
+    // the circular orbit in closed form at the run's end
+    const double n = std::sqrt(kMu / (kR1 * kR1 * kR1));
+    const Vector6d exact = CircularOrbitState_I(kR1, kMu, DegToRad(51.7), 0.0, n * m->TimeOf(m->n_ticks));
+    EXPECT_LT((x - exact).head<3>().norm(), 1e-3);
+  }
 }
 
 TEST(Perturbed, J2KeepsTheEnergyAndRegressesTheNodeAtTheSecularRate) {
@@ -202,6 +210,80 @@ TEST(Perturbed, ACopiedStateStepsTheSameAsTheOriginal) {
   for (int i = 0; i < 10; ++i) Step(*m, b);
   // both are integrations of the same motion: they agree to the tolerance, not to 10 s of it
   EXPECT_LT((a.truth->x_I[1] - b.truth->x_I[1]).head<3>().norm(), 1e-4);
+}
+
+TEST(Perturbed, ADayOfJ2FlightAgreesWithAnIndependentRungeKutta) {
+  // the shipped check scene against classical RK4 at 1 s steps (which agrees with 0.5 s steps to
+  // 0.1 mm after the day)
+  const auto parsed = LoadScene(AEROFORM_SOURCE_DIR "/scenes/j2_free_flight.toml", {});
+  ASSERT_TRUE(parsed.ok()) << FormatAll(parsed.diagnostics);
+  const auto compiled = CompileScene(*parsed.value);
+  ASSERT_TRUE(compiled.ok()) << FormatAll(compiled.diagnostics);
+  const Model& m = **compiled.value;
+  const State start = InitialState(m), end = RunToEnd(m);
+  const GravityParams g;
+  const auto f = [&](const Vector6d& x) {
+    Vector6d d;
+    d << x.tail<3>(), GravityAccel_I(g, x.head<3>());
+    return d;
+  };
+  for (size_t i = 0; i < 2; ++i) {
+    Vector6d x = start.truth->x_I[i];
+    const double h = 1.0;
+    for (int64_t k = 0; k < static_cast<int64_t>(m.TimeOf(m.n_ticks) / h); ++k) {
+      const Vector6d k1 = f(x), k2 = f(x + 0.5 * h * k1), k3 = f(x + 0.5 * h * k2), k4 = f(x + h * k3);
+      x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    EXPECT_LT((end.truth->x_I[i] - x).head<3>().norm(), 0.005) << "satellite " << i + 1;
+    EXPECT_LT((end.truth->x_I[i] - x).tail<3>().norm(), 5e-6) << "satellite " << i + 1;
+  }
+}
+
+TEST(Perturbed, CorotatingAirMovesWithTheEarth) {
+  const auto still = Compile(Scene("inclination_deg = 0\n"));
+  const auto turning = Compile(Scene("inclination_deg = 0\n[atmosphere]\ncorotating = true\n"));
+  ASSERT_TRUE(still && turning);
+  const Vector6d x = InitialState(*still).truth->x_I[0];
+  const auto& a = static_cast<const PerturbedDynamics&>(*still->dynamics);
+  const auto& b = static_cast<const PerturbedDynamics&>(*turning->dynamics);
+  EXPECT_EQ(a.AirVelocity_I(x), x.tail<3>());
+  // an equatorial prograde orbit: the air moves along with it at ω_E r
+  EXPECT_NEAR(b.AirVelocity_I(x).norm(), x.tail<3>().norm() - kEarthRate_rad_s * kR1, 1e-9);
+}
+
+TEST(Perturbed, TheControllerKeepsTheLinearModelAndTheAssumedDensity) {
+  const auto m = Compile(Scene("[atmosphere]\nmodel = \"gost2004\"\n[aero]\ndensity_kg_m3 = 7e-12\n"));
+  ASSERT_TRUE(m);
+  const double v = std::sqrt(kMu / kR1);
+  EXPECT_NEAR(m->sat[0].k_mps2, 7e-12 * v * v * 0.6 / 26.0, 1e-20);
+  EXPECT_NEAR(m->orbit.r0_m, kR1, 1e-6);  // R_E,J2 + h
+  ASSERT_TRUE(m->linear_twin);
+  EXPECT_FALSE(m->linear_twin->dynamics);
+  // the truth's own density at satellite 1 comes from GOST, not from the assumption
+  const State s = InitialState(*m);
+  EXPECT_GT(std::abs(s.truth->density_kg_m3[0] / 7e-12 - 1.0), 0.05);
+}
+
+TEST(Perturbed, TheLqrStillSteersTheDeputyOntoTheReferenceUnderJ2AndGost) {
+  // the chapter-2 manoeuvre in the perturbed truth: the in-plane error (100 m) falls by a factor
+  // of ten within two orbits, while the truth and the linear twin part by metres, not by the error
+  const std::vector<std::string> two_orbits = {"time.duration_orbits=2"};
+  const auto parsed = LoadScene(AEROFORM_SOURCE_DIR "/scenes/k2_perturbed_reconfiguration.toml", two_orbits);
+  ASSERT_TRUE(parsed.ok()) << FormatAll(parsed.diagnostics);
+  const auto compiled = CompileScene(*parsed.value);
+  ASSERT_TRUE(compiled.ok()) << FormatAll(compiled.diagnostics);
+  TelemetryRecorder recorder(**compiled.value, nullptr);
+  const RunResult r = aeroform::Run(**compiled.value, recorder, false);
+  ASSERT_EQ(r.status, RunResult::Status::kComplete) << r.error;
+  ASSERT_EQ(recorder.orbit_error_constants().size(), 2u);
+  const Vector6d c = recorder.orbit_error_constants().back();
+  EXPECT_LT(std::hypot(c(1), c(2)), 10.0);
+  EXPECT_GT(recorder.truth().linear_difference_max_m, 0.1);   // the truth is not the linear model
+  EXPECT_LT(recorder.truth().linear_difference_max_m, 50.0);
+  // the GOST density on this orbit swings about its mean over the day-night side
+  EXPECT_LT(recorder.truth().density1_min_kg_m3, 0.8 * recorder.truth().density1_max_kg_m3);
+  EXPECT_GT(recorder.lqr_cost(), 0.0);
+  EXPECT_GT(recorder.lqr_cost_linear(), 0.0);
 }
 
 }  // namespace

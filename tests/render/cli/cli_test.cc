@@ -267,3 +267,39 @@ TEST(Cli, SelectedSceneCarriesTheWeightsTheSelectionStudyFinds) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, PerturbedSceneReportsBothSatellitesInertialStates) {
+  const fs::path dir = Scratch("j2");
+  const Result r = Aeroform("run '" AEROFORM_SOURCE_DIR "/scenes/j2_free_flight.toml' --no-render -q -o '" +
+                            (dir / "out").string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string summary = Slurp(dir / "out" / "summary.json");
+  for (const char* key : {"sat1_initial_eci", "sat1_final_eci", "sat2_initial_eci", "sat2_final_eci",
+                          "sat1_height_min_m", "linear_difference_max_m"}) {
+    EXPECT_NE(summary.find("\"" + std::string(key) + "\":"), std::string::npos) << key;
+  }
+  EXPECT_NE(summary.find("\"model\": \"perturbed\""), std::string::npos);
+  // the truth's columns are filled: density and height of both satellites
+  std::istringstream lines(Slurp(dir / "out" / "telemetry.csv"));
+  std::string header, row;
+  std::getline(lines, header);
+  std::getline(lines, row);
+  EXPECT_NE(header.find("rho1_kg_m3,rho2_kg_m3,height1_m,height2_m"), std::string::npos);
+  EXPECT_EQ(row.find(",,,,,,,"), std::string::npos) << row;  // no run of empty truth cells
+}
+
+TEST(Cli, ATruthModelThatCannotGoOnFailsWithExitOneAndSaysWhy) {
+  // above the GOST model's 1500 km, the density cannot be evaluated
+  const fs::path dir = Scratch("truth_fail");
+  const Result r = Aeroform("run '" AEROFORM_SOURCE_DIR "/scenes/k2_perturbed_reconfiguration.toml' --no-render -q -o '" +
+                            (dir / "out").string() + "' --set physics.altitude_km=1600");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("the truth model failed at t = 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1500 km"), std::string::npos) << r.err;
+  const std::string summary = Slurp(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"failed\""), std::string::npos) << summary;
+}
+
+}  // namespace
