@@ -99,8 +99,7 @@ void CompilePerturbed(const SceneSpec& s, Model& m, Checker& check) {
                                    DegToRad(p.raan_deg), DegToRad(p.argument_of_latitude_deg));
   t.x0_I[1] = InertialOfRelative(t.x0_I[0], m.x0_O[1] - m.x0_O[0]);
   if (!check.Empty()) return;
-  auto twin = std::make_shared<Model>(m);
-  m.linear_twin = std::move(twin);
+  if (s.run.linear_twin) m.linear_twin = std::make_shared<const Model>(m);
   m.dynamics = std::make_shared<const PerturbedDynamics>(std::move(t));
 }
 

@@ -436,11 +436,14 @@ struct ViewSpec {
 struct RunSpec {
   bool require_no_zone_violation = false;
   bool simulate = true;
+  bool linear_twin = true;
 
   template <class V>
   void Visit(V& v) {
     v.Field("require_no_zone_violation", require_no_zone_violation,
             {.doc = "fail (exit 1) when the deputy entered the zone beyond its tolerance"});
+    v.Field("linear_twin", linear_twin,
+            {.doc = "perturbed: fly the scene on the linear model alongside, for comparison (J_ratio, linear_difference)"});
     v.Field("simulate", simulate,
             {.doc = "false: the design and its analysis only (no steps; one frame at t = 0)"});
   }

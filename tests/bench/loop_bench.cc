@@ -66,6 +66,27 @@ void SceneOrbit(benchmark::State& st, const std::string& stem) {
 BENCHMARK_CAPTURE(SceneOrbit, avoid_linear, std::string("k1_avoid_linear"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(SceneOrbit, lqr, std::string("k2_lqr_reconfiguration"))->Unit(benchmark::kMillisecond);
 
+// Simulated orbits per CPU second of the perturbed truth (CVODE, J2, GOST) with the LQR, no frames:
+// with and without the linear twin beside it, and the propagation alone (gravity, 10 s steps).
+void PerturbedOrbit(benchmark::State& st, const std::string& stem, const std::vector<std::string>& overrides) {
+  std::vector<std::string> all = overrides;
+  all.push_back("time.duration_orbits=1");
+  const auto model = SceneModel(stem, all);
+  aeroform::RunObserver none;
+  for (auto _ : st) {
+    const aeroform::RunResult r = aeroform::Run(*model, none, false);
+    if (r.status != aeroform::RunResult::Status::kComplete) std::abort();
+    benchmark::DoNotOptimize(r.final_state.sat[1].x_O.data());
+  }
+  st.counters["orbits_per_s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(PerturbedOrbit, lqr_with_twin, std::string("k2_perturbed_reconfiguration"), {})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(PerturbedOrbit, lqr, std::string("k2_perturbed_reconfiguration"), {"run.linear_twin=false"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(PerturbedOrbit, free_flight, std::string("j2_free_flight"), {"run.linear_twin=false"})
+    ->Unit(benchmark::kMillisecond);
+
 // Compiling a scene: for avoidance the whole plan (prediction, Newton, root search, optimum),
 // for LQR the Riccati solution and the covariance check of one selection-study point.
 void SceneCompile(benchmark::State& st, const std::string& stem) {
