@@ -592,6 +592,9 @@ void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
       c.y_min = 0.0;
       c.series.push_back(series("truth", kText, [](const Sample& k) { return 1e12 * k.density1_kg_m3; }));
       const double assumed = 1e12 * s.assumed_density_kg_m3;
+      double highest = assumed;  // and headroom above it for the legend
+      for (const Sample& k : history_) highest = std::max(highest, 1e12 * k.density1_kg_m3);
+      c.y_max = 1.45 * highest;
       c.series.push_back({"assumed", kZone, {{0.0, assumed}, {t_end, assumed}}, 1.8f * u, 6 * u, 4 * u});
     } else if (name == "altitude") {
       c = make(slot, "geodetic height of satellite 1 [km]");
