@@ -25,3 +25,6 @@ aeroform_test(engine_formation_loop_test LABEL unit
 aeroform_test(engine_perturbed_test LABEL unit
   SOURCES perturbed/perturbed_test.cc
   LIBS aeroform_scene aeroform_perturbed aeroform_output)
+aeroform_test(engine_thrust_test LABEL unit
+  SOURCES thrust/thrust_test.cc
+  LIBS aeroform_thrust)
