@@ -22,6 +22,8 @@ struct ControlCommand {
   Eigen::Vector3d du_dem_mps2 = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   bool saturated = false;     // demand outside the outer bound of the admissible region
   bool unrealisable = false;  // demand inside its inner gap
+  /// An engine's specific force on satellite 2 in frame O, mean over the step (thrust of §8).
+  Eigen::Vector3d thrust_O_mps2 = Eigen::Vector3d::Zero();
 };
 
 /// A control law. Constant once built (its plan lives in the model), so `Command` is const

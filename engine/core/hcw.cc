@@ -84,4 +84,11 @@ Matrix6d HcwSystemMatrix(double omega_rad_s) {
   return a;
 }
 
+Vector6d SecularVariables(const Vector6d& o, double w) {
+  const double dr = o(2), dl = o(0), dv_u = o(3) + w * dr, dv_r = o(5), dv_z = o(4);
+  Vector6d v;
+  v << 2.0 * (dr + dv_u / w), dl - 2.0 * dv_r / w, dr + 2.0 * dv_u / w, dv_r / w, dv_z / w, o(1);
+  return v;
+}
+
 }  // namespace aeroform

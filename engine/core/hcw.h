@@ -30,4 +30,9 @@ Matrix63d HcwForceInput(double omega_rad_s, double t_s);
 /// The continuous-time system matrix A of (K-1) (for tests and covariance propagation).
 Matrix6d HcwSystemMatrix(double omega_rad_s);
 
+/// The variables of [C] (models.md §8) of a relative state, in m: (Δr_cp, ΔL_cp, l_x, l_y, x_z,
+/// y_z) with Δr_cp = 2(Δr + ΔV_u/λ), ΔL_cp = ΔL − 2ΔV_r/λ, l_x = Δr + 2ΔV_u/λ, l_y = ΔV_r/λ,
+/// x_z = ΔV_z/λ, y_z = Δz, where x = ΔL, y = Δz, z = Δr, x' = ΔV_u − λΔr, y' = ΔV_z, z' = ΔV_r.
+Vector6d SecularVariables(const Vector6d& x_O, double omega_rad_s);
+
 }  // namespace aeroform

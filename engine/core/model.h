@@ -17,6 +17,7 @@ class Controller;
 class Dynamics;
 struct AvoidanceReport;
 struct LqrReport;
+struct ThrustReport;
 
 /// What a controller planned, for drawing: paths relative to satellite 1 in frame O, in m.
 struct PlanOverlay {
@@ -83,6 +84,8 @@ struct Model {
   std::shared_ptr<const Model> linear_twin;
   std::shared_ptr<const AvoidanceReport> avoidance;  // the avoidance plan (§4), when planned
   std::shared_ptr<const LqrReport> lqr;              // the LQR design (§5), when used
+  std::shared_ptr<const ThrustReport> thrust;        // the time-optimal manoeuvre (§8), when flown
+  double thrust_scale_m = 0.0;                       // its K = 2a/λ²
   PlanOverlay overlay;
   bool require_no_zone_violation = false;  // run.require_no_zone_violation
 

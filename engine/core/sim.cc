@@ -105,23 +105,30 @@ StepRecord Step(const Model& model, State& state) {
   if (model.dynamics) {
     moved = model.dynamics->Advance(model, state, rec.error);
   } else {
-    // both satellites about O; O carries the common-mode force (§2)
+    // both satellites about O; O carries the common-mode aerodynamic force (§2), and an engine
+    // pushes satellite 2 alone (satellite 1, passive, stays at O)
     const Eigen::Vector3d f_mean_O = 0.5 * (state.sat[0].f_O + state.sat[1].f_O);
-    for (SatelliteState& s : state.sat) s.x_O = model.phi_step * s.x_O + model.gamma_step * (s.f_O - f_mean_O);
+    for (size_t i = 0; i < 2; ++i) {
+      SatelliteState& s = state.sat[i];
+      const Eigen::Vector3d f = s.f_O - f_mean_O + (i == 1 ? cmd.thrust_O_mps2 : Eigen::Vector3d::Zero());
+      s.x_O = model.phi_step * s.x_O + model.gamma_step * f;
+    }
   }
   bool finite = true;
   for (const SatelliteState& s : state.sat) finite = finite && s.x_O.allFinite() && s.plate.n_O.allFinite();
   if (moved) ++state.tick;  // a step the truth could not take leaves the state where it was
 
-  rec.du_mps2 = state.sat[1].f_O - state.sat[0].f_O;
-  rec.du_cmd_mps2 = f_cmd_O[1] - f_cmd_O[0];
+  rec.du_mps2 = state.sat[1].f_O - state.sat[0].f_O + cmd.thrust_O_mps2;
+  rec.du_cmd_mps2 = f_cmd_O[1] - f_cmd_O[0] + cmd.thrust_O_mps2;
   rec.du_dem_mps2 = cmd.du_dem_mps2;
-  rec.u = ControlOfForceDifference(model, rec.du_mps2);
-  rec.u_cmd = ControlOfForceDifference(model, rec.du_cmd_mps2);
+  // §8: the control is the thrust direction (the controller's demand), not the plates' force
+  rec.u = model.thrust ? cmd.u_dem : ControlOfForceDifference(model, rec.du_mps2);
+  rec.u_cmd = model.thrust ? cmd.u_dem : ControlOfForceDifference(model, rec.du_cmd_mps2);
   rec.u_dem = cmd.u_dem;
   rec.saturated = cmd.saturated;
   rec.unrealisable = cmd.unrealisable;
   state.u = rec.u;
+  state.thrust_O_mps2 = cmd.thrust_O_mps2;
   state.u_cmd = rec.u_cmd;
   state.u_dem = rec.u_dem;
   // the control is held over the step: its square integrates exactly
@@ -152,7 +159,7 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
     out.angles_cmd = AnglesOfNormal(s.n_cmd_O);
   }
   snap.rel_O = state.sat[1].x_O - state.sat[0].x_O;
-  snap.du_mps2 = state.sat[1].f_O - state.sat[0].f_O;
+  snap.du_mps2 = state.sat[1].f_O - state.sat[0].f_O + state.thrust_O_mps2;
   snap.u = state.u;
   snap.u_cmd = state.u_cmd;
   snap.u_dem = state.u_dem;
@@ -162,6 +169,8 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
   snap.period_s = model.orbit.period_s;
   snap.zone = ZoneOf(model, snap.rel_O, snap.t_s);
   snap.assumed_density_kg_m3 = model.density_kg_m3;
+  snap.secular_m = SecularVariables(snap.rel_O, model.orbit.omega_rad_s);
+  snap.thrust_scale_m = model.thrust_scale_m;
   if (state.truth) {
     snap.density_kg_m3 = state.truth->density_kg_m3;
     snap.height_m = state.truth->height_m;

@@ -40,6 +40,7 @@ struct State {
   Eigen::Vector3d u_cmd = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   Eigen::Vector3d u_dem = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   double control_effort_s = 0.0;  // ∫|u|² dt so far (u in the model's units; the thesis' −Q)
+  Eigen::Vector3d thrust_O_mps2 = Eigen::Vector3d::Zero();  // the engine's force of the last step
   std::optional<TruthState> truth;  // under a Dynamics (perturbed model) only
   std::vector<State> linear_twin;   // the linear twin's state, when the model has one
 };
@@ -123,6 +124,8 @@ struct Snapshot {
   std::array<double, 2> height_m{kNaN, kNaN};
   double assumed_density_kg_m3 = 0.0;  // what the controller's linear model takes
   std::optional<Vector6d> linear_rel_O;  // the linear twin's relative state now
+  Vector6d secular_m = Vector6d::Zero();  // (Δr_cp, ΔL_cp, l_x, l_y, x_z, y_z) of rel_O (§8), m
+  double thrust_scale_m = 0.0;            // K = 2a/λ² of a thrust manoeuvre (0: none)
   // paths in frame O relative to satellite 1, [m]; empty when the scene has none
   std::vector<Eigen::Vector3d> predicted_free_path;  // one orbit of free motion from now
   std::vector<Eigen::Vector3d> reference_path;       // the whole reference orbit

@@ -3,5 +3,5 @@ add_library(aeroform_output STATIC
   files.cc
   summary.cc
   telemetry.cc)
-target_link_libraries(aeroform_output PUBLIC aeroform_engine aeroform_avoidance aeroform_formation
+target_link_libraries(aeroform_output PUBLIC aeroform_engine aeroform_avoidance aeroform_formation aeroform_thrust
                       PRIVATE nlohmann_json::nlohmann_json aeroform_flags)

@@ -6,4 +6,4 @@ add_library(aeroform_scene STATIC
   reader.cc
   study.cc
   writer.cc)
-target_link_libraries(aeroform_scene PUBLIC aeroform_engine aeroform_atmosphere aeroform_avoidance aeroform_formation aeroform_perturbed PRIVATE tomlplusplus::tomlplusplus aeroform_flags)
+target_link_libraries(aeroform_scene PUBLIC aeroform_engine aeroform_atmosphere aeroform_avoidance aeroform_formation aeroform_perturbed aeroform_thrust PRIVATE tomlplusplus::tomlplusplus aeroform_flags)

@@ -10,6 +10,7 @@
 #include "engine/core/units.h"
 #include "engine/formation/lqr_controller.h"
 #include "engine/perturbed/perturbed.h"
+#include "engine/thrust/controller.h"
 #include "engine/scene/format.h"
 #include "engine/scene/scene.h"
 
@@ -305,6 +306,46 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
     }
     m.lqr = report;
     m.controller = std::make_shared<LqrController>(report, m.surface);
+  }
+  if (type == "thrust_joint" || type == "thrust_sequential") {
+    // §8: solve both schemes once; the scene's state (or boundary conditions) starts the manoeuvre
+    const ThrustControllerSpec& t = s.controller.thrust;
+    auto report = std::make_shared<ThrustReport>();
+    report->scales = {o.omega_rad_s, t.accel_mps2};
+    report->sequential = type == "thrust_sequential";
+    report->dimensional = t.boundary.empty();
+    if (!t.boundary.empty() && t.boundary.size() != 4) {
+      check.Error("controller.thrust.boundary", "expected [Δr_cp0, ΔL_cp0, l0, l_z0], got " +
+                                                    std::to_string(t.boundary.size()) + " numbers");
+    } else if (!t.boundary.empty() && (s.initial.relative_state || s.initial.relative_hcw_constants_m)) {
+      check.Error("controller.thrust.boundary", "conflicts with the [initial] relative state; give only one of them");
+    }
+    if (s.physics.model != "linear") {
+      check.Error("controller.type", FormatTomlString(type) + " flies the linear model of §8: physics.model = \"linear\"");
+    }
+    if (check.Empty()) {
+      if (t.boundary.size() == 4) {
+        report->x0 = ThrustStateOf(t.boundary[0], t.boundary[1], t.boundary[2], DegToRad(t.phase_deg),
+                                   t.boundary[3], DegToRad(t.phase_z_deg));
+        m.x0_O[1] = m.x0_O[0] + HcwStateOfThrustState(report->x0, report->scales);
+      } else {
+        report->x0 = ThrustStateOfHcwState(m.x0_O[1] - m.x0_O[0], report->scales);
+      }
+      report->solutions = SolveBothSchemes(report->x0);
+      const ThrustSolutions& sol = report->solutions;
+      for (const auto& [name, one] : {std::pair{"joint", &sol.joint}, std::pair{"longitudinal", &sol.longitudinal},
+                                      std::pair{"lateral", &sol.lateral}}) {
+        if (!one->ok) check.Error("controller.type", std::string("the ") + name + " minimum-time problem: " + one->message);
+      }
+      m.thrust = report;
+      m.thrust_scale_m = report->scales.LengthM();
+      if (!s.time.duration_s && !s.time.duration_orbits) {
+        // the manoeuvre and a tenth of it coasting at the target
+        const double flight_s = 1.1 * report->Duration() / o.omega_rad_s;
+        m.n_ticks = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(flight_s / m.step_s - 1e-9)));
+      }
+      m.controller = std::make_shared<ThrustController>(report);
+    }
   }
   m.require_no_zone_violation = s.run.require_no_zone_violation;
 

@@ -36,13 +36,13 @@ inline constexpr std::string_view kSpacings[] = {"linear", "log"};
 inline constexpr std::string_view kPhysicsModels[] = {"linear", "perturbed"};
 inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
 inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted", "avoid_linear",
-                                                        "avoid_optimal", "lqr"};
+                                                        "avoid_optimal", "lqr", "thrust_joint", "thrust_sequential"};
 inline constexpr std::string_view kAllocationModes[] = {"thesis", "nearest"};
 inline constexpr std::string_view kZoneModels[] = {"fixed", "covariance"};
 inline constexpr std::string_view kCameras[] = {"oxz", "3d"};
 inline constexpr std::string_view kPlots[] = {"control", "angles", "phi", "distance", "clearance", "zone",
                                               "lateral", "error", "hodograph", "density", "altitude",
-                                              "linear_difference"};
+                                              "linear_difference", "secular", "amplitudes", "thrust_angles"};
 inline constexpr std::string_view kDensityModels[] = {"constant", "exponential", "gost2004"};
 
 /// Keys of which a scene may give at most one; an override of one replaces the others.
@@ -375,6 +375,24 @@ struct LqrControllerSpec {
   }
 };
 
+/// [controller.thrust]: the time-optimal manoeuvre of [C] with a finite-thrust engine (models.md §8).
+struct ThrustControllerSpec {
+  double accel_mps2 = 1e-4;
+  std::vector<double> boundary;
+  double phase_deg = 0.0;
+  double phase_z_deg = 0.0;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("accel_mps2", accel_mps2, {.unit = "m/s^2", .doc = "thrust acceleration a (K = 2a/λ² is the unit of length)",
+                                       .min = 0, .min_open = true});
+    v.Field("boundary", boundary,
+            {.doc = "[Δr_cp0, ΔL_cp0, l0, l_z0] in units of K (dimensionless scene); empty: the [initial] state in metres"});
+    v.Field("phase_deg", phase_deg, {.unit = "deg", .doc = "initial phase φ0 of l (with boundary)", .min = -360, .max = 360});
+    v.Field("phase_z_deg", phase_z_deg, {.unit = "deg", .doc = "initial phase φ_z0 of l_z (with boundary)", .min = -360, .max = 360});
+  }
+};
+
 /// [controller]
 struct ControllerSpec {
   std::string type = "none";
@@ -382,17 +400,19 @@ struct ControllerSpec {
   ScriptedControllerSpec scripted;
   AvoidControllerSpec avoid;
   LqrControllerSpec lqr;
+  ThrustControllerSpec thrust;
 
   template <class V>
   void Visit(V& v) {
     v.Field("type", type,
             {.doc = "none (plates hold their initial attitude), fixed, scripted, avoid_linear (§4.3), "
-                    "avoid_optimal (§4.4), lqr (§5)",
+                    "avoid_optimal (§4.4), lqr (§5), thrust_joint or thrust_sequential (§8)",
              .choices = kControllerTypes});
     v.Section("fixed", fixed);
     v.Section("scripted", scripted);
     v.Section("avoid", avoid);
     v.Section("lqr", lqr);
+    v.Section("thrust", thrust);
   }
 };
 

@@ -70,16 +70,7 @@ Vector6d HcwStateOfThrustState(const ThrustState& xs, const ThrustScales& s) {
 }
 
 ThrustState ThrustStateOfHcwState(const Vector6d& o, const ThrustScales& s) {
-  const double w = s.lambda_rad_s;
-  const double dr = o(2), dl = o(0), dv_u = o(3) + w * dr, dv_r = o(5), dv_z = o(4);
-  ThrustState x;
-  x(kDrCp) = 2.0 * (dr + dv_u / w);
-  x(kDlCp) = dl - 2.0 * dv_r / w;
-  x(kLx) = dr + 2.0 * dv_u / w;
-  x(kLy) = dv_r / w;
-  x(kXz) = dv_z / w;
-  x(kYz) = o(1);
-  return x / s.LengthM();
+  return SecularVariables(o, s.lambda_rad_s) / s.LengthM();
 }
 
 }  // namespace aeroform

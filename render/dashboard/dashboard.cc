@@ -139,6 +139,16 @@ void Dashboard::Observe(const Snapshot& s) {
   k.height1_m = s.height_m[0];
   k.linear_difference_m = s.linear_rel_O ? (s.rel_O - *s.linear_rel_O).head<3>().norm()
                                          : std::numeric_limits<double>::quiet_NaN();
+  {
+    // §8: the secular variables in units of K, and the thrust angles of the direction u (x, y, z
+    // = transverse, lateral, radial): u_T = cos α cos β, u_S = sin α cos β, u_W = sin β
+    const double nan = std::numeric_limits<double>::quiet_NaN(), K = s.thrust_scale_m;
+    const Vector6d v = K > 0.0 ? Vector6d(s.secular_m / K) : Vector6d::Constant(nan);
+    k.dr_cp = v(0), k.dl_cp = v(1), k.l = std::hypot(v(2), v(3)), k.l_z = std::hypot(v(4), v(5));
+    const bool on = K > 0.0 && std::isfinite(s.u.x()) && s.u.norm() > 1e-9;
+    k.alpha_deg = on ? RadToDeg(std::atan2(s.u.z(), s.u.x())) : nan;
+    k.beta_deg = on ? RadToDeg(std::asin(std::clamp(s.u.y() / s.u.norm(), -1.0, 1.0))) : nan;
+  }
   history_.push_back(k);
   // the view's half size must hold the trail, the zone and the reference orbit
   const auto reach = [&](const Eigen::Vector3d& r) {
@@ -296,7 +306,12 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
     p.Label(at[i] + Vec2(-body_r - 5 * u, body_r + 3 * u), i == 0 ? "1" : "2", 14, colors[i], Align::kEnd,
             Align::kStart, draw::Font::kSansBold);
   }
-  if (s.k_mps2 > 0.0 && s.du_mps2.norm() > 1e-3 * s.k_mps2) {
+  if (s.thrust_scale_m > 0.0 && std::isfinite(s.u.x()) && s.u.norm() > 1e-9) {
+    // the engine's thrust direction at satellite 2: 70 px
+    const Vec2 d = cam.Dir(s.u.normalized()) * 70.0f * u;
+    p.Arrow(at[1], d, 3.0f, kDrag);
+    p.Label(at[1] + d + Vec2(4 * u, 0), "thrust", 12, kDrag, Align::kStart, Align::kCenter);
+  } else if (s.k_mps2 > 0.0 && s.du_mps2.norm() > 1e-3 * s.k_mps2) {
     // f2 − f1 at satellite 2: 60 px for a force of k
     const Vec2 d = cam.Dir(s.du_mps2 / s.k_mps2) * 60.0f * u;
     p.Arrow(at[1], d, 2.5f, kText);
@@ -603,6 +618,37 @@ void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
       c = make(slot, "|r − r_linear| [m]");
       c.y_min = 0.0;
       c.series.push_back(series("", kText, [](const Sample& k) { return k.linear_difference_m; }));
+    } else if (name == "secular") {
+      // the mean offsets: where the oscillations are centred, drifting to the target (0, 0)
+      c = make(slot, "secular motion Δr_cp against ΔL_cp [K]");
+      c.x_label = "ΔL_cp [K]";
+      double lo = 0.0, hi = 0.0;
+      for (const Sample& k : history_) {
+        if (std::isfinite(k.dl_cp)) lo = std::min(lo, k.dl_cp), hi = std::max(hi, k.dl_cp);
+      }
+      c.x_min = lo - 0.05 * (hi - lo + 1.0);
+      c.x_max = hi + 0.05 * (hi - lo + 1.0);
+      c.cursor_x.reset();
+      chart::Series path{"", kSat2, {}, 1.8f * u};
+      for (const Sample& k : history_) {
+        if (k.t_s > s.t_s) break;
+        path.points.emplace_back(k.dl_cp, k.dr_cp);
+      }
+      if (!path.points.empty()) c.markers.push_back({path.points.back(), kSat2, 4.0f * u});
+      c.markers.push_back({{0.0, 0.0}, kText, 3.0f * u});
+      c.series.push_back(std::move(path));
+      c.series.push_back({"", kText, {{0.0, 0.0}}, 1.0f * u});  // the target stays in the y range
+    } else if (name == "amplitudes") {
+      c = make(slot, "amplitudes l, l_z [K]");
+      c.y_min = 0.0;
+      c.series.push_back(series("l", kSat1, [](const Sample& k) { return k.l; }));
+      c.series.push_back(series("l_z", kSat2, [](const Sample& k) { return k.l_z; }));
+    } else if (name == "thrust_angles") {
+      c = make(slot, "thrust angles α, β [deg]");
+      c.y_min = -180.0;
+      c.y_max = 180.0;
+      c.series.push_back(series("α", kSat1, [](const Sample& k) { return k.alpha_deg; }));
+      c.series.push_back(series("β", kSat2, [](const Sample& k) { return k.beta_deg; }));
     } else if (name == "zone") {
       c = make(slot, "zone radius [m]");
       c.y_min = 0.0;

@@ -49,6 +49,7 @@ class Dashboard {
     double distance_m, zone_radius_m, zone_radius_t_m, error_m;
     Eigen::Vector3d n1_O, n2_O;  // plate normals
     double density1_kg_m3, height1_m, linear_difference_m;  // the perturbed model (NaN otherwise)
+    double dr_cp, dl_cp, l, l_z, alpha_deg, beta_deg;       // §8 in units of K (NaN without thrust)
   };
   void FormationView(const Snapshot& s, draw::DrawList& list);
   // the trajectories and plan markers, through a projector of relative positions to pixels

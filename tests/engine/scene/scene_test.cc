@@ -64,7 +64,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"unknown plot", "[view]\nplots = [\"control\", \"wind\"]\n", {},
                  "s.toml:2:21: view.plots[1]: must be one of \"control\", \"angles\", \"phi\", "
                  "\"distance\", \"clearance\", \"zone\", \"lateral\", \"error\", \"hodograph\", \"density\", "
-                 "\"altitude\", \"linear_difference\"; got \"wind\"\n"},
+                 "\"altitude\", \"linear_difference\", \"secular\", \"amplitudes\", \"thrust_angles\"; got \"wind\"\n"},
         BadInput{"no plots", "[view]\nplots = []\n", {},
                  "s.toml:2:9: view.plots: give 1 to 4 plots, got 0\n"},
         BadInput{"msaa samples", "[view]\nmsaa_samples = 2\n", {},
@@ -89,7 +89,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "s.toml:2:15: physics.altitude_km: must be a finite number, got nan\n"},
         BadInput{"unknown controller", "[controller]\ntype = \"pid\"\n", {},
                  "s.toml:2:8: controller.type: must be one of \"none\", \"fixed\", \"scripted\", "
-                 "\"avoid_linear\", \"avoid_optimal\", \"lqr\"; got \"pid\"\n"},
+                 "\"avoid_linear\", \"avoid_optimal\", \"lqr\", \"thrust_joint\", \"thrust_sequential\"; got \"pid\"\n"},
         BadInput{"avoidance with lift", "[controller]\ntype = \"avoid_linear\"\n[zone]\nmodel = \"covariance\"\n", {},
                  "s.toml:2:8: controller.type: \"avoid_linear\" plans with the drag-only model of "
                  "§3.1; set aero.force_model = \"drag_only\"\n"},

@@ -303,3 +303,24 @@ TEST(Cli, ATruthModelThatCannotGoOnFailsWithExitOneAndSaysWhy) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, ThrustSceneReportsBothSchemesAndFliesTheManoeuvre) {
+  const fs::path dir = Scratch("thrust");
+  const Result r = Aeroform("run '" AEROFORM_SOURCE_DIR "/scenes/c_dimensional.toml' --no-render -q -o '" +
+                            (dir / "out").string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string summary = Slurp(dir / "out" / "summary.json");
+  for (const char* key : {"t_joint", "t_long", "t_lat", "t_sequential", "t_joint_s", "t_sequential_s",
+                          "initial_costates", "initial_costates_long", "max_thrust_turn_rate_deg_per_unit",
+                          "max_thrust_turn_rate_deg_s", "final_miss_m"}) {
+    EXPECT_NE(summary.find("\"" + std::string(key) + "\":"), std::string::npos) << key;
+  }
+  // the loop flies the solved programme from 20 km to the passive spacecraft
+  const size_t at = summary.find("\"final_miss_m\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_LT(std::stod(summary.substr(at + 16)), 0.1);
+}
+
+}  // namespace
