@@ -56,6 +56,20 @@ Shape ShapeOf(ThrustStage stage) {
   return {};
 }
 
+// Bᵀψ of the stage's controls only, and the unit thrust along it (zero where it vanishes).
+Eigen::Vector3d StageSwitching(const Shape& sh, const ThrustState& psi) {
+  const Eigen::Vector3d v = ThrustSwitching(psi);
+  Eigen::Vector3d out = Eigen::Vector3d::Zero();
+  for (int k : sh.controls) out(k) = v(k);
+  return out;
+}
+
+Eigen::Vector3d StageDirection(const Shape& sh, const ThrustState& psi) {
+  const Eigen::Vector3d v = StageSwitching(sh, psi);
+  const double n = v.norm();
+  return n > 0.0 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::Zero();
+}
+
 Eigen::VectorXd Restrict(const Shape& sh, const ThrustState& x) {
   Eigen::VectorXd r(sh.n());
   for (int i = 0; i < sh.n(); ++i) r(i) = x(sh.states[static_cast<size_t>(i)]);
@@ -247,13 +261,7 @@ Eigen::VectorXd Residual(const Shape& sh, const Eigen::VectorXd& eta, double t, 
 void Verify(const Shape& sh, ThrustStage stage, const ThrustState& x0, MinTimeSolution& sol) {
   const Eigen::Matrix<double, 6, 6> a = ThrustSystemMatrix();
   const Eigen::Matrix<double, 6, 3> b = ThrustInputMatrix();
-  Eigen::Vector3d mask = Eigen::Vector3d::Zero();
-  for (int k : sh.controls) mask(k) = 1.0;
-  auto direction = [&](const ThrustState& psi) {
-    const Eigen::Vector3d v = ThrustSwitching(psi).cwiseProduct(mask);
-    const double n = v.norm();
-    return n > 0.0 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::Zero();
-  };
+  auto direction = [&](const ThrustState& psi) { return StageDirection(sh, psi); };
   using Pair = Eigen::Matrix<double, 12, 1>;
   // a single control is constant between its switches: each segment takes the sign of its middle
   // (evaluating the sign at a switch itself would pick either side)
@@ -267,8 +275,8 @@ void Verify(const Shape& sh, ThrustStage stage, const ThrustState& x0, MinTimeSo
   };
   auto turn_rate = [&](const ThrustState& psi) {
     // |du/dt| = |v' − u (u·v')| / |v| with v' = Bᵀψ' (masked)
-    const Eigen::Vector3d v = ThrustSwitching(psi).cwiseProduct(mask), u = direction(psi);
-    const Eigen::Vector3d dv = ThrustSwitching(-a.transpose() * psi).cwiseProduct(mask);
+    const Eigen::Vector3d v = StageSwitching(sh, psi), u = direction(psi);
+    const Eigen::Vector3d dv = StageSwitching(sh, -a.transpose() * psi);
     return v.norm() > 0.0 ? (dv - u * u.dot(dv)).norm() / v.norm() : 0.0;
   };
   std::vector<double> cuts = {0.0};
@@ -314,12 +322,7 @@ void Verify(const Shape& sh, ThrustStage stage, const ThrustState& x0, MinTimeSo
 }  // namespace
 
 Eigen::Vector3d ThrustControlAt(ThrustStage stage, const ThrustState& psi0, double t) {
-  const Shape sh = ShapeOf(stage);
-  Eigen::Vector3d mask = Eigen::Vector3d::Zero();
-  for (int k : sh.controls) mask(k) = 1.0;
-  const Eigen::Vector3d v = ThrustSwitching(ThrustCostate(psi0, t)).cwiseProduct(mask);
-  const double n = v.norm();
-  return n > 0.0 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::Zero();
+  return StageDirection(ShapeOf(stage), ThrustCostate(psi0, t));
 }
 
 MinTimeSolution SolveMinTime(ThrustStage stage, const ThrustState& x0_full) {
