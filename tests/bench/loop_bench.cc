@@ -99,6 +99,9 @@ void SceneCompile(benchmark::State& st, const std::string& stem) {
 }
 BENCHMARK_CAPTURE(SceneCompile, avoid_linear, std::string("k1_avoid_linear"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(SceneCompile, lqr_design, std::string("k2_lqr_selection_base"))->Unit(benchmark::kMillisecond);
+// the time-optimal problems of [C]: joint and both sequential stages, solved and verified
+BENCHMARK_CAPTURE(SceneCompile, thrust_variant1, std::string("c_variant1_joint"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(SceneCompile, thrust_variant3, std::string("c_variant3_joint"))->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
