@@ -62,7 +62,7 @@ struct Model {
   double density_kg_m3 = 0.0;
   PlateSurface surface;
   std::array<SatelliteParams, 2> sat;    // index 0 is satellite 1
-  std::array<Vector6d, 2> x0_O;          // initial states about O, [m, m/s]
+  std::array<Vector6d, 2> x0_O = {Vector6d::Zero(), Vector6d::Zero()};  // initial states about O, [m, m/s]
   double step_s = 1.0;                   // control and physics step
   int64_t frame_interval_steps = 10;
   int64_t n_ticks = 0;                   // steps in the run

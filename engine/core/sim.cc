@@ -110,7 +110,8 @@ StepRecord Step(const Model& model, State& state) {
     const Eigen::Vector3d f_mean_O = 0.5 * (state.sat[0].f_O + state.sat[1].f_O);
     for (size_t i = 0; i < 2; ++i) {
       SatelliteState& s = state.sat[i];
-      const Eigen::Vector3d f = s.f_O - f_mean_O + (i == 1 ? cmd.thrust_O_mps2 : Eigen::Vector3d::Zero());
+      Eigen::Vector3d f = s.f_O - f_mean_O;
+      if (i == 1) f += cmd.thrust_O_mps2;
       s.x_O = model.phi_step * s.x_O + model.gamma_step * f;
     }
   }
