@@ -82,7 +82,7 @@ bool PerturbedDynamics::Derivative(const Model& model, double t_s, const double*
   return true;
 }
 
-void PerturbedDynamics::Initialise(const Model& model, State& state) const {
+void PerturbedDynamics::Initialise(const Model& /*model*/, State& state) const {
   TruthState truth;
   truth.x_I = settings_.x0_I;
   for (size_t i = 0; i < 2; ++i) {
@@ -95,7 +95,6 @@ void PerturbedDynamics::Initialise(const Model& model, State& state) const {
   state.sat[0].x_O.setZero();
   state.sat[1].x_O = RelativeOfInertial(truth.x_I[0], truth.x_I[1]);
   state.truth = std::move(truth);
-  (void)model;
 }
 
 Eigen::Vector3d PerturbedDynamics::AeroForce_O(const Model& model, const State& state, int index,

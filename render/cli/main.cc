@@ -259,16 +259,13 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
       case aeroform::RunResult::Status::kStopped:
         throw aeroform::IoError("cannot write '" + (dir / "telemetry.csv").string() + "'");
       case aeroform::RunResult::Status::kNonFinite:
-        telemetry.Commit();  // every row written is valid
-        info.status = "failed";
-        info.message = "the state stopped being finite at t = " +
-                       std::to_string(info.valid_until_s) + " s";
-        code = kExitRunFailed;
-        break;
       case aeroform::RunResult::Status::kDynamicsFailed:
         telemetry.Commit();  // every row written is valid
         info.status = "failed";
-        info.message = "the truth model failed at t = " + aeroform::FormatNumber(info.valid_until_s) + " s: " + run.error;
+        info.message = run.status == aeroform::RunResult::Status::kNonFinite
+                           ? "the state stopped being finite at t = " + std::to_string(info.valid_until_s) + " s"
+                           : "the truth model failed at t = " + aeroform::FormatNumber(info.valid_until_s) +
+                                 " s: " + run.error;
         code = kExitRunFailed;
         break;
     }
