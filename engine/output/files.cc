@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include <unistd.h>
+
 namespace aeroform {
 namespace {
 
@@ -10,8 +12,9 @@ std::string Reason() { return errno != 0 ? std::strerror(errno) : "unknown error
 
 }  // namespace
 
+// Temporaries carry the process id: several processes (--frames ranges) may fill one folder.
 AtomicFile::AtomicFile(std::filesystem::path path)
-    : path_(std::move(path)), temp_(path_.string() + ".tmp") {
+    : path_(std::move(path)), temp_(path_.string() + "." + std::to_string(getpid()) + ".tmp") {
   errno = 0;
   out_.open(temp_, std::ios::binary | std::ios::trunc);
   if (!out_) throw IoError("cannot create '" + temp_.string() + "': " + Reason());
@@ -56,7 +59,7 @@ void PrepareOutputDir(const std::filesystem::path& dir) {
     throw IoError("output path '" + dir.string() + "' is not a folder");
   }
   // a probe file, since permission bits say nothing for root or read-only mounts
-  const std::filesystem::path probe = dir / ".aeroform-write-probe";
+  const std::filesystem::path probe = dir / (".aeroform-write-probe." + std::to_string(getpid()));
   errno = 0;
   std::ofstream out(probe, std::ios::binary | std::ios::trunc);
   const bool ok = out && (out << "ok") && out.flush();

@@ -20,7 +20,7 @@ class IoError : public std::runtime_error {
 /// uncommitted file removes the temporary, so an interrupted run never leaves a partial file.
 class AtomicFile {
  public:
-  /// Opens `<path>.tmp`; throws IoError if it cannot.
+  /// Opens `<path>.<process id>.tmp`; throws IoError if it cannot.
   explicit AtomicFile(std::filesystem::path path);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;

@@ -52,7 +52,7 @@ TEST(Files, UncommittedFileLeavesNothing) {
   std::string text;
   in >> text;
   EXPECT_EQ(text, "whole");
-  EXPECT_FALSE(fs::exists(dir / "a.txt.tmp"));
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "a.txt");
 }
 
 TEST(Files, UnwritableOutputFolderIsAnIoError) {

@@ -47,7 +47,7 @@ TEST(FrameSink, WritesEveryFrameAndTheSameBytesForAnyThreadCount) {
     std::vector<std::string> bytes;
     for (int k = 5; k < 25; ++k) bytes.push_back(Bytes(dir / FrameFileName(k)));
     EXPECT_FALSE(fs::exists(dir / FrameFileName(4)));
-    EXPECT_FALSE(fs::exists(dir / (FrameFileName(5) + ".tmp")));
+    for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().extension(), ".png") << e.path();
     if (reference.empty()) reference = bytes;
     EXPECT_EQ(bytes, reference) << threads << " threads";
   }
