@@ -107,6 +107,9 @@ void LqrResults(const Model& m, const SummaryInfo& info, nlohmann::ordered_json&
   out["error_amplitude_inplane_m"] = in_plane;
   out["error_amplitude_outofplane_m"] = out_of_plane;
   out["error_drift_c1_m"] = drift;
+  // the last whole orbit's amplitudes as numbers, for studies to collect
+  out["final_error_amplitude_inplane_m"] = in_plane.empty() ? nlohmann::ordered_json() : in_plane.back();
+  out["final_error_amplitude_outofplane_m"] = out_of_plane.empty() ? nlohmann::ordered_json() : out_of_plane.back();
   out["unrealised_fraction"] = info.unrealised_fraction;
   out["J"] = info.j_mps2;
   out["J_lqr"] = info.lqr_cost;

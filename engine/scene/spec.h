@@ -31,7 +31,8 @@ using KeyframeRow = std::array<double, 3>;
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 inline constexpr std::string_view kKinds[] = {"run", "study"};
-inline constexpr std::string_view kStudyTypes[] = {"sweep"};
+inline constexpr std::string_view kStudyTypes[] = {"sweep", "monte_carlo"};
+inline constexpr std::string_view kStudyCovariances[] = {"zone", "lqr", "diagonal"};
 inline constexpr std::string_view kSpacings[] = {"linear", "log"};
 inline constexpr std::string_view kPhysicsModels[] = {"linear", "perturbed"};
 inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
@@ -496,10 +497,15 @@ struct StudySpec {
   std::string select_unless;
   std::string tie_break;
   double tie_tolerance = 1e-3;
+  int64_t samples = 0;
+  int64_t seed = 1;
+  std::string covariance = "zone";
+  std::optional<Vec6> sigma;
 
   template <class V>
   void Visit(V& v) {
-    v.Field("type", type, {.doc = "sweep: the points of one key, or a grid of two", .choices = kStudyTypes});
+    v.Field("type", type, {.doc = "sweep: the points of one key, or a grid of two; monte_carlo: `samples` random "
+                                   "initial errors of the base scene", .choices = kStudyTypes});
     v.Field("base", base, {.doc = "the base scene file, relative to this file; a study as base makes each point "
                                    "that study, its best_* keys the point's results"});
     v.Field("parameter", parameter, {.doc = "the swept key path of the base scene, e.g. controller.avoid.lead_orbits"});
@@ -528,6 +534,12 @@ struct StudySpec {
     v.Field("select_unless", select_unless, {.doc = "a collected true/false key: points where it is true are not selected"});
     v.Field("tie_break", tie_break, {.doc = "a collected key maximised among points within tie_tolerance of the best"});
     v.Field("tie_tolerance", tie_tolerance, {.doc = "relative tolerance of a tie in `select`", .min = 0});
+    v.Field("samples", samples, {.doc = "monte_carlo: number of samples", .min = 0, .max = 1000000});
+    v.Field("seed", seed, {.doc = "monte_carlo: seed; sample j's error depends on (seed, j) only", .min = 0});
+    v.Field("covariance", covariance,
+            {.doc = "monte_carlo: the initial error's covariance: zone (zone.sigma_*), lqr (controller.lqr.sigma_*, "
+                    "x' = −2ω z correlated) or diagonal (`sigma`)", .choices = kStudyCovariances});
+    v.Field("sigma", sigma, {.unit = "m, m/s", .doc = "monte_carlo, covariance = diagonal: σ of [x, y, z, x', y', z']"});
   }
 };
 

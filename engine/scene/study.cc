@@ -6,7 +6,12 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include <Eigen/Eigenvalues>
+#include <random>
+
 #include "engine/core/number_text.h"
+#include "engine/core/zone.h"
+#include "engine/formation/lqr_controller.h"
 #include "engine/scene/format.h"
 
 namespace aeroform {
@@ -14,13 +19,93 @@ namespace {
 
 // The swept keys' values at point j.
 std::vector<std::string> SweptOverrides(const StudyPlan& p, size_t j) {
+  if (p.monte_carlo) {
+    std::string state;
+    for (double v : p.initial_states[j]) state += (state.empty() ? "[" : ", ") + FormatTomlFloat(v);
+    return {"initial.relative_state=" + state + "]"};
+  }
   std::vector<std::string> out = {p.parameter + "=" + FormatTomlFloat(p.values[j])};
   for (const std::string& key : p.also) out.push_back(key + "=" + FormatTomlFloat(p.values[j]));
   if (!p.parameter2.empty()) out.push_back(p.parameter2 + "=" + FormatTomlFloat(p.values2[j]));
   return out;
 }
 
+// A Monte Carlo study's samples: the base scene's initial relative state (with the study's
+// settings) plus an error drawn from the chosen covariance.
+template <class Error>
+void DrawSamples(const ParsedScene& scene, StudyPlan& plan, const Error& error, Diagnostics& diagnostics) {
+  const StudySpec& s = scene.spec.study;
+  auto base = LoadScene(plan.base_file, plan.set);
+  if (!base.ok()) {
+    diagnostics.insert(diagnostics.end(), base.diagnostics.begin(), base.diagnostics.end());
+    return;
+  }
+  if (base.value->spec.kind != "run") {
+    error("study.base", "the base of a monte_carlo study is a run scene, not a study");
+    return;
+  }
+  auto compiled = CompileScene(*base.value);
+  if (!compiled.ok()) {
+    diagnostics.insert(diagnostics.end(), compiled.diagnostics.begin(), compiled.diagnostics.end());
+    return;
+  }
+  const Model& model = **compiled.value;
+  const SceneSpec& b = base.value->spec;
+  Matrix6d p = Matrix6d::Zero();
+  if (s.covariance == "zone") {
+    p = InitialErrorCovariance(b.zone.sigma_position_m, b.zone.sigma_velocity_mps);
+  } else if (s.covariance == "lqr") {
+    const LqrControllerSpec& l = b.controller.lqr;
+    SelectionSettings sel;
+    sel.sigma_x_m = l.sigma_x_m;
+    sel.sigma_y_m = l.sigma_y_m;
+    sel.sigma_z_m = l.sigma_z_m;
+    sel.sigma_vy_mps = l.sigma_vy_mps;
+    sel.sigma_vz_mps = l.sigma_vz_mps;
+    p = SelectionCovariance(model.orbit.omega_rad_s, sel);
+  } else if (!s.sigma) {
+    error("study.sigma", "covariance = \"diagonal\" needs sigma = [σx, σy, σz, σx', σy', σz'] in m and m/s");
+    return;
+  } else {
+    for (int i = 0; i < 6; ++i) {
+      const double sigma = (*s.sigma)[static_cast<size_t>(i)];
+      if (!(sigma >= 0.0 && std::isfinite(sigma))) {
+        error("study.sigma", "must be finite and >= 0, got " + FormatNumber(sigma));
+        return;
+      }
+      p(i, i) = sigma * sigma;
+    }
+  }
+  const Vector6d nominal = model.x0_O[1] - model.x0_O[0];
+  plan.parameter = "sample";
+  plan.monte_carlo = true;
+  plan.input_columns = {"delta_x_m", "delta_y_m", "delta_z_m", "delta_vx_mps", "delta_vy_mps", "delta_vz_mps"};
+  for (int64_t j = 0; j < s.samples; ++j) {
+    const std::array<double, 6> delta = MonteCarloError(p, static_cast<uint64_t>(s.seed), static_cast<uint64_t>(j));
+    std::array<double, 6> state{};
+    for (size_t i = 0; i < 6; ++i) state[i] = nominal[static_cast<Eigen::Index>(i)] + delta[i];
+    plan.values.push_back(static_cast<double>(j));
+    plan.inputs.emplace_back(delta.begin(), delta.end());
+    plan.initial_states.push_back(state);
+  }
+  plan.axis1 = plan.values;
+}
+
 }  // namespace
+
+std::array<double, 6> MonteCarloError(const Matrix6d& covariance, uint64_t seed, uint64_t j) {
+  // P = V·D·Vᵀ, L = V·sqrt(D): also for a semidefinite P (the LQR covariance's x' follows z)
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(covariance);
+  const Matrix6d l = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), static_cast<uint32_t>(j),
+                    static_cast<uint32_t>(j >> 32)};
+  std::mt19937_64 engine(seq);
+  std::normal_distribution<double> normal;
+  Vector6d xi;
+  for (int i = 0; i < 6; ++i) xi[i] = normal(engine);
+  const Vector6d delta = l * xi;
+  return {delta[0], delta[1], delta[2], delta[3], delta[4], delta[5]};
+}
 
 std::vector<std::string> StudyPlan::OverridesOf(size_t j) const {
   std::vector<std::string> out = SweptOverrides(*this, j);
@@ -29,6 +114,7 @@ std::vector<std::string> StudyPlan::OverridesOf(size_t j) const {
 }
 
 std::string StudyPlan::PointText(size_t j) const {
+  if (monte_carlo) return "sample " + std::to_string(j);
   std::string text;
   for (const std::string& one : SweptOverrides(*this, j)) text += (text.empty() ? "" : ", ") + one;
   return text;
@@ -62,54 +148,69 @@ Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
       error("study.base", "no such scene file: " + plan.base_file);
     }
   }
-  if (s.parameter.empty()) error("study.parameter", "give the swept key, e.g. controller.avoid.lead_orbits");
-  plan.parameter = s.parameter;
-  plan.parameter2 = s.parameter2;
-  plan.also = s.also;
-  // one axis: a list, or from, to, count (linear or log), rounded to 12 significant digits so that
-  // 0.01 + 5·0.01 is 0.06 and 10^12.025 prints as it parses
-  auto axis = [&](const std::string& suffix, const std::vector<double>& values, const std::optional<double>& from,
-                  const std::optional<double>& to, int64_t count, const std::string& spacing, bool& log) {
-    std::vector<double> points;
-    const std::string k = "study.";
-    const bool range = from || to || count > 0;
-    log = spacing == "log";
-    if (!values.empty() && range) {
-      error(k + "values" + suffix, "give either values" + suffix + " or from" + suffix + ", to" + suffix +
-                                       " and count" + suffix + ", not both");
-    } else if (range) {
-      if (!from || !to || count < 2) {
-        error(k + (!from ? "from" : !to ? "to" : "count") + suffix,
-              "a range needs from" + suffix + ", to" + suffix + " and a count" + suffix + " of at least 2");
-      } else if (log && !(*from > 0.0 && *to > 0.0)) {
-        error(k + "from" + suffix, "a log range needs from" + suffix + " and to" + suffix + " > 0");
-      } else {
-        for (int64_t j = 0; j < count; ++j) {
-          const double f = static_cast<double>(j) / static_cast<double>(count - 1);
-          const double v = log ? std::pow(10.0, std::log10(*from) + (std::log10(*to) - std::log10(*from)) * f)
-                               : *from + (*to - *from) * f;
-          char text[32];
-          std::snprintf(text, sizeof text, "%.12g", v);
-          points.push_back(std::strtod(text, nullptr));
-        }
-      }
-    } else if (values.empty()) {
-      error(k + "values" + suffix, "give the points: values" + suffix + " = [...], or from" + suffix + ", to" +
-                                       suffix + " and count" + suffix);
-    } else {
-      points = values;
+  const bool monte_carlo = s.type == "monte_carlo";
+  if (monte_carlo) {
+    // the samples are the points; a Monte Carlo study sweeps nothing
+    for (const auto& [key, given] : {std::pair{"parameter", !s.parameter.empty()}, std::pair{"values", !s.values.empty()},
+                                     std::pair{"from", s.from.has_value()}, std::pair{"to", s.to.has_value()},
+                                     std::pair{"count", s.count > 0}, std::pair{"parameter2", !s.parameter2.empty()},
+                                     std::pair{"also", !s.also.empty()}}) {
+      if (given) error(std::string("study.") + key, "a monte_carlo study sweeps nothing; give samples (and seed, covariance)");
     }
-    return points;
-  };
-  plan.axis1 = axis("", s.values, s.from, s.to, s.count, s.spacing, plan.log1);
-  if (!s.parameter2.empty()) {
-    plan.axis2 = axis("2", s.values2, s.from2, s.to2, s.count2, s.spacing2, plan.log2);
-    for (double a : plan.axis1) {
-      for (double b : plan.axis2) plan.values.push_back(a), plan.values2.push_back(b);
-    }
+    if (s.samples < 1) error("study.samples", "give the number of samples, e.g. samples = 200");
   } else {
-    if (!s.values2.empty() || s.from2 || s.to2 || s.count2 > 0) error("study.parameter2", "give the second key of the grid");
-    plan.values = plan.axis1;
+    for (const auto& [key, given] : {std::pair{"samples", s.samples > 0}, std::pair{"sigma", s.sigma.has_value()}}) {
+      if (given) error(std::string("study.") + key, "is for type = \"monte_carlo\"");
+    }
+    if (s.parameter.empty()) error("study.parameter", "give the swept key, e.g. controller.avoid.lead_orbits");
+    plan.parameter = s.parameter;
+    plan.parameter2 = s.parameter2;
+    plan.also = s.also;
+    // one axis: a list, or from, to, count (linear or log), rounded to 12 significant digits so that
+    // 0.01 + 5·0.01 is 0.06 and 10^12.025 prints as it parses
+    auto axis = [&](const std::string& suffix, const std::vector<double>& values, const std::optional<double>& from,
+                    const std::optional<double>& to, int64_t count, const std::string& spacing, bool& log) {
+      std::vector<double> points;
+      const std::string k = "study.";
+      const bool range = from || to || count > 0;
+      log = spacing == "log";
+      if (!values.empty() && range) {
+        error(k + "values" + suffix, "give either values" + suffix + " or from" + suffix + ", to" + suffix +
+                                         " and count" + suffix + ", not both");
+      } else if (range) {
+        if (!from || !to || count < 2) {
+          error(k + (!from ? "from" : !to ? "to" : "count") + suffix,
+                "a range needs from" + suffix + ", to" + suffix + " and a count" + suffix + " of at least 2");
+        } else if (log && !(*from > 0.0 && *to > 0.0)) {
+          error(k + "from" + suffix, "a log range needs from" + suffix + " and to" + suffix + " > 0");
+        } else {
+          for (int64_t j = 0; j < count; ++j) {
+            const double f = static_cast<double>(j) / static_cast<double>(count - 1);
+            const double v = log ? std::pow(10.0, std::log10(*from) + (std::log10(*to) - std::log10(*from)) * f)
+                                 : *from + (*to - *from) * f;
+            char text[32];
+            std::snprintf(text, sizeof text, "%.12g", v);
+            points.push_back(std::strtod(text, nullptr));
+          }
+        }
+      } else if (values.empty()) {
+        error(k + "values" + suffix, "give the points: values" + suffix + " = [...], or from" + suffix + ", to" +
+                                         suffix + " and count" + suffix);
+      } else {
+        points = values;
+      }
+      return points;
+    };
+    plan.axis1 = axis("", s.values, s.from, s.to, s.count, s.spacing, plan.log1);
+    if (!s.parameter2.empty()) {
+      plan.axis2 = axis("2", s.values2, s.from2, s.to2, s.count2, s.spacing2, plan.log2);
+      for (double a : plan.axis1) {
+        for (double b : plan.axis2) plan.values.push_back(a), plan.values2.push_back(b);
+      }
+    } else {
+      if (!s.values2.empty() || s.from2 || s.to2 || s.count2 > 0) error("study.parameter2", "give the second key of the grid");
+      plan.values = plan.axis1;
+    }
   }
   if (s.collect.empty()) error("study.collect", "give the summary.json result keys to collect");
   plan.collect = s.collect;
@@ -159,6 +260,7 @@ Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
   plan.select_unless = s.select_unless;
   plan.tie_break = s.tie_break;
   plan.tie_tolerance = s.tie_tolerance;
+  if (monte_carlo && out.diagnostics.empty()) DrawSamples(scene, plan, error, out.diagnostics);
   if (out.diagnostics.empty()) out.value = std::move(plan);
   return out;
 }

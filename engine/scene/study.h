@@ -1,9 +1,11 @@
 #pragma once
 // Study scenes (kind = "study"): the points of a sweep over one key of a base scene.
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "engine/core/hcw.h"
 #include "engine/scene/scene.h"
 
 namespace aeroform {
@@ -27,6 +29,11 @@ struct StudyPlan {
   std::vector<std::pair<std::string, double>> limits;  // a horizontal line at value on key's panel
   std::string select, select_unless, tie_break;
   double tie_tolerance = 1e-3;
+  // a Monte Carlo study: parameter "sample", values 0..N-1, and each sample's initial relative state
+  bool monte_carlo = false;
+  std::vector<std::string> input_columns;            // study.csv columns after the parameters
+  std::vector<std::vector<double>> inputs;           // their values, one row per point
+  std::vector<std::array<double, 6>> initial_states;  // monte_carlo: r2 − r1 at t = 0 of each sample
 
   /// The --set overrides of point j: the study's settings, then the swept values.
   std::vector<std::string> OverridesOf(size_t j) const;
@@ -35,7 +42,12 @@ struct StudyPlan {
 };
 
 /// Validates a kind = "study" scene: only name, kind, [study] and [view] (for the chart) may be
-/// given; the points come from `values` or `from`, `to`, `count`.
+/// given; a sweep's points come from `values` or `from`, `to`, `count`; a Monte Carlo study's
+/// samples are drawn here, from the base scene's initial state and covariance.
 Loaded<StudyPlan> CompileStudy(const ParsedScene& scene);
+
+/// The error of Monte Carlo sample `j`: L·ξ with P = L·Lᵀ and ξ ~ N(0, I) from a generator seeded
+/// by (seed, j) alone, so a sample does not depend on which process or thread draws it.
+std::array<double, 6> MonteCarloError(const Matrix6d& covariance, uint64_t seed, uint64_t j);
 
 }  // namespace aeroform

@@ -34,7 +34,7 @@ std::string ValueText(const std::vector<KeyframeRow>& rows) {
 // Writes one struct's fields as `key = value` lines, then its sections as [tables].
 class Writer {
  public:
-  explicit Writer(std::string prefix) : prefix_(std::move(prefix)) {}
+  explicit Writer(std::string prefix, std::string kind = "") : prefix_(std::move(prefix)), kind_(std::move(kind)) {}
 
   template <class T>
   void Field(std::string_view key, const T& value, const FieldMeta&) {
@@ -47,6 +47,8 @@ class Writer {
 
   template <class S>
   void Section(std::string_view key, S& sub) {
+    // a study holds only [study] and [view]; a run no [study]
+    if (prefix_.empty() && !kind_.empty() && key != "view" && (kind_ == "study") != (key == "study")) return;
     Writer w(prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key));
     sub.Visit(w);
     if (!w.fields_.empty()) sections_ += "\n[" + w.prefix_ + "]\n" + w.fields_;
@@ -57,6 +59,7 @@ class Writer {
 
  private:
   std::string prefix_;
+  std::string kind_;  // the scene's kind, at the top level
   std::string fields_;
   std::string sections_;
 };
@@ -111,7 +114,7 @@ class SchemaWriter {
 
 std::string ResolvedToml(const SceneSpec& spec) {
   SceneSpec copy = spec;  // Visit takes a mutable reference; the writer only reads
-  Writer w("");
+  Writer w("", spec.kind);
   copy.Visit(w);
   return "# aeroform resolved scene: every key with its value, defaults filled in\n" + w.Text();
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -86,6 +87,24 @@ PointOutcome RunPoint(const std::string& base_text, const StudyPlan& plan, size_
   return out;
 }
 
+// The table of `points` (in order) with their collected rows.
+StudyTable TableOf(const StudyPlan& plan, const std::vector<size_t>& points, std::vector<std::vector<StudyValue>> rows) {
+  StudyTable table;
+  table.name = plan.name;
+  table.parameter = plan.parameter;
+  table.parameter2 = plan.parameter2;
+  table.input_columns = plan.input_columns;
+  table.columns = plan.collect;
+  table.points = points;
+  for (size_t j : points) {
+    table.x.push_back(plan.values[j]);
+    if (!plan.parameter2.empty()) table.x2.push_back(plan.values2[j]);
+    if (!plan.inputs.empty()) table.inputs.push_back(plan.inputs[j]);
+  }
+  table.rows = std::move(rows);
+  return table;
+}
+
 }  // namespace
 
 double StudyValue::AsNumber() const {
@@ -96,7 +115,8 @@ double StudyValue::AsNumber() const {
   }
 }
 
-Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<std::string>& base_overrides) {
+Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<std::string>& base_overrides,
+                            StudyShard shard) {
   Loaded<StudyTable> out;
   const auto start = std::chrono::steady_clock::now();
   std::ifstream in(plan.base_file, std::ios::binary);
@@ -109,11 +129,15 @@ Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<s
   const std::string base_text = text.str();
 
   // points are independent: any thread may take any point, each writes only its own slot
-  const size_t n = plan.values.size();
+  std::vector<size_t> points;
+  for (size_t j = 0; j < plan.values.size(); ++j) {
+    if (shard.Holds(j)) points.push_back(j);
+  }
+  const size_t n = points.size();
   std::vector<PointOutcome> outcomes(n);
   std::atomic<size_t> next{0};
   auto work = [&] {
-    for (size_t j = next++; j < n; j = next++) outcomes[j] = RunPoint(base_text, plan, j, base_overrides);
+    for (size_t i = next++; i < n; i = next++) outcomes[i] = RunPoint(base_text, plan, points[i], base_overrides);
   };
   std::vector<std::thread> threads;
   for (int t = 1; t < std::min<int>(std::max(1, jobs), static_cast<int>(n)); ++t) threads.emplace_back(work);
@@ -122,11 +146,11 @@ Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<s
 
   // the first failing point's diagnostics, and how many more points failed (often all, alike)
   size_t failed = 0;
-  for (size_t j = 0; j < n; ++j) {
-    if (outcomes[j].diagnostics.empty()) continue;
+  for (size_t i = 0; i < n; ++i) {
+    if (outcomes[i].diagnostics.empty()) continue;
     if (failed++ > 0) continue;
-    for (Diagnostic d : outcomes[j].diagnostics) {
-      d.message += " (study point " + std::to_string(j) + ": " + plan.PointText(j) + ")";
+    for (Diagnostic d : outcomes[i].diagnostics) {
+      d.message += " (study point " + std::to_string(points[i]) + ": " + plan.PointText(points[i]) + ")";
       out.diagnostics.push_back(std::move(d));
     }
   }
@@ -135,7 +159,10 @@ Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<s
                                std::to_string(failed - 1) + " more of the " + std::to_string(n) +
                                    " points failed too"});
   }
-  if (!out.diagnostics.empty()) return out;
+  if (!out.diagnostics.empty() || n == 0) {
+    if (n == 0) out.diagnostics.push_back({plan.name, 0, 0, "study", "the shard holds no points"});
+    return out;
+  }
   for (size_t i = 0; i < plan.collect.size(); ++i) {
     if (!outcomes.front().results.contains(plan.collect[i])) {
       std::string known;
@@ -146,30 +173,133 @@ Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<s
   }
   if (!out.diagnostics.empty()) return out;
 
-  StudyTable table;
-  table.name = plan.name;
-  table.parameter = plan.parameter;
-  table.x = plan.values;
-  table.parameter2 = plan.parameter2;
-  table.x2 = plan.values2;
-  table.columns = plan.collect;
+  std::vector<std::vector<StudyValue>> rows;
   for (const PointOutcome& o : outcomes) {
     std::vector<StudyValue> row;
     for (const std::string& key : plan.collect) row.push_back(ValueOf(o.results.value(key, nlohmann::json())));
-    table.rows.push_back(std::move(row));
+    rows.push_back(std::move(row));
   }
+  StudyTable table = TableOf(plan, points, std::move(rows));
   table.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.value = std::move(table);
   return out;
 }
 
+std::string ShardJson(const StudyTable& t, const StudyShard& shard, size_t total_points, const std::string& scene_file,
+                      const std::string& scene_file_absolute, const std::string& scene_toml) {
+  nlohmann::ordered_json j;
+  j["aeroform_shard"] = 1;
+  j["study"] = t.name;
+  j["scene_file"] = scene_file;
+  j["scene_file_absolute"] = scene_file_absolute;
+  j["scene"] = scene_toml;
+  j["shard"] = shard.index;
+  j["shards"] = shard.count;
+  j["total_points"] = total_points;
+  j["columns"] = t.columns;
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    nlohmann::ordered_json values = nlohmann::ordered_json::array();
+    for (const StudyValue& v : t.rows[i]) {
+      switch (v.kind) {
+        case StudyValue::Kind::kNumber: values.push_back(v.number); break;  // 17 digits: exact
+        case StudyValue::Kind::kBool: values.push_back(v.flag); break;
+        case StudyValue::Kind::kText: values.push_back(v.text); break;
+        case StudyValue::Kind::kNull: values.push_back(nullptr); break;
+      }
+    }
+    rows.push_back({{"point", t.points[i]}, {"values", values}});
+  }
+  j["rows"] = rows;
+  return j.dump(1) + "\n";
+}
+
+Loaded<ShardFile> ParseShard(const std::string& text, const std::string& file) {
+  Loaded<ShardFile> out;
+  auto fail = [&](const std::string& message) {
+    out.diagnostics.push_back({file, 0, 0, "", message});
+    return out;
+  };
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("aeroform_shard")) {
+    return fail("not a shard of an aeroform study (shard.json written by run --shard I/N)");
+  }
+  try {
+    ShardFile s;
+    s.scene_file = j.at("scene_file").get<std::string>();
+    s.scene_file_absolute = j.at("scene_file_absolute").get<std::string>();
+    s.scene_toml = j.at("scene").get<std::string>();
+    s.shard = {j.at("shard").get<size_t>(), j.at("shards").get<size_t>()};
+    s.total_points = j.at("total_points").get<size_t>();
+    const size_t columns = j.at("columns").size();
+    for (const auto& row : j.at("rows")) {
+      s.points.push_back(row.at("point").get<size_t>());
+      std::vector<StudyValue> values;
+      for (const auto& v : row.at("values")) values.push_back(ValueOf(v));
+      if (values.size() != columns) return fail("a row has " + std::to_string(values.size()) + " values for " +
+                                                std::to_string(columns) + " columns");
+      s.rows.push_back(std::move(values));
+    }
+    if (s.shard.count == 0 || s.shard.index >= s.shard.count) return fail("shard index out of range");
+    out.value = std::move(s);
+  } catch (const nlohmann::json::exception& e) {
+    return fail(std::string("a damaged shard file: ") + e.what());
+  }
+  return out;
+}
+
+Loaded<StudyTable> MergeShards(const StudyPlan& plan, const std::vector<ShardFile>& shards) {
+  Loaded<StudyTable> out;
+  auto fail = [&](const std::string& message) {
+    out.diagnostics.push_back({plan.name, 0, 0, "", message});
+    return out;
+  };
+  if (shards.empty()) return fail("no shards to merge");
+  const size_t count = shards.front().shard.count;
+  std::vector<int> seen_shard(count, 0);
+  std::vector<std::optional<std::vector<StudyValue>>> rows(plan.values.size());
+  for (const ShardFile& s : shards) {
+    if (s.scene_toml != shards.front().scene_toml) return fail("the shards come from different study scenes");
+    if (s.shard.count != count) {
+      return fail("the shards split the study differently (" + std::to_string(s.shard.count) + " and " +
+                  std::to_string(count) + " shards)");
+    }
+    if (s.total_points != plan.values.size()) return fail("a shard's study has a different number of points");
+    if (seen_shard[s.shard.index]++ > 0) return fail("shard " + std::to_string(s.shard.index) + " of " +
+                                                     std::to_string(count) + " is given twice");
+    for (size_t i = 0; i < s.points.size(); ++i) {
+      const size_t j = s.points[i];
+      if (j >= rows.size() || !s.shard.Holds(j) || rows[j]) return fail("a shard holds a point it should not");
+      rows[j] = s.rows[i];
+    }
+  }
+  std::string missing;
+  for (size_t i = 0; i < count; ++i) {
+    if (seen_shard[i] == 0) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
+  }
+  if (!missing.empty()) return fail("missing shard(s) " + missing + " of " + std::to_string(count));
+  std::vector<size_t> points;
+  std::vector<std::vector<StudyValue>> all;
+  for (size_t j = 0; j < rows.size(); ++j) {
+    if (!rows[j]) return fail("point " + std::to_string(j) + " is in no shard");
+    points.push_back(j);
+    all.push_back(std::move(*rows[j]));
+  }
+  out.value = TableOf(plan, points, std::move(all));
+  return out;
+}
+
 std::string StudyCsv(const StudyTable& t) {
   std::string csv = t.parameter + (t.parameter2.empty() ? "" : "," + t.parameter2);
+  for (const std::string& c : t.input_columns) csv += "," + c;
   for (const std::string& c : t.columns) csv += "," + c;
   csv += "\n";
   for (size_t j = 0; j < t.rows.size(); ++j) {
     csv += FormatNumber(t.x[j]);
     if (!t.parameter2.empty()) csv += "," + FormatNumber(t.x2[j]);
+    if (!t.inputs.empty()) {
+      for (double v : t.inputs[j]) csv += "," + FormatNumber(v);
+    }
     for (const StudyValue& v : t.rows[j]) {
       csv += ",";
       switch (v.kind) {
@@ -215,8 +345,63 @@ StudySelection SelectBest(const StudyTable& t, const StudyPlan& plan) {
   return best;
 }
 
+double Quantile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double at = q * static_cast<double>(sorted.size() - 1);
+  const size_t i = static_cast<size_t>(std::floor(at));
+  if (i + 1 >= sorted.size()) return sorted.back();
+  return sorted[i] + (at - static_cast<double>(i)) * (sorted[i + 1] - sorted[i]);
+}
+
+ColumnStatistics StatisticsOf(const StudyTable& t, size_t column) {
+  std::vector<double> v;
+  for (const auto& row : t.rows) {
+    const double x = row[column].AsNumber();
+    if (std::isfinite(x)) v.push_back(x);
+  }
+  ColumnStatistics s;
+  s.n = v.size();
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  s.mean = sum / static_cast<double>(v.size());
+  double squares = 0.0;
+  for (double x : v) squares += (x - s.mean) * (x - s.mean);
+  s.std = v.size() > 1 ? std::sqrt(squares / static_cast<double>(v.size() - 1)) : 0.0;
+  s.min = v.front();
+  s.max = v.back();
+  s.p05 = Quantile(v, 0.05);
+  s.p50 = Quantile(v, 0.50);
+  s.p95 = Quantile(v, 0.95);
+  return s;
+}
+
 std::string StudyResultsJson(const StudyTable& t, const StudyPlan& plan) {
   nlohmann::ordered_json results;
+  if (plan.monte_carlo) {
+    results["samples"] = t.rows.size();
+    for (size_t c = 0; c < t.columns.size(); ++c) {
+      const std::string& key = t.columns[c];
+      const bool flags = std::any_of(t.rows.begin(), t.rows.end(),
+                                     [&](const auto& row) { return row[c].kind == StudyValue::Kind::kBool; });
+      const bool numbers = std::any_of(t.rows.begin(), t.rows.end(),
+                                       [&](const auto& row) { return row[c].kind == StudyValue::Kind::kNumber; });
+      if (!flags && !numbers) continue;  // text and null: nothing to count
+      const ColumnStatistics s = StatisticsOf(t, c);
+      auto value = [&](double v) { return s.n > 0 ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
+      if (flags && !numbers) {
+        results[key + "_rate"] = value(s.mean);
+        continue;
+      }
+      for (const auto& [suffix, v] : {std::pair{"_mean", s.mean}, std::pair{"_std", s.std}, std::pair{"_min", s.min},
+                                      std::pair{"_p05", s.p05}, std::pair{"_p50", s.p50}, std::pair{"_p95", s.p95},
+                                      std::pair{"_max", s.max}}) {
+        results[key + suffix] = value(v);
+      }
+    }
+    return results.dump();
+  }
   nlohmann::ordered_json transitions = nlohmann::ordered_json::array();
   if (!plan.feasible.empty()) {
     for (const auto& [a, b] : FeasibilityTransitions(t, plan.feasible)) transitions.push_back({a, b});

@@ -22,19 +22,49 @@ struct StudyValue {
 struct StudyTable {
   std::string name;
   std::string parameter;
+  std::vector<size_t> points;          // the plan's point index of each row
   std::vector<double> x;               // the swept values
   std::string parameter2;              // a grid's second key, or empty
   std::vector<double> x2;
+  std::vector<std::string> input_columns;    // further inputs of a point (a Monte Carlo sample's error)
+  std::vector<std::vector<double>> inputs;
   std::vector<std::string> columns;    // the collected keys
   std::vector<std::vector<StudyValue>> rows;
   double wall_s = 0.0;
 };
 
-/// Runs every point (`jobs` threads). `base_overrides` apply to the base scene before the swept
-/// key. Bad input (a point's scene does not compile, a key that is not a result) gives diagnostics
-/// and no table.
+/// A slice of a study's points: those j with j mod count = index.
+struct StudyShard {
+  size_t index = 0;
+  size_t count = 1;
+  bool Holds(size_t j) const { return j % count == index; }
+};
+
+/// Runs the shard's points (`jobs` threads). `base_overrides` apply to the base scene before the
+/// swept key. Bad input (a point's scene does not compile, a key that is not a result) gives
+/// diagnostics and no table.
 Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs,
-                            const std::vector<std::string>& base_overrides = {});
+                            const std::vector<std::string>& base_overrides = {}, StudyShard shard = {});
+
+/// A shard's results as a file (shard.json): the study scene it ran, which slice, and the rows.
+struct ShardFile {
+  std::string scene_file;  // the study file, as given to `run`
+  std::string scene_file_absolute;  // and where it is
+  std::string scene_toml;  // the resolved study scene
+  StudyShard shard;
+  size_t total_points = 0;
+  std::vector<size_t> points;
+  std::vector<std::vector<StudyValue>> rows;
+};
+std::string ShardJson(const StudyTable& table, const StudyShard& shard, size_t total_points,
+                      const std::string& scene_file, const std::string& scene_file_absolute,
+                      const std::string& scene_toml);
+/// Reads shard.json text; diagnostics name `file` when it is not one.
+Loaded<ShardFile> ParseShard(const std::string& text, const std::string& file);
+
+/// The whole table from the shards of one study: the same shard count, every index once, every
+/// point once, all of the same scene. The plan is that scene compiled.
+Loaded<StudyTable> MergeShards(const StudyPlan& plan, const std::vector<ShardFile>& shards);
 
 /// study.csv: the swept key, then the collected keys; numbers in shortest round-trip form,
 /// true/false, empty for null.
@@ -49,8 +79,21 @@ struct StudySelection {
 };
 StudySelection SelectBest(const StudyTable& table, const StudyPlan& plan);
 
-/// The "results" object of a study's summary.json, as JSON text: feasibility_transitions and,
-/// with a selection, best_<last segment of each parameter>, best_<select> and best_point.
+/// Statistics of one column over the points (finite values only; booleans count as 0 and 1).
+struct ColumnStatistics {
+  size_t n = 0;
+  double mean = 0.0, std = 0.0, min = 0.0, max = 0.0;
+  double p05 = 0.0, p50 = 0.0, p95 = 0.0;  // percentiles, linear between order statistics
+};
+ColumnStatistics StatisticsOf(const StudyTable& table, size_t column);
+
+/// The q-quantile (0..1) of sorted values: linear interpolation at position q·(n − 1).
+double Quantile(const std::vector<double>& sorted, double q);
+
+/// The "results" object of a study's summary.json, as JSON text. A sweep: feasibility_transitions
+/// and, with a selection, best_<last segment of each parameter>, best_<select> and best_point. A
+/// Monte Carlo study: samples, then per collected key KEY_rate (true/false keys) or KEY_mean,
+/// KEY_std, KEY_min, KEY_p05, KEY_p50, KEY_p95, KEY_max (numbers).
 std::string StudyResultsJson(const StudyTable& table, const StudyPlan& plan);
 
 /// The x intervals [x_a, x_b] between neighbouring points where column `key` (true/false) turns

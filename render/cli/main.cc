@@ -20,7 +20,9 @@
 #include "engine/core/sim.h"
 #include "engine/core/units.h"
 #include "engine/output/files.h"
+#include "render/cli/common.h"
 #include "render/cli/pipeline.h"
+#include "render/cli/study_command.h"
 #include "render/frames/frame_sink.h"
 #include "render/image/image.h"
 #include "engine/output/summary.h"
@@ -34,30 +36,12 @@
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitRunFailed = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitIo = 3;
-
-// Reads and parses a scene; prints the diagnostics and returns nothing when it is bad.
-std::optional<aeroform::ParsedScene> Parse(const std::string& path, const std::vector<std::string>& overrides) {
-  auto parsed = aeroform::LoadScene(path, overrides);
-  if (!parsed.ok()) {
-    std::cerr << aeroform::FormatAll(parsed.diagnostics);
-    return std::nullopt;
-  }
-  return std::move(*parsed.value);
-}
-
-// Compiles a parsed run scene; prints the diagnostics and returns null when it is bad.
-std::shared_ptr<const aeroform::Model> Compile(const aeroform::ParsedScene& scene) {
-  auto compiled = aeroform::CompileScene(scene);
-  if (!compiled.ok()) {
-    std::cerr << aeroform::FormatAll(compiled.diagnostics);
-    return nullptr;
-  }
-  return std::move(*compiled.value);
-}
+using aeroform::cli::Compile;
+using aeroform::cli::kExitBadInput;
+using aeroform::cli::kExitIo;
+using aeroform::cli::kExitOk;
+using aeroform::cli::kExitRunFailed;
+using aeroform::cli::Parse;
 
 int Check(const std::string& scene_path, const std::vector<std::string>& overrides) {
   const auto parsed = Parse(scene_path, overrides);
@@ -82,6 +66,7 @@ struct RunOptions {
   std::string frames;  // "A:B" or empty
   int jobs = 0;        // encoder threads; 0: one per core
   bool quiet = false;
+  std::string shard;   // a study's "I/N"
 };
 
 // Parses "A:B" (half-open, 0-based) against the run's frame count; false with a message if bad.
@@ -127,77 +112,22 @@ void RemoveStaleFrames(const std::filesystem::path& frames_dir, int64_t count) {
   }
 }
 
-// A study: every point a run of the base scene, then study.csv, chart.png and summary.json.
-int RunStudyScene(const aeroform::ParsedScene& scene, const std::string& scene_path, RunOptions options) {
-  const auto plan = aeroform::CompileStudy(scene);
-  if (!plan.ok()) {
-    std::cerr << aeroform::FormatAll(plan.diagnostics);
-    return kExitBadInput;
-  }
-  if (!options.frames.empty()) {
-    std::cerr << "aeroform: --frames is for runs; a study renders chart.png only\n";
-    return kExitBadInput;
-  }
-  const int jobs = options.jobs > 0 ? options.jobs
-                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const auto table = aeroform::RunStudy(*plan.value, jobs);
-  if (!table.ok()) {
-    std::cerr << aeroform::FormatAll(table.diagnostics);
-    return kExitBadInput;
-  }
-  if (options.out_dir.empty()) {
-    options.out_dir = (std::filesystem::path("out") / std::filesystem::path(scene_path).stem()).string();
-  }
-  const std::filesystem::path dir(options.out_dir);
-  const aeroform::StudyTable& t = *table.value;
-  try {
-    aeroform::PrepareOutputDir(dir);
-    aeroform::WriteFileAtomic(dir / "scene.resolved.toml", aeroform::ResolvedToml(scene.spec));
-    aeroform::WriteFileAtomic(dir / "study.csv", aeroform::StudyCsv(t));
-    if (options.render) {
-      aeroform::dashboard::StudyChartOptions chart{
-          static_cast<int>(scene.spec.view.width_px), static_cast<int>(scene.spec.view.height_px),
-          plan.value->chart, plan.value->feasible, plan.value->transition_label, plan.value->limits,
-          plan.value->axis1, plan.value->axis2, plan.value->log1, plan.value->log2, std::nullopt};
-      const aeroform::StudySelection best = aeroform::SelectBest(t, *plan.value);
-      if (best.found) chart.best = best.point;
-      try {
-        aeroform::WriteFileAtomic(
-            dir / "chart.png",
-            aeroform::cli::RenderPng([&](aeroform::text::GlyphAtlas& atlas) { return aeroform::dashboard::StudyChart(t, chart, atlas); },
-                                     chart.width_px, chart.height_px));
-      } catch (const std::runtime_error& e) {
-        std::cerr << "aeroform: cannot render: " << e.what() << "\n";
-        return kExitRunFailed;
-      }
-    }
-    nlohmann::ordered_json j;
-    j["status"] = "complete";
-    j["scene"] = {{"name", scene.spec.name}, {"kind", "study"}, {"file", scene_path}};
-    j["settings"] = {{"base", plan.value->base_file}, {"parameter", t.parameter}, {"points", t.x.size()},
-                     {"collect", t.columns}};
-    j["results"] = nlohmann::ordered_json::parse(aeroform::StudyResultsJson(t, *plan.value));
-    j["timings"] = {{"wall_s", t.wall_s}, {"jobs", jobs}};
-    j["versions"] = {{"aeroform", AEROFORM_VERSION}};
-    aeroform::WriteFileAtomic(dir / "summary.json", j.dump(2) + "\n");
-  } catch (const aeroform::IoError& e) {
-    std::cerr << "aeroform: " << e.what() << "\n";
-    return kExitIo;
-  }
-  if (!options.quiet) {
-    std::cout << "aeroform: " << scene.spec.name << ": " << t.x.size() << " points of " << t.parameter << " in "
-              << t.wall_s << " s (" << jobs << " jobs)\n"
-              << "results in " << dir.string() << "/: study.csv " << (options.render ? "chart.png " : "")
-              << "summary.json scene.resolved.toml\n";
-  }
-  return kExitOk;
-}
-
 int RunScene(const std::string& scene_path, const std::vector<std::string>& overrides,
              RunOptions options) {
   const auto parsed = Parse(scene_path, overrides);
   if (!parsed) return kExitBadInput;
-  if (parsed->spec.kind == "study") return RunStudyScene(*parsed, scene_path, options);
+  if (parsed->spec.kind == "study") {
+    if (!options.frames.empty()) {
+      std::cerr << "aeroform: --frames is for runs; a study renders chart.png only\n";
+      return kExitBadInput;
+    }
+    return aeroform::cli::RunStudyScene(*parsed, scene_path,
+                                        {options.out_dir, options.jobs, options.render, options.quiet, options.shard});
+  }
+  if (!options.shard.empty()) {
+    std::cerr << "aeroform: --shard is for studies (kind = \"study\"); split a run's frames with --frames A:B\n";
+    return kExitBadInput;
+  }
   const auto compiled = Compile(*parsed);
   if (!compiled) return kExitBadInput;
   const aeroform::ParsedScene& scene = *parsed;
@@ -208,12 +138,9 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     std::cerr << "aeroform: " << range_error << "\n";
     return kExitBadInput;
   }
-  if (options.out_dir.empty()) {
-    options.out_dir = (std::filesystem::path("out") / std::filesystem::path(scene_path).stem()).string();
-  }
-  const std::filesystem::path dir(options.out_dir);
-  const int jobs = options.jobs > 0 ? options.jobs
-                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::filesystem::path dir =
+      options.out_dir.empty() ? aeroform::cli::DefaultOutputDir(scene_path) : std::filesystem::path(options.out_dir);
+  const int jobs = aeroform::cli::JobsOrCores(options.jobs);
   try {
     aeroform::PrepareOutputDir(dir);
     aeroform::WriteFileAtomic(dir / "scene.resolved.toml", aeroform::ResolvedToml(scene.spec));
@@ -480,7 +407,17 @@ int main(int argc, char** argv) {
   run->add_option("--frames", run_options.frames, "render frames A to B-1 only (the run is still whole)");
   run->add_option("--jobs", run_options.jobs, "PNG encoder threads, or a study's parallel points (default: one per core)")
       ->check(CLI::PositiveNumber);
+  run->add_option("--shard", run_options.shard, "a study's points j with j mod N = I, into DIR/shard-I-of-N/ (I/N)");
   run->add_flag("-q,--quiet", run_options.quiet, "print nothing but errors");
+
+  std::vector<std::string> merge_inputs;
+  std::string merge_out;
+  bool merge_no_render = false, merge_quiet = false;
+  CLI::App* merge = app.add_subcommand("merge", "assemble the shards of a study into its outputs");
+  merge->add_option("DIR", merge_inputs, "shard folders, or folders holding shard-I-of-N/ folders")->required();
+  merge->add_option("-o,--output", merge_out, "output folder of the whole study")->required();
+  merge->add_flag("--no-render", merge_no_render, "skip chart.png");
+  merge->add_flag("-q,--quiet", merge_quiet, "print nothing but errors");
 
   CLI::App* check = app.add_subcommand("check", "parse and validate a scene, print it resolved");
   check->add_option("SCENE", scene_path, "scene file (TOML)")->required();
@@ -544,6 +481,7 @@ int main(int argc, char** argv) {
     return RunScene(scene_path, overrides, run_options);
   }
   if (density->parsed()) return Density(density_options);
+  if (merge->parsed()) return aeroform::cli::MergeStudy(merge_inputs, merge_out, !merge_no_render, merge_quiet);
   if (compare->parsed()) return Compare(compare_a, compare_b, tolerance, max_fraction, compare_diff);
   if (check->parsed()) return Check(scene_path, overrides);
   if (schema->parsed()) {

@@ -90,9 +90,83 @@ draw::DrawList GridChart(const StudyTable& t, const StudyChartOptions& o, text::
   return list;
 }
 
+// A Monte Carlo study: a histogram of each key over the samples, with its 5th, 50th and 95th
+// percentiles; a true/false key as its two counts and the rate.
+draw::DrawList MonteCarloChart(const StudyTable& t, const StudyChartOptions& o, text::GlyphAtlas& atlas) {
+  draw::DrawList list =
+      ChartPage(o.width_px, o.height_px, t.name + ": " + std::to_string(t.rows.size()) + " Monte Carlo samples");
+  const float u = static_cast<float>(o.height_px) / 720.0f;
+  const float width = static_cast<float>(o.width_px), height = static_cast<float>(o.height_px);
+  std::vector<std::string> keys = o.keys;
+  if (keys.empty()) {
+    for (size_t c = 0; c < t.columns.size(); ++c) {
+      const bool countable = std::any_of(t.rows.begin(), t.rows.end(), [&](const auto& row) {
+        return row[c].kind == StudyValue::Kind::kNumber || row[c].kind == StudyValue::Kind::kBool;
+      });
+      if (countable) keys.push_back(t.columns[c]);
+    }
+  }
+  const float top = 48 * u, bottom = height - 12 * u, gap = 10 * u;
+  const int n = std::max<int>(1, static_cast<int>(keys.size()));
+  const float h = (bottom - top - static_cast<float>(n - 1) * gap) / static_cast<float>(n);
+  for (size_t k = 0; k < keys.size(); ++k) {
+    const size_t col = ColumnOf(t, keys[k]);
+    const ColumnStatistics stats = StatisticsOf(t, col);
+    const bool flags = std::all_of(t.rows.begin(), t.rows.end(), [&](const auto& row) {
+      return row[col].kind != StudyValue::Kind::kNumber;
+    });
+    chart::Chart c;
+    c.area = {12 * u, top + static_cast<float>(k) * (h + gap), width - 24 * u, h};
+    c.font_px = 13.0f * u;
+    c.y_min = 0.0;
+    c.x_label = keys[k];
+    const Color color = kSeries[k % 4];
+    chart::Series s{"", color, {}, 2.0f * u};
+    if (stats.n == 0) {
+      c.title = keys[k] + ": no values";
+      c.series.push_back(std::move(s));
+      chart::Draw(c, atlas, list);
+      continue;
+    }
+    // bins: two for a flag, else about sqrt(n) over [min, max]
+    const int bins = flags ? 2 : std::clamp(static_cast<int>(std::ceil(std::sqrt(static_cast<double>(stats.n)))), 5, 40);
+    const double lo = flags ? -0.5 : stats.min, hi = flags ? 1.5 : (stats.max > stats.min ? stats.max : stats.min + 1.0);
+    std::vector<int> counts(static_cast<size_t>(bins), 0);
+    for (const auto& row : t.rows) {
+      const double v = row[col].AsNumber();
+      if (!std::isfinite(v)) continue;
+      const int b = std::clamp(static_cast<int>((v - lo) / (hi - lo) * bins), 0, bins - 1);
+      ++counts[static_cast<size_t>(b)];
+    }
+    const double w = (hi - lo) / bins;
+    s.points.emplace_back(lo, 0.0);
+    for (int b = 0; b < bins; ++b) {
+      s.points.emplace_back(lo + b * w, counts[static_cast<size_t>(b)]);
+      s.points.emplace_back(lo + (b + 1) * w, counts[static_cast<size_t>(b)]);
+    }
+    s.points.emplace_back(hi, 0.0);
+    c.x_min = lo;
+    c.x_max = hi;
+    if (flags) {
+      c.title = keys[k] + ": true in " + Shortest(100.0 * stats.mean) + " % of " + std::to_string(stats.n) +
+                " samples (left false, right true)";
+    } else {
+      c.title = keys[k] + ": samples per bin; mean " + Shortest(stats.mean) + ", std " + Shortest(stats.std);
+      for (const auto& [label, v] : {std::pair{"p5 ", stats.p05}, std::pair{"p50 ", stats.p50},
+                                     std::pair{"p95 ", stats.p95}}) {
+        c.v_lines.push_back({v, kText, label + Shortest(v)});
+      }
+    }
+    c.series.push_back(std::move(s));
+    chart::Draw(c, atlas, list);
+  }
+  return list;
+}
+
 }  // namespace
 
 draw::DrawList StudyChart(const StudyTable& t, const StudyChartOptions& o, text::GlyphAtlas& atlas) {
+  if (o.monte_carlo) return MonteCarloChart(t, o, atlas);
   if (!t.parameter2.empty()) return GridChart(t, o, atlas);
   draw::DrawList list = ChartPage(o.width_px, o.height_px, t.name + ": study of " + t.parameter);
   const float u = static_cast<float>(o.height_px) / 720.0f;

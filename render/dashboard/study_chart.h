@@ -23,6 +23,7 @@ struct StudyChartOptions {
   std::vector<double> axis1, axis2;
   bool log1 = false, log2 = false;
   std::optional<size_t> best;
+  bool monte_carlo = false;       // histograms of the keys over the samples
 };
 
 /// The draw list of chart.png.

@@ -15,7 +15,7 @@ aeroform_test(engine_avoidance_test LABEL unit
   LIBS aeroform_avoidance)
 aeroform_test(engine_study_test LABEL unit
   SOURCES study/study_test.cc
-  LIBS aeroform_study aeroform_avoidance)
+  LIBS aeroform_study aeroform_avoidance nlohmann_json::nlohmann_json)
 aeroform_test(engine_formation_test LABEL unit
   SOURCES formation/lqr_test.cc formation/allocation_test.cc
   LIBS aeroform_formation)

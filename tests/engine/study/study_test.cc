@@ -8,7 +8,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/avoidance/avoidance.h"
+#include "engine/core/zone.h"
+#include "engine/formation/lqr_controller.h"
 #include "engine/scene/scene.h"
 
 namespace aeroform {
@@ -225,6 +229,135 @@ TEST(Study, ABadSweptKeyIsReportedOnceWithTheCountOfFailingPoints) {
   ASSERT_EQ(table.diagnostics.size(), 2u) << FormatAll(table.diagnostics);
   EXPECT_NE(table.diagnostics[0].message.find("(study point 0: controller.avoid.lead=0.2)"), std::string::npos);
   EXPECT_EQ(table.diagnostics[1].message, "6 more of the 7 points failed too");
+}
+
+
+const char* kMonteCarlo = R"(kind = "study"
+[study]
+type = "monte_carlo"
+base = "k1_avoid_linear.toml"
+samples = 12
+seed = 7
+collect = ["zone_violated", "min_distance_m", "entered"]
+)";
+
+TEST(MonteCarlo, ErrorsFollowTheCovarianceAndDependOnSeedAndIndexOnly) {
+  Matrix6d p = Matrix6d::Zero();
+  const double sigma[6] = {2.0, 0.5, 1.0, 1e-3, 2e-3, 5e-4};
+  for (int i = 0; i < 6; ++i) p(i, i) = sigma[i] * sigma[i];
+  p(2, 3) = p(3, 2) = 0.6 * sigma[2] * sigma[3];  // a correlation, to check the factor's rotation
+  const int n = 40000;
+  Matrix6d sum = Matrix6d::Zero();
+  for (int j = 0; j < n; ++j) {
+    const auto d = MonteCarloError(p, 11, static_cast<uint64_t>(j));
+    const Eigen::Map<const Vector6d> v(d.data());
+    sum += v * v.transpose();
+  }
+  const Matrix6d sample = sum / n;
+  for (int i = 0; i < 6; ++i) {
+    // the variance of a variance estimate is 2σ⁴/n: 5 standard errors
+    EXPECT_NEAR(sample(i, i) / p(i, i), 1.0, 5.0 * std::sqrt(2.0 / n)) << i;
+  }
+  EXPECT_NEAR(sample(2, 3) / (sigma[2] * sigma[3]), 0.6, 5.0 * std::sqrt(1.0 / n) * 1.2);
+  EXPECT_NEAR(sample(0, 1) / (sigma[0] * sigma[1]), 0.0, 5.0 / std::sqrt(n));
+  // the same (seed, j) gives the same draw; other seeds or indices do not
+  EXPECT_EQ(MonteCarloError(p, 11, 5), MonteCarloError(p, 11, 5));
+  EXPECT_NE(MonteCarloError(p, 11, 5), MonteCarloError(p, 12, 5));
+  EXPECT_NE(MonteCarloError(p, 11, 5), MonteCarloError(p, 11, 6));
+}
+
+TEST(MonteCarlo, TheLqrCovarianceKeepsItsCorrelation) {
+  // σ_x'0 = −2ω σ_z0 exactly (models.md §5.3): a semidefinite covariance
+  const double w = 1.1e-3;
+  SelectionSettings sel;
+  const Matrix6d p = SelectionCovariance(w, sel);
+  for (uint64_t j = 0; j < 20; ++j) {
+    const auto d = MonteCarloError(p, 3, j);
+    EXPECT_NEAR(d[3], -2.0 * w * d[2], 1e-9 * sel.sigma_z_m);
+  }
+}
+
+TEST(MonteCarlo, EachSampleIsTheBaseSceneFromItsDrawnState) {
+  const auto plan = PlanOf(kMonteCarlo);
+  ASSERT_TRUE(plan.ok()) << FormatAll(plan.diagnostics);
+  ASSERT_EQ(plan.value->values.size(), 12u);
+  EXPECT_EQ(plan.value->parameter, "sample");
+  // the base's state plus the zone covariance's draw
+  const auto base = LoadScene(AEROFORM_SOURCE_DIR "/scenes/k1_avoid_linear.toml");
+  const auto model = CompileScene(*base.value);
+  const Vector6d nominal = (*model.value)->x0_O[1] - (*model.value)->x0_O[0];
+  const auto delta = MonteCarloError(InitialErrorCovariance(base.value->spec.zone.sigma_position_m,
+                                                            base.value->spec.zone.sigma_velocity_mps), 7, 4);
+  for (size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(plan.value->inputs[4][i], delta[i]);
+    EXPECT_EQ(plan.value->initial_states[4][i], nominal[static_cast<Eigen::Index>(i)] + delta[i]);
+  }
+  EXPECT_EQ(plan.value->OverridesOf(4).size(), 1u);
+  EXPECT_EQ(plan.value->OverridesOf(4)[0].rfind("initial.relative_state=[", 0), 0u);
+
+  const auto table = RunStudy(*plan.value, 2);
+  ASSERT_TRUE(table.ok()) << FormatAll(table.diagnostics);
+  EXPECT_EQ(StudyCsv(*table.value).rfind("sample,delta_x_m,delta_y_m,delta_z_m,delta_vx_mps,delta_vy_mps,delta_vz_mps,"
+                                         "zone_violated,min_distance_m,entered\n0,", 0), 0u);
+  // statistics: the rate is the share of true, percentiles those of the column
+  const nlohmann::json results = nlohmann::json::parse(StudyResultsJson(*table.value, *plan.value));
+  EXPECT_EQ(results["samples"], 12);
+  int violated = 0;
+  std::vector<double> d;
+  for (const auto& row : table.value->rows) {
+    violated += row[0].flag ? 1 : 0;
+    d.push_back(row[1].number);
+  }
+  EXPECT_DOUBLE_EQ(results["zone_violated_rate"].get<double>(), violated / 12.0);
+  std::sort(d.begin(), d.end());
+  // p50 of 12 values: halfway between the 6th and 7th; p95: at 10.45 of 0..11
+  EXPECT_DOUBLE_EQ(results["min_distance_m_p50"].get<double>(), 0.5 * (d[5] + d[6]));
+  EXPECT_DOUBLE_EQ(results["min_distance_m_p95"].get<double>(), d[10] + 0.45 * (d[11] - d[10]));
+  EXPECT_DOUBLE_EQ(results["min_distance_m_max"].get<double>(), d[11]);
+  EXPECT_TRUE(results.contains("entered_rate"));
+}
+
+TEST(MonteCarlo, BadMonteCarloStudiesSayWhatIsWrong) {
+  std::string text = kMonteCarlo;
+  const auto with = [&](const std::string& extra) {
+    const auto parsed = ParseScene(text + extra, AEROFORM_SOURCE_DIR "/scenes/s.toml");
+    return FormatAll(CompileStudy(*parsed.value).diagnostics);
+  };
+  EXPECT_NE(with("parameter = \"aero.epsilon\"\n").find("study.parameter: a monte_carlo study sweeps nothing"),
+            std::string::npos);
+  EXPECT_NE(with("covariance = \"diagonal\"\n").find("study.sigma: covariance = \"diagonal\" needs sigma"),
+            std::string::npos);
+  text = "kind = \"study\"\n[study]\ntype = \"monte_carlo\"\nbase = \"k1_avoid_linear.toml\"\ncollect = [\"J\"]\n";
+  EXPECT_NE(with("").find("study.samples: give the number of samples"), std::string::npos);
+}
+
+TEST(Shards, MergedShardsGiveTheWholeTable) {
+  const auto plan = PlanOf(kStudy);
+  ASSERT_TRUE(plan.ok());
+  const auto whole = RunStudy(*plan.value, 2);
+  ASSERT_TRUE(whole.ok());
+  std::vector<ShardFile> shards;
+  for (size_t i : {2u, 0u, 1u}) {  // any order
+    const auto part = RunStudy(*plan.value, 1, {}, {i, 3});
+    ASSERT_TRUE(part.ok());
+    for (size_t j : part.value->points) EXPECT_EQ(j % 3, i);
+    const auto file = ParseShard(ShardJson(*part.value, {i, 3}, 7, "s.toml", "/x/s.toml", "scene"), "f");
+    ASSERT_TRUE(file.ok()) << FormatAll(file.diagnostics);
+    shards.push_back(*file.value);
+  }
+  const auto merged = MergeShards(*plan.value, shards);
+  ASSERT_TRUE(merged.ok()) << FormatAll(merged.diagnostics);
+  EXPECT_EQ(StudyCsv(*merged.value), StudyCsv(*whole.value));
+  EXPECT_EQ(StudyResultsJson(*merged.value, *plan.value), StudyResultsJson(*whole.value, *plan.value));
+
+  // a missing, doubled or foreign shard is refused
+  auto message = [&](std::vector<ShardFile> s) { return FormatAll(MergeShards(*plan.value, s).diagnostics); };
+  EXPECT_NE(message({shards[1], shards[2]}).find("missing shard(s) 2 of 3"), std::string::npos);  // 0 and 1
+  EXPECT_NE(message({shards[1], shards[1], shards[2]}).find("shard 0 of 3 is given twice"), std::string::npos);
+  std::vector<ShardFile> foreign = shards;
+  foreign[1].scene_toml = "other";
+  EXPECT_NE(message(foreign).find("different study scenes"), std::string::npos);
+  EXPECT_NE(FormatAll(ParseShard("{}", "f.json").diagnostics).find("f.json: not a shard"), std::string::npos);
 }
 
 }  // namespace

@@ -146,6 +146,69 @@ TEST(Cli, FrameRangesAndThreadCountsGiveIdenticalFrames) {
   EXPECT_EQ(bad.err, "aeroform: --frames 70:80: the run has 61 frames (0:61)\n");
 }
 
+TEST(Cli, ThreeProcessesRenderingRangesFillOneFolderAsOneRunWould) {
+  const fs::path dir = Scratch("split");
+  ASSERT_EQ(Aeroform("run '" + kDemo + "' -q -o full --jobs 1" + kShort, dir).code, 0);
+  // three processes at once into one folder
+  const std::string run = "'" AEROFORM_BINARY "' run '" + kDemo + "' -q -o split --jobs 1" + kShort;
+  const std::string cmd = "cd '" + dir.string() + "' && (" + run + " --frames 0:20 & " + run + " --frames 20:41 & " +
+                          run + " --frames 41:61 & wait)";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::vector<std::string> full, split;
+  for (const auto& e : fs::directory_iterator(dir / "full" / "frames")) full.push_back(e.path().filename());
+  for (const auto& e : fs::directory_iterator(dir / "split" / "frames")) split.push_back(e.path().filename());
+  std::sort(full.begin(), full.end());
+  std::sort(split.begin(), split.end());
+  ASSERT_EQ(split, full);
+  for (const std::string& f : full) EXPECT_EQ(Bytes(dir / "split" / "frames" / f), Bytes(dir / "full" / "frames" / f)) << f;
+  for (const char* f : {"telemetry.csv", "scene.resolved.toml"}) {
+    EXPECT_EQ(Bytes(dir / "split" / f), Bytes(dir / "full" / f)) << f;
+  }
+  for (const auto& e : fs::recursive_directory_iterator(dir / "split")) {
+    EXPECT_NE(e.path().extension(), ".tmp") << "left a temporary: " << e.path();
+  }
+}
+
+TEST(Cli, ShardedStudiesMergeIntoTheFilesOfOneRun) {
+  const fs::path dir = Scratch("shards");
+  for (const std::string scene : {"k1_avoid_monte_carlo.toml", "k1_start_time_study.toml"}) {
+    const std::string study = "run '" AEROFORM_SOURCE_DIR "/scenes/" + scene + "' -q --jobs 1 " +
+                              (scene == "k1_avoid_monte_carlo.toml" ? "--set study.samples=24 " : "--set study.count=10 ");
+    ASSERT_EQ(Aeroform(study + "-o whole", dir).code, 0);
+    for (int i = 0; i < 3; ++i) {
+      const Result r = Aeroform(study + "-o sharded --shard " + std::to_string(i) + "/3", dir);
+      ASSERT_EQ(r.code, 0) << r.err;
+      EXPECT_TRUE(fs::exists(dir / "sharded" / ("shard-" + std::to_string(i) + "-of-3") / "shard.json"));
+    }
+    // merged from elsewhere, in any order of the folders
+    const Result m = Aeroform("merge '" + (dir / "sharded" / "shard-2-of-3").string() + "' '" +
+                              (dir / "sharded" / "shard-0-of-3").string() + "' '" +
+                              (dir / "sharded" / "shard-1-of-3").string() + "' -o '" + (dir / "merged").string() + "'");
+    ASSERT_EQ(m.code, 0) << m.err;
+    for (const char* f : {"study.csv", "chart.png", "scene.resolved.toml"}) {
+      EXPECT_EQ(Bytes(dir / "merged" / f), Bytes(dir / "whole" / f)) << scene << " " << f;
+    }
+    // summary.json differs only in its timings
+    auto without_timings = [](std::string text) { return text.substr(0, text.find("\"timings\"")); };
+    EXPECT_EQ(without_timings(Slurp(dir / "merged" / "summary.json")), without_timings(Slurp(dir / "whole" / "summary.json")));
+    fs::remove_all(dir / "sharded");
+    fs::remove_all(dir / "merged");
+    fs::remove_all(dir / "whole");
+  }
+  // bad shards and merges: exit 2 with the reason
+  const std::string mc = "run '" AEROFORM_SOURCE_DIR "/scenes/k1_avoid_monte_carlo.toml' -q --set study.samples=6 ";
+  EXPECT_EQ(Aeroform(mc + "--shard 3/3", dir).err, "aeroform: --shard 3/3: expected I/N with 0 <= I < N, e.g. --shard 0/4\n");
+  ASSERT_EQ(Aeroform(mc + "-o s --shard 0/2", dir).code, 0);
+  const Result missing = Aeroform("merge s -o m", dir);
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_EQ(missing.err, "aeroform merge: missing shard(s) 1 of 2\n");
+  EXPECT_FALSE(fs::exists(dir / "m"));
+  const Result none = Aeroform("merge . -o m", dir);
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.err.find("neither a shard folder"), std::string::npos) << none.err;
+  EXPECT_EQ(Aeroform("run '" + kDemo + "' -q --shard 0/2", dir).code, 2);
+}
+
 TEST(Cli, DensityAnswersAsJsonAndRejectsBadInput) {
   const Result r = Aeroform("density --altitude-km 340 --lat-deg 51.7 --lon-deg 37.6 --epoch 2012-01-01T12:00:00Z");
   ASSERT_EQ(r.code, 0) << r.err;
