@@ -7,6 +7,7 @@ AEROFORM_PACKAGES=(
   libeigen3-dev libsundials-dev libosmesa6-dev libpng-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfreetype-dev
   libgtest-dev libbenchmark-dev
+  ffmpeg  # --video, and its test
 )
 
 # Installs the Debian packages that are not installed yet (as root, or with sudo).

@@ -428,6 +428,7 @@ struct ViewSpec {
   bool antialias = true;
   int64_t msaa_samples = 0;
   int64_t png_compression_level = 1;
+  double video_fps = 30.0;
 
   template <class V>
   void Visit(V& v) {
@@ -450,6 +451,8 @@ struct ViewSpec {
              .max = 4});
     v.Field("png_compression_level", png_compression_level,
             {.doc = "zlib level of the frame PNGs (1 is fast, 9 is small)", .min = 0, .max = 9});
+    v.Field("video_fps", video_fps,
+            {.unit = "1/s", .doc = "frames per second of --video (one frame each frame interval)", .min = 1, .max = 240});
   }
 };
 

@@ -22,6 +22,7 @@
 #include "engine/output/files.h"
 #include "render/cli/common.h"
 #include "render/cli/pipeline.h"
+#include "render/cli/run_command.h"
 #include "render/cli/study_command.h"
 #include "render/frames/frame_sink.h"
 #include "render/image/image.h"
@@ -57,183 +58,6 @@ int Check(const std::string& scene_path, const std::vector<std::string>& overrid
   }
   std::cout << aeroform::ResolvedToml(parsed->spec);
   return kExitOk;
-}
-
-// Options of `aeroform run` beyond the scene.
-struct RunOptions {
-  std::string out_dir;
-  bool render = true;
-  std::string frames;  // "A:B" or empty
-  int jobs = 0;        // encoder threads; 0: one per core
-  bool quiet = false;
-  std::string shard;   // a study's "I/N"
-};
-
-// Parses "A:B" (half-open, 0-based) against the run's frame count; false with a message if bad.
-bool ParseFrameRange(const std::string& text, int64_t count, aeroform::cli::FrameRange& range,
-                     std::string& error) {
-  if (text.empty()) {
-    range = {0, count};
-    return true;
-  }
-  const size_t colon = text.find(':');
-  const auto digits = [](const std::string& s) {
-    return !s.empty() && s.size() < 12 && s.find_first_not_of("0123456789") == std::string::npos;
-  };
-  if (colon == std::string::npos || !digits(text.substr(0, colon)) || !digits(text.substr(colon + 1))) {
-    error = "--frames " + text + ": expected A:B, e.g. --frames 0:100";
-    return false;
-  }
-  range = {std::stoll(text.substr(0, colon)), std::stoll(text.substr(colon + 1))};
-  if (range.first >= range.last) {
-    error = "--frames " + text + ": A must be less than B";
-    return false;
-  }
-  if (range.first >= count) {
-    error = "--frames " + text + ": the run has " + std::to_string(count) + " frames (0:" +
-            std::to_string(count) + ")";
-    return false;
-  }
-  range.last = std::min(range.last, count);
-  return true;
-}
-
-// Removes frames a longer earlier run left beyond this run's last frame.
-void RemoveStaleFrames(const std::filesystem::path& frames_dir, int64_t count) {
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(frames_dir, ec)) {
-    const std::string file = entry.path().filename().string();
-    // frame_NNNNNN.png, six or more digits
-    const std::string digits = file.size() > 10 ? file.substr(6, file.size() - 10) : "";
-    const bool is_frame = file.rfind("frame_", 0) == 0 && file.size() >= 16 &&
-                          file.compare(file.size() - 4, 4, ".png") == 0 &&
-                          digits.find_first_not_of("0123456789") == std::string::npos;
-    if (is_frame && std::stoll(digits) >= count) std::filesystem::remove(entry.path(), ec);
-  }
-}
-
-int RunScene(const std::string& scene_path, const std::vector<std::string>& overrides,
-             RunOptions options) {
-  const auto parsed = Parse(scene_path, overrides);
-  if (!parsed) return kExitBadInput;
-  if (parsed->spec.kind == "study") {
-    if (!options.frames.empty()) {
-      std::cerr << "aeroform: --frames is for runs; a study renders chart.png only\n";
-      return kExitBadInput;
-    }
-    return aeroform::cli::RunStudyScene(*parsed, scene_path,
-                                        {options.out_dir, options.jobs, options.render, options.quiet, options.shard});
-  }
-  if (!options.shard.empty()) {
-    std::cerr << "aeroform: --shard is for studies (kind = \"study\"); split a run's frames with --frames A:B\n";
-    return kExitBadInput;
-  }
-  const auto compiled = Compile(*parsed);
-  if (!compiled) return kExitBadInput;
-  const aeroform::ParsedScene& scene = *parsed;
-  const aeroform::Model& model = *compiled;
-  aeroform::cli::FrameRange range;
-  std::string range_error;
-  if (!ParseFrameRange(options.frames, model.FrameCount(), range, range_error)) {
-    std::cerr << "aeroform: " << range_error << "\n";
-    return kExitBadInput;
-  }
-  const std::filesystem::path dir =
-      options.out_dir.empty() ? aeroform::cli::DefaultOutputDir(scene_path) : std::filesystem::path(options.out_dir);
-  const int jobs = aeroform::cli::JobsOrCores(options.jobs);
-  try {
-    aeroform::PrepareOutputDir(dir);
-    aeroform::WriteFileAtomic(dir / "scene.resolved.toml", aeroform::ResolvedToml(scene.spec));
-
-    std::unique_ptr<aeroform::cli::FramePipeline> frames;
-    if (options.render) {
-      aeroform::PrepareOutputDir(dir / "frames");
-      try {
-        // a --frames run writes no contact sheet (product.md): it is not the whole run
-        frames = std::make_unique<aeroform::cli::FramePipeline>(
-            scene.spec.view, dir / "frames", jobs, options.frames.empty() ? model.FrameCount() : 0);
-      } catch (const std::runtime_error& e) {
-        std::cerr << "aeroform: cannot render: " << e.what() << "\n";
-        return kExitRunFailed;
-      }
-    }
-
-    // the loop, with telemetry streamed into a file that appears only when complete
-    aeroform::AtomicFile telemetry(dir / "telemetry.csv");
-    aeroform::cli::RunOutputs outputs(model, &telemetry.stream(), frames.get(), range,
-                                      !options.quiet && isatty(STDERR_FILENO));
-    const auto start = std::chrono::steady_clock::now();
-    const aeroform::RunResult run = aeroform::Run(model, outputs, options.render);
-    if (frames) frames->Finish();
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-    aeroform::SummaryInfo info;
-    info.scene_file = scene_path;
-    info.kind = scene.spec.kind;
-    info.version = AEROFORM_VERSION;
-    info.rendering_s = frames ? frames->render_seconds() : 0.0;
-    info.encoding_s = frames ? frames->encode_seconds() : 0.0;
-    info.simulation_s = wall_s - info.rendering_s;  // the encoders run beside the loop
-    info.wall_s = wall_s;
-    info.valid_frames = frames ? frames->written() : 0;
-    aeroform::AddRunStatistics(outputs.telemetry(), info);
-    info.valid_until_s = model.TimeOf(run.ticks_done);
-    int code = kExitOk;
-    switch (run.status) {
-      case aeroform::RunResult::Status::kComplete:
-        telemetry.Commit();
-        break;
-      case aeroform::RunResult::Status::kStopped:
-        throw aeroform::IoError("cannot write '" + (dir / "telemetry.csv").string() + "'");
-      case aeroform::RunResult::Status::kNonFinite:
-      case aeroform::RunResult::Status::kDynamicsFailed:
-        telemetry.Commit();  // every row written is valid
-        info.status = "failed";
-        info.message = run.status == aeroform::RunResult::Status::kNonFinite
-                           ? "the state stopped being finite at t = " + std::to_string(info.valid_until_s) + " s"
-                           : "the truth model failed at t = " + aeroform::FormatNumber(info.valid_until_s) +
-                                 " s: " + run.error;
-        code = kExitRunFailed;
-        break;
-    }
-    if (code == kExitOk && model.require_no_zone_violation && info.zone_violated) {
-      info.message = "the zone was violated (run.require_no_zone_violation = true)";
-      code = kExitRunFailed;
-    }
-    if (model.lqr && run.status == aeroform::RunResult::Status::kComplete) {
-      // the admissible region of the allocation, with this run's demands (thesis Fig. 11-13)
-      const aeroform::Allocator allocator(model.surface);
-      aeroform::dashboard::RegionChartInput region{model.name + ": admissible region of the control",
-                                                   aeroform::TabulateRegion(allocator), model.lqr->limit_u1,
-                                                   model.lqr->limit_lateral, outputs.demanded(), outputs.realised()};
-      aeroform::WriteFileAtomic(dir / "admissible_region.csv", aeroform::RegionCsv(region.region));
-      if (frames) {
-        aeroform::WriteFileAtomic(
-            dir / "admissible_region.png",
-            aeroform::cli::RenderPng([&](aeroform::text::GlyphAtlas& atlas) {
-              return aeroform::dashboard::RegionChart(region, 1280, 720, atlas);
-            }, 1280, 720));
-      }
-    }
-    if (frames && options.frames.empty()) {
-      RemoveStaleFrames(dir / "frames", model.FrameCount());
-      if (run.status == aeroform::RunResult::Status::kComplete) frames->WriteContactSheet(dir);
-    }
-    aeroform::WriteFileAtomic(dir / "summary.json", aeroform::SummaryJson(model, run, info));
-    if (!options.quiet) {
-      std::cout << "aeroform: " << model.name << ": " << run.ticks_done << " steps ("
-                << model.TimeOf(run.ticks_done) << " s), " << info.valid_frames << " frames in "
-                << wall_s << " s\n"
-                << "results in " << dir.string() << "/: "
-                << (frames ? "frames/ " : "") << (frames && options.frames.empty() ? "contact_sheet.png " : "")
-                << "telemetry.csv summary.json scene.resolved.toml\n";
-    }
-    if (code != kExitOk) std::cerr << "aeroform: " << info.message << "\n";
-    return code;
-  } catch (const aeroform::IoError& e) {
-    std::cerr << "aeroform: " << e.what() << "\n";
-    return kExitIo;
-  }
 }
 
 // Compares two PNGs or two folders of them; 0 when they agree, 1 when not.
@@ -396,18 +220,22 @@ int main(int argc, char** argv) {
 
   std::string scene_path;
   std::vector<std::string> overrides;
-  RunOptions run_options;
+  aeroform::cli::RunOptions run_options;
   bool no_render = false;
 
   CLI::App* run = app.add_subcommand("run", "run a scene into an output folder");
   run->add_option("SCENE", scene_path, "scene file (TOML)")->required();
-  run->add_option("-o,--output", run_options.out_dir, "output folder (default out/<scene file stem>/)");
+  run->add_option("-o,--output", run_options.out_dir,
+                  "output folder (default out/<scene file stem>/); - streams the frames as PPM to standard output");
   run->add_option("--set", overrides, "override a scene key: KEY.PATH=VALUE (repeatable)");
   run->add_flag("--no-render", no_render, "skip frames (telemetry and summary only)");
   run->add_option("--frames", run_options.frames, "render frames A to B-1 only (the run is still whole)");
   run->add_option("--jobs", run_options.jobs, "PNG encoder threads, or a study's parallel points (default: one per core)")
       ->check(CLI::PositiveNumber);
   run->add_option("--shard", run_options.shard, "a study's points j with j mod N = I, into DIR/shard-I-of-N/ (I/N)");
+  run->add_flag("--realtime{1}", run_options.realtime,
+                "pace simulated time to the wall clock, SPEED times faster (--realtime=SPEED, default 1)");
+  run->add_option("--video", run_options.video, "encode the frames into this video file with ffmpeg (e.g. run.mp4)");
   run->add_flag("-q,--quiet", run_options.quiet, "print nothing but errors");
 
   std::vector<std::string> merge_inputs;
@@ -478,7 +306,7 @@ int main(int argc, char** argv) {
   }
   if (run->parsed()) {
     run_options.render = !no_render;
-    return RunScene(scene_path, overrides, run_options);
+    return aeroform::cli::RunScene(scene_path, overrides, run_options);
   }
   if (density->parsed()) return Density(density_options);
   if (merge->parsed()) return aeroform::cli::MergeStudy(merge_inputs, merge_out, !merge_no_render, merge_quiet);

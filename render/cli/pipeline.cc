@@ -1,6 +1,7 @@
 #include "render/cli/pipeline.h"
 
 #include <cstdio>
+#include <thread>
 #include <stdexcept>
 
 #include "engine/output/files.h"
@@ -19,14 +20,16 @@ std::unique_ptr<gl::Context> MakeContext() {
 }  // namespace
 
 FramePipeline::FramePipeline(const ViewSpec& view, const std::filesystem::path& frames_dir,
-                             int encoder_threads, int64_t contact_sheet_frames)
+                             int encoder_threads, int64_t contact_sheet_frames, std::FILE* stream)
     : context_(MakeContext()),
       atlas_(std::make_unique<text::GlyphAtlas>(text::AssetsDir())),
       dashboard_({static_cast<int>(view.width_px), static_cast<int>(view.height_px), view.camera == "3d",
                   view.camera_azimuth_deg, view.camera_elevation_deg, view.plots},
                  *atlas_),
-      sink_(frames_dir, encoder_threads,
-            image::PngOptions{static_cast<int>(view.png_compression_level), false}) {
+      stream_(stream) {
+  if (!stream_) {
+    sink_.emplace(frames_dir, encoder_threads, image::PngOptions{static_cast<int>(view.png_compression_level), false});
+  }
   std::string error;
   renderer_ = gl::Renderer::Create(static_cast<int>(view.width_px), static_cast<int>(view.height_px),
                                    gl::Antialiasing{view.antialias, static_cast<int>(view.msaa_samples)},
@@ -43,19 +46,29 @@ void FramePipeline::WriteContactSheet(const std::filesystem::path& dir) {
                   image::EncodePng(sheet_->Compose(*atlas_), image::PngOptions{6, true}));
 }
 
-void FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
+bool FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
   dashboard_.Observe(s);
-  if (s.frame < range.first || s.frame >= range.last) return;
+  if (s.frame < range.first || s.frame >= range.last) return true;
   const auto start = std::chrono::steady_clock::now();
   renderer_->Draw(dashboard_.Compose(s));
   image::Rgb8 frame;
-  frame.pixels = sink_.TakeBuffer();
+  if (sink_) frame.pixels = sink_->TakeBuffer();
   frame.width = renderer_->width_px();
   frame.height = renderer_->height_px();
   renderer_->ReadRgb(frame.pixels);
   if (sheet_ && sheet_->Wants(s.frame)) sheet_->Add(s.frame, s.t_s, s.t_orbits, frame);
   render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  sink_.Submit(s.frame, std::move(frame));
+  if (sink_) {
+    sink_->Submit(s.frame, std::move(frame));
+    return true;
+  }
+  // binary PPM: a header, then the rows top to bottom as RGB bytes
+  const std::string header = "P6\n" + std::to_string(frame.width) + " " + std::to_string(frame.height) + "\n255\n";
+  const bool ok = std::fwrite(header.data(), 1, header.size(), stream_) == header.size() &&
+                  std::fwrite(frame.pixels.data(), 1, frame.pixels.size(), stream_) == frame.pixels.size() &&
+                  std::fflush(stream_) == 0;
+  if (ok) ++streamed_;
+  return ok;
 }
 
 std::vector<uint8_t> RenderPng(const std::function<draw::DrawList(text::GlyphAtlas&)>& compose, int width_px,
@@ -74,21 +87,34 @@ std::vector<uint8_t> RenderPng(const std::function<draw::DrawList(text::GlyphAtl
 }
 
 RunOutputs::RunOutputs(const Model& model, std::ostream* telemetry, FramePipeline* frames,
-                       FrameRange range, bool progress)
+                       FrameRange range, bool progress, double realtime_speed)
     : telemetry_(model, telemetry), sample_every_(model.frame_interval_steps), frames_(frames), range_(range), progress_(progress),
-      start_(std::chrono::steady_clock::now()), last_print_(start_) {}
+      step_s_(model.step_s), realtime_speed_(realtime_speed), start_(std::chrono::steady_clock::now()), last_print_(start_) {}
 
 bool RunOutputs::OnStep(const StepRecord& record) {
   if (record.tick % sample_every_ == 0) {
     demanded_.push_back(record.u_dem);
     realised_.push_back(record.u);
   }
-  return telemetry_.OnStep(record);
+  if (!telemetry_.OnStep(record)) {
+    stop_ = StopReason::kTelemetry;
+    return false;
+  }
+  if (realtime_speed_ > 0.0) {
+    // the step ends at simulated t + Δt, due at start + (t + Δt) / speed on the wall clock
+    const auto due = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>((record.t_s + step_s_) / realtime_speed_));
+    std::this_thread::sleep_until(due);
+  }
+  return true;
 }
 
 bool RunOutputs::OnFrame(const Snapshot& s) {
   if (frames_ == nullptr) return true;
-  frames_->OnFrame(s, range_);
+  if (!frames_->OnFrame(s, range_)) {
+    stop_ = StopReason::kStreamClosed;
+    return false;
+  }
   const auto now = std::chrono::steady_clock::now();
   const bool last = s.frame + 1 >= range_.last;
   if (progress_ && s.frame >= range_.first && (now - last_print_ > std::chrono::milliseconds(250) || last)) {

@@ -2,6 +2,7 @@
 // The run's outputs as one observer: telemetry rows and, when rendering, the frame pipeline
 // (snapshot → dashboard → GL → RGB → encoder threads → PNG files in order).
 #include <chrono>
+#include <cstdio>
 #include <functional>
 #include <filesystem>
 #include <memory>
@@ -29,27 +30,32 @@ struct FrameRange {
 class FramePipeline {
  public:
   /// With `contact_sheet_frames` > 0 (a full run of that many frames), thumbnails are kept for
-  /// contact_sheet.png.
+  /// contact_sheet.png. With a `stream`, frames go there as binary PPM (P6) instead of PNG files.
   FramePipeline(const ViewSpec& view, const std::filesystem::path& frames_dir, int encoder_threads,
-                int64_t contact_sheet_frames);
+                int64_t contact_sheet_frames, std::FILE* stream = nullptr);
 
-  /// Adds the snapshot to the history and, if it is in `range`, draws and queues it.
-  void OnFrame(const Snapshot& snapshot, const FrameRange& range);
+  /// Adds the snapshot to the history and, if it is in `range`, draws and queues it. False when
+  /// the stream can no longer be written (its reader went away).
+  bool OnFrame(const Snapshot& snapshot, const FrameRange& range);
   /// Waits for every frame to be written; throws IoError.
-  void Finish() { sink_.Finish(); }
+  void Finish() {
+    if (sink_) sink_->Finish();
+  }
   /// Writes contact_sheet.png into `dir` (if the run keeps one); throws IoError.
   void WriteContactSheet(const std::filesystem::path& dir);
 
-  int64_t written() const { return sink_.written(); }
+  int64_t written() const { return sink_ ? sink_->written() : streamed_; }
   double render_seconds() const { return render_s_; }
-  double encode_seconds() const { return sink_.encode_seconds(); }
+  double encode_seconds() const { return sink_ ? sink_->encode_seconds() : 0.0; }
 
  private:
   std::unique_ptr<gl::Context> context_;
   std::unique_ptr<text::GlyphAtlas> atlas_;
   std::unique_ptr<gl::Renderer> renderer_;
   dashboard::Dashboard dashboard_;
-  frames::FrameSink sink_;
+  std::optional<frames::FrameSink> sink_;  // PNG files, or
+  std::FILE* stream_ = nullptr;            // PPM to a pipe
+  int64_t streamed_ = 0;
   std::optional<frames::ContactSheet> sheet_;
   double render_s_ = 0.0;
 };
@@ -59,11 +65,15 @@ class FramePipeline {
 std::vector<uint8_t> RenderPng(const std::function<draw::DrawList(text::GlyphAtlas&)>& compose, int width_px,
                                int height_px);
 
-/// Telemetry, frames and a progress line.
+/// Why the outputs stopped a run early.
+enum class StopReason { kNone, kTelemetry, kStreamClosed, kSignal };
+
+/// Telemetry, frames, a progress line, and pacing to the wall clock.
 class RunOutputs final : public RunObserver {
  public:
+  /// `realtime_speed` > 0 paces simulated time to the wall clock, that many times faster.
   RunOutputs(const Model& model, std::ostream* telemetry, FramePipeline* frames, FrameRange range,
-             bool progress);
+             bool progress, double realtime_speed = 0.0);
   bool OnStep(const StepRecord& record) override;
   void OnEnd(const State& state) override { telemetry_.OnEnd(state); }
   bool OnFrame(const Snapshot& snapshot) override;
@@ -72,6 +82,7 @@ class RunOutputs final : public RunObserver {
   /// The demanded and realised control (model units) every frame interval, for review charts.
   const std::vector<Eigen::Vector3d>& demanded() const { return demanded_; }
   const std::vector<Eigen::Vector3d>& realised() const { return realised_; }
+  StopReason stop_reason() const { return stop_; }
 
  private:
   TelemetryRecorder telemetry_;
@@ -80,6 +91,9 @@ class RunOutputs final : public RunObserver {
   FramePipeline* frames_;
   FrameRange range_;
   bool progress_;
+  double step_s_;
+  double realtime_speed_;
+  StopReason stop_ = StopReason::kNone;
   std::chrono::steady_clock::time_point start_, last_print_;
 };
 

@@ -9,6 +9,8 @@
 #include "engine/core/sim.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
+#include "engine/scene/study.h"
+#include "engine/study/study.h"
 
 namespace {
 
@@ -102,6 +104,21 @@ BENCHMARK_CAPTURE(SceneCompile, lqr_design, std::string("k2_lqr_selection_base")
 // the time-optimal problems of [C]: joint and both sequential stages, solved and verified
 BENCHMARK_CAPTURE(SceneCompile, thrust_variant1, std::string("c_variant1_joint"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(SceneCompile, thrust_variant3, std::string("c_variant3_joint"))->Unit(benchmark::kMillisecond);
+
+// Study points per second on 1 and 2 threads: the 200-sample Monte Carlo avoidance study cut to 40.
+void StudyPoints(benchmark::State& st) {
+  const std::vector<std::string> forty = {"study.samples=40"};
+  auto parsed = aeroform::LoadScene(AEROFORM_SOURCE_DIR "/scenes/k1_avoid_monte_carlo.toml", forty);
+  const auto plan = aeroform::CompileStudy(*parsed.value);
+  if (!plan.ok()) std::abort();
+  for (auto _ : st) {
+    const auto table = aeroform::RunStudy(*plan.value, static_cast<int>(st.range(0)));
+    benchmark::DoNotOptimize(table.value->rows.size());
+  }
+  st.counters["points_per_s"] =
+      benchmark::Counter(static_cast<double>(plan.value->values.size() * st.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(StudyPoints)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

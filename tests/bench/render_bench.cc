@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 
 #include "render/gl/gl.h"
 #include "engine/core/sim.h"
@@ -88,6 +89,26 @@ BENCHMARK(BM_Frame)
     ->Args({1920, 1080, 1, 0})
     ->Args({1920, 1080, 2, 0})
     ->Unit(benchmark::kMillisecond);
+
+// A frame outside a process's --frames range: its steps, its snapshot and the dashboard's history,
+// but no drawing. A split render into N ranges repeats this for the other ranges' frames.
+void BM_SkippedFrame(benchmark::State& st) {
+  Fixture& fx = Shared();
+  std::optional<dashboard::Dashboard> dash;
+  dash.emplace(dashboard::ViewOptions{1280, 720}, *fx.atlas);
+  State s = InitialState(*fx.model);
+  int64_t frame = 0;
+  for (auto _ : st) {
+    if (s.tick + fx.model->frame_interval_steps > fx.model->n_ticks) {  // start over at the end
+      s = InitialState(*fx.model);
+      dash.emplace(dashboard::ViewOptions{1280, 720}, *fx.atlas);
+      frame = 0;
+    }
+    for (int k = 0; k < fx.model->frame_interval_steps; ++k) Step(*fx.model, s);
+    dash->Observe(MakeSnapshot(*fx.model, s, ++frame));
+  }
+}
+BENCHMARK(BM_SkippedFrame)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -2,12 +2,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
+
+#include "render/image/image.h"
 
 #include <unistd.h>  // getpid: concurrent test runs on one machine use their own folders
 
@@ -207,6 +210,84 @@ TEST(Cli, ShardedStudiesMergeIntoTheFilesOfOneRun) {
   EXPECT_EQ(none.code, 2);
   EXPECT_NE(none.err.find("neither a shard folder"), std::string::npos) << none.err;
   EXPECT_EQ(Aeroform("run '" + kDemo + "' -q --shard 0/2", dir).code, 2);
+}
+
+TEST(Cli, DashOStreamsTheFramesAsPpmToStandardOutput) {
+  const fs::path dir = Scratch("stream");
+  ASSERT_EQ(Aeroform("run '" + kDemo + "' -q -o png --jobs 1" + kShort, dir).code, 0);
+  const std::string cmd = "cd '" + dir.string() + "' && '" AEROFORM_BINARY "' run '" + kDemo + "' -o -" + kShort +
+                          " > stream.ppm 2> stream.err";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << Slurp(dir / "stream.err");
+  // 61 P6 images, each the same pixels as the PNG frame of a file run
+  const std::string ppm = Bytes(dir / "stream.ppm");
+  const std::string header = "P6\n320 180\n255\n";
+  const size_t frame_bytes = header.size() + 320 * 180 * 3;
+  ASSERT_EQ(ppm.size(), 61 * frame_bytes);
+  for (int k : {0, 30, 60}) {
+    const size_t at = static_cast<size_t>(k) * frame_bytes;
+    EXPECT_EQ(ppm.substr(at, header.size()), header);
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.png", k);
+    const aeroform::image::Rgb8 png = aeroform::image::ReadPng((dir / "png" / "frames" / name).string());
+    EXPECT_EQ(ppm.compare(at + header.size(), png.pixels.size(),
+                          std::string(png.pixels.begin(), png.pixels.end())), 0) << k;
+  }
+  // the messages went to standard error, the telemetry and summary to out/<stem>/
+  EXPECT_NE(Slurp(dir / "stream.err").find("results in out/demo/"), std::string::npos);
+  EXPECT_EQ(Bytes(dir / "out" / "demo" / "telemetry.csv"), Bytes(dir / "png" / "telemetry.csv"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "demo" / "frames"));
+
+  // a reader that goes away: exit 3, and the summary says how far the outputs are valid
+  const std::string closed = "cd '" + dir.string() + "' && '" AEROFORM_BINARY "' run '" + kDemo + "' -q -o -" + kShort +
+                             " 2> closed.err | head -c 200000 > /dev/null; echo ${PIPESTATUS[0]} > closed.code";
+  std::ofstream(dir / "closed.sh") << closed << "\n";
+  ASSERT_EQ(std::system(("bash '" + (dir / "closed.sh").string() + "'").c_str()), 0);
+  EXPECT_EQ(Slurp(dir / "closed.code"), "3\n");
+  EXPECT_NE(Slurp(dir / "closed.err").find("the frame stream (standard output) was closed after 1 frames"),
+            std::string::npos) << Slurp(dir / "closed.err");
+  const std::string summary = Slurp(dir / "out" / "demo" / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"valid_frames\": 1,"), std::string::npos) << summary;
+}
+
+TEST(Cli, RealtimePacesSimulatedTimeToTheWallClock) {
+  const fs::path dir = Scratch("realtime");
+  // a lower bound only: a loaded machine may be slower, never faster
+  for (const auto& [speed, duration] : {std::pair{"", 2.0}, std::pair{"=400", 600.0}}) {
+    const auto start = std::chrono::steady_clock::now();
+    const Result r = Aeroform("run '" + kDemo + "' -q --no-render --realtime" + speed + " --set time.duration_s=" +
+                              std::to_string(static_cast<int>(duration)), dir);
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_GE(wall_s, duration / (std::string(speed).empty() ? 1.0 : 400.0) - 0.01) << speed;
+  }
+  const Result bad = Aeroform("run '" + kDemo + "' -q --realtime=0", dir);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err, "aeroform: --realtime=0: expected a speed > 0 (simulated seconds per second), e.g. --realtime=60\n");
+}
+
+TEST(Cli, VideoEncodesTheFramesOrSaysWhyNot) {
+  const fs::path dir = Scratch("video");
+  // without ffmpeg: the frames are still written, the video is an output that could not be made
+  const Result made = Aeroform("run '" + kDemo + "' -q -o v --video v/run.mp4" + kShort, dir);
+  const std::string cmd = "cd '" + dir.string() + "' && PATH=/nonexistent '" AEROFORM_BINARY "' run '" + kDemo +
+                          "' -q -o nf --video nf/run.mp4" + kShort + " 2> nf.err; echo $? > nf.code";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(Slurp(dir / "nf.code"), "3\n");
+  EXPECT_EQ(Slurp(dir / "nf.err"),
+            "aeroform: --video: ffmpeg is not installed (Debian: apt-get install ffmpeg); the frames are in nf/frames/\n");
+  EXPECT_TRUE(fs::exists(dir / "nf" / "frames" / "frame_000060.png"));
+  EXPECT_FALSE(fs::exists(dir / "nf" / "run.mp4"));
+  EXPECT_EQ(Aeroform("run '" + kDemo + "' -q --no-render --video x.mp4", dir).code, 2);
+  if (std::system("command -v ffmpeg > /dev/null && command -v ffprobe > /dev/null") != 0) {
+    GTEST_SKIP() << "ffmpeg is not installed";
+  }
+  ASSERT_EQ(made.code, 0) << made.err;
+  ASSERT_TRUE(fs::exists(dir / "v" / "run.mp4"));
+  const std::string probe = "ffprobe -v error -count_frames -show_entries stream=width,height,nb_read_frames -of csv=p=0 '" +
+                            (dir / "v" / "run.mp4").string() + "' > '" + (dir / "probe.txt").string() + "'";
+  ASSERT_EQ(std::system(probe.c_str()), 0);
+  EXPECT_EQ(Slurp(dir / "probe.txt"), "320,180,61\n");
 }
 
 TEST(Cli, DensityAnswersAsJsonAndRejectsBadInput) {

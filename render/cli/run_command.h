@@ -1,0 +1,23 @@
+#pragma once
+// `aeroform run SCENE`: the loop with its outputs (frames, telemetry, summary), split renders,
+// a live PPM stream, wall-clock pacing and a video.
+#include <string>
+#include <vector>
+
+namespace aeroform::cli {
+
+struct RunOptions {
+  std::string out_dir;      // empty: out/<scene file stem>; "-": frames as PPM to standard output
+  bool render = true;
+  std::string frames;       // "A:B" or empty
+  int jobs = 0;             // encoder threads or a study's parallel points; 0: one per core
+  bool quiet = false;
+  std::string shard;        // a study's "I/N"
+  std::string realtime;     // SPEED (simulated seconds per wall-clock second), or empty
+  std::string video;        // a video file to encode the frames into with ffmpeg, or empty
+};
+
+/// Runs a scene file (a run or a study) with `--set` overrides; returns the exit code.
+int RunScene(const std::string& scene_path, const std::vector<std::string>& overrides, RunOptions options);
+
+}  // namespace aeroform::cli
