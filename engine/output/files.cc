@@ -28,12 +28,15 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::Commit() {
+  // a write that failed before (the buffer filled a full disk) left its reason in errno
+  int error = out_ ? 0 : errno;
   errno = 0;
   out_.flush();
-  const bool written = static_cast<bool>(out_);
+  if (error == 0 && !out_) error = errno;
   out_.close();
-  if (!written || out_.fail()) {
-    throw IoError("cannot write '" + path_.string() + "': " + Reason());
+  if (error == 0 && out_.fail()) error = errno;
+  if (out_.fail() || error != 0) {
+    throw IoError("cannot write '" + path_.string() + "': " + (error != 0 ? std::strerror(error) : "unknown error"));
   }
   std::error_code ec;
   std::filesystem::rename(temp_, path_, ec);

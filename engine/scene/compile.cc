@@ -29,6 +29,11 @@ class Checker {
   void Error(const std::string& key, std::string message) {
     diagnostics_.push_back(DiagnosticAt(scene_, key, std::move(message)));
   }
+  // Valid input on which a solver failed.
+  void SolverFailure(const std::string& key, std::string message) {
+    Error(key, std::move(message));
+    diagnostics_.back().solver = true;
+  }
 
   // At most one key of each exclusive group may be given.
   void Exclusive() {
@@ -301,7 +306,7 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
         o.omega_rad_s, l.r_x, l.r_yz, l.q, m.surface,
         l.allocation == "nearest" ? AllocationMode::kNearest : AllocationMode::kThesis, m.sat[0].k_mps2, sel));
     if (!report->solution.ok) {
-      check.Error("controller.lqr", "the Riccati equation has no stabilising solution to 1e-8 for these weights "
+      check.SolverFailure("controller.lqr", "the Riccati equation has no stabilising solution to 1e-8 for these weights "
                                     "(relative residual " + FormatNumber(report->solution.residual) + ")");
     }
     m.lqr = report;
@@ -335,7 +340,7 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
       const ThrustSolutions& sol = report->solutions;
       for (const auto& [name, one] : {std::pair{"joint", &sol.joint}, std::pair{"longitudinal", &sol.longitudinal},
                                       std::pair{"lateral", &sol.lateral}}) {
-        if (!one->ok) check.Error("controller.type", std::string("the ") + name + " minimum-time problem: " + one->message);
+        if (!one->ok) check.SolverFailure("controller.type", std::string("the ") + name + " minimum-time problem: " + one->message);
       }
       m.thrust = report;
       m.thrust_scale_m = report->scales.LengthM();

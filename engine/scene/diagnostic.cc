@@ -16,4 +16,11 @@ std::string FormatAll(const Diagnostics& diagnostics) {
   return s;
 }
 
+bool OnlySolverFailures(const Diagnostics& diagnostics) {
+  for (const Diagnostic& d : diagnostics) {
+    if (!d.solver) return false;
+  }
+  return !diagnostics.empty();
+}
+
 }  // namespace aeroform

@@ -12,6 +12,7 @@ struct Diagnostic {
   int column = 0;
   std::string key;      // dotted key path; empty for file-level problems
   std::string message;
+  bool solver = false;  // not bad input: a solver did not converge for valid input (exit 1, not 2)
 
   /// The text users see.
   std::string Format() const;
@@ -21,5 +22,8 @@ using Diagnostics = std::vector<Diagnostic>;
 
 /// All diagnostics, one per line.
 std::string FormatAll(const Diagnostics& diagnostics);
+
+/// Whether every diagnostic is a solver's failure (the input itself is valid).
+bool OnlySolverFailures(const Diagnostics& diagnostics);
 
 }  // namespace aeroform

@@ -1,6 +1,7 @@
 // aeroform: the command-line program, the one place where engine and render meet.
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -214,6 +215,8 @@ int Density(DensityOptions o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // a file-size limit (ulimit -f) gives a write error to report, not a kill
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"aeroform: formation flying by aerodynamic forces, simulated and drawn"};
   app.set_version_flag("--version", std::string("aeroform ") + AEROFORM_VERSION);
   app.require_subcommand(1);
@@ -236,6 +239,7 @@ int main(int argc, char** argv) {
   run->add_flag("--realtime{1}", run_options.realtime,
                 "pace simulated time to the wall clock, SPEED times faster (--realtime=SPEED, default 1)");
   run->add_option("--video", run_options.video, "encode the frames into this video file with ffmpeg (e.g. run.mp4)");
+  run->add_flag("--resume", run_options.resume, "continue an interrupted render from its last complete frame");
   run->add_flag("-q,--quiet", run_options.quiet, "print nothing but errors");
 
   std::vector<std::string> merge_inputs;

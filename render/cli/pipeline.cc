@@ -1,5 +1,6 @@
 #include "render/cli/pipeline.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <thread>
 #include <stdexcept>
@@ -59,7 +60,12 @@ bool FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
   if (sheet_ && sheet_->Wants(s.frame)) sheet_->Add(s.frame, s.t_s, s.t_orbits, frame);
   render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (sink_) {
-    sink_->Submit(s.frame, std::move(frame));
+    try {
+      sink_->Submit(s.frame, std::move(frame));
+    } catch (const IoError& e) {  // an earlier frame failed: stop the run there
+      error_ = e.what();
+      return false;
+    }
     return true;
   }
   // binary PPM: a header, then the rows top to bottom as RGB bytes
@@ -87,9 +93,9 @@ std::vector<uint8_t> RenderPng(const std::function<draw::DrawList(text::GlyphAtl
 }
 
 RunOutputs::RunOutputs(const Model& model, std::ostream* telemetry, FramePipeline* frames,
-                       FrameRange range, bool progress, double realtime_speed)
+                       FrameRange range, bool progress, double realtime_speed, const std::atomic<bool>* stop)
     : telemetry_(model, telemetry), sample_every_(model.frame_interval_steps), frames_(frames), range_(range), progress_(progress),
-      step_s_(model.step_s), realtime_speed_(realtime_speed), start_(std::chrono::steady_clock::now()), last_print_(start_) {}
+      step_s_(model.step_s), realtime_speed_(realtime_speed), stop_requested_(stop), start_(std::chrono::steady_clock::now()), last_print_(start_) {}
 
 bool RunOutputs::OnStep(const StepRecord& record) {
   if (record.tick % sample_every_ == 0) {
@@ -98,6 +104,7 @@ bool RunOutputs::OnStep(const StepRecord& record) {
   }
   if (!telemetry_.OnStep(record)) {
     stop_ = StopReason::kTelemetry;
+    telemetry_errno_ = errno;  // the failed write's reason (a full disk, a file-size limit)
     return false;
   }
   if (realtime_speed_ > 0.0) {
@@ -106,13 +113,17 @@ bool RunOutputs::OnStep(const StepRecord& record) {
                                   std::chrono::duration<double>((record.t_s + step_s_) / realtime_speed_));
     std::this_thread::sleep_until(due);
   }
+  if (frames_ == nullptr && stop_requested_ && *stop_requested_) {  // unrendered: stop after this step
+    stop_ = StopReason::kSignal;
+    return false;
+  }
   return true;
 }
 
 bool RunOutputs::OnFrame(const Snapshot& s) {
   if (frames_ == nullptr) return true;
   if (!frames_->OnFrame(s, range_)) {
-    stop_ = StopReason::kStreamClosed;
+    stop_ = frames_->error().empty() ? StopReason::kStreamClosed : StopReason::kFrameWrite;
     return false;
   }
   const auto now = std::chrono::steady_clock::now();
@@ -127,6 +138,11 @@ bool RunOutputs::OnFrame(const Snapshot& s) {
                  static_cast<long long>(s.frame + 1), static_cast<long long>(range_.last), rate,
                  rate > 0 ? (total - done) / rate : 0.0);
     if (last) std::fputc('\n', stderr);
+  }
+  if (stop_requested_ && *stop_requested_) {  // a signal: this frame is done, stop here
+    if (progress_) std::fputc('\n', stderr);
+    stop_ = StopReason::kSignal;
+    return false;
   }
   return true;
 }

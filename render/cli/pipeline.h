@@ -1,6 +1,7 @@
 #pragma once
 // The run's outputs as one observer: telemetry rows and, when rendering, the frame pipeline
 // (snapshot → dashboard → GL → RGB → encoder threads → PNG files in order).
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -35,14 +36,21 @@ class FramePipeline {
                 int64_t contact_sheet_frames, std::FILE* stream = nullptr);
 
   /// Adds the snapshot to the history and, if it is in `range`, draws and queues it. False when
-  /// the stream can no longer be written (its reader went away).
+  /// a frame could not be encoded or written (`error` says why) or the stream's reader went away.
   bool OnFrame(const Snapshot& snapshot, const FrameRange& range);
+  /// Why frames could not be written, or empty.
+  const std::string& error() const { return error_; }
   /// Waits for every frame to be written; throws IoError.
   void Finish() {
     if (sink_) sink_->Finish();
   }
   /// Writes contact_sheet.png into `dir` (if the run keeps one); throws IoError.
   void WriteContactSheet(const std::filesystem::path& dir);
+  /// Whether the contact sheet wants frame `index`, and giving it one rendered earlier (--resume).
+  bool SheetWants(int64_t index) const { return sheet_ && sheet_->Wants(index); }
+  void AddToSheet(int64_t index, double t_s, double t_orbits, const image::Rgb8& frame) {
+    sheet_->Add(index, t_s, t_orbits, frame);
+  }
 
   int64_t written() const { return sink_ ? sink_->written() : streamed_; }
   double render_seconds() const { return render_s_; }
@@ -56,6 +64,7 @@ class FramePipeline {
   std::optional<frames::FrameSink> sink_;  // PNG files, or
   std::FILE* stream_ = nullptr;            // PPM to a pipe
   int64_t streamed_ = 0;
+  std::string error_;
   std::optional<frames::ContactSheet> sheet_;
   double render_s_ = 0.0;
 };
@@ -66,14 +75,15 @@ std::vector<uint8_t> RenderPng(const std::function<draw::DrawList(text::GlyphAtl
                                int height_px);
 
 /// Why the outputs stopped a run early.
-enum class StopReason { kNone, kTelemetry, kStreamClosed, kSignal };
+enum class StopReason { kNone, kTelemetry, kFrameWrite, kStreamClosed, kSignal };
 
 /// Telemetry, frames, a progress line, and pacing to the wall clock.
 class RunOutputs final : public RunObserver {
  public:
-  /// `realtime_speed` > 0 paces simulated time to the wall clock, that many times faster.
+  /// `realtime_speed` > 0 paces simulated time to the wall clock, that many times faster. When
+  /// `stop` turns true (a signal), the run stops after the current frame (or step, unrendered).
   RunOutputs(const Model& model, std::ostream* telemetry, FramePipeline* frames, FrameRange range,
-             bool progress, double realtime_speed = 0.0);
+             bool progress, double realtime_speed = 0.0, const std::atomic<bool>* stop = nullptr);
   bool OnStep(const StepRecord& record) override;
   void OnEnd(const State& state) override { telemetry_.OnEnd(state); }
   bool OnFrame(const Snapshot& snapshot) override;
@@ -83,6 +93,8 @@ class RunOutputs final : public RunObserver {
   const std::vector<Eigen::Vector3d>& demanded() const { return demanded_; }
   const std::vector<Eigen::Vector3d>& realised() const { return realised_; }
   StopReason stop_reason() const { return stop_; }
+  /// errno of the telemetry write that failed (StopReason::kTelemetry).
+  int telemetry_errno() const { return telemetry_errno_; }
 
  private:
   TelemetryRecorder telemetry_;
@@ -93,7 +105,9 @@ class RunOutputs final : public RunObserver {
   bool progress_;
   double step_s_;
   double realtime_speed_;
+  const std::atomic<bool>* stop_requested_;
   StopReason stop_ = StopReason::kNone;
+  int telemetry_errno_ = 0;
   std::chrono::steady_clock::time_point start_, last_print_;
 };
 

@@ -4,11 +4,18 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "engine/core/number_text.h"
 #include "engine/core/sim.h"
@@ -20,6 +27,8 @@
 #include "render/cli/pipeline.h"
 #include "render/cli/study_command.h"
 #include "render/dashboard/region_chart.h"
+#include "render/frames/frame_sink.h"
+#include "render/image/image.h"
 
 extern char** environ;
 
@@ -55,11 +64,16 @@ bool ParseFrameRange(const std::string& text, int64_t count, FrameRange& range, 
   return true;
 }
 
-// Removes frames a longer earlier run left beyond this run's last frame.
+// Removes frames a longer earlier run left beyond this run's last frame, and the temporaries of a
+// process that was killed.
 void RemoveStaleFrames(const fs::path& frames_dir, int64_t count) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(frames_dir, ec)) {
     const std::string file = entry.path().filename().string();
+    if (file.rfind("frame_", 0) == 0 && entry.path().extension() == ".tmp") {
+      fs::remove(entry.path(), ec);
+      continue;
+    }
     // frame_NNNNNN.png, six or more digits
     const std::string digits = file.size() > 10 ? file.substr(6, file.size() - 10) : "";
     const bool is_frame = file.rfind("frame_", 0) == 0 && file.size() >= 16 &&
@@ -118,6 +132,40 @@ std::string EncodeVideo(const fs::path& frames_dir, const fs::path& video, doubl
   return "";
 }
 
+// SIGINT and SIGTERM ask the loop to stop after the current frame; a second one kills.
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
+              "set from a signal handler");
+
+extern "C" void OnStopSignal(int signal) {
+  g_signal = signal;
+  g_stop = true;
+}
+
+void InstallStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = OnStopSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;  // the default action comes back for the second signal
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+// The frames 0..K−1 an earlier run left complete (files appear only when whole).
+int64_t CompleteFrames(const fs::path& frames_dir, int64_t count) {
+  int64_t k = 0;
+  while (k < count && fs::is_regular_file(frames_dir / frames::FrameFileName(k))) ++k;
+  return k;
+}
+
+std::string SlurpFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 }  // namespace
 
 int RunScene(const std::string& scene_path, const std::vector<std::string>& overrides, RunOptions options) {
@@ -159,8 +207,35 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     std::cerr << "aeroform: -o - streams frames; it cannot be combined with --no-render\n";
     return kExitBadInput;
   }
-  const auto compiled = Compile(*parsed);
-  if (!compiled) return kExitBadInput;
+  if (options.resume && (stream || !options.render || !options.frames.empty())) {
+    std::cerr << "aeroform: --resume continues a whole render into a folder; it cannot be combined with "
+              << (stream ? "-o -" : !options.render ? "--no-render" : "--frames") << "\n";
+    return kExitBadInput;
+  }
+  const fs::path dir = options.out_dir.empty() || stream ? DefaultOutputDir(scene_path) : fs::path(options.out_dir);
+  auto compiled_or = CompileScene(*parsed);
+  if (!compiled_or.ok()) {
+    std::cerr << FormatAll(compiled_or.diagnostics);
+    if (!OnlySolverFailures(compiled_or.diagnostics)) return kExitBadInput;
+    // valid input on which a solver failed: a failed run, and a summary that says so
+    nlohmann::ordered_json j;
+    j["status"] = "failed";
+    j["message"] = compiled_or.diagnostics.front().message;
+    j["valid_frames"] = 0;
+    j["valid_until_s"] = 0.0;
+    j["scene"] = {{"name", parsed->spec.name}, {"kind", parsed->spec.kind}, {"file", scene_path}};
+    j["versions"] = {{"aeroform", AEROFORM_VERSION}};
+    try {
+      PrepareOutputDir(dir);
+      WriteFileAtomic(dir / "scene.resolved.toml", ResolvedToml(parsed->spec));
+      WriteFileAtomic(dir / "summary.json", j.dump(2) + "\n");
+    } catch (const IoError& e) {
+      std::cerr << "aeroform: " << e.what() << "\n";
+      return kExitIo;
+    }
+    return kExitRunFailed;
+  }
+  const std::shared_ptr<const Model> compiled = *compiled_or.value;
   const ParsedScene& scene = *parsed;
   const Model& model = *compiled;
   FrameRange range;
@@ -169,14 +244,30 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     std::cerr << "aeroform: " << range_error << "\n";
     return kExitBadInput;
   }
-  // with -o -, standard output carries the frames: the telemetry and messages go elsewhere
-  const fs::path dir = options.out_dir.empty() || stream ? DefaultOutputDir(scene_path) : fs::path(options.out_dir);
+  // with -o -, standard output carries the frames: the telemetry and messages go to `dir`, stderr
   std::ostream& say = stream ? std::cerr : std::cout;
   const int jobs = JobsOrCores(options.jobs);
   if (stream) std::signal(SIGPIPE, SIG_IGN);  // a closed viewer is a failed write, not a kill
+  const std::string resolved = ResolvedToml(scene.spec);
+  int64_t resumed_frames = 0;
+  if (options.resume) {
+    // the frames on disk must be this scene's: the same resolved scene, every key alike
+    if (!fs::is_regular_file(dir / "scene.resolved.toml")) {
+      std::cerr << "aeroform: --resume: " << dir.string() << "/ holds no earlier run (no scene.resolved.toml)\n";
+      return kExitBadInput;
+    }
+    if (SlurpFile(dir / "scene.resolved.toml") != resolved) {
+      std::cerr << "aeroform: --resume: " << dir.string()
+                << "/ holds a run of a different scene or settings (scene.resolved.toml differs); run without --resume\n";
+      return kExitBadInput;
+    }
+    resumed_frames = CompleteFrames(dir / "frames", model.FrameCount());
+    range.first = resumed_frames;
+  }
+  InstallStopHandlers();
   try {
     PrepareOutputDir(dir);
-    WriteFileAtomic(dir / "scene.resolved.toml", ResolvedToml(scene.spec));
+    WriteFileAtomic(dir / "scene.resolved.toml", resolved);
 
     std::unique_ptr<FramePipeline> frames;
     if (options.render) {
@@ -190,14 +281,40 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
         std::cerr << "aeroform: cannot render: " << e.what() << "\n";
         return kExitRunFailed;
       }
+      // a resumed run's contact sheet takes its earlier frames from their files
+      for (int64_t i = 0; i < resumed_frames; ++i) {
+        if (!frames->SheetWants(i)) continue;
+        const fs::path file = dir / "frames" / frames::FrameFileName(i);
+        try {
+          const double t_s = model.TimeOf(i * model.frame_interval_steps);
+          frames->AddToSheet(i, t_s, t_s / model.orbit.period_s, image::ReadPng(file.string()));
+        } catch (const std::runtime_error& e) {
+          throw IoError("--resume: cannot read '" + file.string() + "': " + e.what());
+        }
+      }
     }
 
     // the loop, with telemetry streamed into a file that appears only when complete
     AtomicFile telemetry(dir / "telemetry.csv");
-    RunOutputs outputs(model, &telemetry.stream(), frames.get(), range, !options.quiet && isatty(STDERR_FILENO), speed);
+    RunOutputs outputs(model, &telemetry.stream(), frames.get(), range, !options.quiet && isatty(STDERR_FILENO), speed,
+                       &g_stop);
     const auto start = std::chrono::steady_clock::now();
     const RunResult run = Run(model, outputs, options.render);
-    if (frames) frames->Finish();
+    // the first output that could not be written; the run's outputs stay valid up to it
+    std::string io_error;
+    auto attempt = [&](const std::function<void()>& write) {
+      try {
+        write();
+      } catch (const IoError& e) {
+        if (io_error.empty()) io_error = e.what();
+      }
+    };
+    if (frames) attempt([&] { frames->Finish(); });
+    if (outputs.stop_reason() == StopReason::kFrameWrite) io_error = frames->error();
+    if (outputs.stop_reason() == StopReason::kTelemetry) {
+      io_error = "cannot write '" + (dir / "telemetry.csv").string() + "'" +
+                 (outputs.telemetry_errno() != 0 ? std::string(": ") + std::strerror(outputs.telemetry_errno()) : "");
+    }
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     SummaryInfo info;
@@ -208,31 +325,37 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     info.encoding_s = frames ? frames->encode_seconds() : 0.0;
     info.simulation_s = wall_s - info.rendering_s;  // the encoders run beside the loop
     info.wall_s = wall_s;
-    info.valid_frames = frames ? frames->written() : 0;
+    info.valid_frames = frames ? resumed_frames + frames->written() : 0;
     AddRunStatistics(outputs.telemetry(), info);
     info.valid_until_s = model.TimeOf(run.ticks_done);
+    // every row written is valid, also of a run that stopped early
+    if (outputs.stop_reason() != StopReason::kTelemetry) attempt([&] { telemetry.Commit(); });
     int code = kExitOk;
     switch (run.status) {
       case RunResult::Status::kComplete:
-        telemetry.Commit();
         break;
       case RunResult::Status::kStopped:
-        if (outputs.stop_reason() == StopReason::kTelemetry) {
-          throw IoError("cannot write '" + (dir / "telemetry.csv").string() + "'");
-        }
-        telemetry.Commit();  // every row written is valid
         info.status = "interrupted";
-        info.message = "the frame stream (standard output) was closed after " + std::to_string(info.valid_frames) +
-                       " frames, at t = " + FormatNumber(info.valid_until_s) + " s";
-        code = kExitIo;
+        if (outputs.stop_reason() == StopReason::kSignal) {
+          const int signal = g_signal;
+          info.message = std::string("interrupted by ") + (signal == SIGTERM ? "SIGTERM" : "SIGINT") + " after " +
+                         std::to_string(info.valid_frames) + " frames, at t = " + FormatNumber(info.valid_until_s) +
+                         " s" + (frames && !stream && options.frames.empty() ? "; --resume continues" : "");
+          code = 128 + signal;  // as the shell reports a signal
+        } else if (outputs.stop_reason() == StopReason::kStreamClosed) {
+          info.message = "the frame stream (standard output) was closed after " + std::to_string(info.valid_frames) +
+                         " frames, at t = " + FormatNumber(info.valid_until_s) + " s";
+          code = kExitIo;
+        }
         break;
       case RunResult::Status::kNonFinite:
       case RunResult::Status::kDynamicsFailed:
-        telemetry.Commit();  // every row written is valid
         info.status = "failed";
         info.message = run.status == RunResult::Status::kNonFinite
                            ? "the state stopped being finite at t = " + FormatNumber(info.valid_until_s) + " s"
                            : "the truth model failed at t = " + FormatNumber(info.valid_until_s) + " s: " + run.error;
+        // the non-finite state is the step's end; the one before it is the last valid
+        if (run.status == RunResult::Status::kNonFinite) info.valid_until_s = model.TimeOf(std::max<int64_t>(0, run.ticks_done - 1));
         code = kExitRunFailed;
         break;
     }
@@ -240,25 +363,38 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
       info.message = "the zone was violated (run.require_no_zone_violation = true)";
       code = kExitRunFailed;
     }
-    if (model.lqr && run.status == RunResult::Status::kComplete) {
+    const bool complete = run.status == RunResult::Status::kComplete && io_error.empty();
+    if (model.lqr && complete) {
       // the admissible region of the allocation, with this run's demands (thesis Fig. 11-13)
       const Allocator allocator(model.surface);
       dashboard::RegionChartInput region{model.name + ": admissible region of the control", TabulateRegion(allocator),
                                          model.lqr->limit_u1, model.lqr->limit_lateral, outputs.demanded(),
                                          outputs.realised()};
-      WriteFileAtomic(dir / "admissible_region.csv", RegionCsv(region.region));
+      attempt([&] { WriteFileAtomic(dir / "admissible_region.csv", RegionCsv(region.region)); });
       if (frames) {
-        WriteFileAtomic(dir / "admissible_region.png",
-                        RenderPng([&](text::GlyphAtlas& atlas) { return dashboard::RegionChart(region, 1280, 720, atlas); },
-                                  1280, 720));
+        attempt([&] {
+          WriteFileAtomic(dir / "admissible_region.png",
+                          RenderPng([&](text::GlyphAtlas& atlas) { return dashboard::RegionChart(region, 1280, 720, atlas); },
+                                    1280, 720));
+        });
       }
     }
     const bool whole = frames && options.frames.empty() && !stream;
     if (whole) {
       RemoveStaleFrames(dir / "frames", model.FrameCount());
-      if (run.status == RunResult::Status::kComplete) frames->WriteContactSheet(dir);
+      if (complete) attempt([&] { frames->WriteContactSheet(dir); });
     }
-    WriteFileAtomic(dir / "summary.json", SummaryJson(model, run, info));
+    if (!io_error.empty()) {
+      // a fault of the outputs: say how far they are valid (frames in order; the telemetry, if written)
+      info.status = "failed";
+      info.message = io_error;
+      if (frames && whole && info.valid_frames < model.FrameCount()) {
+        info.valid_until_s = std::min(info.valid_until_s,
+                                      info.valid_frames > 0 ? model.TimeOf((info.valid_frames - 1) * model.frame_interval_steps) : 0.0);
+      }
+      code = kExitIo;
+    }
+    WriteFileAtomic(dir / "summary.json", SummaryJson(model, run, info));  // if even this fails: exit 3 below
     std::string video_error;
     if (!options.video.empty() && code == kExitOk) {
       video_error = EncodeVideo(dir / "frames", options.video, scene.spec.view.video_fps);
@@ -268,7 +404,8 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
       say << "aeroform: " << model.name << ": " << run.ticks_done << " steps (" << model.TimeOf(run.ticks_done)
           << " s), " << info.valid_frames << " frames in " << wall_s << " s\n"
           << "results in " << dir.string() << "/: " << (frames && !stream ? "frames/ " : "")
-          << (whole ? "contact_sheet.png " : "") << "telemetry.csv summary.json scene.resolved.toml\n";
+          << (whole && complete ? "contact_sheet.png " : "")
+          << "telemetry.csv summary.json scene.resolved.toml\n";
       if (!options.video.empty() && video_error.empty()) say << "video: " << options.video << "\n";
     }
     if (!video_error.empty()) std::cerr << "aeroform: --video: " << video_error << "\n";

@@ -15,6 +15,7 @@ struct RunOptions {
   std::string shard;        // a study's "I/N"
   std::string realtime;     // SPEED (simulated seconds per wall-clock second), or empty
   std::string video;        // a video file to encode the frames into with ffmpeg, or empty
+  bool resume = false;      // continue an interrupted render from its last complete frame
 };
 
 /// Runs a scene file (a run or a study) with `--set` overrides; returns the exit code.

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "render/image/image.h"
 
 #include <png.h>
@@ -23,6 +24,11 @@ void Warn(png_structp, png_const_charp) {}
 }  // namespace
 
 std::vector<uint8_t> EncodePng(const Rgb8& img, const PngOptions& options) {
+  const size_t bytes = 3 * static_cast<size_t>(std::max(img.width, 0)) * static_cast<size_t>(std::max(img.height, 0));
+  if (img.width <= 0 || img.height <= 0 || img.pixels.size() != bytes) {
+    throw std::runtime_error("a " + std::to_string(img.width) + "x" + std::to_string(img.height) + " frame needs " +
+                             std::to_string(bytes) + " bytes of RGB, got " + std::to_string(img.pixels.size()));
+  }
   std::vector<uint8_t> out;
   out.reserve(img.pixels.size() / 2);  // dark dashboards compress to well under half at level 1
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, Warn);

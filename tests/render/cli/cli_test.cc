@@ -290,6 +290,134 @@ TEST(Cli, VideoEncodesTheFramesOrSaysWhyNot) {
   EXPECT_EQ(Slurp(dir / "probe.txt"), "320,180,61\n");
 }
 
+// Starts `aeroform ARGS` in `cwd`, waits for `wait_for` to appear, sends `signal`, and returns the
+// exit code.
+int InterruptedRun(const std::string& args, const fs::path& cwd, const fs::path& wait_for, const char* signal) {
+  const fs::path script = cwd / "interrupt.sh";
+  std::ofstream(script) << "cd '" << cwd.string() << "'\n'" AEROFORM_BINARY "' " << args << " 2> interrupt.err &\n"
+                        << "p=$!\nfor i in $(seq 3000); do [ -e '" << wait_for.string() << "' ] && break; sleep 0.01; done\n"
+                        << "kill -" << signal << " $p\nwait $p\necho $? > interrupt.code\n";
+  EXPECT_EQ(std::system(("bash '" + script.string() + "'").c_str()), 0);
+  return std::stoi(Slurp(cwd / "interrupt.code"));
+}
+
+TEST(Cli, ASignalStopsAfterTheCurrentFrameAndResumeFinishesTheSameRun) {
+  const fs::path dir = Scratch("signal");
+  const std::string run = "run '" + kDemo + "' -q --jobs 1 --set time.duration_s=3000 --set view.width_px=320 "
+                          "--set view.height_px=180";
+  ASSERT_EQ(Aeroform(run + " -o full", dir).code, 0);
+  // paced (3000 s at 1000×: 3 s), so that the signal comes mid-run
+  EXPECT_EQ(InterruptedRun(run + " -o part --realtime=1000", dir, dir / "part" / "frames" / "frame_000005.png", "INT"),
+            130);
+  const std::string summary = Slurp(dir / "part" / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+  EXPECT_NE(Slurp(dir / "interrupt.err").find("interrupted by SIGINT after "), std::string::npos);
+  // what is there is complete: contiguous frames equal to the full run's, telemetry a prefix of it
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(dir / "part" / "frames")) {
+    ASSERT_EQ(e.path().extension(), ".png") << e.path();
+    EXPECT_EQ(Bytes(e.path()), Bytes(dir / "full" / "frames" / e.path().filename()));
+    ++frames;
+  }
+  EXPECT_GE(frames, 6);
+  EXPECT_LT(frames, 301);
+  EXPECT_NE(summary.find("\"valid_frames\": " + std::to_string(frames) + ","), std::string::npos) << summary;
+  const std::string part_telemetry = Bytes(dir / "part" / "telemetry.csv");
+  EXPECT_EQ(Bytes(dir / "full" / "telemetry.csv").compare(0, part_telemetry.size(), part_telemetry), 0);
+  EXPECT_FALSE(fs::exists(dir / "part" / "contact_sheet.png"));
+
+  // --resume draws the rest: the same folder a single run gives
+  const Result resumed = Aeroform(run + " -o part --resume", dir);
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  for (const auto& e : fs::directory_iterator(dir / "full" / "frames")) {
+    EXPECT_EQ(Bytes(dir / "part" / "frames" / e.path().filename()), Bytes(e.path())) << e.path().filename();
+  }
+  for (const char* f : {"telemetry.csv", "contact_sheet.png", "scene.resolved.toml"}) {
+    EXPECT_EQ(Bytes(dir / "part" / f), Bytes(dir / "full" / f)) << f;
+  }
+  EXPECT_NE(Slurp(dir / "part" / "summary.json").find("\"valid_frames\": 301,"), std::string::npos);
+
+  // SIGTERM (a scheduler's time limit) likewise; an unrendered run stops after its step
+  EXPECT_EQ(InterruptedRun(run + " -o term --realtime=1000 --no-render", dir, dir / "term" / "scene.resolved.toml",
+                           "TERM"), 143);
+  EXPECT_NE(Slurp(dir / "term" / "summary.json").find("\"status\": \"interrupted\""), std::string::npos);
+  // --resume of another scene's folder is refused
+  const Result other = Aeroform(run + " -o part --resume --set physics.altitude_km=350", dir);
+  EXPECT_EQ(other.code, 2);
+  EXPECT_NE(other.err.find("holds a run of a different scene or settings"), std::string::npos) << other.err;
+}
+
+// Runs a shell script in `cwd`; returns what it echoes into `code`.
+int Shell(const std::string& script, const fs::path& cwd) {
+  std::ofstream(cwd / "fault.sh") << "cd '" << cwd.string() << "'\n" << script << "\necho $? > fault.code\n";
+  EXPECT_EQ(std::system(("bash '" + (cwd / "fault.sh").string() + "'").c_str()), 0);
+  return std::stoi(Slurp(cwd / "fault.code"));
+}
+
+// What a run that hit a fault left: every file complete, frames contiguous and equal to a good
+// run's, and a summary saying how far they are valid.
+void ExpectOnlyCompleteOutputs(const fs::path& out, const fs::path& good, const std::string& status) {
+  const std::string summary = Slurp(out / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"" + status + "\""), std::string::npos) << summary;
+  int frames = 0;
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    EXPECT_NE(e.path().extension(), ".tmp") << "left a temporary: " << e.path();
+    if (e.path().parent_path().filename() == "frames") {
+      EXPECT_EQ(Bytes(e.path()), Bytes(good / "frames" / e.path().filename())) << e.path();
+      ++frames;
+    }
+  }
+  EXPECT_NE(summary.find("\"valid_frames\": " + std::to_string(frames) + ","), std::string::npos) << summary;
+  if (fs::exists(out / "telemetry.csv")) {  // the rows up to where the run stopped
+    const std::string part = Bytes(out / "telemetry.csv");
+    EXPECT_TRUE(Bytes(good / "telemetry.csv").compare(0, part.size(), part) == 0) << "telemetry is not a prefix";
+  }
+}
+
+TEST(Cli, AFullDiskStopsTheRunWithExitThreeAndOnlyCompleteFiles) {
+  const fs::path dir = Scratch("disk_full");
+  const std::string run = "'" AEROFORM_BINARY "' run '" + kDemo + "' -q --jobs 1 --set time.duration_s=600";
+  ASSERT_EQ(Shell(run + " -o good", dir), 0);
+  // a file-size limit (200 kB) is hit by the telemetry; the frames before it stay
+  EXPECT_EQ(Shell("ulimit -f 400; " + run + " -o limited 2> limited.err", dir), 3);
+  EXPECT_EQ(Slurp(dir / "limited.err"), "aeroform: cannot write 'limited/telemetry.csv': File too large\n");
+  ExpectOnlyCompleteOutputs(dir / "limited", dir / "good", "failed");
+  EXPECT_FALSE(fs::exists(dir / "limited" / "telemetry.csv"));
+  // a full file system (a 1 MB tmpfs, where mounting is allowed): frames stop at the first that does not fit
+  fs::create_directories(dir / "small");
+  if (Shell("mount -t tmpfs -o size=1m tmpfs small 2> /dev/null", dir) != 0) {
+    GTEST_SKIP() << "cannot mount a tmpfs here; the file-size limit above covered the write errors";
+  }
+  const int code = Shell(run + " -o small/out 2> small.err", dir);
+  const std::string err = Slurp(dir / "small.err");
+  EXPECT_EQ(code, 3);
+  EXPECT_NE(err.find("No space left on device"), std::string::npos) << err;
+  ExpectOnlyCompleteOutputs(dir / "small" / "out", dir / "good", "failed");
+  Shell("umount small", dir);
+}
+
+TEST(Cli, ASolverThatDoesNotConvergeAndANonFiniteStateFailWithExitOne) {
+  const fs::path dir = Scratch("solver");
+  // a lateral start on the switching curve: the minimum-time verification refuses it
+  const Result solver = Aeroform("run '" AEROFORM_SOURCE_DIR "/scenes/c_variant2_joint.toml' -q --no-render -o s "
+                                 "--set 'controller.thrust.boundary=[0.0, 0.0, 0.0, 1.0]' --set controller.thrust.phase_z_deg=90",
+                                 dir);
+  EXPECT_EQ(solver.code, 1) << solver.err;
+  EXPECT_NE(solver.err.find("controller.type: the joint minimum-time problem: verification failed"), std::string::npos)
+      << solver.err;
+  const std::string summary = Slurp(dir / "s" / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"failed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"valid_frames\": 0,"), std::string::npos) << summary;
+  // a state that overflows: the rows written are valid up to the last finite state
+  const Result nan = Aeroform("run '" + kDemo + "' -q -o n --set 'initial.relative_state=[1e308, 0, 0, 1e308, 0, 0]'" +
+                              kShort, dir);
+  EXPECT_EQ(nan.code, 1);
+  EXPECT_EQ(nan.err, "aeroform: the state stopped being finite at t = 1 s\n");
+  const std::string n = Slurp(dir / "n" / "summary.json");
+  EXPECT_NE(n.find("\"valid_until_s\": 0.0,"), std::string::npos) << n;
+  EXPECT_NE(n.find("\"valid_frames\": 1,"), std::string::npos) << n;
+}
+
 TEST(Cli, DensityAnswersAsJsonAndRejectsBadInput) {
   const Result r = Aeroform("density --altitude-km 340 --lat-deg 51.7 --lon-deg 37.6 --epoch 2012-01-01T12:00:00Z");
   ASSERT_EQ(r.code, 0) << r.err;

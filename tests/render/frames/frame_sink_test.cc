@@ -88,5 +88,28 @@ TEST(FrameSink, AnUnwritableFolderIsAnIoErrorAndStopsTheRun) {
       IoError);
 }
 
+TEST(FrameSink, AFrameThatCannotBeEncodedStopsTheSequenceBeforeIt) {
+  const fs::path dir = fs::temp_directory_path() / ("aeroform_sink_bad_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  FrameSink sink(dir, 2, {});
+  std::string message;
+  try {
+    for (int k = 0; k < 12; ++k) {
+      image::Rgb8 frame = Frame(k);
+      if (k == 5) frame.pixels.resize(10);  // a buffer that does not match its size
+      sink.Submit(k, std::move(frame));
+    }
+    sink.Finish();
+  } catch (const IoError& e) {
+    message = e.what();
+  }
+  EXPECT_EQ(message.rfind("cannot encode frame 5: a ", 0), 0u) << message;
+  // the frames before it are whole, nothing after it is written
+  EXPECT_EQ(sink.written(), 5);
+  for (int k = 0; k < 12; ++k) EXPECT_EQ(fs::exists(dir / FrameFileName(k)), k < 5) << k;
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().extension(), ".png") << e.path();
+}
+
 }  // namespace
 }  // namespace aeroform::frames
