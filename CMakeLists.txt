@@ -6,6 +6,7 @@ option(AEROFORM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AEROFORM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(AEROFORM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AEROFORM_WERROR "Treat compiler warnings as errors" OFF)
+option(AEROFORM_FUZZ "Build the libFuzzer targets (clang; with ASan and UBSan)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -38,8 +39,20 @@ if(AEROFORM_SANITIZE)
   target_link_options(aeroform_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+if(AEROFORM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "AEROFORM_FUZZ needs clang: CC=clang CXX=clang++ cmake -DAEROFORM_FUZZ=ON ...")
+  endif()
+  target_compile_options(aeroform_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                                                  -fno-sanitize-recover=undefined)
+  target_link_options(aeroform_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
 add_subdirectory(engine)
 add_subdirectory(render)
+if(AEROFORM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(AEROFORM_BUILD_TESTS)
   enable_testing()

@@ -6,4 +6,12 @@ add_library(aeroform_scene STATIC
   reader.cc
   study.cc
   writer.cc)
-target_link_libraries(aeroform_scene PUBLIC aeroform_engine aeroform_atmosphere aeroform_avoidance aeroform_formation aeroform_perturbed aeroform_thrust PRIVATE tomlplusplus::tomlplusplus aeroform_flags)
+target_link_libraries(aeroform_scene PUBLIC aeroform_engine aeroform_atmosphere aeroform_avoidance aeroform_formation aeroform_perturbed aeroform_thrust PRIVATE aeroform_flags)
+if(AEROFORM_SANITIZE OR AEROFORM_FUZZ)
+  # toml++ header-only, so that the sanitizers and the fuzzer's coverage reach the parser (platform.md)
+  get_target_property(toml_include tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+  target_include_directories(aeroform_scene SYSTEM PRIVATE ${toml_include})
+  target_compile_definitions(aeroform_scene PRIVATE TOML_HEADER_ONLY=1)
+else()
+  target_link_libraries(aeroform_scene PRIVATE tomlplusplus::tomlplusplus)
+endif()

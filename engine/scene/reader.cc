@@ -1,6 +1,7 @@
 // Scene parsing: toml++ document → SceneSpec, driven by the specs' Visit field lists.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <toml++/toml.h>
@@ -300,6 +301,141 @@ void Merge(toml::table& into, toml::table&& from) {
   }
 }
 
+// toml++ 3.3.0 reaches __builtin_unreachable (undefined behaviour) when it tests a character of
+// U+00A1…U+0499 or U+FAC6…U+FEFE for whitespace, which it does wherever it does not know it is inside a string or a
+// comment (marzer/tomlplusplus #190, #295; fixed upstream in #305, after Debian 12's 3.3.0). So
+// toml++ gets the text with no such character where it could look: outside strings and comments
+// a non-ASCII character is an error (TOML allows them only there), in comments it becomes '?', in
+// basic strings its \uXXXX escape (the same string), and in literal strings, which have no
+// escapes, one of that range is an error. The lines stay as they are.
+// Whether toml++ 3.3.0's is_non_ascii_horizontal_whitespace(cp) reaches TOML_UNREACHABLE: the
+// same test as its generated code, returning where that code falls through to the default.
+bool TomlppMisreads(char32_t cp) {
+  if (cp <= 0xA0 || cp >= 0xFEFF || cp == 0x3000) return false;
+  const uint64_t child = (static_cast<uint64_t>(cp) - 0xA0u) / 0x3FAu;
+  if ((uint64_t{1} << child) & 0x7FFFFFFFFFFFF75Eull) return false;
+  return child != 5 && child != 7;
+}
+
+struct TomlInput {
+  std::string text;   // for toml++
+  std::string error;  // or why the text is refused, at line:column
+  int line = 0, column = 0;
+};
+
+TomlInput SafeForToml(std::string_view in_text) {
+  enum class In { kCode, kComment, kBasic, kLiteral, kMultiBasic, kMultiLiteral } in = In::kCode;
+  TomlInput out;
+  out.text.reserve(in_text.size());
+  int line = 1;
+  size_t line_start = 0;
+  const auto fail = [&](size_t i, std::string message) {
+    out.line = line;
+    out.column = 1;
+    for (size_t k = line_start; k < i; ++k) out.column += (static_cast<unsigned char>(in_text[k]) & 0xC0) != 0x80;
+    out.error = std::move(message);
+    return out;
+  };
+  const auto starts = [&](size_t i, std::string_view s) { return in_text.substr(i, s.size()) == s; };
+  // copies the rest of a closing """ or ''' (up to two more quotes are content before it)
+  const auto close = [&](size_t& i, char quote) {
+    out.text += std::string(2, quote);
+    i += 2;
+    while (i + 1 < in_text.size() && in_text[i + 1] == quote) out.text += in_text[++i];
+  };
+  for (size_t i = 0; i < in_text.size(); ++i) {
+    const char c = in_text[i];
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x80) {
+      if (in == In::kCode) {
+        return fail(i, "a non-ASCII character outside a string or comment; TOML allows them only in quoted strings "
+                       "and comments");
+      }
+      // one UTF-8 sequence
+      const int extra = byte >= 0xF8 ? -1 : byte >= 0xF0 ? 3 : byte >= 0xE0 ? 2 : byte >= 0xC0 ? 1 : -1;
+      char32_t cp = extra == 3 ? byte & 0x07u : extra == 2 ? byte & 0x0Fu : byte & 0x1Fu;
+      bool valid = extra > 0 && i + static_cast<size_t>(extra) < in_text.size();
+      for (int k = 1; valid && k <= extra; ++k) {
+        const auto next = static_cast<unsigned char>(in_text[i + static_cast<size_t>(k)]);
+        valid = (next & 0xC0) == 0x80;
+        cp = (cp << 6) | (next & 0x3Fu);
+      }
+      if (!valid || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return fail(i, "not valid UTF-8");
+      const size_t length = static_cast<size_t>(extra) + 1;
+      if (in == In::kComment) {
+        out.text += '?';
+      } else if (in == In::kBasic || in == In::kMultiBasic) {
+        char escape[16];
+        std::snprintf(escape, sizeof escape, cp > 0xFFFF ? "\\U%08X" : "\\u%04X", static_cast<unsigned>(cp));
+        out.text += escape;
+      } else if (TomlppMisreads(cp)) {
+        char name[16];
+        std::snprintf(name, sizeof name, "U+%04X", static_cast<unsigned>(cp));
+        return fail(i, std::string("toml++ 3.3.0 cannot read ") + name +
+                           " safely in a 'literal' string; write it in a \"basic\" string");
+      } else {
+        out.text.append(in_text.substr(i, length));
+      }
+      i += length - 1;
+      continue;
+    }
+    out.text += c;
+    if (c == '\n') {
+      ++line;
+      line_start = i + 1;
+      if (in == In::kComment || in == In::kBasic || in == In::kLiteral) in = In::kCode;
+      continue;
+    }
+    switch (in) {
+      case In::kCode:
+        if (c == '#') {
+          in = In::kComment;
+        } else if (c == '"') {
+          if (starts(i, "\"\"\"")) {
+            out.text += "\"\"";
+            i += 2;
+            in = In::kMultiBasic;
+          } else {
+            in = In::kBasic;
+          }
+        } else if (c == '\'') {
+          if (starts(i, "'''")) {
+            out.text += "''";
+            i += 2;
+            in = In::kMultiLiteral;
+          } else {
+            in = In::kLiteral;
+          }
+        }
+        break;
+      case In::kComment:
+        break;
+      case In::kBasic:
+      case In::kMultiBasic:
+        if (c == '\\' && i + 1 < in_text.size() && static_cast<unsigned char>(in_text[i + 1]) < 0x80 &&
+            in_text[i + 1] != '\n') {
+          out.text += in_text[++i];  // an escaped character (a backslash before a newline stays)
+        } else if (in == In::kBasic && c == '"') {
+          in = In::kCode;
+        } else if (in == In::kMultiBasic && starts(i, "\"\"\"")) {
+          close(i, '"');
+          in = In::kCode;
+        }
+        break;
+      case In::kLiteral:
+        if (c == '\'') in = In::kCode;
+        break;
+      case In::kMultiLiteral:
+        if (starts(i, "'''")) {
+          close(i, '\'');
+          in = In::kCode;
+        }
+        break;
+    }
+  }
+  return out;
+}
+
 // Puts one "key.path=VALUE" into the document; false (with a diagnostic) if it cannot. The
 // override is parsed as the TOML line `key.path = VALUE` (a bare word becomes a string), so every
 // node it makes names the override as its source.
@@ -311,12 +447,24 @@ bool ApplyOverride(toml::table& root, const std::string& text, Context& ctx) {
     return false;
   }
   const std::string key = text.substr(0, eq), value = text.substr(eq + 1);
+  // as TOML if it is TOML, else as a string
   toml::table line;
-  try {
-    line = toml::parse(key + " = " + value, origin);
-  } catch (const toml::parse_error&) {
+  bool parsed = false;
+  if (const TomlInput safe = SafeForToml(key + " = " + value); safe.error.empty()) {
     try {
-      line = toml::parse(key + " = " + FormatTomlString(value), origin);
+      line = toml::parse(safe.text, origin);
+      parsed = true;
+    } catch (const toml::parse_error&) {
+    }
+  }
+  if (!parsed) {
+    const TomlInput quoted = SafeForToml(key + " = " + FormatTomlString(value));
+    if (!quoted.error.empty()) {
+      ctx.diagnostics.push_back({origin, 0, 0, key, "not a key path: " + quoted.error});
+      return false;
+    }
+    try {
+      line = toml::parse(quoted.text, origin);
     } catch (const toml::parse_error& e) {
       ctx.diagnostics.push_back({origin, 0, 0, key, "not a key path: " + std::string(e.description())});
       return false;
@@ -355,8 +503,13 @@ Loaded<ParsedScene> ParseScene(std::string_view text, const std::string& file,
   ctx.file = file;
   Loaded<ParsedScene> result;
   toml::table root;
+  const TomlInput safe = SafeForToml(text);
+  if (!safe.error.empty()) {
+    result.diagnostics.push_back({file, safe.line, safe.column, "", safe.error});
+    return result;
+  }
   try {
-    root = toml::parse(text, file);
+    root = toml::parse(safe.text, file);
   } catch (const toml::parse_error& e) {
     const SourcePos at = PosOf(e.source());
     result.diagnostics.push_back({file, at.line, at.column, "", std::string(e.description())});

@@ -2,7 +2,7 @@ aeroform_test(engine_core_test LABEL unit
   SOURCES core/hcw_test.cc core/plate_test.cc core/slew_test.cc core/sim_test.cc core/zone_test.cc
   LIBS aeroform_engine)
 aeroform_test(engine_scene_test LABEL unit
-  SOURCES scene/scene_test.cc
+  SOURCES scene/scene_test.cc scene/fuzz_corpus_test.cc
   LIBS aeroform_scene)
 aeroform_test(engine_output_test LABEL unit
   SOURCES output/output_test.cc

@@ -155,11 +155,39 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"--set bad key path", "", {"physics..x=1"},
                  "--set physics..x=1: physics..x: not a key path: Error while parsing key: "
                  "expected bare key starting character or string delimiter, saw '.'\n"},
+        BadInput{"non-ASCII outside a string (toml++ 3.3.0 UB)", "name = \"x\" \u0394\n", {},
+                 "s.toml:1:12: a non-ASCII character outside a string or comment; TOML allows them only in "
+                 "quoted strings and comments\n"},
+        BadInput{"non-ASCII bare key", "[view]\nwidth_p\u00e5 = 3\n", {},
+                 "s.toml:2:8: a non-ASCII character outside a string or comment; TOML allows them only in "
+                 "quoted strings and comments\n"},
+        BadInput{"Greek in a literal string (toml++ 3.3.0 UB)", "name = 'x\u0394'\n", {},
+                 "s.toml:1:10: toml++ 3.3.0 cannot read U+0394 safely in a 'literal' string; write it in a "
+                 "\"basic\" string\n"},
+        BadInput{"U+FE7F in a literal string (toml++ 3.3.0 UB)", "name = 'x\ufe7f'\n", {},
+                 "s.toml:1:10: toml++ 3.3.0 cannot read U+FE7F safely in a 'literal' string; write it in a "
+                 "\"basic\" string\n"},
+        BadInput{"not UTF-8", "name = \"\xff\"\n", {}, "s.toml:1:9: not valid UTF-8\n"},
         BadInput{"several errors at once", "[satellites.sat1]\nmass_kg = 0\nplate_area_m2 = -1\n",
                  {},
                  "s.toml:2:11: satellites.sat1.mass_kg: must be > 0, got 0\n"
                  "s.toml:3:17: satellites.sat1.plate_area_m2: must be > 0, got -1\n"}),
     CaseName);
+
+TEST(Scene, NonAsciiTextInStringsAndCommentsReadsAsWritten) {
+  // toml++ gets such characters escaped (see reader.cc); the scene sees them as written
+  for (const auto& [text, name] : {std::pair{"name = \"\u0394v \u00a7\" # \u03c3 = 1 cm\n", "\u0394v \u00a7"},
+                                   std::pair{"name = \"\"\"\\\n  \u00a7 x\"\"\"\n", "\u00a7 x"},
+                                   std::pair{"name = '\u4e2d'\n", "\u4e2d"},
+                                   std::pair{"name = \"\\\"\u0394\"\n", "\"\u0394"}}) {
+    const auto parsed = ParseScene(text, "s.toml");
+    ASSERT_TRUE(parsed.ok()) << text << FormatAll(parsed.diagnostics);
+    EXPECT_EQ(parsed.value->spec.name, name);
+  }
+  const auto set = ParseScene("", "s.toml", std::vector<std::string>{"name=\u0394x"});
+  ASSERT_TRUE(set.ok()) << FormatAll(set.diagnostics);
+  EXPECT_EQ(set.value->spec.name, "\u0394x");
+}
 
 TEST(Scene, MissingFileIsAClearError) {
   const auto r = LoadScene("/nonexistent/scene.toml");
