@@ -127,6 +127,17 @@ Diagnostic DiagnosticAt(const ParsedScene& scene, const std::string& key, std::s
   return d;
 }
 
+SelectionSettings SelectionSettingsOf(const LqrControllerSpec& l) {
+  SelectionSettings sel;
+  sel.sigma_x_m = l.sigma_x_m;
+  sel.sigma_y_m = l.sigma_y_m;
+  sel.sigma_z_m = l.sigma_z_m;
+  sel.sigma_vy_mps = l.sigma_vy_mps;
+  sel.sigma_vz_mps = l.sigma_vz_mps;
+  sel.sigma_scale = l.sigma_scale;
+  return sel;
+}
+
 Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
   const SceneSpec& s = scene.spec;
   Checker check(scene);
@@ -295,13 +306,7 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
       check.Error("controller.type", "\"lqr\" tracks a reference relative orbit: give reference.hcw_constants_m");
     }
     const LqrControllerSpec& l = s.controller.lqr;
-    SelectionSettings sel;
-    sel.sigma_x_m = l.sigma_x_m;
-    sel.sigma_y_m = l.sigma_y_m;
-    sel.sigma_z_m = l.sigma_z_m;
-    sel.sigma_vy_mps = l.sigma_vy_mps;
-    sel.sigma_vz_mps = l.sigma_vz_mps;
-    sel.sigma_scale = l.sigma_scale;
+    const SelectionSettings sel = SelectionSettingsOf(l);
     const auto report = std::make_shared<const LqrReport>(DesignLqr(
         o.omega_rad_s, l.r_x, l.r_yz, l.q, m.surface,
         l.allocation == "nearest" ? AllocationMode::kNearest : AllocationMode::kThesis, m.sat[0].k_mps2, sel));

@@ -8,6 +8,7 @@
 
 #include "engine/core/model.h"
 #include "engine/scene/diagnostic.h"
+#include "engine/formation/lqr_controller.h"
 #include "engine/scene/spec.h"
 
 namespace aeroform {
@@ -49,6 +50,9 @@ Diagnostic DiagnosticAt(const ParsedScene& scene, const std::string& key, std::s
 
 /// Validates consistency and derives every constant: the const Model of a run.
 Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene);
+
+/// The selection (§5.3) settings of a scene's [controller.lqr]: its σ of the initial error.
+SelectionSettings SelectionSettingsOf(const LqrControllerSpec& lqr);
 
 /// The spec as a TOML document with every default filled in; it parses back to the same spec.
 std::string ResolvedToml(const SceneSpec& spec);

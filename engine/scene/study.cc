@@ -55,14 +55,7 @@ void DrawSamples(const ParsedScene& scene, StudyPlan& plan, const Error& error, 
   if (s.covariance == "zone") {
     p = InitialErrorCovariance(b.zone.sigma_position_m, b.zone.sigma_velocity_mps);
   } else if (s.covariance == "lqr") {
-    const LqrControllerSpec& l = b.controller.lqr;
-    SelectionSettings sel;
-    sel.sigma_x_m = l.sigma_x_m;
-    sel.sigma_y_m = l.sigma_y_m;
-    sel.sigma_z_m = l.sigma_z_m;
-    sel.sigma_vy_mps = l.sigma_vy_mps;
-    sel.sigma_vz_mps = l.sigma_vz_mps;
-    p = SelectionCovariance(model.orbit.omega_rad_s, sel);
+    p = SelectionCovariance(model.orbit.omega_rad_s, SelectionSettingsOf(b.controller.lqr));
   } else if (!s.sigma) {
     error("study.sigma", "covariance = \"diagonal\" needs sigma = [σx, σy, σz, σx', σy', σz'] in m and m/s");
     return;

@@ -42,7 +42,7 @@ struct PointOutcome {
 };
 
 PointOutcome RunPoint(const std::string& base_text, const StudyPlan& plan, size_t j,
-                      const std::vector<std::string>& base_overrides) {
+                      const std::vector<std::string>& base_overrides, int inner_jobs) {
   PointOutcome out;
   std::vector<std::string> overrides = base_overrides;
   for (const std::string& o : plan.OverridesOf(j)) overrides.push_back(o);
@@ -55,7 +55,7 @@ PointOutcome RunPoint(const std::string& base_text, const StudyPlan& plan, size_
         out.diagnostics = inner.diagnostics;
         return out;
       }
-      const auto table = RunStudy(*inner.value, 1, overrides);
+      const auto table = RunStudy(*inner.value, inner_jobs, overrides);
       if (!table.ok()) {
         out.diagnostics = table.diagnostics;
         return out;
@@ -135,9 +135,12 @@ Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<s
   }
   const size_t n = points.size();
   std::vector<PointOutcome> outcomes(n);
+  // threads the points leave idle go to the points' own studies (a study as the base)
+  const int threads_used = std::min<int>(std::max(1, jobs), static_cast<int>(std::max<size_t>(n, 1)));
+  const int inner_jobs = std::max(1, std::max(1, jobs) / threads_used);
   std::atomic<size_t> next{0};
   auto work = [&] {
-    for (size_t i = next++; i < n; i = next++) outcomes[i] = RunPoint(base_text, plan, points[i], base_overrides);
+    for (size_t i = next++; i < n; i = next++) outcomes[i] = RunPoint(base_text, plan, points[i], base_overrides, inner_jobs);
   };
   std::vector<std::thread> threads;
   for (int t = 1; t < std::min<int>(std::max(1, jobs), static_cast<int>(n)); ++t) threads.emplace_back(work);

@@ -149,6 +149,16 @@ void Dashboard::Observe(const Snapshot& s) {
     k.alpha_deg = on ? RadToDeg(std::atan2(s.u.z(), s.u.x())) : nan;
     k.beta_deg = on ? RadToDeg(std::asin(std::clamp(s.u.y() / s.u.norm(), -1.0, 1.0))) : nan;
   }
+  // bounded: at kMaxHistory samples the older three quarters keep every other sample, so that the
+  // memory and the cost of a frame stay flat over long runs while the recent quarter (over an orbit
+  // of frames, for the trail and the hodograph) stays whole; it depends on the snapshots alone
+  if (history_.size() >= kMaxHistory) {
+    const size_t old = kMaxHistory / 4 * 3;
+    size_t w = 0;
+    for (size_t i = 0; i < old; i += 2) history_[w++] = history_[i];
+    for (size_t i = old; i < history_.size(); ++i) history_[w++] = history_[i];
+    history_.resize(w);
+  }
   history_.push_back(k);
   // the view's half size must hold the trail, the zone and the reference orbit
   const auto reach = [&](const Eigen::Vector3d& r) {

@@ -66,6 +66,7 @@ class Dashboard {
   ViewOptions view_;
   Layout layout_;
   text::GlyphAtlas& atlas_;
+  static constexpr size_t kMaxHistory = 8192;
   std::vector<Sample> history_;
   double extent_m_ = 1.0;  // largest |x| or |z| seen (trail, zone, reference), for the auto-fit
 };

@@ -47,9 +47,22 @@ void FrameSink::Submit(int64_t index, image::Rgb8 frame) {
 }
 
 void FrameSink::Finish() {
+  // the frames before a failed one are still written
   std::unique_lock lock(mutex_);
-  done_.wait(lock, [&] { return in_flight_ == 0 || failure_; });
+  done_.wait(lock, [&] { return in_flight_ == 0; });
   ThrowIfFailed();
+}
+
+void FrameSink::FailAt(int64_t index, std::exception_ptr why) {
+  if (index >= fail_at_) return;
+  fail_at_ = index;
+  failure_ = std::move(why);
+  // queued and encoded frames after it will not be written
+  const auto before = queue_.size();
+  std::erase_if(queue_, [&](const auto& job) { return job.first > fail_at_; });
+  in_flight_ -= static_cast<int64_t>(before - queue_.size());
+  encoded_.erase(encoded_.upper_bound(fail_at_), encoded_.end());
+  space_ready_.notify_all();
 }
 
 std::vector<uint8_t> FrameSink::TakeBuffer() {
@@ -97,25 +110,23 @@ void FrameSink::Work() {
     std::unique_lock lock(mutex_);
     if (spare_pixels_.size() < capacity_) spare_pixels_.push_back(std::move(job.second.pixels));
     encode_seconds_ += seconds;
-    if (error && !failure_) failure_ = error;
-    encoded_.emplace(job.first, std::move(bytes));
+    if (error) {
+      FailAt(job.first, error);
+    } else if (job.first < fail_at_) {
+      encoded_.emplace(job.first, std::move(bytes));
+    }
     // write whatever is next in order; the lock keeps writes sequential
-    while (!failure_ && !encoded_.empty() && encoded_.begin()->first == next_to_write_) {
+    while (!encoded_.empty() && encoded_.begin()->first == next_to_write_ && next_to_write_ < fail_at_) {
       auto node = encoded_.extract(encoded_.begin());
       try {
         WriteFileAtomic(dir_ / FrameFileName(node.key()), node.mapped());
         ++written_;
         ++next_to_write_;
       } catch (const IoError&) {
-        failure_ = std::current_exception();
+        FailAt(node.key(), std::current_exception());
       }
     }
     --in_flight_;
-    if (failure_) {
-      in_flight_ -= static_cast<int64_t>(queue_.size());  // queued frames will not be written
-      queue_.clear();
-      space_ready_.notify_all();
-    }
     done_.notify_all();
   }
 }

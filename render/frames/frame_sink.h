@@ -44,6 +44,8 @@ class FrameSink {
  private:
   void Work();
   void ThrowIfFailed();
+  // Frame `index` will not be written, for `why`: nor will any after it (the lock is held).
+  void FailAt(int64_t index, std::exception_ptr why);
 
   std::filesystem::path dir_;
   image::PngOptions png_;
@@ -59,6 +61,7 @@ class FrameSink {
   double encode_seconds_ = 0.0;
   bool stopping_ = false;
   std::exception_ptr failure_;
+  int64_t fail_at_ = INT64_MAX;  // the first frame that will not be written; those before it still are
   std::vector<std::thread> threads_;
 };
 

@@ -1,9 +1,10 @@
-#include <algorithm>
 #include "render/image/image.h"
 
 #include <png.h>
 
+#include <algorithm>
 #include <csetjmp>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -65,6 +66,12 @@ Rgb8 ReadPng(const std::string& path) {
     throw std::runtime_error("cannot read the PNG '" + path + "': " + reader.message);
   }
   reader.format = PNG_FORMAT_RGB;
+  // no larger than the largest frame a scene may ask for (8K), so a damaged header cannot exhaust memory
+  if (static_cast<uint64_t>(reader.width) * reader.height > uint64_t{7680} * 4320) {
+    png_image_free(&reader);
+    throw std::runtime_error("the PNG '" + path + "' is " + std::to_string(reader.width) + "x" +
+                             std::to_string(reader.height) + " pixels, larger than 7680x4320");
+  }
   Rgb8 img;
   img.width = static_cast<int>(reader.width);
   img.height = static_cast<int>(reader.height);

@@ -126,7 +126,15 @@ const std::string kShort = " --set time.duration_s=600 --set view.width_px=320 -
 
 TEST(Cli, FrameRangesAndThreadCountsGiveIdenticalFrames) {
   const fs::path dir = Scratch("frames");
-  ASSERT_EQ(Aeroform("run '" + kDemo + "' -q -o full" + kShort, dir).code, 0);
+  ASSERT_EQ(Aeroform("run '" + kDemo + "' -q -o full --jobs 2" + kShort, dir).code, 0);
+  // one encoder thread, and a repeated run: the same bytes
+  ASSERT_EQ(Aeroform("run '" + kDemo + "' -q -o again --jobs 1" + kShort, dir).code, 0);
+  for (const auto& e : fs::directory_iterator(dir / "full" / "frames")) {
+    EXPECT_EQ(Bytes(dir / "again" / "frames" / e.path().filename()), Bytes(e.path())) << e.path().filename();
+  }
+  for (const char* f : {"telemetry.csv", "contact_sheet.png", "scene.resolved.toml"}) {
+    EXPECT_EQ(Bytes(dir / "again" / f), Bytes(dir / "full" / f)) << f;
+  }
   ASSERT_EQ(Aeroform("run '" + kDemo + "' -q -o part --jobs 1 --frames 20:45" + kShort, dir).code, 0);
   int frames = 0;
   for (const auto& e : fs::directory_iterator(dir / "full" / "frames")) {

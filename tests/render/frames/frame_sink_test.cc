@@ -104,6 +104,8 @@ TEST(FrameSink, AFrameThatCannotBeEncodedStopsTheSequenceBeforeIt) {
   } catch (const IoError& e) {
     message = e.what();
   }
+  // as the run does after a failed submit: wait for the frames before it, then hear the failure again
+  EXPECT_THROW(sink.Finish(), IoError);
   EXPECT_EQ(message.rfind("cannot encode frame 5: a ", 0), 0u) << message;
   // the frames before it are whole, nothing after it is written
   EXPECT_EQ(sink.written(), 5);
