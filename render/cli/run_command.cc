@@ -175,7 +175,7 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
   if (parsed->spec.kind == "study") {
     for (const auto& [given, what] : {std::pair{!options.frames.empty(), "--frames"}, std::pair{stream, "-o -"},
                                       std::pair{!options.realtime.empty(), "--realtime"},
-                                      std::pair{!options.video.empty(), "--video"}}) {
+                                      std::pair{!options.video.empty(), "--video"}, std::pair{options.resume, "--resume"}}) {
       if (given) {
         std::cerr << "aeroform: " << what << " is for runs; a study renders chart.png only\n";
         return kExitBadInput;
