@@ -390,22 +390,13 @@ TomlInput SafeForToml(std::string_view in_text) {
       case In::kCode:
         if (c == '#') {
           in = In::kComment;
-        } else if (c == '"') {
-          if (starts(i, "\"\"\"")) {
-            out.text += "\"\"";
+        } else if (c == '"' || c == '\'') {
+          const bool multi = starts(i, std::string(3, c));
+          if (multi) {
+            out.text += std::string(2, c);
             i += 2;
-            in = In::kMultiBasic;
-          } else {
-            in = In::kBasic;
           }
-        } else if (c == '\'') {
-          if (starts(i, "'''")) {
-            out.text += "''";
-            i += 2;
-            in = In::kMultiLiteral;
-          } else {
-            in = In::kLiteral;
-          }
+          in = c == '"' ? (multi ? In::kMultiBasic : In::kBasic) : (multi ? In::kMultiLiteral : In::kLiteral);
         }
         break;
       case In::kComment:
@@ -449,26 +440,24 @@ bool ApplyOverride(toml::table& root, const std::string& text, Context& ctx) {
   const std::string key = text.substr(0, eq), value = text.substr(eq + 1);
   // as TOML if it is TOML, else as a string
   toml::table line;
-  bool parsed = false;
-  if (const TomlInput safe = SafeForToml(key + " = " + value); safe.error.empty()) {
+  std::string why;
+  const auto parse = [&](const std::string& line_text) {
+    const TomlInput safe = SafeForToml(line_text);
+    if (!safe.error.empty()) {
+      why = safe.error;
+      return false;
+    }
     try {
       line = toml::parse(safe.text, origin);
-      parsed = true;
-    } catch (const toml::parse_error&) {
-    }
-  }
-  if (!parsed) {
-    const TomlInput quoted = SafeForToml(key + " = " + FormatTomlString(value));
-    if (!quoted.error.empty()) {
-      ctx.diagnostics.push_back({origin, 0, 0, key, "not a key path: " + quoted.error});
-      return false;
-    }
-    try {
-      line = toml::parse(quoted.text, origin);
+      return true;
     } catch (const toml::parse_error& e) {
-      ctx.diagnostics.push_back({origin, 0, 0, key, "not a key path: " + std::string(e.description())});
+      why = std::string(e.description());
       return false;
     }
+  };
+  if (!parse(key + " = " + value) && !parse(key + " = " + FormatTomlString(value))) {
+    ctx.diagnostics.push_back({origin, 0, 0, key, "not a key path: " + why});
+    return false;
   }
   // an override of one exclusive key replaces the others of its group
   for (const auto& group : kExclusiveKeys) {
