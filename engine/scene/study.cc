@@ -73,8 +73,9 @@ void DrawSamples(const ParsedScene& scene, StudyPlan& plan, const Error& error, 
   plan.parameter = "sample";
   plan.monte_carlo = true;
   plan.input_columns = {"delta_x_m", "delta_y_m", "delta_z_m", "delta_vx_mps", "delta_vy_mps", "delta_vz_mps"};
+  const Matrix6d factor = CovarianceFactor(p);
   for (int64_t j = 0; j < s.samples; ++j) {
-    const std::array<double, 6> delta = MonteCarloError(p, static_cast<uint64_t>(s.seed), static_cast<uint64_t>(j));
+    const std::array<double, 6> delta = MonteCarloError(factor, static_cast<uint64_t>(s.seed), static_cast<uint64_t>(j));
     std::array<double, 6> state{};
     for (size_t i = 0; i < 6; ++i) state[i] = nominal[static_cast<Eigen::Index>(i)] + delta[i];
     plan.values.push_back(static_cast<double>(j));
@@ -86,17 +87,20 @@ void DrawSamples(const ParsedScene& scene, StudyPlan& plan, const Error& error, 
 
 }  // namespace
 
-std::array<double, 6> MonteCarloError(const Matrix6d& covariance, uint64_t seed, uint64_t j) {
-  // P = V·D·Vᵀ, L = V·sqrt(D): also for a semidefinite P (the LQR covariance's x' follows z)
+Matrix6d CovarianceFactor(const Matrix6d& covariance) {
+  // P = V·D·Vᵀ, L = V·sqrt(D)
   const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(covariance);
-  const Matrix6d l = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  return eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+}
+
+std::array<double, 6> MonteCarloError(const Matrix6d& factor, uint64_t seed, uint64_t j) {
   std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), static_cast<uint32_t>(j),
                     static_cast<uint32_t>(j >> 32)};
   std::mt19937_64 engine(seq);
   std::normal_distribution<double> normal;
   Vector6d xi;
   for (int i = 0; i < 6; ++i) xi[i] = normal(engine);
-  const Vector6d delta = l * xi;
+  const Vector6d delta = factor * xi;
   return {delta[0], delta[1], delta[2], delta[3], delta[4], delta[5]};
 }
 

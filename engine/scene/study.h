@@ -46,8 +46,12 @@ struct StudyPlan {
 /// samples are drawn here, from the base scene's initial state and covariance.
 Loaded<StudyPlan> CompileStudy(const ParsedScene& scene);
 
-/// The error of Monte Carlo sample `j`: L·ξ with P = L·Lᵀ and ξ ~ N(0, I) from a generator seeded
-/// by (seed, j) alone, so a sample does not depend on which process or thread draws it.
-std::array<double, 6> MonteCarloError(const Matrix6d& covariance, uint64_t seed, uint64_t j);
+/// L with P = L·Lᵀ, from the eigendecomposition, so that a semidefinite P (the LQR covariance's x'
+/// follows z) has one too.
+Matrix6d CovarianceFactor(const Matrix6d& covariance);
+
+/// The error of Monte Carlo sample `j`: L·ξ with ξ ~ N(0, I) from a generator seeded by (seed, j)
+/// alone, so a sample does not depend on which process or thread draws it.
+std::array<double, 6> MonteCarloError(const Matrix6d& factor, uint64_t seed, uint64_t j);
 
 }  // namespace aeroform

@@ -247,9 +247,11 @@ TEST(MonteCarlo, ErrorsFollowTheCovarianceAndDependOnSeedAndIndexOnly) {
   for (int i = 0; i < 6; ++i) p(i, i) = sigma[i] * sigma[i];
   p(2, 3) = p(3, 2) = 0.6 * sigma[2] * sigma[3];  // a correlation, to check the factor's rotation
   const int n = 40000;
+  const Matrix6d l = CovarianceFactor(p);
+  EXPECT_LT((l * l.transpose() - p).norm(), 1e-12 * p.norm());
   Matrix6d sum = Matrix6d::Zero();
   for (int j = 0; j < n; ++j) {
-    const auto d = MonteCarloError(p, 11, static_cast<uint64_t>(j));
+    const auto d = MonteCarloError(l, 11, static_cast<uint64_t>(j));
     const Eigen::Map<const Vector6d> v(d.data());
     sum += v * v.transpose();
   }
@@ -261,18 +263,18 @@ TEST(MonteCarlo, ErrorsFollowTheCovarianceAndDependOnSeedAndIndexOnly) {
   EXPECT_NEAR(sample(2, 3) / (sigma[2] * sigma[3]), 0.6, 5.0 * std::sqrt(1.0 / n) * 1.2);
   EXPECT_NEAR(sample(0, 1) / (sigma[0] * sigma[1]), 0.0, 5.0 / std::sqrt(n));
   // the same (seed, j) gives the same draw; other seeds or indices do not
-  EXPECT_EQ(MonteCarloError(p, 11, 5), MonteCarloError(p, 11, 5));
-  EXPECT_NE(MonteCarloError(p, 11, 5), MonteCarloError(p, 12, 5));
-  EXPECT_NE(MonteCarloError(p, 11, 5), MonteCarloError(p, 11, 6));
+  EXPECT_EQ(MonteCarloError(l, 11, 5), MonteCarloError(l, 11, 5));
+  EXPECT_NE(MonteCarloError(l, 11, 5), MonteCarloError(l, 12, 5));
+  EXPECT_NE(MonteCarloError(l, 11, 5), MonteCarloError(l, 11, 6));
 }
 
 TEST(MonteCarlo, TheLqrCovarianceKeepsItsCorrelation) {
   // σ_x'0 = −2ω σ_z0 exactly (models.md §5.3): a semidefinite covariance
   const double w = 1.1e-3;
   SelectionSettings sel;
-  const Matrix6d p = SelectionCovariance(w, sel);
+  const Matrix6d l = CovarianceFactor(SelectionCovariance(w, sel));
   for (uint64_t j = 0; j < 20; ++j) {
-    const auto d = MonteCarloError(p, 3, j);
+    const auto d = MonteCarloError(l, 3, j);
     EXPECT_NEAR(d[3], -2.0 * w * d[2], 1e-9 * sel.sigma_z_m);
   }
 }
@@ -286,8 +288,9 @@ TEST(MonteCarlo, EachSampleIsTheBaseSceneFromItsDrawnState) {
   const auto base = LoadScene(AEROFORM_SOURCE_DIR "/scenes/k1_avoid_linear.toml");
   const auto model = CompileScene(*base.value);
   const Vector6d nominal = (*model.value)->x0_O[1] - (*model.value)->x0_O[0];
-  const auto delta = MonteCarloError(InitialErrorCovariance(base.value->spec.zone.sigma_position_m,
-                                                            base.value->spec.zone.sigma_velocity_mps), 7, 4);
+  const auto delta = MonteCarloError(CovarianceFactor(InitialErrorCovariance(
+                                         base.value->spec.zone.sigma_position_m, base.value->spec.zone.sigma_velocity_mps)),
+                                     7, 4);
   for (size_t i = 0; i < 6; ++i) {
     EXPECT_EQ(plan.value->inputs[4][i], delta[i]);
     EXPECT_EQ(plan.value->initial_states[4][i], nominal[static_cast<Eigen::Index>(i)] + delta[i]);
