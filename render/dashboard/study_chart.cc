@@ -27,6 +27,28 @@ std::string Shortest(double v) {
   return buf;
 }
 
+// The columns charted when the study names none: those with a number (or, with `flags`, a
+// true/false value) in some row.
+std::vector<std::string> DefaultKeys(const StudyTable& t, bool flags) {
+  std::vector<std::string> keys;
+  for (size_t c = 0; c < t.columns.size(); ++c) {
+    const bool charted = std::any_of(t.rows.begin(), t.rows.end(), [&](const auto& row) {
+      return row[c].kind == StudyValue::Kind::kNumber || (flags && row[c].kind == StudyValue::Kind::kBool);
+    });
+    if (charted) keys.push_back(t.columns[c]);
+  }
+  return keys;
+}
+
+// Panel k of n stacked below the page title, full width.
+draw::Rect PanelArea(const StudyChartOptions& o, size_t k, size_t n) {
+  const float u = static_cast<float>(o.height_px) / 720.0f;
+  const float top = 48 * u, bottom = static_cast<float>(o.height_px) - 12 * u, gap = 10 * u;
+  const float count = static_cast<float>(std::max<size_t>(1, n));
+  const float h = (bottom - top - (count - 1.0f) * gap) / count;
+  return {12 * u, top + static_cast<float>(k) * (h + gap), static_cast<float>(o.width_px) - 24 * u, h};
+}
+
 // A grid study: contours of the charted keys over the two parameters (log10 axes when log-spaced).
 draw::DrawList GridChart(const StudyTable& t, const StudyChartOptions& o, text::GlyphAtlas& atlas) {
   draw::DrawList list =
@@ -96,19 +118,7 @@ draw::DrawList MonteCarloChart(const StudyTable& t, const StudyChartOptions& o, 
   draw::DrawList list =
       ChartPage(o.width_px, o.height_px, t.name + ": " + std::to_string(t.rows.size()) + " Monte Carlo samples");
   const float u = static_cast<float>(o.height_px) / 720.0f;
-  const float width = static_cast<float>(o.width_px), height = static_cast<float>(o.height_px);
-  std::vector<std::string> keys = o.keys;
-  if (keys.empty()) {
-    for (size_t c = 0; c < t.columns.size(); ++c) {
-      const bool countable = std::any_of(t.rows.begin(), t.rows.end(), [&](const auto& row) {
-        return row[c].kind == StudyValue::Kind::kNumber || row[c].kind == StudyValue::Kind::kBool;
-      });
-      if (countable) keys.push_back(t.columns[c]);
-    }
-  }
-  const float top = 48 * u, bottom = height - 12 * u, gap = 10 * u;
-  const int n = std::max<int>(1, static_cast<int>(keys.size()));
-  const float h = (bottom - top - static_cast<float>(n - 1) * gap) / static_cast<float>(n);
+  const std::vector<std::string> keys = o.keys.empty() ? DefaultKeys(t, true) : o.keys;
   for (size_t k = 0; k < keys.size(); ++k) {
     const size_t col = ColumnOf(t, keys[k]);
     const ColumnStatistics stats = StatisticsOf(t, col);
@@ -116,7 +126,7 @@ draw::DrawList MonteCarloChart(const StudyTable& t, const StudyChartOptions& o, 
       return row[col].kind != StudyValue::Kind::kNumber;
     });
     chart::Chart c;
-    c.area = {12 * u, top + static_cast<float>(k) * (h + gap), width - 24 * u, h};
+    c.area = PanelArea(o, k, keys.size());
     c.font_px = 13.0f * u;
     c.y_min = 0.0;
     c.x_label = keys[k];
@@ -170,17 +180,9 @@ draw::DrawList StudyChart(const StudyTable& t, const StudyChartOptions& o, text:
   if (!t.parameter2.empty()) return GridChart(t, o, atlas);
   draw::DrawList list = ChartPage(o.width_px, o.height_px, t.name + ": study of " + t.parameter);
   const float u = static_cast<float>(o.height_px) / 720.0f;
-  const float width = static_cast<float>(o.width_px), height = static_cast<float>(o.height_px);
+  const float width = static_cast<float>(o.width_px);
 
-  std::vector<std::string> keys = o.keys;
-  if (keys.empty()) {
-    for (size_t c = 0; c < t.columns.size(); ++c) {
-      const bool numeric = std::any_of(t.rows.begin(), t.rows.end(), [&](const auto& row) {
-        return row[c].kind == StudyValue::Kind::kNumber;
-      });
-      if (numeric) keys.push_back(t.columns[c]);
-    }
-  }
+  const std::vector<std::string> keys = o.keys.empty() ? DefaultKeys(t, false) : o.keys;
 
   // a log-spaced sweep is drawn over log10 of its parameter, as the grid charts are
   const auto X = [&](double v) { return o.log1 ? std::log10(v) : v; };
@@ -202,13 +204,10 @@ draw::DrawList StudyChart(const StudyTable& t, const StudyChartOptions& o, text:
     }
   }
 
-  const float top = 48 * u, bottom = height - 12 * u, gap = 10 * u;
-  const int n = std::max<int>(1, static_cast<int>(keys.size()));
-  const float h = (bottom - top - static_cast<float>(n - 1) * gap) / static_cast<float>(n);
   const auto [x_lo, x_hi] = std::minmax_element(t.x.begin(), t.x.end());
   for (int k = 0; k < static_cast<int>(keys.size()); ++k) {
     chart::Chart c;
-    c.area = {12 * u, top + static_cast<float>(k) * (h + gap), width - 24 * u, h};
+    c.area = PanelArea(o, static_cast<size_t>(k), keys.size());
     c.title = keys[static_cast<size_t>(k)];
     c.x_label = (o.log1 ? "log10 " : "") + t.parameter;
     c.x_min = X(*x_lo);
