@@ -1,7 +1,9 @@
 #include "render/cli/common.h"
 
 #include <algorithm>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 namespace aeroform::cli {
@@ -30,6 +32,23 @@ std::filesystem::path DefaultOutputDir(const std::string& scene_path) {
 
 int JobsOrCores(int jobs) {
   return jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+std::optional<std::string> ReadText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (!in) return std::nullopt;
+  return s.str();
+}
+
+std::optional<std::pair<int64_t, int64_t>> ParseWholePair(const std::string& text, char separator, size_t max_digits) {
+  const size_t at = text.find(separator);
+  const auto whole = [&](const std::string& s) {
+    return !s.empty() && s.size() <= max_digits && s.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (at == std::string::npos || !whole(text.substr(0, at)) || !whole(text.substr(at + 1))) return std::nullopt;
+  return std::pair{std::stoll(text.substr(0, at)), std::stoll(text.substr(at + 1))};
 }
 
 }  // namespace aeroform::cli

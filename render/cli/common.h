@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/core/model.h"
@@ -27,5 +28,11 @@ std::filesystem::path DefaultOutputDir(const std::string& scene_path);
 
 /// Threads to use: `jobs`, or one per core when 0.
 int JobsOrCores(int jobs);
+
+/// A file's bytes, or nothing when it cannot be read.
+std::optional<std::string> ReadText(const std::filesystem::path& path);
+
+/// "A<separator>B" of two whole numbers of at most `max_digits` digits each, or nothing.
+std::optional<std::pair<int64_t, int64_t>> ParseWholePair(const std::string& text, char separator, size_t max_digits);
 
 }  // namespace aeroform::cli

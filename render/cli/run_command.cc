@@ -10,10 +10,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iostream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -43,15 +41,12 @@ bool ParseFrameRange(const std::string& text, int64_t count, FrameRange& range, 
     range = {0, count};
     return true;
   }
-  const size_t colon = text.find(':');
-  const auto digits = [](const std::string& s) {
-    return !s.empty() && s.size() < 12 && s.find_first_not_of("0123456789") == std::string::npos;
-  };
-  if (colon == std::string::npos || !digits(text.substr(0, colon)) || !digits(text.substr(colon + 1))) {
+  const auto pair = ParseWholePair(text, ':', 11);
+  if (!pair) {
     error = "--frames " + text + ": expected A:B, e.g. --frames 0:100";
     return false;
   }
-  range = {std::stoll(text.substr(0, colon)), std::stoll(text.substr(colon + 1))};
+  range = {pair->first, pair->second};
   if (range.first >= range.last) {
     error = "--frames " + text + ": A must be less than B";
     return false;
@@ -112,18 +107,16 @@ std::string EncodeVideo(const fs::path& frames_dir, const fs::path& video, doubl
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  const std::string missing =
+      "ffmpeg is not installed (Debian: apt-get install ffmpeg); the frames are in " + frames_dir.string() + "/";
   pid_t pid = 0;
-  if (posix_spawnp(&pid, "ffmpeg", nullptr, nullptr, argv.data(), environ) != 0) {
-    return "ffmpeg is not installed (Debian: apt-get install ffmpeg); the frames are in " + frames_dir.string() + "/";
-  }
+  if (posix_spawnp(&pid, "ffmpeg", nullptr, nullptr, argv.data(), environ) != 0) return missing;
   int status = 0;
   waitpid(pid, &status, 0);
   std::error_code ec;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     fs::remove(temp, ec);
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
-      return "ffmpeg is not installed (Debian: apt-get install ffmpeg); the frames are in " + frames_dir.string() + "/";
-    }
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return missing;
     return "ffmpeg failed to encode " + video.string() + " (its messages are above); the frames are in " +
            frames_dir.string() + "/";
   }
@@ -157,13 +150,6 @@ int64_t CompleteFrames(const fs::path& frames_dir, int64_t count) {
   int64_t k = 0;
   while (k < count && fs::is_regular_file(frames_dir / frames::FrameFileName(k))) ++k;
   return k;
-}
-
-std::string SlurpFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 }  // namespace
@@ -256,7 +242,7 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
       std::cerr << "aeroform: --resume: " << dir.string() << "/ holds no earlier run (no scene.resolved.toml)\n";
       return kExitBadInput;
     }
-    if (SlurpFile(dir / "scene.resolved.toml") != resolved) {
+    if (ReadText(dir / "scene.resolved.toml") != resolved) {
       std::cerr << "aeroform: --resume: " << dir.string()
                 << "/ holds a run of a different scene or settings (scene.resolved.toml differs); run without --resume\n";
       return kExitBadInput;

@@ -1,10 +1,8 @@
 #include "render/cli/study_command.h"
 
 #include <algorithm>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "engine/output/files.h"
 #include "engine/scene/study.h"
@@ -20,19 +18,12 @@ namespace fs = std::filesystem;
 
 // "I/N" with 0 <= I < N; false with a message if not.
 bool ParseShardOption(const std::string& text, StudyShard& shard, std::string& error) {
-  const size_t slash = text.find('/');
-  const auto digits = [](const std::string& s) {
-    return !s.empty() && s.size() < 10 && s.find_first_not_of("0123456789") == std::string::npos;
-  };
-  if (slash == std::string::npos || !digits(text.substr(0, slash)) || !digits(text.substr(slash + 1))) {
+  const auto pair = ParseWholePair(text, '/', 9);
+  if (!pair || pair->second == 0 || pair->first >= pair->second) {
     error = "--shard " + text + ": expected I/N with 0 <= I < N, e.g. --shard 0/4";
     return false;
   }
-  shard = {std::stoul(text.substr(0, slash)), std::stoul(text.substr(slash + 1))};
-  if (shard.count == 0 || shard.index >= shard.count) {
-    error = "--shard " + text + ": expected I/N with 0 <= I < N, e.g. --shard 0/4";
-    return false;
-  }
+  shard = {static_cast<size_t>(pair->first), static_cast<size_t>(pair->second)};
   return true;
 }
 
@@ -76,14 +67,6 @@ int WriteStudyOutputs(const fs::path& dir, const StudyPlan& plan, const StudyTab
   j["versions"] = {{"aeroform", AEROFORM_VERSION}};
   WriteFileAtomic(dir / "summary.json", j.dump(2) + "\n");
   return kExitOk;
-}
-
-std::string Slurp(const fs::path& path, bool& ok) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  ok = static_cast<bool>(in);
-  return s.str();
 }
 
 }  // namespace
@@ -170,11 +153,14 @@ int MergeStudy(const std::vector<std::string>& inputs, const std::string& out_di
   }
   std::vector<ShardFile> shards;
   for (const fs::path& f : files) {
-    bool ok = false;
-    const std::string text = Slurp(f, ok);
-    auto shard = ParseShard(text, f.string());
-    if (!ok || !shard.ok()) {
-      std::cerr << (ok ? FormatAll(shard.diagnostics) : "aeroform merge: cannot read '" + f.string() + "'\n");
+    const std::optional<std::string> text = ReadText(f);
+    if (!text) {
+      std::cerr << "aeroform merge: cannot read '" << f.string() << "'\n";
+      return kExitBadInput;
+    }
+    auto shard = ParseShard(*text, f.string());
+    if (!shard.ok()) {
+      std::cerr << FormatAll(shard.diagnostics);
       return kExitBadInput;
     }
     shards.push_back(std::move(*shard.value));

@@ -124,6 +124,14 @@ std::string Bytes(const fs::path& p) {
 
 const std::string kShort = " --set time.duration_s=600 --set view.width_px=320 --set view.height_px=180";
 
+// Runs a bash script in `cwd`; returns its exit code (that of its last command).
+int Shell(const std::string& script, const fs::path& cwd) {
+  std::ofstream(cwd / "script.sh") << "cd '" << cwd.string() << "'\n" << script << "\necho $? > script.code\n";
+  EXPECT_EQ(std::system(("bash '" + (cwd / "script.sh").string() + "'").c_str()), 0);
+  return std::stoi(Slurp(cwd / "script.code"));
+}
+
+
 TEST(Cli, FrameRangesAndThreadCountsGiveIdenticalFrames) {
   const fs::path dir = Scratch("frames");
   ASSERT_EQ(Aeroform("run '" + kDemo + "' -q -o full --jobs 2" + kShort, dir).code, 0);
@@ -246,11 +254,9 @@ TEST(Cli, DashOStreamsTheFramesAsPpmToStandardOutput) {
   EXPECT_FALSE(fs::exists(dir / "out" / "demo" / "frames"));
 
   // a reader that goes away: exit 3, and the summary says how far the outputs are valid
-  const std::string closed = "cd '" + dir.string() + "' && '" AEROFORM_BINARY "' run '" + kDemo + "' -q -o -" + kShort +
-                             " 2> closed.err | head -c 200000 > /dev/null; echo ${PIPESTATUS[0]} > closed.code";
-  std::ofstream(dir / "closed.sh") << closed << "\n";
-  ASSERT_EQ(std::system(("bash '" + (dir / "closed.sh").string() + "'").c_str()), 0);
-  EXPECT_EQ(Slurp(dir / "closed.code"), "3\n");
+  EXPECT_EQ(Shell("'" AEROFORM_BINARY "' run '" + kDemo + "' -q -o -" + kShort +
+                      " 2> closed.err | head -c 200000 > /dev/null; (exit ${PIPESTATUS[0]})", dir),
+            3);
   EXPECT_NE(Slurp(dir / "closed.err").find("the frame stream (standard output) was closed after 1 frames"),
             std::string::npos) << Slurp(dir / "closed.err");
   const std::string summary = Slurp(dir / "out" / "demo" / "summary.json");
@@ -278,10 +284,9 @@ TEST(Cli, VideoEncodesTheFramesOrSaysWhyNot) {
   const fs::path dir = Scratch("video");
   // without ffmpeg: the frames are still written, the video is an output that could not be made
   const Result made = Aeroform("run '" + kDemo + "' -q -o v --video v/run.mp4" + kShort, dir);
-  const std::string cmd = "cd '" + dir.string() + "' && PATH=/nonexistent '" AEROFORM_BINARY "' run '" + kDemo +
-                          "' -q -o nf --video nf/run.mp4" + kShort + " 2> nf.err; echo $? > nf.code";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  EXPECT_EQ(Slurp(dir / "nf.code"), "3\n");
+  EXPECT_EQ(Shell("PATH=/nonexistent '" AEROFORM_BINARY "' run '" + kDemo + "' -q -o nf --video nf/run.mp4" + kShort +
+                      " 2> nf.err", dir),
+            3);
   EXPECT_EQ(Slurp(dir / "nf.err"),
             "aeroform: --video: ffmpeg is not installed (Debian: apt-get install ffmpeg); the frames are in nf/frames/\n");
   EXPECT_TRUE(fs::exists(dir / "nf" / "frames" / "frame_000060.png"));
@@ -301,12 +306,9 @@ TEST(Cli, VideoEncodesTheFramesOrSaysWhyNot) {
 // Starts `aeroform ARGS` in `cwd`, waits for `wait_for` to appear, sends `signal`, and returns the
 // exit code.
 int InterruptedRun(const std::string& args, const fs::path& cwd, const fs::path& wait_for, const char* signal) {
-  const fs::path script = cwd / "interrupt.sh";
-  std::ofstream(script) << "cd '" << cwd.string() << "'\n'" AEROFORM_BINARY "' " << args << " 2> interrupt.err &\n"
-                        << "p=$!\nfor i in $(seq 3000); do [ -e '" << wait_for.string() << "' ] && break; sleep 0.01; done\n"
-                        << "kill -" << signal << " $p\nwait $p\necho $? > interrupt.code\n";
-  EXPECT_EQ(std::system(("bash '" + script.string() + "'").c_str()), 0);
-  return std::stoi(Slurp(cwd / "interrupt.code"));
+  return Shell("'" AEROFORM_BINARY "' " + args + " 2> interrupt.err &\np=$!\nfor i in $(seq 3000); do [ -e '" +
+                   wait_for.string() + "' ] && break; sleep 0.01; done\nkill -" + signal + " $p\nwait $p",
+               cwd);
 }
 
 TEST(Cli, ASignalStopsAfterTheCurrentFrameAndResumeFinishesTheSameRun) {
@@ -353,13 +355,6 @@ TEST(Cli, ASignalStopsAfterTheCurrentFrameAndResumeFinishesTheSameRun) {
   const Result other = Aeroform(run + " -o part --resume --set physics.altitude_km=350", dir);
   EXPECT_EQ(other.code, 2);
   EXPECT_NE(other.err.find("holds a run of a different scene or settings"), std::string::npos) << other.err;
-}
-
-// Runs a shell script in `cwd`; returns what it echoes into `code`.
-int Shell(const std::string& script, const fs::path& cwd) {
-  std::ofstream(cwd / "fault.sh") << "cd '" << cwd.string() << "'\n" << script << "\necho $? > fault.code\n";
-  EXPECT_EQ(std::system(("bash '" + (cwd / "fault.sh").string() + "'").c_str()), 0);
-  return std::stoi(Slurp(cwd / "fault.code"));
 }
 
 // What a run that hit a fault left: every file complete, frames contiguous and equal to a good
