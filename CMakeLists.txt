@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(aeroform VERSION 0.1.0 LANGUAGES C CXX)
+project(aeroform VERSION 0.2.0 LANGUAGES C CXX)
 
 # options, declared once
 option(AEROFORM_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -23,8 +23,29 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+include(GNUInstallDirs)
+
+# GL back ends: each on by default where pkg-config finds it; at least one is needed
+pkg_check_modules(EGL QUIET IMPORTED_TARGET egl)
+pkg_check_modules(OSMesa QUIET IMPORTED_TARGET osmesa)
+option(AEROFORM_EGL "Render through EGL (surfaceless or device platform)" ${EGL_FOUND})
+option(AEROFORM_OSMESA "Render through OSMesa (Mesa before 25.1)" ${OSMesa_FOUND})
+if(AEROFORM_EGL AND NOT EGL_FOUND)
+  message(FATAL_ERROR "AEROFORM_EGL is ON but pkg-config finds no 'egl' (Debian: apt-get install libegl-dev)")
+endif()
+if(AEROFORM_OSMESA AND NOT OSMesa_FOUND)
+  message(FATAL_ERROR "AEROFORM_OSMESA is ON but pkg-config finds no 'osmesa' (Debian: apt-get install libosmesa6-dev)")
+endif()
+if(NOT AEROFORM_EGL AND NOT AEROFORM_OSMESA)
+  message(FATAL_ERROR "aeroform needs a GL back end, and neither EGL nor OSMesa is enabled or found. "
+                      "Debian: apt-get install libegl-dev (EGL) or libosmesa6-dev (OSMesa, Mesa before 25.1)")
+endif()
+find_program(AEROFORM_GLAD glad)
+if(NOT AEROFORM_GLAD)
+  message(FATAL_ERROR "aeroform generates its GL loader with glad (Debian: apt-get install python3-glad)")
+endif()
+message(STATUS "aeroform GL back ends: EGL ${AEROFORM_EGL}, OSMesa ${AEROFORM_OSMESA}")
 
 # warnings and floating-point determinism for every aeroform target
 add_library(aeroform_flags INTERFACE)
@@ -50,6 +71,7 @@ endif()
 
 add_subdirectory(engine)
 add_subdirectory(render)
+include(cmake/install.cmake)
 if(AEROFORM_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

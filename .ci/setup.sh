@@ -4,10 +4,14 @@ set -euo pipefail
 AEROFORM_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 AEROFORM_PACKAGES=(
   cmake g++ make pkg-config
-  libeigen3-dev libsundials-dev libosmesa6-dev libpng-dev
+  libeigen3-dev libsundials-dev libpng-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfreetype-dev
+  python3-glad                               # generates the GL loader at build time
+  libegl-dev libegl-mesa0 libgl1-mesa-dri    # the EGL back end and Mesa's llvmpipe behind it
+  libosmesa6-dev                             # the OSMesa back end (Mesa before 25.1)
   libgtest-dev libbenchmark-dev
-  ffmpeg  # --video, and its test
+  ffmpeg                                     # --video, and its test
+  dpkg-dev debootstrap                       # the Debian package's Depends, and its fresh-system test
 )
 
 # Installs the Debian packages that are not installed yet (as root, or with sudo).

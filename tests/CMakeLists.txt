@@ -17,3 +17,14 @@ add_subdirectory(render)
 if(AEROFORM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# the installed program, the consumer project and the Debian packages (not under the sanitizers:
+# they test the install, not the code)
+if(NOT AEROFORM_SANITIZE)
+  add_test(NAME install.RunsWithTheSourceHiddenAndLinksAConsumer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  add_test(NAME package.DebInstallsOnAFreshDebianAndRendersTheDemo
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION})
+  set_tests_properties(install.RunsWithTheSourceHiddenAndLinksAConsumer package.DebInstallsOnAFreshDebianAndRendersTheDemo
+                       PROPERTIES LABELS install SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()

@@ -1,12 +1,33 @@
 #include "engine/core/assets.h"
 
 #include <cstdlib>
+#include <filesystem>
+#include <system_error>
 
 namespace aeroform {
+namespace {
+
+namespace fs = std::filesystem;
+
+// An assets folder holds the fonts; a folder without them is not one (a partial install).
+bool IsAssetsDir(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(dir / "fonts" / "DejaVuSans.ttf", ec);
+}
+
+}  // namespace
 
 std::string AssetsDir() {
   const char* env = std::getenv("AEROFORM_ASSETS");
-  return env != nullptr && *env != '\0' ? env : AEROFORM_ASSETS_DIR;
+  if (env != nullptr && *env != '\0') return env;
+  // installed: <prefix>/bin/aeroform beside <prefix>/share/aeroform
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "aeroform";
+    if (IsAssetsDir(installed)) return installed.string();
+  }
+  return AEROFORM_ASSETS_DIR;  // the source tree's assets/, for programs run from the build tree
 }
 
 }  // namespace aeroform

@@ -257,6 +257,10 @@ std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo&
                    {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." +
                                  std::to_string(EIGEN_MAJOR_VERSION) + "." +
                                  std::to_string(EIGEN_MINOR_VERSION)}};
+  if (!info.gl_backend.empty()) {
+    j["versions"]["gl_backend"] = info.gl_backend;
+    j["versions"]["gl_renderer"] = info.gl_renderer;
+  }
   return j.dump(2) + "\n";
 }
 

@@ -30,6 +30,8 @@ struct SummaryInfo {
   double encoding_s = 0.0;        // CPU time of the encoder threads (beside the loop)
   double wall_s = 0.0;            // the whole run
   std::string version;
+  std::string gl_backend;         // when rendering: the GL back end, e.g. "egl"
+  std::string gl_renderer;        // and its renderer and version strings
 };
 
 /// Copies the run statistics the telemetry recorder kept (distance, zone, control) into `info`.

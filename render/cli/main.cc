@@ -20,9 +20,11 @@
 #include "engine/core/number_text.h"
 #include "engine/core/sim.h"
 #include "engine/core/units.h"
+#include "engine/core/version.h"
 #include "engine/output/files.h"
 #include "render/cli/common.h"
 #include "render/cli/pipeline.h"
+#include "render/gl/context.h"
 #include "render/cli/run_command.h"
 #include "render/cli/study_command.h"
 #include "render/frames/frame_sink.h"
@@ -44,6 +46,15 @@ using aeroform::cli::kExitIo;
 using aeroform::cli::kExitOk;
 using aeroform::cli::kExitRunFailed;
 using aeroform::cli::Parse;
+
+// --version: the release, the commit of a checkout build, and the GL back ends compiled in
+std::string VersionText() {
+  std::string text = std::string("aeroform ") + aeroform::Version() + "\n";
+  if (*aeroform::GitCommit() != '\0') text += std::string("commit ") + aeroform::GitCommit() + "\n";
+  text += "GL back ends:";
+  for (const auto b : aeroform::gl::CompiledBackends()) text += " " + std::string(aeroform::gl::BackendName(b));
+  return text;
+}
 
 int Check(const std::string& scene_path, const std::vector<std::string>& overrides) {
   const auto parsed = Parse(scene_path, overrides);
@@ -218,7 +229,7 @@ int main(int argc, char** argv) {
   // a file-size limit (ulimit -f) gives a write error to report, not a kill
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"aeroform: formation flying by aerodynamic forces, simulated and drawn"};
-  app.set_version_flag("--version", std::string("aeroform ") + AEROFORM_VERSION);
+  app.set_version_flag("--version", VersionText());
   app.require_subcommand(1);
 
   std::string scene_path;

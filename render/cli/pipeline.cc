@@ -13,7 +13,7 @@ namespace {
 
 std::unique_ptr<gl::Context> MakeContext() {
   std::string error;
-  auto ctx = gl::CreateOsMesaContext(&error);
+  auto ctx = gl::CreateContext(&error);
   if (!ctx) throw std::runtime_error(error);
   return ctx;
 }

@@ -53,6 +53,7 @@ class FramePipeline {
   }
 
   int64_t written() const { return sink_ ? sink_->written() : streamed_; }
+  const gl::Context& context() const { return *context_; }
   double render_seconds() const { return render_s_; }
   double encode_seconds() const { return sink_ ? sink_->encode_seconds() : 0.0; }
 

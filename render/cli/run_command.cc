@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/core/version.h"
 #include "engine/core/number_text.h"
 #include "engine/core/sim.h"
 #include "engine/formation/lqr_controller.h"
@@ -210,7 +211,7 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     j["valid_frames"] = 0;
     j["valid_until_s"] = 0.0;
     j["scene"] = {{"name", parsed->spec.name}, {"kind", parsed->spec.kind}, {"file", scene_path}};
-    j["versions"] = {{"aeroform", AEROFORM_VERSION}};
+    j["versions"] = {{"aeroform", Version()}};
     try {
       PrepareOutputDir(dir);
       WriteFileAtomic(dir / "scene.resolved.toml", ResolvedToml(parsed->spec));
@@ -306,7 +307,11 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     SummaryInfo info;
     info.scene_file = scene_path;
     info.kind = scene.spec.kind;
-    info.version = AEROFORM_VERSION;
+    info.version = Version();
+    if (frames) {
+      info.gl_backend = gl::BackendName(frames->context().backend());
+      info.gl_renderer = frames->context().Describe();
+    }
     info.rendering_s = frames ? frames->render_seconds() : 0.0;
     info.encoding_s = frames ? frames->encode_seconds() : 0.0;
     info.simulation_s = wall_s - info.rendering_s;  // the encoders run beside the loop

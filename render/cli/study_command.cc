@@ -4,6 +4,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "engine/core/version.h"
 #include "engine/output/files.h"
 #include "engine/scene/study.h"
 #include "engine/study/study.h"
@@ -64,7 +65,7 @@ int WriteStudyOutputs(const fs::path& dir, const StudyPlan& plan, const StudyTab
                    {"parameter", t.parameter}, {"points", t.x.size()}, {"collect", t.columns}};
   j["results"] = nlohmann::ordered_json::parse(StudyResultsJson(t, plan));
   j["timings"] = timings;
-  j["versions"] = {{"aeroform", AEROFORM_VERSION}};
+  j["versions"] = {{"aeroform", Version()}};
   WriteFileAtomic(dir / "summary.json", j.dump(2) + "\n");
   return kExitOk;
 }
@@ -108,7 +109,7 @@ int RunStudyScene(const ParsedScene& scene, const std::string& scene_path, Study
       j["scene"] = {{"name", plan.value->name}, {"kind", "study"}, {"file", scene_path}};
       j["shard"] = {{"index", shard.index}, {"count", shard.count}, {"points", t.points}};
       j["timings"] = timings;
-      j["versions"] = {{"aeroform", AEROFORM_VERSION}};
+      j["versions"] = {{"aeroform", Version()}};
       WriteFileAtomic(dir / "summary.json", j.dump(2) + "\n");
     }
   } catch (const IoError& e) {

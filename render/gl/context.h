@@ -1,22 +1,42 @@
 #pragma once
-// The GL context behind one small interface: OSMesa now, room for EGL (Mesa removed OSMesa in 25.1).
+// The GL context behind one small interface. Back ends: EGL on Mesa's surfaceless platform, EGL on
+// an enumerated device (a GPU, or Mesa's software device), and OSMesa (which Mesa removed in 25.1).
+// Every back end draws into the renderer's own framebuffer objects, so none needs a visible surface.
 #include <memory>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace aeroform::gl {
 
-/// An OpenGL 3.3+ core context, current on the thread that created it. The renderer draws into
-/// its own framebuffer objects, so a context needs no visible surface.
+/// The back ends, in the order `auto` tries them.
+enum class Backend { kEgl, kEglDevice, kOsMesa };
+
+/// "egl", "egl-device", "osmesa": the names AEROFORM_GL takes.
+std::string_view BackendName(Backend backend);
+
+/// The back ends this build has, in `auto`'s order.
+std::vector<Backend> CompiledBackends();
+
+/// An OpenGL 3.3+ core context, current on the thread that created it, with the GL entry points
+/// loaded for it.
 class Context {
  public:
   virtual ~Context() = default;
+  virtual Backend backend() const = 0;
   /// Renderer and version, e.g. "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) Mesa 22.3.6".
-  virtual std::string Describe() const = 0;
+  std::string Describe() const;
 };
 
-/// An OSMesa (software, llvmpipe) context made current on this thread; nullptr and `error` set
-/// when it cannot be had. Sets LP_NUM_THREADS=0 unless the environment sets it: more rasteriser
-/// threads do not speed up these scenes, and the second core encodes PNGs.
-std::unique_ptr<Context> CreateOsMesaContext(std::string* error);
+/// A context from the back end AEROFORM_GL names (auto, egl, egl-device, osmesa; unset or empty is
+/// auto, which tries the compiled back ends in order). nullptr, and `error` listing every back end
+/// tried and why it failed, when none gives one. AEROFORM_EGL_DEVICE=N picks device N of the
+/// device platform (default: the first that gives a context). Software back ends get
+/// LP_NUM_THREADS=0 unless the environment sets it: more rasteriser threads do not speed up these
+/// frames, and the second core encodes PNGs.
+std::unique_ptr<Context> CreateContext(std::string* error);
+
+/// The same for a request spelled as AEROFORM_GL is ("auto", "egl", ...).
+std::unique_ptr<Context> CreateContext(std::string_view request, std::string* error);
 
 }  // namespace aeroform::gl

@@ -1,25 +1,19 @@
+// OSMesa: Mesa's off-screen software context (llvmpipe). Mesa removed it in 25.1; kept as a fallback.
 #include <GL/osmesa.h>
 
-#include <cstdlib>
 #include <vector>
 
-#include "render/gl/context.h"
-#include "render/gl/gl.h"
+#include "render/gl/backends.h"
 
-namespace aeroform::gl {
+namespace aeroform::gl::internal {
 namespace {
 
 class OsMesaContext final : public Context {
  public:
-  OsMesaContext(OSMesaContext ctx) : ctx_(ctx), buffer_(16 * 16 * 4) {}
+  explicit OsMesaContext(OSMesaContext ctx) : ctx_(ctx), buffer_(16 * 16 * 4) {}
   ~OsMesaContext() override { OSMesaDestroyContext(ctx_); }
-  bool MakeCurrent() {
-    return OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, 16, 16) == GL_TRUE;
-  }
-  std::string Describe() const override {
-    return std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) + ", " +
-           reinterpret_cast<const char*>(glGetString(GL_VERSION));
-  }
+  bool MakeCurrent() { return OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, 16, 16) != 0; }
+  Backend backend() const override { return Backend::kOsMesa; }
 
  private:
   OSMesaContext ctx_;
@@ -28,23 +22,23 @@ class OsMesaContext final : public Context {
 
 }  // namespace
 
-std::unique_ptr<Context> CreateOsMesaContext(std::string* error) {
-  setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
-  // RGBA: an OSMESA_RGB context renders wrong colours (platform.md)
+std::unique_ptr<Context> CreateOsMesa(std::string* error) {
+  // RGBA: an OSMESA_RGB context renders wrong colours (measured on Mesa 22.3)
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                          OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
                          OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
   OSMesaContext raw = OSMesaCreateContextAttribs(attribs, nullptr);
   if (raw == nullptr) {
-    if (error) *error = "OSMesa could not create an OpenGL 3.3 core context";
+    *error = "OSMesaCreateContextAttribs gave no OpenGL 3.3 core context";
     return nullptr;
   }
   auto ctx = std::make_unique<OsMesaContext>(raw);
   if (!ctx->MakeCurrent()) {
-    if (error) *error = "OSMesa could not make its context current";
+    *error = "OSMesaMakeCurrent failed";
     return nullptr;
   }
+  if (!LoadGl(&OSMesaGetProcAddress, error)) return nullptr;
   return ctx;
 }
 
-}  // namespace aeroform::gl
+}  // namespace aeroform::gl::internal

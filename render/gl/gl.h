@@ -1,5 +1,5 @@
 #pragma once
-// OpenGL declarations: the GL 3.3 core entry points, linked directly from the context's library.
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/gl.h>
-#include <GL/glext.h>
+// OpenGL 3.3 core through glad's function table (generated at build time from Khronos' registry by
+// Debian's python3-glad), loaded from whichever back end made its context current: EGL and OSMesa
+// each export their own entry points, so nothing links a GL library directly.
+#include <glad/gl.h>

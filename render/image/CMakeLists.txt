@@ -1,4 +1,5 @@
 # aeroform_image: PNG encode/decode and image comparison (libpng)
 add_library(aeroform_image STATIC image.cc)
-target_include_directories(aeroform_image PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(aeroform_image PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/aeroform>)
 target_link_libraries(aeroform_image PRIVATE PkgConfig::PNG aeroform_flags)

@@ -29,7 +29,7 @@ struct Fixture {
     auto parsed = LoadScene(AEROFORM_SOURCE_DIR "/scenes/demo.toml");
     model = *CompileScene(*parsed.value).value;
     std::string error;
-    context = gl::CreateOsMesaContext(&error);
+    context = gl::CreateContext(&error);
     atlas = std::make_unique<text::GlyphAtlas>(text::AssetsDir());
     State s = InitialState(*model);
     for (int64_t f = 0; f < model->FrameCount() / 2; ++f) {
@@ -109,6 +109,33 @@ void BM_SkippedFrame(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_SkippedFrame)->Unit(benchmark::kMicrosecond);
+
+// The GL part of a 720p demo frame (draw and read back) on each back end, with a context of its
+// own. Registered last: it leaves no context current for the benchmarks above.
+void BM_BackendFrame(benchmark::State& st) {
+  Fixture& fx = Shared();
+  const auto all = {gl::Backend::kEgl, gl::Backend::kEglDevice, gl::Backend::kOsMesa};
+  const gl::Backend backend = *(all.begin() + st.range(0));
+  std::string error;
+  auto context = gl::CreateContext(gl::BackendName(backend), &error);
+  if (!context) {
+    st.SkipWithError(error.c_str());
+    return;
+  }
+  st.SetLabel(std::string(gl::BackendName(backend)));
+  auto renderer = gl::Renderer::Create(1280, 720, {true, 0}, *fx.atlas, &error);
+  dashboard::Dashboard dash({1280, 720}, *fx.atlas);
+  for (const Snapshot& s : fx.snapshots) dash.Observe(s);
+  const draw::DrawList list = dash.Compose(fx.snapshots.back());
+  std::vector<uint8_t> rgb;
+  for (auto _ : st) {
+    renderer->Draw(list);
+    renderer->ReadRgb(rgb);
+    benchmark::DoNotOptimize(rgb.data());
+  }
+  st.counters["fps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BackendFrame)->ArgName("backend")->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
+
 #include "render/gl/context.h"
 
 namespace aeroform {
@@ -11,7 +14,7 @@ namespace {
 struct Gl : ::testing::Test {
   void SetUp() override {
     std::string error;
-    context = gl::CreateOsMesaContext(&error);
+    context = gl::CreateContext(&error);
     ASSERT_TRUE(context) << error;
     atlas = std::make_unique<text::GlyphAtlas>(text::AssetsDir());
   }
@@ -163,6 +166,55 @@ TEST_F(Gl, DashedLinesLeaveGaps) {
   EXPECT_NEAR(lit, 50, 3);
   EXPECT_EQ(Pixel(rgb, 100, 5, 5)[0], 255);   // in the first dash
   EXPECT_EQ(Pixel(rgb, 100, 12, 5)[0], 0);    // in the first gap
+}
+
+// Each compiled back end gives a context of its own name that draws: a red clear reads back red.
+TEST(GlContext, EveryCompiledBackEndGivesAWorkingContext) {
+  const auto backends = gl::CompiledBackends();
+  ASSERT_FALSE(backends.empty());
+  const auto atlas = std::make_unique<text::GlyphAtlas>(text::AssetsDir());
+  for (const gl::Backend b : backends) {
+    SCOPED_TRACE(std::string(gl::BackendName(b)));
+    std::string error;
+    auto context = gl::CreateContext(gl::BackendName(b), &error);
+    ASSERT_TRUE(context) << error;
+    EXPECT_EQ(context->backend(), b);
+    EXPECT_NE(context->Describe().find("Core Profile"), std::string::npos) << context->Describe();
+    draw::DrawList list;
+    list.width_px = 8;
+    list.height_px = 8;
+    list.background = draw::Hex(0xff0000);
+    auto r = gl::Renderer::Create(8, 8, {true, 0}, *atlas, &error);
+    ASSERT_TRUE(r) << error;
+    r->Draw(list);
+    std::vector<uint8_t> rgb;
+    r->ReadRgb(rgb);
+    EXPECT_EQ(rgb[0], 255);
+    EXPECT_EQ(rgb[1], 0);
+  }
+}
+
+TEST(GlContext, AnUnknownRequestIsRefusedWithTheNames) {
+  std::string error;
+  EXPECT_FALSE(gl::CreateContext("vulkan", &error));
+  EXPECT_EQ(error, "AEROFORM_GL must be one of auto, egl, egl-device, osmesa; got 'vulkan'");
+}
+
+// A request that cannot be met lists each back end tried and why it failed.
+TEST(GlContext, AFailedRequestSaysWhatWasTriedAndWhy) {
+  const auto backends = gl::CompiledBackends();
+  std::string error;
+  if (std::find(backends.begin(), backends.end(), gl::Backend::kEglDevice) == backends.end()) {
+    EXPECT_FALSE(gl::CreateContext("egl-device", &error));
+    EXPECT_NE(error.find("egl-device: not compiled into this build"), std::string::npos) << error;
+    return;
+  }
+  setenv("AEROFORM_EGL_DEVICE", "99", 1);
+  EXPECT_FALSE(gl::CreateContext("egl-device", &error));
+  unsetenv("AEROFORM_EGL_DEVICE");
+  EXPECT_EQ(error.rfind("no OpenGL context (AEROFORM_GL=egl-device; compiled in: ", 0), 0u) << error;
+  EXPECT_NE(error.find("\n  egl-device: AEROFORM_EGL_DEVICE must be a device index from 0 to "), std::string::npos)
+      << error;
 }
 
 }  // namespace

@@ -6,7 +6,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <vector>
 #include <sys/wait.h>
 
 #include <unistd.h>  // getpid: concurrent test runs on one machine use their own folders
@@ -17,9 +19,11 @@ namespace fs = std::filesystem;
 
 const fs::path kGolden = AEROFORM_SOURCE_DIR "/tests/render/golden";
 
-int Run(const std::string& args, std::string* output = nullptr) {
-  const fs::path log = fs::temp_directory_path() / "aeroform_golden_log.txt";
-  const int status = std::system(("'" AEROFORM_BINARY "' " + args + " >'" + log.string() + "' 2>&1").c_str());
+// Runs the program with `args`, or with `command` set the whole shell command `args`.
+int RunProgram(const std::string& args, std::string* output = nullptr, bool command = false) {
+  const fs::path log = fs::temp_directory_path() / ("aeroform_golden_log_" + std::to_string(getpid()) + ".txt");
+  const std::string line = command ? args : "'" AEROFORM_BINARY "' " + args;
+  const int status = std::system((line + " >'" + log.string() + "' 2>&1").c_str());
   if (output) {
     std::ifstream in(log);
     std::ostringstream s;
@@ -35,7 +39,7 @@ void CheckGolden(const std::string& subdir, int w, int h, const std::string& fra
                  const std::string& scene = "golden.toml") {
   const fs::path out = fs::temp_directory_path() / ("aeroform_golden_" + subdir + "_" + std::to_string(getpid()));
   fs::remove_all(out);
-  ASSERT_EQ(Run("run '" + (kGolden / scene).string() + "' -q -o '" + out.string() +
+  ASSERT_EQ(RunProgram("run '" + (kGolden / scene).string() + "' -q -o '" + out.string() +
                 "' --set view.width_px=" + std::to_string(w) + " --set view.height_px=" +
                 std::to_string(h) + (frames.empty() ? "" : " --frames " + frames) + extra),
             0);
@@ -49,7 +53,7 @@ void CheckGolden(const std::string& subdir, int w, int h, const std::string& fra
     GTEST_SKIP() << "refreshed " << expected;
   }
   std::string report;
-  const int code = Run("compare '" + expected.string() + "' '" + (out / "frames").string() +
+  const int code = RunProgram("compare '" + expected.string() + "' '" + (out / "frames").string() +
                            "' --tolerance " + std::to_string(tolerance) + " --max-fraction " +
                            std::to_string(max_fraction) + " --diff '" + (out / "diff").string() + "'",
                        &report);
@@ -67,5 +71,67 @@ TEST(Golden, ThreeDViewFrame) { CheckGolden("small3d", 640, 360, "5:6", 8, 0.005
 
 // collision avoidance near the tangency: zone close-up inset, plan markers, clearance plot
 TEST(Golden, AvoidanceFrame) { CheckGolden("avoid", 1280, 720, "400:401", 8, 0.005, "", "avoid.toml"); }
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The GL back ends this binary has, from `aeroform --version` ("GL back ends: egl egl-device osmesa").
+std::vector<std::string> CompiledBackends() {
+  std::string version;
+  EXPECT_EQ(RunProgram("--version", &version), 0);
+  std::istringstream lines(version);
+  std::vector<std::string> names;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("GL back ends:", 0) != 0) continue;
+    std::istringstream words(line.substr(13));
+    for (std::string w; words >> w;) names.push_back(w);
+  }
+  return names;
+}
+
+// Every software back end drives the same llvmpipe, so the golden scenes' frames are the same
+// bytes whichever back end drew them; the summary names the back end that did.
+TEST(GlBackends, GoldenScenesRenderByteIdenticallyOnEveryBackEnd) {
+  const std::vector<std::string> backends = CompiledBackends();
+  ASSERT_FALSE(backends.empty());
+  if (backends.size() < 2) GTEST_SKIP() << "one GL back end in this build: " << backends.front();
+  struct Case {
+    std::string scene, size, frames, extra;
+  };
+  const Case cases[] = {{"golden.toml", "320 180", "", ""},
+                        {"golden.toml", "1280 720", "5:6", ""},
+                        {"golden.toml", "640 360", "5:6", " --set view.camera=3d"},
+                        {"avoid.toml", "1280 720", "400:401", ""}};
+  for (const Case& c : cases) {
+    std::istringstream size(c.size);
+    int w = 0, h = 0;
+    size >> w >> h;
+    std::map<std::string, std::string> first;  // frame file -> bytes, of the first back end
+    for (const std::string& backend : backends) {
+      SCOPED_TRACE(c.scene + " at " + c.size + " through " + backend);
+      const fs::path out = fs::temp_directory_path() / ("aeroform_backend_" + backend + "_" + std::to_string(getpid()));
+      fs::remove_all(out);
+      ASSERT_EQ(RunProgram("AEROFORM_GL=" + backend + " '" AEROFORM_BINARY "' run '" + (kGolden / c.scene).string() +
+                        "' -q -o '" + out.string() + "' --set view.width_px=" + std::to_string(w) +
+                        " --set view.height_px=" + std::to_string(h) + (c.frames.empty() ? "" : " --frames " + c.frames) +
+                        c.extra, nullptr, /*command=*/true),
+                0);
+      EXPECT_NE(ReadFile(out / "summary.json").find("\"gl_backend\": \"" + backend + "\""), std::string::npos);
+      std::map<std::string, std::string> frames;
+      for (const auto& e : fs::directory_iterator(out / "frames")) frames[e.path().filename()] = ReadFile(e.path());
+      ASSERT_FALSE(frames.empty());
+      if (first.empty()) {
+        first = frames;
+      } else {
+        EXPECT_TRUE(frames == first) << "frames differ from " << backends.front() << "'s";
+      }
+      fs::remove_all(out);
+    }
+  }
+}
 
 }  // namespace

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# The Debian packages: `cpack -G DEB` makes aeroform_<version>_amd64.deb and aeroform-dev_...; the
+# runtime package's Depends name the package of every shared library the program links; and on a
+# fresh Debian 12 (debootstrap, minbase) `apt-get install ./aeroform_*.deb` installs it and
+# `aeroform run /usr/share/aeroform/scenes/demo.toml` renders the demo.
+# usage: package_test.sh BUILD_DIR VERSION            (exit 77: skipped, not root or no debootstrap)
+set -euo pipefail
+build=$(realpath "$1")
+version="$2"
+work=$(mktemp -d /tmp/aeroform_package.XXXXXX)
+trap 'umount -R "$work/fresh/proc" 2>/dev/null || true; rm -rf "$work"' EXIT
+cpack --config "$build/CPackConfig.cmake" -B "$work/pkg" >/dev/null
+deb="$work/pkg/aeroform_${version}_amd64.deb"
+dev="$work/pkg/aeroform-dev_${version}_amd64.deb"
+test -f "$deb" && test -f "$dev"
+files=$(dpkg-deb -c "$deb")
+dev_files=$(dpkg-deb -c "$dev")
+for f in usr/bin/aeroform usr/share/aeroform/fonts/DejaVuSans.ttf usr/share/aeroform/fonts/LICENSE.DejaVu \
+         usr/share/aeroform/gost2004/gost2004_table2_lower_band.csv usr/share/aeroform/scenes/demo.toml \
+         usr/share/doc/aeroform/README.md usr/share/doc/aeroform/LICENSE; do
+  grep -q " ./$f$" <<<"$files" || { echo "FAIL: $deb has no /$f"; exit 1; }
+done
+grep -q " ./usr/lib/cmake/aeroform/aeroformConfig.cmake$" <<<"$dev_files" || { echo "FAIL: no CMake package in $dev"; exit 1; }
+
+# every library the program needs directly comes from a package that Depends names
+depends=$(dpkg-deb -f "$deb" Depends)
+dpkg -x "$deb" "$work/root"
+exe="$work/root/usr/bin/aeroform"
+for soname in $(readelf -d "$exe" | sed -n "s/.*(NEEDED).*\[\(.*\)\]/\1/p"); do
+  path=$(ldd "$exe" | awk -v s="$soname" '$1 == s { print $3 }')
+  owner=$(dpkg -S "$path" 2>/dev/null || dpkg -S "$(realpath "$path")" 2>/dev/null || dpkg -S "${path#/usr}" 2>/dev/null)
+  pkg=${owner%%:*}
+  if ! tr ',' '\n' <<<"$depends" | awk '{ print $1 }' | grep -Fxq "$pkg"; then
+    echo "FAIL: $soname ($pkg) is not in Depends: $depends"
+    exit 1
+  fi
+done
+echo "Depends: $depends"
+
+if [ "$(id -u)" -ne 0 ] || ! command -v debootstrap >/dev/null || ! unshare -m true 2>/dev/null; then
+  echo "skipped: the fresh-system install needs root, unshare and debootstrap"
+  exit 77
+fi
+debootstrap --variant=minbase bookworm "$work/fresh" >"$work/debootstrap.log" 2>&1 ||
+  { tail -5 "$work/debootstrap.log"; exit 1; }
+cp /etc/resolv.conf "$work/fresh/etc/resolv.conf"
+cp "$deb" "$work/fresh/tmp/"
+export work version
+unshare -m bash -euo pipefail -c '
+  mount -t proc proc "$work/fresh/proc"
+  chroot "$work/fresh" bash -euo pipefail -c "
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq /tmp/aeroform_${version}_amd64.deb >/tmp/apt.log 2>&1 ||
+      { tail -5 /tmp/apt.log; exit 1; }
+    cd /tmp
+    aeroform run /usr/share/aeroform/scenes/demo.toml -o /tmp/demo -q
+    test \$(ls /tmp/demo/frames | wc -l) -gt 500
+    grep -q \"\\\"status\\\": \\\"complete\\\"\" /tmp/demo/summary.json
+    grep \"gl_backend\" /tmp/demo/summary.json
+  "
+'
+echo "the package installed on a fresh Debian 12 and rendered the demo"
