@@ -1,5 +1,7 @@
 #include "engine/output/files.h"
 
+#include <csignal>
+
 #include <cerrno>
 #include <cstring>
 
@@ -54,6 +56,36 @@ void WriteFileAtomic(const std::filesystem::path& path, const std::vector<uint8_
   WriteFileAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
+int64_t TemporaryOwner(std::string_view name) {
+  std::string_view digits;
+  constexpr std::string_view kProbe = ".aeroform-write-probe.", kTmp = ".tmp";
+  if (name.substr(0, kProbe.size()) == kProbe) {
+    digits = name.substr(kProbe.size());
+  } else if (name.size() > kTmp.size() && name.substr(name.size() - kTmp.size()) == kTmp) {
+    const std::string_view stem = name.substr(0, name.size() - kTmp.size());
+    const size_t dot = stem.rfind('.');
+    if (dot == std::string_view::npos) return 0;
+    digits = stem.substr(dot + 1);
+  }
+  if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string_view::npos) return 0;
+  int64_t pid = 0;
+  for (const char c : digits) pid = 10 * pid + (c - '0');
+  return pid;
+}
+
+int RemoveDeadTemporaries(const std::filesystem::path& dir) {
+  std::error_code ec;
+  int removed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const int64_t pid = TemporaryOwner(entry.path().filename().string());
+    if (pid <= 0 || pid == getpid()) continue;
+    // ESRCH: no such process; EPERM means one runs (another user's), so its files stay
+    if (kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    if (std::filesystem::remove(entry.path(), ec)) ++removed;
+  }
+  return removed;
+}
+
 void PrepareOutputDir(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -70,6 +102,7 @@ void PrepareOutputDir(const std::filesystem::path& dir) {
   out.close();
   std::filesystem::remove(probe, ec);
   if (!ok) throw IoError("output folder '" + dir.string() + "' is not writable: " + reason);
+  RemoveDeadTemporaries(dir);  // a killed run's; never a live process's
 }
 
 }  // namespace aeroform

@@ -37,12 +37,21 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+/// The process id in a temporary's name (`<name>.<pid>.tmp`, `.aeroform-write-probe.<pid>`), or 0.
+int64_t TemporaryOwner(std::string_view file_name);
+
+/// Removes the temporaries in `dir` whose process no longer runs (killed with SIGKILL, say), and
+/// leaves those of live processes (other --frames processes filling the same folder) alone.
+/// Returns how many it removed.
+int RemoveDeadTemporaries(const std::filesystem::path& dir);
+
 /// Writes `contents` to `path` atomically; throws IoError.
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view contents);
 /// The same for bytes (e.g. an encoded PNG).
 void WriteFileAtomic(const std::filesystem::path& path, const std::vector<uint8_t>& bytes);
 
-/// Creates `dir` (and parents) and checks a file can be created in it; throws IoError.
+/// Creates `dir` (and parents), checks a file can be created in it, and removes the temporaries of
+/// processes that no longer run (RemoveDeadTemporaries); throws IoError.
 void PrepareOutputDir(const std::filesystem::path& dir);
 
 }  // namespace aeroform

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <toml++/toml.h>
@@ -527,6 +528,12 @@ Loaded<ParsedScene> ParseScene(std::string_view text, const std::string& file,
 }
 
 Loaded<ParsedScene> LoadScene(const std::string& path, std::span<const std::string> overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    Loaded<ParsedScene> result;
+    result.diagnostics.push_back({path, 0, 0, "", "is a folder, not a scene file"});
+    return result;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     Loaded<ParsedScene> result;

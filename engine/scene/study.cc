@@ -117,6 +117,41 @@ std::string StudyPlan::PointText(size_t j) const {
   return text;
 }
 
+namespace {
+
+// A study's base may be a study, whose base may be one too: follows the chain of bases from `file`
+// (whose base is `base_file`) and says what is wrong with it (a cycle, too deep), or "".
+std::string StudyChainError(const std::string& file, const std::string& base_file) {
+  namespace fs = std::filesystem;
+  auto same_file = [](const std::string& a, const std::string& b) {
+    std::error_code ec;
+    return fs::equivalent(a, b, ec);
+  };
+  std::vector<std::string> chain = {file};
+  for (std::string next = base_file; !next.empty();) {
+    chain.push_back(next);
+    for (size_t i = 0; i + 1 < chain.size(); ++i) {
+      if (!same_file(chain[i], next)) continue;
+      std::string text;
+      for (size_t k = i; k < chain.size(); ++k) text += (k > i ? " → " : "") + fs::path(chain[k]).lexically_normal().string();
+      return "a study cycle: " + text;
+    }
+    // only the kind and the base matter here; the base's own errors are reported when it runs
+    const auto parsed = LoadScene(next);
+    if (!parsed.ok() || parsed.value->spec.kind != "study" || parsed.value->spec.study.base.empty()) break;
+    if (chain.size() - 1 > kMaxStudyDepth) {
+      return "studies of studies nest at most " + std::to_string(kMaxStudyDepth) + " deep; " +
+             fs::path(next).lexically_normal().string() + " is " + std::to_string(chain.size() - 1) + " deep";
+    }
+    const fs::path base(parsed.value->spec.study.base);
+    next = base.is_absolute() ? base.string() : (fs::path(next).parent_path() / base).string();
+    if (!fs::is_regular_file(next)) break;
+  }
+  return "";
+}
+
+}  // namespace
+
 Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
   const StudySpec& s = scene.spec.study;
   Loaded<StudyPlan> out;
@@ -143,6 +178,8 @@ Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
                                         : (std::filesystem::path(scene.file).parent_path() / base).string();
     if (!std::filesystem::is_regular_file(plan.base_file)) {
       error("study.base", "no such scene file: " + plan.base_file);
+    } else if (std::string chain = StudyChainError(scene.file, plan.base_file); !chain.empty()) {
+      error("study.base", chain);
     }
   }
   const bool monte_carlo = s.type == "monte_carlo";

@@ -41,9 +41,13 @@ struct StudyPlan {
   std::string PointText(size_t j) const;
 };
 
+/// How deep studies of studies may nest (a study whose base is a study ... whose base is a run).
+inline constexpr size_t kMaxStudyDepth = 8;
+
 /// Validates a kind = "study" scene: only name, kind, [study] and [view] (for the chart) may be
 /// given; a sweep's points come from `values` or `from`, `to`, `count`; a Monte Carlo study's
-/// samples are drawn here, from the base scene's initial state and covariance.
+/// samples are drawn here, from the base scene's initial state and covariance. A chain of studies
+/// as bases that comes back to a study it passed, or nests deeper than kMaxStudyDepth, is an error.
 Loaded<StudyPlan> CompileStudy(const ParsedScene& scene);
 
 /// L with P = L·Lᵀ, from the eigendecomposition, so that a semidefinite P (the LQR covariance's x'

@@ -23,6 +23,7 @@
 #include "engine/core/version.h"
 #include "engine/output/files.h"
 #include "render/cli/common.h"
+#include "render/cli/options.h"
 #include "render/cli/pipeline.h"
 #include "render/gl/context.h"
 #include "render/cli/run_command.h"
@@ -45,7 +46,11 @@ using aeroform::cli::kExitBadInput;
 using aeroform::cli::kExitIo;
 using aeroform::cli::kExitOk;
 using aeroform::cli::kExitRunFailed;
+using aeroform::cli::FiniteNumber;
+using aeroform::cli::NumberIn;
 using aeroform::cli::Parse;
+using aeroform::cli::PositiveNumber;
+using aeroform::cli::WholeNumberAtLeast;
 
 // --version: the release, the commit of a checkout build, and the GL back ends compiled in
 std::string VersionText() {
@@ -231,6 +236,7 @@ int main(int argc, char** argv) {
   CLI::App app{"aeroform: formation flying by aerodynamic forces, simulated and drawn"};
   app.set_version_flag("--version", VersionText());
   app.require_subcommand(1);
+  app.failure_message(aeroform::cli::FailureMessage);
 
   std::string scene_path;
   std::vector<std::string> overrides;
@@ -245,7 +251,7 @@ int main(int argc, char** argv) {
   run->add_flag("--no-render", no_render, "skip frames (telemetry and summary only)");
   run->add_option("--frames", run_options.frames, "render frames A to B-1 only (the run is still whole)");
   run->add_option("--jobs", run_options.jobs, "PNG encoder threads, or a study's parallel points (default: one per core)")
-      ->check(CLI::PositiveNumber);
+      ->check(WholeNumberAtLeast(1, 4096));
   run->add_option("--shard", run_options.shard, "a study's points j with j mod N = I, into DIR/shard-I-of-N/ (I/N)");
   run->add_flag("--realtime{1}", run_options.realtime,
                 "pace simulated time to the wall clock, SPEED times faster (--realtime=SPEED, default 1)");
@@ -275,44 +281,49 @@ int main(int argc, char** argv) {
   compare->add_option("A", compare_a, "expected image or folder")->required();
   compare->add_option("B", compare_b, "actual image or folder")->required();
   compare->add_option("--tolerance", tolerance, "per-channel difference allowed (0..255)")
-      ->check(CLI::Range(0, 255));
+      ->check(WholeNumberAtLeast(0, 255));
   compare->add_option("--max-fraction", max_fraction, "share of pixels allowed to differ (0..1)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(NumberIn(0.0, 1.0));
   compare->add_option("--diff", compare_diff, "write diff images: a file, or a folder for folders");
 
   DensityOptions density_options;
   CLI::App* density = app.add_subcommand("density", "the atmosphere model at a point and epoch, as JSON");
   auto* alt = density->add_option("--altitude-km", density_options.altitude_km,
                                   "geodetic height above WGS-84 (with --lat-deg, --lon-deg)")
-                  ->check(CLI::Range(-100.0, 100000.0));
+                  ->check(NumberIn(-100.0, 100000.0));
   density->add_option("--lat-deg", density_options.lat_deg, "geodetic latitude (default 0)")
-      ->check(CLI::Range(-90.0, 90.0))->needs(alt);
+      ->check(NumberIn(-90.0, 90.0))->needs(alt);
   density->add_option("--lon-deg", density_options.lon_deg, "longitude, east (default 0)")
-      ->check(CLI::Range(-360.0, 360.0))->needs(alt);
+      ->check(NumberIn(-360.0, 360.0))->needs(alt);
   auto* ecef = density->add_option("--ecef-m", density_options.ecef_m, "Earth-fixed position X,Y,Z in m")
-                   ->delimiter(',')->expected(3)->excludes(alt);
+                   ->delimiter(',')->expected(3)->check(FiniteNumber())->excludes(alt);
   density->add_option("--eci-m", density_options.eci_m, "inertial position X,Y,Z in m (true of date)")
-      ->delimiter(',')->expected(3)->excludes(alt)->excludes(ecef);
+      ->delimiter(',')->expected(3)->check(FiniteNumber())->excludes(alt)->excludes(ecef);
   density->add_option("--epoch", density_options.epoch, "UTC, ISO 8601 (default 2012-01-01T00:00:00Z)");
   density->add_option("--f107", density_options.settings.weather.f107, "F10.7 of the previous day, sfu (default 125)")
-      ->check(CLI::Range(1.0, 1000.0));
+      ->check(NumberIn(1.0, 1000.0));
   density->add_option("--f81", density_options.settings.weather.f81, "81-day mean F10.7, sfu (default 125)")
-      ->check(CLI::Range(1.0, 1000.0));
+      ->check(NumberIn(1.0, 1000.0));
   auto* kp = density->add_option("--kp", density_options.settings.weather.kp, "daily Kp (default 2)")
-                 ->check(CLI::Range(0.0, 9.0));
+                 ->check(NumberIn(0.0, 9.0));
   density->add_option("--kpp", density_options.kpp, "3-hour kpp instead of the daily Kp")
-      ->check(CLI::Range(0.0, 9.0))->excludes(kp);
+      ->check(NumberIn(0.0, 9.0))->excludes(kp);
   density->add_option("--model", density_options.model, "gost2004 (default), exponential or constant")
-      ->check(CLI::IsMember({"gost2004", "exponential", "constant"}));
+      ->check(aeroform::cli::OneOf({"gost2004", "exponential", "constant"}));
   density->add_option("--density-kg-m3", density_options.settings.constant_kg_m3,
                       "constant model: ρ; exponential: ρ at the reference height (default 1e-11)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   density->add_option("--reference-height-km", density_options.settings.reference_height_km,
-                      "exponential model: reference height (default 340)");
+                      "exponential model: reference height (default 340)")
+      ->check(FiniteNumber());
   density->add_option("--scale-height-km", density_options.settings.scale_height_km,
                       "exponential model: scale height (default 50)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
 
+  if (const std::string unknown = aeroform::cli::UnknownCommand(app, argc, argv); !unknown.empty()) {
+    std::cerr << unknown;
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -145,6 +145,10 @@ int MergeStudy(const std::vector<std::string>& inputs, const std::string& out_di
         found.push_back(e.path() / "shard.json");
       }
     }
+    if (found.empty() && !fs::exists(in)) {
+      std::cerr << "aeroform merge: " << input << ": no such folder\n";
+      return kExitBadInput;
+    }
     if (found.empty()) {
       std::cerr << "aeroform merge: " << input << ": neither a shard folder (shard.json) nor a folder of shard-I-of-N/ folders\n";
       return kExitBadInput;

@@ -183,8 +183,7 @@ draw::DrawList Dashboard::Compose(const Snapshot& s) {
   // header: scene, time, controller
   const draw::Rect& h = layout_.header;
   p.Add(draw::Fill{h, kPanel});
-  p.Label({16 * u, 0.5f * h.h}, std::string(s.scene_name), 18, kText, Align::kStart, Align::kCenter,
-          draw::Font::kSansBold);
+  p.Label({16 * u, 0.5f * h.h}, Title(s, u), 18, kText, Align::kStart, Align::kCenter, draw::Font::kSansBold);
   p.Label({h.w - 16 * u, 0.5f * h.h},
           Format("t = %.0f s", s.t_s) + Format("  (%.3f orbits)", s.t_orbits) + "    controller: " +
               std::string(s.controller_name),
@@ -195,6 +194,20 @@ draw::DrawList Dashboard::Compose(const Snapshot& s) {
   Numbers(s, list);
   Plots(s, list);
   return list;
+}
+
+const std::string& Dashboard::Title(const Snapshot& s, float u) {
+  if (title_.has_value() && title_source_ == s.scene_name) return *title_;
+  // the name, elided to what the header leaves beside the widest time and controller line
+  const draw::Rect& h = layout_.header;
+  const float right = atlas_.Measure(draw::Font::kSans, static_cast<int>(std::lround(15 * u)),
+                                     "t = 8888888 s  (8888.888 orbits)    controller: " + std::string(s.controller_name))
+                          .width;
+  const float room = h.w - 16 * u - 16 * u - 24 * u - right;
+  title_source_ = std::string(s.scene_name);
+  title_ = text::Elide(atlas_, draw::Font::kSansBold, static_cast<int>(std::lround(18 * u)), s.scene_name,
+                       std::max(0.0f, room));
+  return *title_;
 }
 
 void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {

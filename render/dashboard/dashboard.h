@@ -1,5 +1,6 @@
 #pragma once
 // Snapshots → a draw list: the frame a user sees. Draws from snapshots only, plus its own history.
+#include <optional>
 #include <string>
 #include <functional>
 #include <vector>
@@ -51,6 +52,8 @@ class Dashboard {
     double density1_kg_m3, height1_m, linear_difference_m;  // the perturbed model (NaN otherwise)
     double dr_cp, dl_cp, l, l_z, alpha_deg, beta_deg;       // §8 in units of K (NaN without thrust)
   };
+  // the scene name elided to the header's room, measured once per name
+  const std::string& Title(const Snapshot& s, float u);
   void FormationView(const Snapshot& s, draw::DrawList& list);
   // the trajectories and plan markers, through a projector of relative positions to pixels
   void DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::Rect& clip,
@@ -68,6 +71,8 @@ class Dashboard {
   text::GlyphAtlas& atlas_;
   static constexpr size_t kMaxHistory = 8192;
   std::vector<Sample> history_;
+  std::string title_source_;
+  std::optional<std::string> title_;
   double extent_m_ = 1.0;  // largest |x| or |z| seen (trail, zone, reference), for the auto-fit
 };
 

@@ -115,4 +115,44 @@ Metrics GlyphAtlas::Measure(draw::Font font, int size_px, std::string_view utf8)
   return m;
 }
 
+std::string Elide(GlyphAtlas& atlas, draw::Font font, int size_px, std::string_view utf8, float max_width_px) {
+  const std::u32string cps = DecodeUtf8(utf8);
+  std::vector<int> advance_before(cps.size() + 1, 0);  // pen position before code point i
+  for (size_t i = 0; i < cps.size(); ++i) {
+    advance_before[i + 1] = advance_before[i] + atlas.Get(font, size_px, cps[i]).advance;
+    if (static_cast<float>(advance_before[i + 1]) > 2.0f * max_width_px + 1.0f) {
+      advance_before.resize(i + 2);  // far past the width: the rest cannot fit
+      break;
+    }
+  }
+  if (advance_before.size() == cps.size() + 1 && static_cast<float>(advance_before.back()) <= max_width_px) {
+    return std::string(utf8);
+  }
+  const int ellipsis = atlas.Get(font, size_px, U'\u2026').advance;
+  size_t keep = advance_before.size() - 1;
+  while (keep > 0 && static_cast<float>(advance_before[keep] + ellipsis) > max_width_px) --keep;
+  if (static_cast<float>(advance_before[keep] + ellipsis) > max_width_px) return "";
+  // the first `keep` code points as UTF-8 (as decoded: an invalid byte is U+FFFD, as drawn)
+  std::string out;
+  for (size_t n = 0; n < keep; ++n) {
+    const char32_t c = cps[n];
+    if (c < 0x80) {
+      out += static_cast<char>(c);
+    } else if (c < 0x800) {
+      out += static_cast<char>(0xc0 | (c >> 6));
+      out += static_cast<char>(0x80 | (c & 0x3f));
+    } else if (c < 0x10000) {
+      out += static_cast<char>(0xe0 | (c >> 12));
+      out += static_cast<char>(0x80 | ((c >> 6) & 0x3f));
+      out += static_cast<char>(0x80 | (c & 0x3f));
+    } else {
+      out += static_cast<char>(0xf0 | (c >> 18));
+      out += static_cast<char>(0x80 | ((c >> 12) & 0x3f));
+      out += static_cast<char>(0x80 | ((c >> 6) & 0x3f));
+      out += static_cast<char>(0x80 | (c & 0x3f));
+    }
+  }
+  return out + "\u2026";
+}
+
 }  // namespace aeroform::text

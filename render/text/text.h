@@ -62,4 +62,8 @@ class GlyphAtlas {
   bool dirty_ = true;
 };
 
+/// `utf8` if it fits in `max_width_px` at `size_px`, else its longest prefix (whole code points)
+/// followed by "…" that fits; "" if not even "…" fits.
+std::string Elide(GlyphAtlas& atlas, draw::Font font, int size_px, std::string_view utf8, float max_width_px);
+
 }  // namespace aeroform::text

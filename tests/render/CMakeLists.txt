@@ -7,3 +7,6 @@ aeroform_test(render_golden_test LABEL golden SOURCES golden/golden_test.cc LIBS
 add_dependencies(render_golden_test aeroform)
 aeroform_test(render_dashboard_test LABEL unit SOURCES dashboard/dashboard_test.cc LIBS aeroform_dashboard)
 aeroform_test(render_chart_test LABEL unit SOURCES chart/chart_test.cc LIBS aeroform_chart)
+aeroform_test(render_bad_input_test LABEL cli SOURCES cli/bad_input_test.cc LIBS)
+add_dependencies(render_bad_input_test aeroform)
+aeroform_test(render_text_test LABEL unit SOURCES text/text_test.cc LIBS aeroform_text)

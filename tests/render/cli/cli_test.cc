@@ -311,6 +311,56 @@ int InterruptedRun(const std::string& args, const fs::path& cwd, const fs::path&
                cwd);
 }
 
+// A killed process's temporaries go when a run (or --resume) prepares the folder; a live process's
+// stay, since it may be filling the same folder with --frames.
+TEST(Cli, ARunRemovesTheTemporariesOfDeadProcessesOnly) {
+  const fs::path dir = Scratch("temporaries");
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  ASSERT_GT(dead, 0);
+  waitpid(dead, nullptr, 0);  // reaped: no process has this id now
+  const std::string live = std::to_string(getpid()), gone = std::to_string(dead);
+  fs::create_directories(dir / "out" / "frames");
+  for (const fs::path& p : {dir / "out" / ("telemetry.csv." + gone + ".tmp"),
+                            dir / "out" / ("frames/frame_000003.png." + gone + ".tmp"),
+                            dir / "out" / (".aeroform-write-probe." + gone),
+                            dir / "out" / ("summary.json." + live + ".tmp"),
+                            dir / "out" / ("frames/frame_000004.png." + live + ".tmp"),
+                            dir / "out" / "notes.1234.txt"}) {
+    std::ofstream(p) << "x";
+  }
+  const Result r = Aeroform("run '" + kDemo + "' -q -o out --set time.duration_s=20 --set view.width_px=160 "
+                            "--set view.height_px=90", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out" / ("telemetry.csv." + gone + ".tmp")));
+  EXPECT_FALSE(fs::exists(dir / "out" / ("frames/frame_000003.png." + gone + ".tmp")));
+  EXPECT_FALSE(fs::exists(dir / "out" / (".aeroform-write-probe." + gone)));
+  EXPECT_TRUE(fs::exists(dir / "out" / ("summary.json." + live + ".tmp")));
+  EXPECT_TRUE(fs::exists(dir / "out" / ("frames/frame_000004.png." + live + ".tmp")));
+  EXPECT_TRUE(fs::exists(dir / "out" / "notes.1234.txt"));
+  // --resume into the folder does the same
+  std::ofstream(dir / "out" / ("telemetry.csv." + gone + ".tmp")) << "x";
+  const Result again = Aeroform("run '" + kDemo + "' -q -o out --resume --set time.duration_s=20 "
+                                "--set view.width_px=160 --set view.height_px=90", dir);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_FALSE(fs::exists(dir / "out" / ("telemetry.csv." + gone + ".tmp")));
+  EXPECT_TRUE(fs::exists(dir / "out" / ("frames/frame_000004.png." + live + ".tmp")));
+}
+
+// Frame files whose index has more digits than any run's count are stale frames like any other
+// (std::stoll threw on 19 digits).
+TEST(Cli, AFrameNameOfManyDigitsIsAStaleFrame) {
+  const fs::path dir = Scratch("many_digits");
+  fs::create_directories(dir / "out" / "frames");
+  std::ofstream(dir / "out" / "frames" / "frame_0000000000000000000000001.png") << "x";   // frame 1, kept
+  std::ofstream(dir / "out" / "frames" / "frame_99999999999999999999999.png") << "x";     // far beyond
+  const Result r = Aeroform("run '" + kDemo + "' -q -o out --set time.duration_s=20 --set view.width_px=160 "
+                            "--set view.height_px=90", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out" / "frames" / "frame_99999999999999999999999.png"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "frames" / "frame_0000000000000000000000001.png"));
+}
+
 TEST(Cli, ASignalStopsAfterTheCurrentFrameAndResumeFinishesTheSameRun) {
   const fs::path dir = Scratch("signal");
   const std::string run = "run '" + kDemo + "' -q --jobs 1 --set time.duration_s=3000 --set view.width_px=320 "

@@ -63,6 +63,33 @@ TEST_F(DashboardTest, TheZoneCircleHasTheSceneScale) {
   EXPECT_LT(60.0 * d.FormationScale(), 0.5 * layout.formation.w);
 }
 
+// The header's first text is the scene name: whole when it fits, elided with "…" to the room the
+// time and controller line leave when it does not (a 200,000-character name).
+TEST_F(DashboardTest, ALongSceneNameIsElidedToTheHeader) {
+  const Layout layout = LayoutOf({1280, 720});
+  auto title_of = [&](const std::string& name) {
+    Dashboard d({1280, 720}, atlas);
+    Snapshot s = Synthetic(40.0, false);
+    s.scene_name = name;
+    d.Observe(s);
+    const draw::DrawList list = d.Compose(s);
+    for (const draw::Item& item : list.items) {
+      if (const auto* t = std::get_if<draw::Text>(&item.shape)) return *t;
+    }
+    return draw::Text{};
+  };
+  EXPECT_EQ(title_of("synthetic").utf8, "synthetic");
+  std::string name;
+  for (int i = 0; i < 100000; ++i) name += "Ab";
+  const draw::Text title = title_of(name);
+  ASSERT_GT(title.utf8.size(), 10u);
+  ASSERT_LT(title.utf8.size(), 400u);
+  EXPECT_EQ(title.utf8.substr(title.utf8.size() - 3), "\u2026");
+  EXPECT_EQ(name.compare(0, title.utf8.size() - 3, title.utf8, 0, title.utf8.size() - 3), 0);
+  const float width = atlas.Measure(title.font, static_cast<int>(std::lround(title.size_px)), title.utf8).width;
+  EXPECT_LT(title.pos.x() + width, 0.75f * layout.header.w);  // clear of the time and controller at the right
+}
+
 TEST_F(DashboardTest, AViolatedZoneTurnsRed) {
   Dashboard d({1280, 720}, atlas);
   const Snapshot s = Synthetic(150.0, true);
