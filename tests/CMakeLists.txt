@@ -28,3 +28,7 @@ if(NOT AEROFORM_SANITIZE)
   set_tests_properties(install.RunsWithTheSourceHiddenAndLinksAConsumer package.DebInstallsOnAFreshDebianAndRendersTheDemo
                        PROPERTIES LABELS install SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
+
+# every citation of docs/models.md (and every X.md) in the project resolves inside it
+add_test(NAME docs.EveryCitationResolves COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/citations.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.EveryCitationResolves PROPERTIES LABELS unit)

@@ -1,5 +1,5 @@
 #pragma once
-// summary.json: status, scene, settings, results, timings, versions (product.md).
+// summary.json: status, scene, settings, results, timings, versions (README, "Commands").
 #include <string>
 #include <vector>
 

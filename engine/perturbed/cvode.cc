@@ -62,7 +62,8 @@ Cvode::Cvode(CvodeRhs rhs, double t0, const Eigen::VectorXd& y0, const CvodeSett
   m.Check(CVodeSetUserData(m.cvode, &m), "CVodeSetUserData");
   m.Check(CVodeSVtolerances(m.cvode, s.rtol, m.atol), "CVodeSVtolerances");
   m.Check(CVodeSetMaxNumSteps(m.cvode, s.max_steps), "CVodeSetMaxNumSteps");
-  // Adams alone fails at the first CVode call: it needs a corrector (platform.md)
+  // Adams alone fails at the first CVode call (SUNDIALS 6.4: "Setting linear solver solve function
+  // failed"): it needs a nonlinear solver, here the fixed-point corrector
   m.solver = SUNNonlinSol_FixedPoint(m.y, 0, m.context);
   if (m.solver == nullptr) throw std::runtime_error("CVODE: out of memory");
   m.Check(CVodeSetNonlinearSolver(m.cvode, m.solver), "CVodeSetNonlinearSolver");

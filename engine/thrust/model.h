@@ -23,7 +23,7 @@ Eigen::Matrix<double, 6, 3> ThrustInputMatrix();
 ThrustState ThrustFreeMotion(const ThrustState& x, double t);
 /// The costate ψ(t) = e^{−Aᵀ t} ψ0 of ψ' = −Aᵀψ, in closed form.
 ThrustState ThrustCostate(const ThrustState& psi0, double t);
-/// Bᵀψ: the direction the thrust takes (models.md: (ψ_Δr + ψ_lx, ψ_ly/2 − ψ_ΔL, ψ_xz/2)).
+/// Bᵀψ: the direction the thrust takes (models.md §8: (ψ_Δr + ψ_lx, ψ_ly/2 − ψ_ΔL, ψ_xz/2)).
 Eigen::Vector3d ThrustSwitching(const ThrustState& psi);
 
 /// Boundary conditions of [C]: the mean offsets and the amplitudes and phases of the two

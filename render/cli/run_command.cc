@@ -259,7 +259,7 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     if (options.render) {
       if (!stream) PrepareOutputDir(dir / "frames");
       try {
-        // a --frames run writes no contact sheet (product.md): it is not the whole run
+        // a --frames run writes no contact sheet: it is not the whole run
         const int64_t sheet = options.frames.empty() && !stream ? model.FrameCount() : 0;
         frames = std::make_unique<FramePipeline>(scene.spec.view, dir / "frames", jobs, sheet,
                                                  stream ? stdout : nullptr);
