@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <limits>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -45,7 +46,7 @@ class FixedController final : public Controller {
   ControlCommand Command(const Model& model, const State& state) const override;
 
  private:
-  std::string_view name_;
+  std::string name_;  // a copy: the name given may be a temporary
   std::array<Eigen::Vector3d, 2> n_cmd_O_;
 };
 

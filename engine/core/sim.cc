@@ -71,11 +71,13 @@ StepRecord Step(const Model& model, State& state) {
   rec.tick = state.tick;
   rec.t_s = model.TimeOf(state.tick);
 
-  // the linear twin flies the same step on its own
+  // the linear twin flies the same step on its own; a twin that fails fails the step
+  StepStatus twin_status = StepStatus::kOk;
   if (!state.linear_twin.empty()) {
     const StepRecord twin = Step(*model.linear_twin, state.linear_twin.front());
     rec.linear_rel_O = twin.x_O[1] - twin.x_O[0];
     rec.linear_du_mps2 = twin.du_mps2;
+    twin_status = twin.status;
   }
   if (state.truth) {
     rec.density_kg_m3 = state.truth->density_kg_m3;
@@ -137,6 +139,10 @@ StepRecord Step(const Model& model, State& state) {
   for (int i = 0; i < 3; ++i) u2 += std::isnan(rec.u(i)) ? 0.0 : rec.u(i) * rec.u(i);
   state.control_effort_s += u2 * model.step_s;
   rec.status = !moved ? StepStatus::kDynamicsFailed : finite ? StepStatus::kOk : StepStatus::kNonFinite;
+  if (rec.status == StepStatus::kOk && twin_status != StepStatus::kOk) {
+    rec.status = twin_status;
+    rec.error = "the linear twin's state stopped being finite";
+  }
   return rec;
 }
 

@@ -160,8 +160,10 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
   }
   const double earth_radius_m = s.physics.earth_radius_km * kMPerKm;
   if (o.r0_m <= earth_radius_m) {
-    const std::string key =
-        s.physics.orbit_radius_km ? "physics.orbit_radius_km" : "physics.flow_speed_mps";
+    // the key that set the radius: on the altitude path only a small R_E,J2 can put it inside
+    const std::string key = s.physics.orbit_radius_km  ? "physics.orbit_radius_km"
+                            : s.physics.flow_speed_mps ? "physics.flow_speed_mps"
+                                                       : "physics.earth_radius_j2_km";
     check.Error(key, "gives an orbit radius of " + FormatNumber(o.r0_m / kMPerKm) +
                          " km, inside the Earth (earth_radius_km = " +
                          FormatNumber(s.physics.earth_radius_km) + ")");
@@ -349,10 +351,17 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
       }
       m.thrust = report;
       m.thrust_scale_m = report->scales.LengthM();
-      if (!s.time.duration_s && !s.time.duration_orbits) {
-        // the manoeuvre and a tenth of it coasting at the target
+      if (s.run.simulate && !s.time.duration_s && !s.time.duration_orbits) {
+        // the manoeuvre and a tenth of it coasting at the target, within the step limit
         const double flight_s = 1.1 * report->Duration() / o.omega_rad_s;
-        m.n_ticks = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(flight_s / m.step_s - 1e-9)));
+        const double flight_ticks = std::ceil(flight_s / m.step_s - 1e-9);
+        if (flight_ticks > static_cast<double>(kMaxTicks)) {
+          char steps[32];
+          std::snprintf(steps, sizeof steps, "%.0f", flight_ticks);
+          check.Error("time.step_s", "the manoeuvre would take " + std::string(steps) + " steps of " +
+                                         FormatNumber(m.step_s) + " s; at most " + std::to_string(kMaxTicks));
+        }
+        m.n_ticks = std::max<int64_t>(1, static_cast<int64_t>(std::min(flight_ticks, double(kMaxTicks))));
       }
       m.controller = std::make_shared<ThrustController>(report);
     }

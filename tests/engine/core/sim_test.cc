@@ -107,6 +107,20 @@ TEST(Sim, EqualPlatesCancelAndBothSatellitesFlyFree) {
   EXPECT_LT((s.sat[1].x_O - exact).norm(), 1e-9 * exact.norm());
 }
 
+// The controller keeps its own copy of the name it is given (it kept a view of it, which dangled
+// when the name was a temporary; AddressSanitizer reported the read after free).
+TEST(Sim, AFixedControllerOwnsItsName) {
+  const std::array<PlateAngles, 2> same{PlateAngles{1.0, 2.0}, PlateAngles{1.0, 2.0}};
+  std::unique_ptr<FixedController> controller;
+  {
+    const std::string name = "fixed, named in a string long enough for the heap";
+    controller = std::make_unique<FixedController>(name, same);
+  }
+  const std::string reuse(64, 'y');  // likely to take the freed block
+  EXPECT_EQ(controller->Name(), "fixed, named in a string long enough for the heap");
+  EXPECT_EQ(reuse.size(), 64u);
+}
+
 TEST(Sim, ControlColumnsFollowTheForceModel) {
   Model m = TestModel(1e-11, Script());
   State s = InitialState(m);

@@ -198,6 +198,21 @@ TEST(Perturbed, ARunStopsWithAClearErrorWhereTheDensityModelEnds) {
   EXPECT_NE(r.error.find("satellite 1"), std::string::npos) << r.error;
 }
 
+// A linear twin that stops being finite stops the run, though the truth goes on (its state was
+// dropped unread). The twin flies in the assumed density, here absurdly large; the truth in GOST's.
+TEST(Perturbed, ALinearTwinThatStopsBeingFiniteStopsTheRun) {
+  const auto m = Compile(Scene("[atmosphere]\nmodel = \"gost2004\"\n[aero]\ndensity_kg_m3 = 1e305\n"
+                               "[controller]\ntype = \"fixed\"\n[controller.fixed]\ntheta2_deg = 90\n"
+                               "[time]\nduration_s = 20\n"));
+  ASSERT_TRUE(m);
+  ASSERT_TRUE(m->linear_twin);
+  RunObserver none;
+  const RunResult r = aeroform::Run(*m, none, false);
+  EXPECT_EQ(r.status, RunResult::Status::kNonFinite);
+  EXPECT_LT(r.ticks_done, 20);
+  EXPECT_TRUE(r.final_state.truth->x_I[1].allFinite());
+}
+
 TEST(Perturbed, ACopiedStateStepsTheSameAsTheOriginal) {
   // the integrator is shared by copies: a copy must not inherit the other's history
   const auto m = Compile(Scene("[atmosphere]\nmodel = \"gost2004\"\n[time]\nduration_s = 50\n"

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace aeroform {
 namespace {
@@ -279,6 +280,31 @@ TEST(Scene, AnOverrideReplacesTheAlternativesItContradicts) {
   EXPECT_EQ((*m.value)->orbit.r0_m, 6800e3);
   EXPECT_FALSE(parsed.value->spec.time.duration_orbits.has_value());
   EXPECT_FALSE(parsed.value->spec.physics.altitude_km.has_value());
+}
+
+// An orbit inside the Earth is reported against the key that put it there (it named
+// physics.flow_speed_mps, which the scene never gave, on the altitude path).
+TEST(Scene, AnOrbitInsideTheEarthNamesTheKeyThatSetIt) {
+  const auto parsed = ParseScene("[physics]\nmodel = \"perturbed\"\nearth_radius_j2_km = 1000\n", "s.toml");
+  ASSERT_TRUE(parsed.ok());
+  const auto m = CompileScene(*parsed.value);
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(FormatAll(m.diagnostics),
+            "s.toml:3:22: physics.earth_radius_j2_km: gives an orbit radius of 1340 km, inside the Earth "
+            "(earth_radius_km = 6371)\n");
+}
+
+// run.simulate = false makes a thrust scene the solution alone, as for every controller (the
+// thrust branch set the manoeuvre's duration after the check).
+TEST(Scene, AThrustSceneThatDoesNotSimulateHasNoSteps) {
+  const auto parsed = LoadScene(AEROFORM_SOURCE_DIR "/scenes/c_variant1_joint.toml", std::vector<std::string>{"run.simulate=false"});
+  ASSERT_TRUE(parsed.ok()) << FormatAll(parsed.diagnostics);
+  const auto m = CompileScene(*parsed.value);
+  ASSERT_TRUE(m.ok()) << FormatAll(m.diagnostics);
+  EXPECT_EQ((*m.value)->n_ticks, 0);
+  const auto flown = LoadScene(AEROFORM_SOURCE_DIR "/scenes/c_variant1_joint.toml");
+  ASSERT_TRUE(flown.ok());
+  EXPECT_GT((*CompileScene(*flown.value).value)->n_ticks, 1000);
 }
 
 TEST(Scene, FlowSpeedSetsTheOrbitRadius) {
