@@ -454,7 +454,7 @@ void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {
   const float u = static_cast<float>(view_.height_px) / 720.0f;
   const draw::Rect& box = layout_.close_up;
   Painter p{list, box, u};
-  Painter(list, list.Full(), u).Add(draw::Fill{box, kPanel});
+  Painter{list, list.Full(), u}.Add(draw::Fill{box, kPanel});
   p.Label({box.x + 12 * u, box.y + 10 * u}, "attitude close-up (Oxz)", 13, kMuted);
   p.Label({box.x + box.w - 12 * u, box.y + 10 * u}, "← air", 13, kFlow.WithAlpha(1.0f), Align::kEnd);
   const Color colors[2] = {kSat1, kSat2};
@@ -511,7 +511,7 @@ void Dashboard::Numbers(const Snapshot& s, draw::DrawList& list) {
   const float u = static_cast<float>(view_.height_px) / 720.0f;
   const draw::Rect& box = layout_.numbers;
   Painter p{list, box, u};
-  Painter(list, list.Full(), u).Add(draw::Fill{box, kPanel});
+  Painter{list, list.Full(), u}.Add(draw::Fill{box, kPanel});
   float y = box.y + 12 * u;
   auto line = [&](const std::string& label, const std::string& value, Color c) {
     p.Label({box.x + 14 * u, y}, label, 14, kMuted);

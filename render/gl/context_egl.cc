@@ -5,7 +5,6 @@
 
 #include <cstdlib>
 #include <cstring>
-#include <map>
 #include <mutex>
 
 #include "render/gl/backends.h"
@@ -41,11 +40,10 @@ bool HasExtension(const char* list, const char* name) {
   return false;
 }
 
-// eglGetPlatformDisplay gives every caller the same display, and eglTerminate ends it for all of
-// them: count the contexts on each display and terminate with the last.
+// eglGetPlatformDisplay gives every caller the same display, and eglTerminate would end it for all of
+// them and unload Mesa's driver, whose allocations LeakSanitizer then reports from an unknown module:
+// an initialised display stays for the life of the process, as one display connection would.
 std::mutex g_displays_mutex;
-std::map<EGLDisplay, int> g_display_users;
-
 class EglContext final : public Context {
  public:
   EglContext(Backend backend, EGLDisplay display, EGLContext context)
@@ -53,11 +51,6 @@ class EglContext final : public Context {
   ~EglContext() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
-    std::lock_guard lock(g_displays_mutex);
-    if (--g_display_users[display_] == 0) {
-      g_display_users.erase(display_);
-      eglTerminate(display_);
-    }
     eglReleaseThread();
   }
   Backend backend() const override { return backend_; }
@@ -77,7 +70,6 @@ std::unique_ptr<Context> ContextOn(Backend backend, EGLDisplay display, std::str
     return nullptr;
   }
   auto give_up = [&](std::string why) -> std::unique_ptr<Context> {
-    if (g_display_users.count(display) == 0) eglTerminate(display);
     *error = std::move(why);
     return nullptr;
   };
@@ -103,7 +95,6 @@ std::unique_ptr<Context> ContextOn(Backend backend, EGLDisplay display, std::str
     eglDestroyContext(display, context);
     return give_up(why);
   }
-  ++g_display_users[display];
   lock.unlock();
   auto ctx = std::make_unique<EglContext>(backend, display, context);
   if (!LoadGl(&eglGetProcAddress, error)) return nullptr;
