@@ -21,6 +21,7 @@ install(TARGETS aeroform RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT r
 install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aeroform COMPONENT runtime)
 install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aeroform/scenes COMPONENT runtime)
 install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 
 # component "dev": the libraries, their headers and the CMake package
 install(TARGETS ${aeroform_libraries} aeroform_flags EXPORT aeroformTargets

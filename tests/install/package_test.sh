@@ -17,7 +17,7 @@ files=$(dpkg-deb -c "$deb")
 dev_files=$(dpkg-deb -c "$dev")
 for f in usr/bin/aeroform usr/share/aeroform/fonts/DejaVuSans.ttf usr/share/aeroform/fonts/LICENSE.DejaVu \
          usr/share/aeroform/gost2004/gost2004_table2_lower_band.csv usr/share/aeroform/scenes/demo.toml \
-         usr/share/doc/aeroform/README.md usr/share/doc/aeroform/LICENSE; do
+         usr/share/doc/aeroform/README.md usr/share/doc/aeroform/LICENSE usr/share/doc/aeroform/models.md; do
   grep -q " ./$f$" <<<"$files" || { echo "FAIL: $deb has no /$f"; exit 1; }
 done
 grep -q " ./usr/lib/cmake/aeroform/aeroformConfig.cmake$" <<<"$dev_files" || { echo "FAIL: no CMake package in $dev"; exit 1; }

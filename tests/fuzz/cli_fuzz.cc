@@ -1,0 +1,67 @@
+// libFuzzer target: the command line. Each line of the input is one argument of
+// `aeroform LINE1 LINE2 ...`, run in process (aeroform::cli::Main) in a scratch folder that holds a
+// small run scene s.toml (20 s), a study st.toml over it and two PNGs a.png, b.png; whatever a run
+// writes there is removed after it. Arguments that pace, stream or spawn (--realtime, -o -,
+// --video) or lengthen runs (duration) are skipped: they only make the fuzzer wait.
+#include <unistd.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "render/cli/main.h"
+#include "render/image/image.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path& Scratch() {
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("aeroform_cli_fuzz_" + std::to_string(getpid()));
+    fs::create_directories(d);
+    std::ofstream(d / "s.toml") << "[time]\nduration_s = 20\n[view]\nwidth_px = 64\nheight_px = 64\n";
+    std::ofstream(d / "st.toml") << "kind = \"study\"\n[study]\nbase = \"s.toml\"\nparameter = "
+                                    "\"satellites.sat2.theta0_deg\"\nvalues = [0, 45]\ncollect = [\"min_distance_m\"]\n";
+    aeroform::image::Rgb8 image{4, 4, std::vector<uint8_t>(48, 128)};
+    std::ofstream(d / "a.png", std::ios::binary) << std::string_view(
+        reinterpret_cast<const char*>(aeroform::image::EncodePng(image).data()), aeroform::image::EncodePng(image).size());
+    image.pixels[5] = 0;
+    const auto b = aeroform::image::EncodePng(image);
+    std::ofstream(d / "b.png", std::ios::binary) << std::string_view(reinterpret_cast<const char*>(b.data()), b.size());
+    return d;
+  }();
+  return dir;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string_view input(reinterpret_cast<const char*>(data), size);
+  if (input.find('\0') != std::string_view::npos || size > 512) return 0;
+  for (const char* slow : {"realtime", "video", "duration", "-o\n-", "--output\n-"}) {
+    if (input.find(slow) != std::string_view::npos) return 0;
+  }
+  std::vector<std::string> args = {"aeroform"};
+  for (size_t start = 0; start <= input.size();) {
+    const size_t end = std::min(input.find('\n', start), input.size());
+    args.emplace_back(input.substr(start, end - start));
+    start = end + 1;
+  }
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const fs::path dir = Scratch();
+  const fs::path here = fs::current_path();
+  fs::current_path(dir);
+  (void)aeroform::cli::Main(static_cast<int>(args.size()), argv.data());
+  fs::current_path(here);
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name != "s.toml" && name != "st.toml" && name != "a.png" && name != "b.png") fs::remove_all(e.path());
+  }
+  return 0;
+}
