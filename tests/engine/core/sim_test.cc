@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "engine/core/number_text.h"
 #include "engine/core/units.h"
 
 namespace aeroform {
@@ -144,13 +145,21 @@ TEST(Sim, ScriptedAttitudesInterpolateAndHold) {
   EXPECT_DOUBLE_EQ(none.AnglesAt(0, 10, initial).theta_rad, 0.2);
 }
 
-// Records everything a run produces, as text.
+// Records everything a run produces, as text that reads back to the same doubles (it printed six
+// significant digits, which two runs differing in the last bits would have passed).
 class Recorder : public RunObserver {
  public:
   bool OnStep(const StepRecord& r) override {
-    for (const auto& x : r.x_O) out << x.transpose() << ' ';
-    out << r.n_O[0].transpose() << ' ' << r.n_O[1].transpose() << '\n';
+    for (const auto& x : r.x_O) Write(x);
+    Write(r.n_O[0]);
+    Write(r.n_O[1]);
+    Write(r.du_mps2);
+    out << '\n';
     return true;
+  }
+  template <class V>
+  void Write(const V& v) {
+    for (Eigen::Index i = 0; i < v.size(); ++i) out << FormatNumber(v[i]) << ' ';
   }
   bool OnFrame(const Snapshot& s) override {
     out << "frame " << s.frame << ' ' << s.tick << '\n';
@@ -168,6 +177,13 @@ TEST(Sim, RunsAreDeterministicAndFramesFallOnIntegerTicks) {
   aeroform::Run(m, b, true);
   EXPECT_EQ(ra.status, RunResult::Status::kComplete);
   EXPECT_EQ(a.out.str(), b.out.str());
+  EXPECT_NE(a.out.str().find("e-"), std::string::npos);  // full precision: small values in exponent form
+  // a change in the last bit of one input shows
+  Model nudged = m;
+  nudged.x0_O[1][0] = std::nextafter(m.x0_O[1][0], 1e9);
+  Recorder c;
+  aeroform::Run(nudged, c, true);
+  EXPECT_NE(a.out.str(), c.out.str());
   EXPECT_EQ(a.frames, m.FrameCount());
   EXPECT_EQ(ra.ticks_done, m.n_ticks);
 }

@@ -25,11 +25,14 @@ fs::path TempDir(const std::string& name) {
 }
 
 // The telemetry.csv text of a scene run.
+// The telemetry of a scene; "" and a failure (not a crash) when the scene does not compile.
 std::string TelemetryOf(const std::string& scene_text) {
   const auto parsed = ParseScene(scene_text, "t.toml");
   EXPECT_TRUE(parsed.ok()) << FormatAll(parsed.diagnostics);
+  if (!parsed.ok()) return "";
   const auto model = CompileScene(*parsed.value);
   EXPECT_TRUE(model.ok()) << FormatAll(model.diagnostics);
+  if (!model.ok()) return "";
   std::ostringstream out;
   TelemetryRecorder recorder(**model.value, &out);
   aeroform::Run(**model.value, recorder, false);

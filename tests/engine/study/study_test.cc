@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -249,6 +251,7 @@ TEST(MonteCarlo, ErrorsFollowTheCovarianceAndDependOnSeedAndIndexOnly) {
   const int n = 40000;
   const Matrix6d l = CovarianceFactor(p);
   EXPECT_LT((l * l.transpose() - p).norm(), 1e-12 * p.norm());
+  const auto first = MonteCarloError(l, 11, 5);  // before any other draw
   Matrix6d sum = Matrix6d::Zero();
   for (int j = 0; j < n; ++j) {
     const auto d = MonteCarloError(l, 11, static_cast<uint64_t>(j));
@@ -262,8 +265,12 @@ TEST(MonteCarlo, ErrorsFollowTheCovarianceAndDependOnSeedAndIndexOnly) {
   }
   EXPECT_NEAR(sample(2, 3) / (sigma[2] * sigma[3]), 0.6, 5.0 * std::sqrt(1.0 / n) * 1.2);
   EXPECT_NEAR(sample(0, 1) / (sigma[0] * sigma[1]), 0.0, 5.0 / std::sqrt(n));
-  // the same (seed, j) gives the same draw; other seeds or indices do not
-  EXPECT_EQ(MonteCarloError(l, 11, 5), MonteCarloError(l, 11, 5));
+  // the same (seed, j) gives the same draw after 40 000 others and on another thread (it compared
+  // one call with itself); other seeds or indices do not
+  std::array<double, 6> on_thread{};
+  std::thread([&] { on_thread = MonteCarloError(l, 11, 5); }).join();
+  EXPECT_EQ(on_thread, first);
+  EXPECT_EQ(MonteCarloError(l, 11, 5), first);
   EXPECT_NE(MonteCarloError(l, 11, 5), MonteCarloError(l, 12, 5));
   EXPECT_NE(MonteCarloError(l, 11, 5), MonteCarloError(l, 11, 6));
 }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "engine/output/files.h"
 
@@ -50,6 +51,14 @@ TEST(FrameSink, WritesEveryFrameAndTheSameBytesForAnyThreadCount) {
     for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().extension(), ".png") << e.path();
     if (reference.empty()) reference = bytes;
     EXPECT_EQ(bytes, reference) << threads << " threads";
+    // and the bytes are the frames: each decodes to the pixels submitted (identical garbage would
+    // pass the comparison above)
+    for (int k = 5; k < 25; ++k) {
+      const image::Rgb8 back = image::ReadPng((dir / FrameFileName(k)).string());
+      EXPECT_EQ(back.width, 48);
+      EXPECT_EQ(back.height, 32);
+      EXPECT_TRUE(back.pixels == Frame(k).pixels) << "frame " << k << ", " << threads << " threads";
+    }
   }
 }
 
@@ -67,15 +76,35 @@ TEST(ContactSheet, PicksEvenlySpacedFramesFromFirstToLast) {
 TEST(ContactSheet, ThumbnailsAreBoxFilteredAndLaidOutOnAGrid) {
   ContactSheet sheet(5, 48, 32, 12, 4);
   text::GlyphAtlas atlas(text::AssetsDir());
-  image::Rgb8 white{48, 32, std::vector<uint8_t>(48 * 32 * 3, 255)};
+  // a pattern that repeats every 4 px: red 40·(x mod 4) + 10·(y mod 4), green 255, blue k·50; the
+  // box filter's mean of a 4×4 block is 40·1.5 + 10·1.5 = 75, while sampling a pixel would give 0..150
   for (int k = 0; k < 5; ++k) {
+    image::Rgb8 frame{48, 32, std::vector<uint8_t>(48 * 32 * 3)};
+    for (int y = 0; y < 32; ++y) {
+      for (int x = 0; x < 48; ++x) {
+        uint8_t* p = &frame.pixels[3 * static_cast<size_t>(y * 48 + x)];
+        p[0] = static_cast<uint8_t>(40 * (x % 4) + 10 * (y % 4));
+        p[1] = 255;
+        p[2] = static_cast<uint8_t>(50 * k);
+      }
+    }
     ASSERT_TRUE(sheet.Wants(k));
-    sheet.Add(k, 10.0 * k, 0.1 * k, white);
+    sheet.Add(k, 10.0 * k, 0.1 * k, frame);
   }
   const image::Rgb8 s = sheet.Compose(atlas);
   EXPECT_EQ(s.width, 4 * 12 + 5 * 12);  // four 12-px thumbnails and gaps
   EXPECT_EQ(s.height, 2 * (8 + 24) + 3 * 12);
-  EXPECT_EQ(s.pixels[3 * static_cast<size_t>(12 * s.width + 12)], 255);  // inside the first thumbnail
+  auto pixel = [&](int x, int y) { return &s.pixels[3 * static_cast<size_t>(y * s.width + x)]; };
+  // thumbnail k sits at (12 + (k mod 4)·24, 12 + (k div 4)·44), 12×8 px
+  for (int k = 0; k < 5; ++k) {
+    const int x0 = 12 + (k % 4) * 24, y0 = 12 + (k / 4) * 44;
+    for (const auto& [dx, dy] : {std::pair{0, 0}, std::pair{5, 3}, std::pair{11, 7}}) {
+      const uint8_t* p = pixel(x0 + dx, y0 + dy);
+      EXPECT_EQ(p[0], 75) << "thumbnail " << k << " at " << dx << ", " << dy;
+      EXPECT_EQ(p[1], 255);
+      EXPECT_EQ(p[2], 50 * k);
+    }
+  }
 }
 
 TEST(FrameSink, AnUnwritableFolderIsAnIoErrorAndStopsTheRun) {

@@ -5,6 +5,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 namespace aeroform::image {
 namespace {
@@ -17,7 +20,8 @@ Rgb8 Pattern(int w, int h) {
 
 TEST(Png, RoundTripsExactlyAtEveryLevel) {
   const Rgb8 img = Pattern(37, 23);
-  const auto path = std::filesystem::temp_directory_path() / "aeroform_png_test.png";
+  // per process: ctest -j runs tests side by side, and two test runs may share a machine
+  const auto path = std::filesystem::temp_directory_path() / ("aeroform_png_test_" + std::to_string(getpid()) + ".png");
   for (const PngOptions o : {PngOptions{1, false}, PngOptions{6, true}, PngOptions{0, false}}) {
     const std::vector<uint8_t> bytes = EncodePng(img, o);
     std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
