@@ -1,4 +1,4 @@
-aeroform_test(render_cli_test LABEL cli SOURCES cli/cli_test.cc LIBS aeroform_image)
+aeroform_test(render_cli_test LABEL cli SOURCES cli/cli_test.cc LIBS aeroform_image nlohmann_json::nlohmann_json)
 add_dependencies(render_cli_test aeroform)
 aeroform_test(render_gl_test LABEL gl SOURCES gl/renderer_test.cc LIBS aeroform_gl)
 aeroform_test(render_image_test LABEL unit SOURCES image/image_test.cc LIBS aeroform_image)

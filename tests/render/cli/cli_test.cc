@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
+#include <nlohmann/json.hpp>
+#include <set>
 #include <sys/wait.h>
 
 #include "render/image/image.h"
@@ -500,13 +503,29 @@ TEST(Cli, CompareReportsAndWritesDiffs) {
   const fs::path dir = Scratch("compare");
   ASSERT_EQ(Aeroform("run '" + kDemo + "' -q -o a" + kShort, dir).code, 0);
   ASSERT_EQ(Aeroform("run '" + kDemo + "' -q -o b --set satellites.sat2.theta0_deg=30" + kShort, dir).code, 0);
-  const Result same = Aeroform("compare a/frames a/frames", dir);
+  ASSERT_EQ(Aeroform("run '" + kDemo + "' -q -o a2" + kShort, dir).code, 0);
+  // two renders of one scene agree (it compared a folder with itself)
+  const Result same = Aeroform("compare a/frames a2/frames", dir);
   EXPECT_EQ(same.code, 0) << same.out;
   EXPECT_NE(same.out.find("61 agree, 0 differ"), std::string::npos) << same.out;
+  // the other plate angle shows in every frame: all 61 differ, each with a diff image
+  const Result folders = Aeroform("compare a/frames b/frames --diff dd", dir);
+  EXPECT_EQ(folders.code, 1) << folders.out;
+  EXPECT_NE(folders.out.find("0 agree, 61 differ"), std::string::npos) << folders.out;
+  EXPECT_TRUE(fs::exists(dir / "dd" / "diff_frame_000060.png"));
   const Result one = Aeroform("compare a/frames/frame_000000.png b/frames/frame_000000.png --diff d.png", dir);
   EXPECT_EQ(one.code, 1) << one.out;
   EXPECT_NE(one.out.find("MISMATCH"), std::string::npos);
-  EXPECT_TRUE(fs::exists(dir / "d.png"));
+  // the diff marks the differing pixels red over a dimmed copy of A: some red, and A's size
+  const aeroform::image::Rgb8 diff = aeroform::image::ReadPng((dir / "d.png").string());
+  const aeroform::image::Rgb8 frame = aeroform::image::ReadPng((dir / "a" / "frames" / "frame_000000.png").string());
+  EXPECT_EQ(diff.width, frame.width);
+  EXPECT_EQ(diff.height, frame.height);
+  int red = 0;
+  for (size_t i = 0; i + 2 < diff.pixels.size(); i += 3) {
+    red += diff.pixels[i] == 255 && diff.pixels[i + 1] == 0 && diff.pixels[i + 2] == 0;
+  }
+  EXPECT_GT(red, 10);
   const Result loose = Aeroform(
       "compare a/frames/frame_000000.png b/frames/frame_000000.png --tolerance 255", dir);
   EXPECT_EQ(loose.code, 0) << loose.out;
@@ -530,6 +549,24 @@ TEST(Cli, AvoidanceSceneReportsItsNamedResults) {
                           "Q_optimal_free_T", "Q_optimal_fixed_T", "optimal_T_s", "min_distance_m", "zone_violated"}) {
     EXPECT_NE(summary.find("\"" + std::string(key) + "\":"), std::string::npos) << key;
   }
+  // and they hold together: Δα = arcsin|u0|, the durations are differences of the times, the
+  // start is the lead before the entry, and the tangency state touches the zone tangentially
+  const nlohmann::json j = nlohmann::json::parse(summary);
+  const nlohmann::json& res = j["results"];
+  const double period_s = res["maneuver_duration_s"].get<double>() / res["maneuver_duration_orbits"].get<double>();
+  EXPECT_NEAR(res["delta_alpha_deg"].get<double>(), std::asin(std::fabs(res["u0"].get<double>())) * 180.0 / M_PI, 1e-9);
+  EXPECT_NEAR(res["maneuver_duration_s"].get<double>(),
+              res["tangency_time_s"].get<double>() - res["start_time_s"].get<double>(), 1e-6);
+  EXPECT_NEAR(res["tangency_after_entry_s"].get<double>(),
+              res["tangency_time_s"].get<double>() - res["entry_time_s"].get<double>(), 1e-6);
+  EXPECT_NEAR(res["start_time_s"].get<double>(),
+              res["entry_time_s"].get<double>() - res["lead_orbits"].get<double>() * period_s, 1e-6);
+  const std::vector<double> x = res["tangency_state"].get<std::vector<double>>();
+  ASSERT_EQ(x.size(), 6u);
+  const double radius = res["zone_radius_m"].get<double>();
+  EXPECT_NEAR(std::hypot(x[0], x[2]), radius, 1e-6 * radius);
+  EXPECT_NEAR(x[0] * x[3] + x[2] * x[5], 0.0, 1e-9 * radius);
+  EXPECT_LT(res["closest_approach_m"].get<double>(), radius);  // the free motion entered
   // the slew-limited plate misses part of the first push: the deputy dips into the zone, and a
   // scene that requires no violation fails with exit code 1
   const Result strict = Aeroform("run '" AEROFORM_SOURCE_DIR "/scenes/k1_avoid_linear.toml' --no-render -q -o '" +
@@ -547,7 +584,34 @@ TEST(Cli, StudyWritesItsTableAndChart) {
   const std::string csv = Slurp(dir / "out" / "study.csv");
   EXPECT_EQ(csv.rfind("controller.avoid.lead_orbits,realisable,delta_alpha_deg,Q_linear,", 0), 0u) << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 51);
-  EXPECT_TRUE(fs::exists(dir / "out" / "chart.png"));
+  // the point of no return lies between leads of 0.26 and 0.27 orbits (the linear law's closed
+  // form; docs/reproduction.md): not realisable before it, realisable after, within 90°
+  std::istringstream rows(csv);
+  std::string row;
+  std::getline(rows, row);
+  int checked = 0;
+  while (std::getline(rows, row)) {
+    std::istringstream cells(row);
+    std::string lead, realisable, delta;
+    std::getline(cells, lead, ',');
+    std::getline(cells, realisable, ',');
+    std::getline(cells, delta, ',');
+    EXPECT_EQ(realisable, std::stod(lead) < 0.265 ? "false" : "true") << row;
+    if (realisable == "true") {
+      EXPECT_LE(std::fabs(std::stod(delta)), 90.0) << row;
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 50);
+  // the chart is the view's size and not blank
+  const aeroform::image::Rgb8 chart = aeroform::image::ReadPng((dir / "out" / "chart.png").string());
+  EXPECT_EQ(chart.width, 1280);
+  EXPECT_EQ(chart.height, 720);
+  std::set<uint32_t> colours;
+  for (size_t i = 0; i + 2 < chart.pixels.size(); i += 3) {
+    colours.insert(static_cast<uint32_t>(chart.pixels[i] << 16 | chart.pixels[i + 1] << 8 | chart.pixels[i + 2]));
+  }
+  EXPECT_GT(colours.size(), 20u);
   EXPECT_NE(Slurp(dir / "out" / "summary.json").find("feasibility_transitions"), std::string::npos);
   // one job gives the same table
   ASSERT_EQ(Aeroform("run '" AEROFORM_SOURCE_DIR "/scenes/k1_start_time_study.toml' -q --jobs 1 --no-render -o '" +
@@ -605,6 +669,24 @@ TEST(Cli, PerturbedSceneReportsBothSatellitesInertialStates) {
                           "sat1_height_min_m", "linear_difference_max_m"}) {
     EXPECT_NE(summary.find("\"" + std::string(key) + "\":"), std::string::npos) << key;
   }
+  // and they hold together: Δα = arcsin|u0|, the durations are differences of the times, the
+  // start is the lead before the entry, and the tangency state touches the zone tangentially
+  const nlohmann::json j = nlohmann::json::parse(summary);
+  const nlohmann::json& res = j["results"];
+  const double period_s = res["maneuver_duration_s"].get<double>() / res["maneuver_duration_orbits"].get<double>();
+  EXPECT_NEAR(res["delta_alpha_deg"].get<double>(), std::asin(std::fabs(res["u0"].get<double>())) * 180.0 / M_PI, 1e-9);
+  EXPECT_NEAR(res["maneuver_duration_s"].get<double>(),
+              res["tangency_time_s"].get<double>() - res["start_time_s"].get<double>(), 1e-6);
+  EXPECT_NEAR(res["tangency_after_entry_s"].get<double>(),
+              res["tangency_time_s"].get<double>() - res["entry_time_s"].get<double>(), 1e-6);
+  EXPECT_NEAR(res["start_time_s"].get<double>(),
+              res["entry_time_s"].get<double>() - res["lead_orbits"].get<double>() * period_s, 1e-6);
+  const std::vector<double> x = res["tangency_state"].get<std::vector<double>>();
+  ASSERT_EQ(x.size(), 6u);
+  const double radius = res["zone_radius_m"].get<double>();
+  EXPECT_NEAR(std::hypot(x[0], x[2]), radius, 1e-6 * radius);
+  EXPECT_NEAR(x[0] * x[3] + x[2] * x[5], 0.0, 1e-9 * radius);
+  EXPECT_LT(res["closest_approach_m"].get<double>(), radius);  // the free motion entered
   EXPECT_NE(summary.find("\"model\": \"perturbed\""), std::string::npos);
   // the truth's columns are filled: density and height of both satellites
   std::istringstream lines(Slurp(dir / "out" / "telemetry.csv"));
@@ -642,6 +724,24 @@ TEST(Cli, ThrustSceneReportsBothSchemesAndFliesTheManoeuvre) {
                           "max_thrust_turn_rate_deg_s", "final_miss_m"}) {
     EXPECT_NE(summary.find("\"" + std::string(key) + "\":"), std::string::npos) << key;
   }
+  // and they hold together: Δα = arcsin|u0|, the durations are differences of the times, the
+  // start is the lead before the entry, and the tangency state touches the zone tangentially
+  const nlohmann::json j = nlohmann::json::parse(summary);
+  const nlohmann::json& res = j["results"];
+  const double period_s = res["maneuver_duration_s"].get<double>() / res["maneuver_duration_orbits"].get<double>();
+  EXPECT_NEAR(res["delta_alpha_deg"].get<double>(), std::asin(std::fabs(res["u0"].get<double>())) * 180.0 / M_PI, 1e-9);
+  EXPECT_NEAR(res["maneuver_duration_s"].get<double>(),
+              res["tangency_time_s"].get<double>() - res["start_time_s"].get<double>(), 1e-6);
+  EXPECT_NEAR(res["tangency_after_entry_s"].get<double>(),
+              res["tangency_time_s"].get<double>() - res["entry_time_s"].get<double>(), 1e-6);
+  EXPECT_NEAR(res["start_time_s"].get<double>(),
+              res["entry_time_s"].get<double>() - res["lead_orbits"].get<double>() * period_s, 1e-6);
+  const std::vector<double> x = res["tangency_state"].get<std::vector<double>>();
+  ASSERT_EQ(x.size(), 6u);
+  const double radius = res["zone_radius_m"].get<double>();
+  EXPECT_NEAR(std::hypot(x[0], x[2]), radius, 1e-6 * radius);
+  EXPECT_NEAR(x[0] * x[3] + x[2] * x[5], 0.0, 1e-9 * radius);
+  EXPECT_LT(res["closest_approach_m"].get<double>(), radius);  // the free motion entered
   // the loop flies the solved programme from 20 km to the passive spacecraft
   const size_t at = summary.find("\"final_miss_m\": ");
   ASSERT_NE(at, std::string::npos);
