@@ -72,13 +72,6 @@ TEST(Golden, ThreeDViewFrame) { CheckGolden("small3d", 640, 360, "5:6", 8, 0.005
 // collision avoidance near the tangency: zone close-up inset, plan markers, clearance plot
 TEST(Golden, AvoidanceFrame) { CheckGolden("avoid", 1280, 720, "400:401", 8, 0.005, "", "avoid.toml"); }
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The GL back ends this binary has, from `aeroform --version` ("GL back ends: egl egl-device osmesa").
 std::vector<std::string> CompiledBackends() {
   std::string version;
@@ -91,6 +84,46 @@ std::vector<std::string> CompiledBackends() {
     for (std::string w; words >> w;) names.push_back(w);
   }
   return names;
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Determinism pinned to a constant, as Box2D's cross-platform test pins a hash: the SHA-256 of the
+// full-precision telemetry of a linear, a perturbed and a thrust run, against the values committed
+// in telemetry.sha256 (AEROFORM_UPDATE_GOLDEN=1 rewrites them, on purpose only). A change of any
+// number in any row, in any build, fails here.
+TEST(Determinism, TelemetryHashesAreTheCommittedOnes) {
+  struct Run {
+    std::string name, scene, args;
+  };
+  const Run runs[] = {
+      {"demo", "scenes/demo.toml", ""},
+      {"demo_perturbed_gost", "scenes/demo.toml",
+       " --set physics.model=perturbed --set atmosphere.model=gost2004 --set time.duration_orbits=0.25"},
+      {"c_variant1_joint", "scenes/c_variant1_joint.toml", ""}};
+  const fs::path out = fs::temp_directory_path() / ("aeroform_determinism_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  std::string hashes;
+  for (const Run& r : runs) {
+    SCOPED_TRACE(r.name);
+    const fs::path dir = out / r.name;
+    ASSERT_EQ(RunProgram("run '" AEROFORM_SOURCE_DIR "/" + r.scene + "' --no-render -q -o '" + dir.string() + "'" + r.args), 0);
+    std::string sum;
+    ASSERT_EQ(RunProgram("sha256sum < '" + (dir / "telemetry.csv").string() + "'", &sum, /*command=*/true), 0);
+    hashes += sum.substr(0, 64) + "  " + r.name + "\n";
+  }
+  const fs::path committed = kGolden / "telemetry.sha256";
+  if (const char* update = std::getenv("AEROFORM_UPDATE_GOLDEN"); update && std::string(update) == "1") {
+    std::ofstream(committed) << hashes;
+    GTEST_SKIP() << "refreshed " << committed;
+  }
+  EXPECT_EQ(hashes, ReadFile(committed)) << "the telemetry changed; if on purpose, refresh with AEROFORM_UPDATE_GOLDEN=1";
+  fs::remove_all(out);
 }
 
 // Every software back end drives the same llvmpipe, so the golden scenes' frames are the same
