@@ -16,19 +16,35 @@ namespace aeroform {
 struct Model;
 struct State;
 
-/// Per-run working memory of a Dynamics (e.g. an integrator's history). Shared by copies of a
-/// State; a Dynamics must notice when the state it is given is not the one it last left.
+/// Per-run working memory of a Dynamics (e.g. an integrator's history). A Dynamics must notice
+/// when the state it is given is not the one it last left.
 class DynamicsWork {
  public:
   virtual ~DynamicsWork() = default;
+  /// Working memory for a copy of the state: fresh, and this one forgets its history too, so that
+  /// the original and the copy step on alike from the copy on (as MuJoCo's mj_copyData makes a copy
+  /// a value; an integrator's history cannot be copied, only both dropped).
+  virtual std::shared_ptr<DynamicsWork> Fork() = 0;
 };
 
-/// The truth part of a State under a Dynamics.
+/// The truth part of a State under a Dynamics. A copy is a value: it steps exactly as the
+/// original does from the moment of the copy (they shared one integrator, and drifted 1e-4 m apart).
 struct TruthState {
   std::array<Vector6d, 2> x_I;                 // inertial position and velocity, [m, m/s]
   std::array<double, 2> density_kg_m3{};       // air density at each satellite now
   std::array<double, 2> height_m{};            // geodetic height of each satellite now
   std::shared_ptr<DynamicsWork> work;
+
+  TruthState() = default;
+  TruthState(const TruthState& other)
+      : x_I(other.x_I), density_kg_m3(other.density_kg_m3), height_m(other.height_m),
+        work(other.work ? other.work->Fork() : nullptr) {}
+  TruthState& operator=(const TruthState& other) {
+    if (this != &other) *this = TruthState(other);
+    return *this;
+  }
+  TruthState(TruthState&&) = default;
+  TruthState& operator=(TruthState&&) = default;
 };
 
 class Dynamics {

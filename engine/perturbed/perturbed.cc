@@ -17,6 +17,13 @@ struct PerturbedWork final : DynamicsWork {
   const Model* model = nullptr;  // of the current Advance
   std::array<Eigen::Vector3d, 2> n_O_held;
   Vector12d y_end = Vector12d::Constant(kNaN);
+
+  // both the copy and the original start CVODE afresh at their next step, from the same state
+  std::shared_ptr<DynamicsWork> Fork() override {
+    cvode.reset();
+    y_end.setConstant(kNaN);
+    return std::make_shared<PerturbedWork>();
+  }
 };
 
 Vector12d Stack(const std::array<Vector6d, 2>& x) {

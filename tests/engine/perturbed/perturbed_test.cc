@@ -214,7 +214,7 @@ TEST(Perturbed, ALinearTwinThatStopsBeingFiniteStopsTheRun) {
 }
 
 TEST(Perturbed, ACopiedStateStepsTheSameAsTheOriginal) {
-  // the integrator is shared by copies: a copy must not inherit the other's history
+  // a copy must not share the other's integrator history
   const auto m = Compile(Scene("[atmosphere]\nmodel = \"gost2004\"\n[time]\nduration_s = 50\n"
                                "[initial]\nrelative_state = [0, 0, 50, 0, 0.1, 0]\n"));
   ASSERT_TRUE(m);
@@ -223,8 +223,15 @@ TEST(Perturbed, ACopiedStateStepsTheSameAsTheOriginal) {
   State b = a;
   for (int i = 0; i < 10; ++i) Step(*m, a);
   for (int i = 0; i < 10; ++i) Step(*m, b);
-  // both are integrations of the same motion: they agree to the tolerance, not to 10 s of it
-  EXPECT_LT((a.truth->x_I[1] - b.truth->x_I[1]).head<3>().norm(), 1e-4);
+  // a copy is a value: the two step on exactly alike (they shared one integrator and drifted 1e-4 m)
+  EXPECT_EQ(a.truth->x_I[0], b.truth->x_I[0]);
+  EXPECT_EQ(a.truth->x_I[1], b.truth->x_I[1]);
+  EXPECT_EQ(a.sat[1].x_O, b.sat[1].x_O);
+  // and a copy made later, stepped alone, agrees with the original stepped alone
+  State c = a;
+  for (int i = 0; i < 5; ++i) Step(*m, c);
+  for (int i = 0; i < 5; ++i) Step(*m, a);
+  EXPECT_EQ(a.truth->x_I[1], c.truth->x_I[1]);
 }
 
 TEST(Perturbed, ADayOfJ2FlightAgreesWithAnIndependentRungeKutta) {
