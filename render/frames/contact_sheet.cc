@@ -71,10 +71,14 @@ image::Rgb8 ContactSheet::Compose(text::GlyphAtlas& atlas) const {
     for (int y = 0; y < thumb_h_; ++y) {
       for (int x = 0; x < thumb_w_; ++x) put(x0 + x, y0 + y, &t.pixels.pixels[3 * static_cast<size_t>(y * thumb_w_ + x)], 1.0f);
     }
-    // the label from the glyph atlas, blended by coverage
-    const int size = 13, baseline = y0 + thumb_h_ + 17;
+    // the label from the glyph atlas, blended by coverage; in 13 px unless that is wider than the
+    // thumbnail (small frames), then smaller down to 7 px, then elided
+    int size = 13;
+    while (size > 7 && atlas.Measure(draw::Font::kSans, size, t.label).width > static_cast<float>(thumb_w_)) --size;
+    const std::string label = text::Elide(atlas, draw::Font::kSans, size, t.label, static_cast<float>(thumb_w_));
+    const int baseline = y0 + thumb_h_ + 17;
     int pen = x0;
-    for (const char32_t cp : text::DecodeUtf8(t.label)) {
+    for (const char32_t cp : text::DecodeUtf8(label)) {
       const text::Glyph& g = atlas.Get(draw::Font::kSans, size, cp);
       for (int gy = 0; gy < g.h; ++gy) {
         for (int gx = 0; gx < g.w; ++gx) {

@@ -86,6 +86,64 @@ std::vector<std::string> CompiledBackends() {
   return names;
 }
 
+// Runs `aeroform run SCENE ARGS` and compares (or refreshes) the pictures it wrote, given by their
+// paths in the output folder, with the goldens in golden/<subdir>/ named by their file names.
+void CheckGoldenPictures(const std::string& subdir, const std::string& scene, const std::string& args,
+                         const std::vector<std::string>& pictures) {
+  const fs::path out = fs::temp_directory_path() / ("aeroform_golden_" + subdir + "_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  ASSERT_EQ(RunProgram("run '" AEROFORM_SOURCE_DIR "/" + scene + "' -q -o '" + out.string() + "' " + args), 0);
+  const fs::path expected = kGolden / subdir;
+  const char* update = std::getenv("AEROFORM_UPDATE_GOLDEN");
+  if (update && std::string(update) == "1") {
+    fs::remove_all(expected);
+    fs::create_directories(expected);
+    for (const std::string& p : pictures) fs::copy_file(out / p, expected / fs::path(p).filename());
+    GTEST_SKIP() << "refreshed " << expected;
+  }
+  for (const std::string& p : pictures) {
+    std::string report;
+    const int code = RunProgram("compare '" + (expected / fs::path(p).filename()).string() + "' '" + (out / p).string() +
+                                    "' --tolerance 8 --max-fraction 0.005 --diff '" + (out / "diff.png").string() + "'",
+                                &report);
+    EXPECT_EQ(code, 0) << p << ": " << report << "diff image: " << out / "diff.png";
+  }
+}
+
+// Every kind of picture the product writes has a golden, small in pixels.
+TEST(Golden, SweepStudyChart) {
+  CheckGoldenPictures("sweep_chart", "scenes/k1_start_time_study.toml",
+                      "--set study.count=12 --set view.width_px=480 --set view.height_px=270", {"chart.png"});
+}
+
+TEST(Golden, GridStudyChart) {
+  CheckGoldenPictures("grid_chart", "scenes/k2_lqr_selection.toml",
+                      "--set study.count=9 --set study.count2=9 --set view.width_px=480 --set view.height_px=270",
+                      {"chart.png"});
+}
+
+TEST(Golden, AdmissibleRegionAndLqrThreeDFrame) {
+  CheckGoldenPictures("lqr", "scenes/k2_admissible_region.toml",
+                      "--frames 60:61 --set time.duration_orbits=1 --set view.width_px=320 --set view.height_px=180",
+                      {"admissible_region.png", "frames/frame_000060.png"});
+}
+
+TEST(Golden, ContactSheet) {
+  CheckGoldenPictures("contact_sheet", "tests/render/golden/golden.toml",
+                      "--set view.width_px=320 --set view.height_px=180", {"contact_sheet.png"});
+}
+
+TEST(Golden, ThrustFrame) {
+  CheckGoldenPictures("thrust", "scenes/c_variant1_joint.toml",
+                      "--frames 150:151 --set view.width_px=320 --set view.height_px=180", {"frames/frame_000150.png"});
+}
+
+TEST(Golden, PerturbedFrame) {
+  CheckGoldenPictures("perturbed", "scenes/k2_perturbed_reconfiguration.toml",
+                      "--frames 100:101 --set time.duration_orbits=0.5 --set view.width_px=320 --set view.height_px=180",
+                      {"frames/frame_000100.png"});
+}
+
 std::string ReadFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
