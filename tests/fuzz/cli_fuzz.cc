@@ -3,8 +3,6 @@
 // small run scene s.toml (20 s), a study st.toml over it and two PNGs a.png, b.png; whatever a run
 // writes there is removed after it. Arguments that pace, stream or spawn (--realtime, -o -,
 // --video) or lengthen runs (duration) are skipped: they only make the fuzzer wait.
-#include <unistd.h>
-
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +12,7 @@
 
 #include "render/cli/main.h"
 #include "render/image/image.h"
+#include "tests/fuzz/scratch.h"
 
 namespace {
 
@@ -21,17 +20,19 @@ namespace fs = std::filesystem;
 
 const fs::path& Scratch() {
   static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("aeroform_cli_fuzz_" + std::to_string(getpid()));
-    fs::create_directories(d);
+    const fs::path d = aeroform::fuzz::MakeScratch("aeroform_cli_fuzz");
     std::ofstream(d / "s.toml") << "[time]\nduration_s = 20\n[view]\nwidth_px = 64\nheight_px = 64\n";
     std::ofstream(d / "st.toml") << "kind = \"study\"\n[study]\nbase = \"s.toml\"\nparameter = "
                                     "\"satellites.sat2.theta0_deg\"\nvalues = [0, 45]\ncollect = [\"min_distance_m\"]\n";
     aeroform::image::Rgb8 image{4, 4, std::vector<uint8_t>(48, 128)};
-    std::ofstream(d / "a.png", std::ios::binary) << std::string_view(
-        reinterpret_cast<const char*>(aeroform::image::EncodePng(image).data()), aeroform::image::EncodePng(image).size());
-    image.pixels[5] = 0;
-    const auto b = aeroform::image::EncodePng(image);
-    std::ofstream(d / "b.png", std::ios::binary) << std::string_view(reinterpret_cast<const char*>(b.data()), b.size());
+    auto write_png = [&](const char* name) {
+      const std::vector<uint8_t> bytes = aeroform::image::EncodePng(image);
+      std::ofstream(d / name, std::ios::binary)
+          .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    };
+    write_png("a.png");
+    image.pixels[5] = 0;  // b.png differs from a.png in one channel of one pixel
+    write_png("b.png");
     return d;
   }();
   return dir;

@@ -2,8 +2,6 @@
 // study.toml and base.toml in a scratch folder; the study is planned (which follows its chain of
 // bases: cycles, depth) and, when small (at most 4 points over a run of at most 300 steps), run.
 // Seeds: each shipped study with its base (README, "Fuzzing").
-#include <unistd.h>
-
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -14,17 +12,14 @@
 #include "engine/scene/scene.h"
 #include "engine/scene/study.h"
 #include "engine/study/study.h"
+#include "tests/fuzz/scratch.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
 const fs::path& Scratch() {
-  static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("aeroform_study_fuzz_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
+  static const fs::path dir = aeroform::fuzz::MakeScratch("aeroform_study_fuzz");
   return dir;
 }
 
