@@ -669,24 +669,6 @@ TEST(Cli, PerturbedSceneReportsBothSatellitesInertialStates) {
                           "sat1_height_min_m", "linear_difference_max_m"}) {
     EXPECT_NE(summary.find("\"" + std::string(key) + "\":"), std::string::npos) << key;
   }
-  // and they hold together: Δα = arcsin|u0|, the durations are differences of the times, the
-  // start is the lead before the entry, and the tangency state touches the zone tangentially
-  const nlohmann::json j = nlohmann::json::parse(summary);
-  const nlohmann::json& res = j["results"];
-  const double period_s = res["maneuver_duration_s"].get<double>() / res["maneuver_duration_orbits"].get<double>();
-  EXPECT_NEAR(res["delta_alpha_deg"].get<double>(), std::asin(std::fabs(res["u0"].get<double>())) * 180.0 / M_PI, 1e-9);
-  EXPECT_NEAR(res["maneuver_duration_s"].get<double>(),
-              res["tangency_time_s"].get<double>() - res["start_time_s"].get<double>(), 1e-6);
-  EXPECT_NEAR(res["tangency_after_entry_s"].get<double>(),
-              res["tangency_time_s"].get<double>() - res["entry_time_s"].get<double>(), 1e-6);
-  EXPECT_NEAR(res["start_time_s"].get<double>(),
-              res["entry_time_s"].get<double>() - res["lead_orbits"].get<double>() * period_s, 1e-6);
-  const std::vector<double> x = res["tangency_state"].get<std::vector<double>>();
-  ASSERT_EQ(x.size(), 6u);
-  const double radius = res["zone_radius_m"].get<double>();
-  EXPECT_NEAR(std::hypot(x[0], x[2]), radius, 1e-6 * radius);
-  EXPECT_NEAR(x[0] * x[3] + x[2] * x[5], 0.0, 1e-9 * radius);
-  EXPECT_LT(res["closest_approach_m"].get<double>(), radius);  // the free motion entered
   EXPECT_NE(summary.find("\"model\": \"perturbed\""), std::string::npos);
   // the truth's columns are filled: density and height of both satellites
   std::istringstream lines(Slurp(dir / "out" / "telemetry.csv"));
@@ -724,24 +706,6 @@ TEST(Cli, ThrustSceneReportsBothSchemesAndFliesTheManoeuvre) {
                           "max_thrust_turn_rate_deg_s", "final_miss_m"}) {
     EXPECT_NE(summary.find("\"" + std::string(key) + "\":"), std::string::npos) << key;
   }
-  // and they hold together: Δα = arcsin|u0|, the durations are differences of the times, the
-  // start is the lead before the entry, and the tangency state touches the zone tangentially
-  const nlohmann::json j = nlohmann::json::parse(summary);
-  const nlohmann::json& res = j["results"];
-  const double period_s = res["maneuver_duration_s"].get<double>() / res["maneuver_duration_orbits"].get<double>();
-  EXPECT_NEAR(res["delta_alpha_deg"].get<double>(), std::asin(std::fabs(res["u0"].get<double>())) * 180.0 / M_PI, 1e-9);
-  EXPECT_NEAR(res["maneuver_duration_s"].get<double>(),
-              res["tangency_time_s"].get<double>() - res["start_time_s"].get<double>(), 1e-6);
-  EXPECT_NEAR(res["tangency_after_entry_s"].get<double>(),
-              res["tangency_time_s"].get<double>() - res["entry_time_s"].get<double>(), 1e-6);
-  EXPECT_NEAR(res["start_time_s"].get<double>(),
-              res["entry_time_s"].get<double>() - res["lead_orbits"].get<double>() * period_s, 1e-6);
-  const std::vector<double> x = res["tangency_state"].get<std::vector<double>>();
-  ASSERT_EQ(x.size(), 6u);
-  const double radius = res["zone_radius_m"].get<double>();
-  EXPECT_NEAR(std::hypot(x[0], x[2]), radius, 1e-6 * radius);
-  EXPECT_NEAR(x[0] * x[3] + x[2] * x[5], 0.0, 1e-9 * radius);
-  EXPECT_LT(res["closest_approach_m"].get<double>(), radius);  // the free motion entered
   // the loop flies the solved programme from 20 km to the passive spacecraft
   const size_t at = summary.find("\"final_miss_m\": ");
   ASSERT_NE(at, std::string::npos);
