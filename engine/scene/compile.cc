@@ -231,15 +231,20 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
   const double duration_s = s.time.duration_s ? *s.time.duration_s
                             : s.time.duration_orbits ? *s.time.duration_orbits * o.period_s
                                                      : o.period_s;
-  const double ticks = std::ceil(duration_s / m.step_s - 1e-9);
-  if (ticks > static_cast<double>(kMaxTicks)) {
-    char steps[32];
-    std::snprintf(steps, sizeof steps, "%.0f", ticks);
-    check.Error(s.time.duration_orbits ? "time.duration_orbits" : "time.duration_s",
-                "the run would take " + std::string(steps) + " steps of " +
-                    FormatNumber(m.step_s) + " s; at most " + std::to_string(kMaxTicks));
-  }
-  m.n_ticks = s.run.simulate ? std::max<int64_t>(1, static_cast<int64_t>(std::min(ticks, double(kMaxTicks)))) : 0;
+  // ceil(duration / step) ticks, at least one, within the step limit (an error beyond it on `key`)
+  auto ticks_of = [&](double seconds, const std::string& key, const std::string& what) {
+    const double ticks = std::ceil(seconds / m.step_s - 1e-9);
+    if (ticks > static_cast<double>(kMaxTicks)) {
+      char steps[32];
+      std::snprintf(steps, sizeof steps, "%.0f", ticks);
+      check.Error(key, what + " would take " + std::string(steps) + " steps of " + FormatNumber(m.step_s) +
+                           " s; at most " + std::to_string(kMaxTicks));
+    }
+    return std::max<int64_t>(1, static_cast<int64_t>(std::min(ticks, double(kMaxTicks))));
+  };
+  const int64_t run_ticks =
+      ticks_of(duration_s, s.time.duration_orbits ? "time.duration_orbits" : "time.duration_s", "the run");
+  m.n_ticks = s.run.simulate ? run_ticks : 0;
   m.phi_step = HcwTransition(o.omega_rad_s, m.step_s);
   m.gamma_step = HcwForceInput(o.omega_rad_s, m.step_s);
 
@@ -353,15 +358,7 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
       m.thrust_scale_m = report->scales.LengthM();
       if (s.run.simulate && !s.time.duration_s && !s.time.duration_orbits) {
         // the manoeuvre and a tenth of it coasting at the target, within the step limit
-        const double flight_s = 1.1 * report->Duration() / o.omega_rad_s;
-        const double flight_ticks = std::ceil(flight_s / m.step_s - 1e-9);
-        if (flight_ticks > static_cast<double>(kMaxTicks)) {
-          char steps[32];
-          std::snprintf(steps, sizeof steps, "%.0f", flight_ticks);
-          check.Error("time.step_s", "the manoeuvre would take " + std::string(steps) + " steps of " +
-                                         FormatNumber(m.step_s) + " s; at most " + std::to_string(kMaxTicks));
-        }
-        m.n_ticks = std::max<int64_t>(1, static_cast<int64_t>(std::min(flight_ticks, double(kMaxTicks))));
+        m.n_ticks = ticks_of(1.1 * report->Duration() / o.omega_rad_s, "time.step_s", "the manoeuvre");
       }
       m.controller = std::make_shared<ThrustController>(report);
     }

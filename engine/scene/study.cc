@@ -119,6 +119,12 @@ std::string StudyPlan::PointText(size_t j) const {
 
 namespace {
 
+// The file a study's `base` names: as given if absolute, else beside the study file.
+std::string BaseFileOf(const std::string& study_file, const std::string& base) {
+  const std::filesystem::path p(base);
+  return p.is_absolute() ? p.string() : (std::filesystem::path(study_file).parent_path() / p).string();
+}
+
 // A study's base may be a study, whose base may be one too: follows the chain of bases from `file`
 // (whose base is `base_file`) and says what is wrong with it (a cycle, too deep), or "".
 std::string StudyChainError(const std::string& file, const std::string& base_file) {
@@ -143,8 +149,7 @@ std::string StudyChainError(const std::string& file, const std::string& base_fil
       return "studies of studies nest at most " + std::to_string(kMaxStudyDepth) + " deep; " +
              fs::path(next).lexically_normal().string() + " is " + std::to_string(chain.size() - 1) + " deep";
     }
-    const fs::path base(parsed.value->spec.study.base);
-    next = base.is_absolute() ? base.string() : (fs::path(next).parent_path() / base).string();
+    next = BaseFileOf(next, parsed.value->spec.study.base);
     if (!fs::is_regular_file(next)) break;
   }
   return "";
@@ -173,9 +178,7 @@ Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
   if (s.base.empty()) {
     error("study.base", "give the base scene file, e.g. base = \"k1_avoid_linear.toml\"");
   } else {
-    const std::filesystem::path base(s.base);
-    plan.base_file = base.is_absolute() ? base.string()
-                                        : (std::filesystem::path(scene.file).parent_path() / base).string();
+    plan.base_file = BaseFileOf(scene.file, s.base);
     if (!std::filesystem::is_regular_file(plan.base_file)) {
       error("study.base", "no such scene file: " + plan.base_file);
     } else if (std::string chain = StudyChainError(scene.file, plan.base_file); !chain.empty()) {

@@ -1,6 +1,5 @@
 #include "render/cli/options.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 
@@ -13,7 +12,6 @@ namespace {
 std::string ParseNumber(const std::string& text, double& value) {
   const char* begin = text.c_str();
   char* end = nullptr;
-  errno = 0;
   value = std::strtod(begin, &end);
   if (text.empty() || end == begin || *end != '\0') return "must be a number, got '" + text + "'";
   if (!std::isfinite(value)) return "must be a finite number, got " + text;

@@ -197,7 +197,8 @@ draw::DrawList Dashboard::Compose(const Snapshot& s) {
 }
 
 const std::string& Dashboard::Title(const Snapshot& s, float u) {
-  if (title_.has_value() && title_source_ == s.scene_name) return *title_;
+  // (an empty name's title is the empty title_ it starts with)
+  if (title_source_ == s.scene_name) return title_;
   // the name, elided to what the header leaves beside the widest time and controller line
   const draw::Rect& h = layout_.header;
   const float right = atlas_.Measure(draw::Font::kSans, static_cast<int>(std::lround(15 * u)),
@@ -207,7 +208,7 @@ const std::string& Dashboard::Title(const Snapshot& s, float u) {
   title_source_ = std::string(s.scene_name);
   title_ = text::Elide(atlas_, draw::Font::kSansBold, static_cast<int>(std::lround(18 * u)), s.scene_name,
                        std::max(0.0f, room));
-  return *title_;
+  return title_;
 }
 
 void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {

@@ -1,6 +1,5 @@
 #pragma once
 // Snapshots → a draw list: the frame a user sees. Draws from snapshots only, plus its own history.
-#include <optional>
 #include <string>
 #include <functional>
 #include <vector>
@@ -71,8 +70,7 @@ class Dashboard {
   text::GlyphAtlas& atlas_;
   static constexpr size_t kMaxHistory = 8192;
   std::vector<Sample> history_;
-  std::string title_source_;
-  std::optional<std::string> title_;
+  std::string title_source_, title_;  // the name last given, and its elided title
   double extent_m_ = 1.0;  // largest |x| or |z| seen (trail, zone, reference), for the auto-fit
 };
 

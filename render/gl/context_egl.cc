@@ -5,7 +5,6 @@
 
 #include <cstdlib>
 #include <cstring>
-#include <mutex>
 
 #include "render/gl/backends.h"
 #include "render/gl/gl.h"
@@ -40,10 +39,6 @@ bool HasExtension(const char* list, const char* name) {
   return false;
 }
 
-// eglGetPlatformDisplay gives every caller the same display, and eglTerminate would end it for all of
-// them and unload Mesa's driver, whose allocations LeakSanitizer then reports from an unknown module:
-// an initialised display stays for the life of the process, as one display connection would.
-std::mutex g_displays_mutex;
 class EglContext final : public Context {
  public:
   EglContext(Backend backend, EGLDisplay display, EGLContext context)
@@ -51,6 +46,9 @@ class EglContext final : public Context {
   ~EglContext() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
+    // no eglTerminate: eglGetPlatformDisplay gives every caller the same display, terminating would
+    // end it for all of them and unload Mesa's driver, whose allocations LeakSanitizer then reports
+    // from an unknown module; an initialised display stays for the life of the process
     eglReleaseThread();
   }
   Backend backend() const override { return backend_; }
@@ -63,7 +61,6 @@ class EglContext final : public Context {
 
 // An OpenGL 3.3 core context on `display`, current with no surface (EGL_KHR_surfaceless_context).
 std::unique_ptr<Context> ContextOn(Backend backend, EGLDisplay display, std::string* error) {
-  std::unique_lock lock(g_displays_mutex);
   EGLint major = 0, minor = 0;
   if (eglInitialize(display, &major, &minor) != EGL_TRUE) {
     *error = Failed("eglInitialize");
@@ -95,7 +92,6 @@ std::unique_ptr<Context> ContextOn(Backend backend, EGLDisplay display, std::str
     eglDestroyContext(display, context);
     return give_up(why);
   }
-  lock.unlock();
   auto ctx = std::make_unique<EglContext>(backend, display, context);
   if (!LoadGl(&eglGetProcAddress, error)) return nullptr;
   return ctx;
