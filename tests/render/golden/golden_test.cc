@@ -33,9 +33,26 @@ int RunProgram(const std::string& args, std::string* output = nullptr, bool comm
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// Tolerance: these machines render byte-identically (the determinism tests check bytes); the
+// slack of 8 levels on 0.5 % of pixels absorbs llvmpipe's rounding of edge coverage across Mesa
+// point releases (issue 20 measures what it lets through).
+const std::string kCompareTolerance = " --tolerance 8 --max-fraction 0.005";
+
+// AEROFORM_UPDATE_GOLDEN=1 asks the golden tests to rewrite what they compare against.
+bool Refreshing() {
+  const char* update = std::getenv("AEROFORM_UPDATE_GOLDEN");
+  return update != nullptr && std::string(update) == "1";
+}
+
+// Replaces golden/<subdir>/ with copies of `files` under their file names.
+void Refresh(const fs::path& expected, const std::vector<fs::path>& files) {
+  fs::remove_all(expected);
+  fs::create_directories(expected);
+  for (const fs::path& f : files) fs::copy_file(f, expected / f.filename());
+}
+
 // Renders the golden scene at a size and compares (or refreshes) the frames of `subdir`.
-void CheckGolden(const std::string& subdir, int w, int h, const std::string& frames,
-                 int tolerance, double max_fraction, const std::string& extra = "",
+void CheckGolden(const std::string& subdir, int w, int h, const std::string& frames, const std::string& extra = "",
                  const std::string& scene = "golden.toml") {
   const fs::path out = fs::temp_directory_path() / ("aeroform_golden_" + subdir + "_" + std::to_string(getpid()));
   fs::remove_all(out);
@@ -44,33 +61,27 @@ void CheckGolden(const std::string& subdir, int w, int h, const std::string& fra
                 std::to_string(h) + (frames.empty() ? "" : " --frames " + frames) + extra),
             0);
   const fs::path expected = kGolden / subdir;
-  if (const char* update = std::getenv("AEROFORM_UPDATE_GOLDEN"); update && std::string(update) == "1") {
-    fs::remove_all(expected);
-    fs::create_directories(expected);
-    for (const auto& e : fs::directory_iterator(out / "frames")) {
-      fs::copy_file(e.path(), expected / e.path().filename());
-    }
+  if (Refreshing()) {
+    std::vector<fs::path> written;
+    for (const auto& e : fs::directory_iterator(out / "frames")) written.push_back(e.path());
+    Refresh(expected, written);
     GTEST_SKIP() << "refreshed " << expected;
   }
   std::string report;
-  const int code = RunProgram("compare '" + expected.string() + "' '" + (out / "frames").string() +
-                           "' --tolerance " + std::to_string(tolerance) + " --max-fraction " +
-                           std::to_string(max_fraction) + " --diff '" + (out / "diff").string() + "'",
-                       &report);
+  const int code = RunProgram("compare '" + expected.string() + "' '" + (out / "frames").string() + "'" +
+                                  kCompareTolerance + " --diff '" + (out / "diff").string() + "'",
+                              &report);
   EXPECT_EQ(code, 0) << report << "actual frames: " << out / "frames" << "\ndiff images: " << out / "diff";
 }
 
-// Tolerance: these machines render byte-identically (the determinism tests check bytes); the
-// slack of 8 levels on 0.5 % of pixels absorbs llvmpipe's rounding of edge coverage across Mesa
-// point releases, and is far below what a moved or missing element changes.
-TEST(Golden, SmallFrames) { CheckGolden("small", 320, 180, "", 8, 0.005); }
+TEST(Golden, SmallFrames) { CheckGolden("small", 320, 180, ""); }
 
-TEST(Golden, FullSizeFrame) { CheckGolden("full", 1280, 720, "5:6", 8, 0.005); }
+TEST(Golden, FullSizeFrame) { CheckGolden("full", 1280, 720, "5:6"); }
 
-TEST(Golden, ThreeDViewFrame) { CheckGolden("small3d", 640, 360, "5:6", 8, 0.005, " --set view.camera=3d"); }
+TEST(Golden, ThreeDViewFrame) { CheckGolden("small3d", 640, 360, "5:6", " --set view.camera=3d"); }
 
 // collision avoidance near the tangency: zone close-up inset, plan markers, clearance plot
-TEST(Golden, AvoidanceFrame) { CheckGolden("avoid", 1280, 720, "400:401", 8, 0.005, "", "avoid.toml"); }
+TEST(Golden, AvoidanceFrame) { CheckGolden("avoid", 1280, 720, "400:401", "", "avoid.toml"); }
 
 // The GL back ends this binary has, from `aeroform --version` ("GL back ends: egl egl-device osmesa").
 std::vector<std::string> CompiledBackends() {
@@ -94,17 +105,16 @@ void CheckGoldenPictures(const std::string& subdir, const std::string& scene, co
   fs::remove_all(out);
   ASSERT_EQ(RunProgram("run '" AEROFORM_SOURCE_DIR "/" + scene + "' -q -o '" + out.string() + "' " + args), 0);
   const fs::path expected = kGolden / subdir;
-  const char* update = std::getenv("AEROFORM_UPDATE_GOLDEN");
-  if (update && std::string(update) == "1") {
-    fs::remove_all(expected);
-    fs::create_directories(expected);
-    for (const std::string& p : pictures) fs::copy_file(out / p, expected / fs::path(p).filename());
+  if (Refreshing()) {
+    std::vector<fs::path> written;
+    for (const std::string& p : pictures) written.push_back(out / p);
+    Refresh(expected, written);
     GTEST_SKIP() << "refreshed " << expected;
   }
   for (const std::string& p : pictures) {
     std::string report;
     const int code = RunProgram("compare '" + (expected / fs::path(p).filename()).string() + "' '" + (out / p).string() +
-                                    "' --tolerance 8 --max-fraction 0.005 --diff '" + (out / "diff.png").string() + "'",
+                                    "'" + kCompareTolerance + " --diff '" + (out / "diff.png").string() + "'",
                                 &report);
     EXPECT_EQ(code, 0) << p << ": " << report << "diff image: " << out / "diff.png";
   }
@@ -176,7 +186,7 @@ TEST(Determinism, TelemetryHashesAreTheCommittedOnes) {
     hashes += sum.substr(0, 64) + "  " + r.name + "\n";
   }
   const fs::path committed = kGolden / "telemetry.sha256";
-  if (const char* update = std::getenv("AEROFORM_UPDATE_GOLDEN"); update && std::string(update) == "1") {
+  if (Refreshing()) {
     std::ofstream(committed) << hashes;
     GTEST_SKIP() << "refreshed " << committed;
   }
