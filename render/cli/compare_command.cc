@@ -12,9 +12,28 @@
 #include "render/image/image.h"
 
 namespace aeroform::cli {
+namespace {
+
+// "counted 152 px, largest cluster 48 px at (612, 300) 20x6, edges 30 px, max 37, mean 0.0123"
+std::string Describe(const image::Comparison& d) {
+  if (!d.same_size) return "sizes differ";
+  char line[256];
+  std::snprintf(line, sizeof line, "counted %lld px, largest cluster %lld px", static_cast<long long>(d.counted_px),
+                static_cast<long long>(d.largest_cluster_px));
+  std::string text = line;
+  if (d.largest_cluster_px > 0) {
+    std::snprintf(line, sizeof line, " at (%d, %d) %dx%d", d.cluster_x, d.cluster_y, d.cluster_w, d.cluster_h);
+    text += line;
+  }
+  std::snprintf(line, sizeof line, ", edges %lld px, max %d, mean %.4f", static_cast<long long>(d.edge_px),
+                d.max_channel, d.mean_channel);
+  return text + line;
+}
+
+}  // namespace
 
 // Compares two PNGs or two folders of them; 0 when they agree, 1 when not.
-int Compare(const std::string& a, const std::string& b, int tolerance, double max_fraction,
+int Compare(const std::string& a, const std::string& b, const image::CompareOptions& options,
             const std::string& diff) {
   namespace fs = std::filesystem;
   std::vector<std::pair<fs::path, fs::path>> pairs;
@@ -50,34 +69,25 @@ int Compare(const std::string& a, const std::string& b, int tolerance, double ma
       ++mismatches;
       continue;
     }
-    image::Difference d;
+    image::Rgb8 expected;
+    image::Comparison d;
     try {
-      d = image::Compare(image::ReadPng(pa.string()),
-                                   image::ReadPng(pb.string()), tolerance);
+      expected = image::ReadPng(pa.string());
+      d = image::CompareImages(expected, image::ReadPng(pb.string()), options);
     } catch (const std::runtime_error& e) {
       std::cerr << "aeroform: " << e.what() << "\n";
       return kExitBadInput;
     }
-    const bool ok = d.same_size && d.differing_fraction <= max_fraction;
-    char line[256];
-    if (d.same_size) {
-      std::snprintf(line, sizeof line, "%s: max %d, mean %.4f, differing %.4f %% %s", name.c_str(),
-                    d.max_channel, d.mean_channel, 100.0 * d.differing_fraction, ok ? "ok" : "MISMATCH");
-    } else {
-      std::snprintf(line, sizeof line, "%s: sizes differ MISMATCH", name.c_str());
-    }
-    std::cout << line << "\n";
-    if (!ok) {
-      ++mismatches;
-      if (!diff.empty() && d.same_size) {
-        const fs::path out = dirs ? fs::path(diff) / ("diff_" + pa.filename().string()) : fs::path(diff);
-        try {
-          WriteFileAtomic(out, image::EncodePng(d.diff));
-        } catch (const std::exception& e) {
-          std::cerr << "aeroform: " << e.what() << "\n";
-          return kExitIo;
-        }
-      }
+    std::cout << name << ": " << Describe(d) << (d.agree ? " ok" : " MISMATCH") << "\n";
+    if (d.agree) continue;
+    ++mismatches;
+    if (diff.empty() || !d.same_size) continue;
+    const fs::path out = dirs ? fs::path(diff) / ("diff_" + pa.filename().string()) : fs::path(diff);
+    try {
+      WriteFileAtomic(out, image::EncodePng(image::DiffImage(expected, d)));
+    } catch (const std::exception& e) {
+      std::cerr << "aeroform: " << e.what() << "\n";
+      return kExitIo;
     }
   }
   std::cout << pairs.size() - static_cast<size_t>(mismatches) << " agree, " << mismatches

@@ -101,16 +101,22 @@ int aeroform::cli::Main(int argc, char** argv) {
   CLI::App* schema = app.add_subcommand("schema", "print the scene keys as a Markdown table");
 
   std::string compare_a, compare_b, compare_diff;
-  int tolerance = 0;
-  double max_fraction = 0.0;
+  aeroform::image::CompareOptions compare_options;  // the snapshot setting (docs/snapshots.md)
+  bool compare_exact = false;
   CLI::App* compare = app.add_subcommand("compare", "compare two PNGs or two folders of frames");
   compare->add_option("A", compare_a, "expected image or folder")->required();
   compare->add_option("B", compare_b, "actual image or folder")->required();
-  compare->add_option("--tolerance", tolerance, "per-channel difference allowed (0..255)")
-      ->check(WholeNumberAtLeast(0, 255));
-  compare->add_option("--max-fraction", max_fraction, "share of pixels allowed to differ (0..1)")
-      ->check(NumberIn(0.0, 1.0));
-  compare->add_option("--diff", compare_diff, "write diff images: a file, or a folder for folders");
+  auto* exact = compare->add_flag("--exact", compare_exact, "every byte must match");
+  compare->add_option("--tolerance", compare_options.tolerance, "levels per channel within which a pixel matches (default 2)")
+      ->check(WholeNumberAtLeast(0, 255))->excludes(exact);
+  compare->add_option("--max-cluster", compare_options.max_cluster_px,
+                      "largest group of touching differing pixels allowed (default 4)")
+      ->check(WholeNumberAtLeast(0, 7680LL * 4320))->excludes(exact);
+  compare->add_option("--max-fraction", compare_options.max_fraction,
+                      "share of differing pixels allowed (0..1, default 0.001)")
+      ->check(NumberIn(0.0, 1.0))->excludes(exact);
+  compare->add_option("--diff", compare_diff,
+                      "write diff images (red: counted, amber: edges ignored): a file, or a folder for folders");
 
   aeroform::cli::DensityOptions density_options;
   CLI::App* density = app.add_subcommand("density", "the atmosphere model at a point and epoch, as JSON");
@@ -162,7 +168,10 @@ int aeroform::cli::Main(int argc, char** argv) {
   }
   if (density->parsed()) return aeroform::cli::Density(density_options);
   if (merge->parsed()) return aeroform::cli::MergeStudy(merge_inputs, merge_out, !merge_no_render, merge_quiet);
-  if (compare->parsed()) return aeroform::cli::Compare(compare_a, compare_b, tolerance, max_fraction, compare_diff);
+  if (compare->parsed()) {
+    if (compare_exact) compare_options = aeroform::image::CompareOptions::Exact();
+    return aeroform::cli::Compare(compare_a, compare_b, compare_options, compare_diff);
+  }
   if (check->parsed()) return Check(scene_path, overrides);
   if (schema->parsed()) {
     std::cout << aeroform::SchemaMarkdown();

@@ -87,6 +87,10 @@ CLI::Validator WholeNumberAtLeast(long long min, long long max) {
         if (v != std::floor(v)) return "must be a whole number, got " + text;
         if (v < static_cast<double>(min)) return "must be at least " + std::to_string(min) + ", got " + text;
         if (v > static_cast<double>(max)) return "must be at most " + std::to_string(max) + ", got " + text;
+        // CLI11 converts integers from digits alone, and a check may not rewrite its text
+        if (text.find_first_not_of("+-0123456789") != std::string::npos) {
+          return "must be a whole number in digits, got " + text;
+        }
         return std::string();
       },
       "INTEGER >= " + std::to_string(min));

@@ -84,37 +84,4 @@ Rgb8 ReadPng(const std::string& path) {
   return img;
 }
 
-Difference Compare(const Rgb8& a, const Rgb8& b, int tolerance) {
-  Difference d;
-  d.same_size = a.width == b.width && a.height == b.height;
-  if (!d.same_size) return d;
-  d.diff.width = a.width;
-  d.diff.height = a.height;
-  d.diff.pixels.resize(a.pixels.size());
-  const size_t n = static_cast<size_t>(a.width) * static_cast<size_t>(a.height);
-  size_t differing = 0;
-  double sum = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    int worst = 0;
-    for (size_t c = 0; c < 3; ++c) {
-      const int delta = std::abs(int(a.pixels[3 * i + c]) - int(b.pixels[3 * i + c]));
-      worst = std::max(worst, delta);
-      sum += delta;
-    }
-    d.max_channel = std::max(d.max_channel, worst);
-    uint8_t* out = &d.diff.pixels[3 * i];
-    if (worst > tolerance) {
-      ++differing;
-      out[0] = 255;
-      out[1] = out[2] = static_cast<uint8_t>(std::max(0, 160 - worst));
-    } else {
-      const auto grey = static_cast<uint8_t>((a.pixels[3 * i] + a.pixels[3 * i + 1] + a.pixels[3 * i + 2]) / 9);
-      out[0] = out[1] = out[2] = grey;
-    }
-  }
-  d.mean_channel = n ? sum / static_cast<double>(3 * n) : 0.0;
-  d.differing_fraction = n ? static_cast<double>(differing) / static_cast<double>(n) : 0.0;
-  return d;
-}
-
 }  // namespace aeroform::image

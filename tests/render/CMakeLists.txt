@@ -1,7 +1,7 @@
 aeroform_test(render_cli_test LABEL cli SOURCES cli/cli_test.cc LIBS aeroform_image nlohmann_json::nlohmann_json)
 add_dependencies(render_cli_test aeroform)
 aeroform_test(render_gl_test LABEL gl SOURCES gl/renderer_test.cc LIBS aeroform_gl)
-aeroform_test(render_image_test LABEL unit SOURCES image/image_test.cc LIBS aeroform_image)
+aeroform_test(render_image_test LABEL unit SOURCES image/image_test.cc image/compare_test.cc LIBS aeroform_image)
 aeroform_test(render_frames_test LABEL unit SOURCES frames/frame_sink_test.cc LIBS aeroform_frames aeroform_text)
 aeroform_test(render_golden_test LABEL golden SOURCES golden/golden_test.cc LIBS)
 add_dependencies(render_golden_test aeroform)
@@ -10,3 +10,5 @@ aeroform_test(render_chart_test LABEL unit SOURCES chart/chart_test.cc LIBS aero
 aeroform_test(render_bad_input_test LABEL cli SOURCES cli/bad_input_test.cc LIBS)
 add_dependencies(render_bad_input_test aeroform)
 aeroform_test(render_text_test LABEL unit SOURCES text/text_test.cc LIBS aeroform_text)
+aeroform_test(render_mutation_test LABEL golden SOURCES golden/mutation_test.cc
+              LIBS aeroform_scene aeroform_dashboard aeroform_gl aeroform_image)

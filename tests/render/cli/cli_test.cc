@@ -516,20 +516,26 @@ TEST(Cli, CompareReportsAndWritesDiffs) {
   const Result one = Aeroform("compare a/frames/frame_000000.png b/frames/frame_000000.png --diff d.png", dir);
   EXPECT_EQ(one.code, 1) << one.out;
   EXPECT_NE(one.out.find("MISMATCH"), std::string::npos);
-  // the diff marks the differing pixels red over a dimmed copy of A: some red, and A's size
+  // the diff marks the counted pixels red over a dimmed copy of A: some red, and A's size
   const aeroform::image::Rgb8 diff = aeroform::image::ReadPng((dir / "d.png").string());
   const aeroform::image::Rgb8 frame = aeroform::image::ReadPng((dir / "a" / "frames" / "frame_000000.png").string());
   EXPECT_EQ(diff.width, frame.width);
   EXPECT_EQ(diff.height, frame.height);
   int red = 0;
   for (size_t i = 0; i + 2 < diff.pixels.size(); i += 3) {
-    red += diff.pixels[i] == 255 && diff.pixels[i + 1] == 0 && diff.pixels[i + 2] == 0;
+    red += diff.pixels[i] == 255 && diff.pixels[i + 1] == 40 && diff.pixels[i + 2] == 40;
   }
   EXPECT_GT(red, 10);
   const Result loose = Aeroform(
       "compare a/frames/frame_000000.png b/frames/frame_000000.png --tolerance 255", dir);
   EXPECT_EQ(loose.code, 0) << loose.out;
   EXPECT_EQ(Aeroform("compare a/frames nothing", dir).code, 2);
+  // --exact: the two renders of one scene are the same bytes
+  const Result exact = Aeroform("compare a/frames a2/frames --exact", dir);
+  EXPECT_EQ(exact.code, 0) << exact.out;
+  EXPECT_NE(exact.out.find("frame_000060.png: counted 0 px, largest cluster 0 px, edges 0 px, max 0, mean 0.0000 ok"),
+            std::string::npos)
+      << exact.out;
 }
 
 }  // namespace

@@ -33,10 +33,10 @@ int RunProgram(const std::string& args, std::string* output = nullptr, bool comm
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// Tolerance: these machines render byte-identically (the determinism tests check bytes); the
-// slack of 8 levels on 0.5 % of pixels absorbs llvmpipe's rounding of edge coverage across Mesa
-// point releases (issue 20 measures what it lets through).
-const std::string kCompareTolerance = " --tolerance 8 --max-fraction 0.005";
+// Compared with `aeroform compare`'s defaults, the snapshot setting: anti-aliased edges may
+// shift their blend (across Mesa releases, back ends, thread counts) and no group of more than 4
+// touching pixels may change otherwise. tests/render/golden/mutation_test.cc shows what that
+// catches; docs/snapshots.md says why.
 
 // AEROFORM_UPDATE_GOLDEN=1 asks the golden tests to rewrite what they compare against.
 bool Refreshing() {
@@ -51,38 +51,6 @@ void Refresh(const fs::path& expected, const std::vector<fs::path>& files) {
   for (const fs::path& f : files) fs::copy_file(f, expected / f.filename());
 }
 
-// Renders the golden scene at a size and compares (or refreshes) the frames of `subdir`.
-void CheckGolden(const std::string& subdir, int w, int h, const std::string& frames, const std::string& extra = "",
-                 const std::string& scene = "golden.toml") {
-  const fs::path out = fs::temp_directory_path() / ("aeroform_golden_" + subdir + "_" + std::to_string(getpid()));
-  fs::remove_all(out);
-  ASSERT_EQ(RunProgram("run '" + (kGolden / scene).string() + "' -q -o '" + out.string() +
-                "' --set view.width_px=" + std::to_string(w) + " --set view.height_px=" +
-                std::to_string(h) + (frames.empty() ? "" : " --frames " + frames) + extra),
-            0);
-  const fs::path expected = kGolden / subdir;
-  if (Refreshing()) {
-    std::vector<fs::path> written;
-    for (const auto& e : fs::directory_iterator(out / "frames")) written.push_back(e.path());
-    Refresh(expected, written);
-    GTEST_SKIP() << "refreshed " << expected;
-  }
-  std::string report;
-  const int code = RunProgram("compare '" + expected.string() + "' '" + (out / "frames").string() + "'" +
-                                  kCompareTolerance + " --diff '" + (out / "diff").string() + "'",
-                              &report);
-  EXPECT_EQ(code, 0) << report << "actual frames: " << out / "frames" << "\ndiff images: " << out / "diff";
-}
-
-TEST(Golden, SmallFrames) { CheckGolden("small", 320, 180, ""); }
-
-TEST(Golden, FullSizeFrame) { CheckGolden("full", 1280, 720, "5:6"); }
-
-TEST(Golden, ThreeDViewFrame) { CheckGolden("small3d", 640, 360, "5:6", " --set view.camera=3d"); }
-
-// collision avoidance near the tangency: zone close-up inset, plan markers, clearance plot
-TEST(Golden, AvoidanceFrame) { CheckGolden("avoid", 1280, 720, "400:401", "", "avoid.toml"); }
-
 // The GL back ends this binary has, from `aeroform --version` ("GL back ends: egl egl-device osmesa").
 std::vector<std::string> CompiledBackends() {
   std::string version;
@@ -95,6 +63,51 @@ std::vector<std::string> CompiledBackends() {
     for (std::string w; words >> w;) names.push_back(w);
   }
   return names;
+}
+
+// Renders the golden scene at a size and compares (or refreshes) the frames of `subdir`; `env`
+// (e.g. "LP_NUM_THREADS=4") renders under other settings, and never refreshes.
+void CheckGolden(const std::string& subdir, int w, int h, const std::string& frames, const std::string& extra = "",
+                 const std::string& scene = "golden.toml", const std::string& env = "") {
+  const fs::path out = fs::temp_directory_path() / ("aeroform_golden_" + subdir + "_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  ASSERT_EQ(RunProgram(env + " '" AEROFORM_BINARY "' run '" + (kGolden / scene).string() + "' -q -o '" + out.string() +
+                           "' --set view.width_px=" + std::to_string(w) + " --set view.height_px=" +
+                           std::to_string(h) + (frames.empty() ? "" : " --frames " + frames) + extra,
+                       nullptr, /*command=*/true),
+            0);
+  const fs::path expected = kGolden / subdir;
+  if (Refreshing() && env.empty()) {
+    std::vector<fs::path> written;
+    for (const auto& e : fs::directory_iterator(out / "frames")) written.push_back(e.path());
+    Refresh(expected, written);
+    GTEST_SKIP() << "refreshed " << expected;
+  }
+  std::string report;
+  const int code = RunProgram("compare '" + expected.string() + "' '" + (out / "frames").string() + "' --diff '" + (out / "diff").string() + "'",
+                              &report);
+  EXPECT_EQ(code, 0) << report << "actual frames: " << out / "frames" << "\ndiff images: " << out / "diff";
+  if (code == 0) fs::remove_all(out);  // kept when it fails, to look at
+}
+
+TEST(Golden, SmallFrames) { CheckGolden("small", 320, 180, ""); }
+
+TEST(Golden, FullSizeFrame) { CheckGolden("full", 1280, 720, "5:6"); }
+
+TEST(Golden, ThreeDViewFrame) { CheckGolden("small3d", 640, 360, "5:6", " --set view.camera=3d"); }
+
+// collision avoidance near the tangency: zone close-up inset, plan markers, clearance plot
+TEST(Golden, AvoidanceFrame) { CheckGolden("avoid", 1280, 720, "400:401", "", "avoid.toml"); }
+
+// Re-rendered with other rasteriser thread counts and through every GL back end, the frame agrees
+// with the golden under the snapshot setting (on these machines its bytes are the same, too).
+TEST(Golden, AvoidanceFrameAgreesAcrossThreadCountsAndBackEnds) {
+  std::vector<std::string> settings = {"LP_NUM_THREADS=1", "LP_NUM_THREADS=4"};
+  for (const std::string& backend : CompiledBackends()) settings.push_back("AEROFORM_GL=" + backend);
+  for (const std::string& env : settings) {
+    SCOPED_TRACE(env);
+    CheckGolden("avoid", 1280, 720, "400:401", "", "avoid.toml", env);
+  }
 }
 
 // Runs `aeroform run SCENE ARGS` and compares (or refreshes) the pictures it wrote, given by their
@@ -114,10 +127,12 @@ void CheckGoldenPictures(const std::string& subdir, const std::string& scene, co
   for (const std::string& p : pictures) {
     std::string report;
     const int code = RunProgram("compare '" + (expected / fs::path(p).filename()).string() + "' '" + (out / p).string() +
-                                    "'" + kCompareTolerance + " --diff '" + (out / "diff.png").string() + "'",
+                                    "' --diff '" + (out / "diff.png").string() + "'",
                                 &report);
     EXPECT_EQ(code, 0) << p << ": " << report << "diff image: " << out / "diff.png";
+    if (code != 0) return;  // kept, to look at
   }
+  fs::remove_all(out);
 }
 
 // Every kind of picture the product writes has a golden, small in pixels.

@@ -1,4 +1,4 @@
-// PNG encoding round trip and image comparison.
+// PNG encoding round trip.
 #include "render/image/image.h"
 
 #include <gtest/gtest.h>
@@ -32,20 +32,6 @@ TEST(Png, RoundTripsExactlyAtEveryLevel) {
     EXPECT_EQ(back.pixels, img.pixels);
   }
   EXPECT_THROW(ReadPng("/nonexistent.png"), std::runtime_error);
-}
-
-TEST(Compare, CountsPixelsBeyondTheTolerance) {
-  Rgb8 a = Pattern(10, 10), b = a;
-  b.pixels[0] = static_cast<uint8_t>(b.pixels[0] + 3);  // pixel 0 off by 3
-  b.pixels[3 * 50 + 2] = static_cast<uint8_t>(b.pixels[3 * 50 + 2] ^ 0x80);  // pixel 50 off a lot
-  const Difference strict = Compare(a, b, 0);
-  EXPECT_TRUE(strict.same_size);
-  EXPECT_DOUBLE_EQ(strict.differing_fraction, 0.02);
-  EXPECT_EQ(strict.max_channel, std::abs(int(a.pixels[152]) - int(b.pixels[152])));
-  EXPECT_DOUBLE_EQ(Compare(a, b, 3).differing_fraction, 0.01);
-  EXPECT_EQ(Compare(a, b, 0).diff.pixels[3 * 50], 255);  // marked red
-  EXPECT_DOUBLE_EQ(Compare(a, a, 0).differing_fraction, 0.0);
-  EXPECT_FALSE(Compare(a, Pattern(10, 11), 0).same_size);
 }
 
 }  // namespace
