@@ -46,15 +46,20 @@ void FindLargestCluster(Comparison& cmp) {
 
 }  // namespace
 
+std::pair<int, int> BlockRange(const Rgb8& img, int x, int y, int c) {
+  int lo = 255, hi = 0;
+  for (int ny = std::max(y - 1, 0); ny <= std::min(y + 1, img.height - 1); ++ny) {
+    for (int nx = std::max(x - 1, 0); nx <= std::min(x + 1, img.width - 1); ++nx) {
+      const int v = Channel(img, nx, ny, c);
+      lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+  }
+  return {lo, hi};
+}
+
 bool IsNearEdge(const Rgb8& img, int x, int y, int contrast) {
   for (int c = 0; c < 3; ++c) {
-    int lo = 255, hi = 0;
-    for (int ny = std::max(y - 1, 0); ny <= std::min(y + 1, img.height - 1); ++ny) {
-      for (int nx = std::max(x - 1, 0); nx <= std::min(x + 1, img.width - 1); ++nx) {
-        const int v = Channel(img, nx, ny, c);
-        lo = std::min(lo, v), hi = std::max(hi, v);
-      }
-    }
+    const auto [lo, hi] = BlockRange(img, x, y, c);
     if (hi - lo > contrast) return true;
   }
   return false;

@@ -3,6 +3,7 @@
 // would see. What is ignored, what is caught and the measurements behind the defaults:
 // docs/snapshots.md.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "render/image/image.h"
@@ -51,6 +52,9 @@ Comparison CompareImages(const Rgb8& expected, const Rgb8& actual, const Compare
 
 /// `expected` dimmed to grey, with counted pixels in red and ignored edge pixels in amber.
 Rgb8 DiffImage(const Rgb8& expected, const Comparison& comparison);
+
+/// The darkest and brightest level of channel `c` in the 3x3 block around (x, y), clipped to the image.
+std::pair<int, int> BlockRange(const Rgb8& image, int x, int y, int c);
 
 /// Whether pixel (x, y) of `image` is next to an edge: in some channel its 3x3 block spans more
 /// than `contrast` levels. Anti-aliasing blends only such pixels; flat areas it leaves alone.

@@ -65,17 +65,22 @@ std::vector<std::string> CompiledBackends() {
   return names;
 }
 
+// Runs golden/<scene> into `out` at a size, with `env` (e.g. "LP_NUM_THREADS=4") set; the exit code.
+int RenderGoldenScene(const std::string& scene, int w, int h, const std::string& frames, const std::string& extra,
+                      const std::string& env, const fs::path& out) {
+  fs::remove_all(out);
+  return RunProgram(env + " '" AEROFORM_BINARY "' run '" + (kGolden / scene).string() + "' -q -o '" + out.string() +
+                        "' --set view.width_px=" + std::to_string(w) + " --set view.height_px=" + std::to_string(h) +
+                        (frames.empty() ? "" : " --frames " + frames) + extra,
+                    nullptr, /*command=*/true);
+}
+
 // Renders the golden scene at a size and compares (or refreshes) the frames of `subdir`; `env`
-// (e.g. "LP_NUM_THREADS=4") renders under other settings, and never refreshes.
+// renders under other settings, and never refreshes.
 void CheckGolden(const std::string& subdir, int w, int h, const std::string& frames, const std::string& extra = "",
                  const std::string& scene = "golden.toml", const std::string& env = "") {
   const fs::path out = fs::temp_directory_path() / ("aeroform_golden_" + subdir + "_" + std::to_string(getpid()));
-  fs::remove_all(out);
-  ASSERT_EQ(RunProgram(env + " '" AEROFORM_BINARY "' run '" + (kGolden / scene).string() + "' -q -o '" + out.string() +
-                           "' --set view.width_px=" + std::to_string(w) + " --set view.height_px=" +
-                           std::to_string(h) + (frames.empty() ? "" : " --frames " + frames) + extra,
-                       nullptr, /*command=*/true),
-            0);
+  ASSERT_EQ(RenderGoldenScene(scene, w, h, frames, extra, env, out), 0);
   const fs::path expected = kGolden / subdir;
   if (Refreshing() && env.empty()) {
     std::vector<fs::path> written;
@@ -230,12 +235,7 @@ TEST(GlBackends, GoldenScenesRenderByteIdenticallyOnEveryBackEnd) {
     for (const std::string& backend : backends) {
       SCOPED_TRACE(c.scene + " at " + c.size + " through " + backend);
       const fs::path out = fs::temp_directory_path() / ("aeroform_backend_" + backend + "_" + std::to_string(getpid()));
-      fs::remove_all(out);
-      ASSERT_EQ(RunProgram("AEROFORM_GL=" + backend + " '" AEROFORM_BINARY "' run '" + (kGolden / c.scene).string() +
-                        "' -q -o '" + out.string() + "' --set view.width_px=" + std::to_string(w) +
-                        " --set view.height_px=" + std::to_string(h) + (c.frames.empty() ? "" : " --frames " + c.frames) +
-                        c.extra, nullptr, /*command=*/true),
-                0);
+      ASSERT_EQ(RenderGoldenScene(c.scene, w, h, c.frames, c.extra, "AEROFORM_GL=" + backend, out), 0);
       EXPECT_NE(ReadFile(out / "summary.json").find("\"gl_backend\": \"" + backend + "\""), std::string::npos);
       std::map<std::string, std::string> frames;
       for (const auto& e : fs::directory_iterator(out / "frames")) frames[e.path().filename()] = ReadFile(e.path());

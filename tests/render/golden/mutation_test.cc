@@ -11,6 +11,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <random>
 #include <sys/wait.h>
 
@@ -52,9 +53,9 @@ bool Inside(const draw::Rect& r, const Vec2& p) { return p.x() >= r.x && p.y() >
 struct Mutations : ::testing::Test {
   static void SetUpTestSuite() {
     std::string error;
-    context = gl::CreateContext(&error).release();
+    context = gl::CreateContext(&error);
     ASSERT_NE(context, nullptr) << error;
-    atlas = new text::GlyphAtlas(text::AssetsDir());
+    atlas = std::make_unique<text::GlyphAtlas>(text::AssetsDir());
     const auto parsed = LoadScene((kGolden / "avoid.toml").string());
     ASSERT_TRUE(parsed.ok()) << FormatAll(parsed.diagnostics);
     const auto model = CompileScene(*parsed.value);
@@ -63,21 +64,18 @@ struct Mutations : ::testing::Test {
     FrameAt at(dash);
     aeroform::Run(**model.value, at, /*frames=*/true);
     ASSERT_FALSE(at.list.items.empty());
-    frame = new draw::DrawList(at.list);
-    renderer = gl::Renderer::Create(1280, 720, {true, 0}, *atlas, &error).release();
+    frame = std::make_unique<draw::DrawList>(std::move(at.list));
+    renderer = gl::Renderer::Create(1280, 720, {true, 0}, *atlas, &error);
     ASSERT_NE(renderer, nullptr) << error;
-    original = new image::Rgb8(Render(*frame));
+    original = std::make_unique<image::Rgb8>(Render(*frame));
   }
   static void TearDownTestSuite() {
     std::string header = "want  case";
     header.resize(40, ' ');
     std::printf("\n%s  8/0.5%%  Magnum  pixelm.  cluster  default\n", header.c_str());
     for (const std::string& row : table) std::printf("%s\n", row.c_str());
-    delete original;
-    delete renderer;
-    delete frame;
-    delete atlas;
-    delete context;
+    // GL objects go before their context
+    original.reset(), renderer.reset(), frame.reset(), atlas.reset(), context.reset();
   }
 
   static image::Rgb8 Render(const draw::DrawList& list) {
@@ -134,14 +132,8 @@ struct Mutations : ::testing::Test {
     auto blend = [](const image::Rgb8& img, int x, int y) {
       for (int c = 0; c < 3; ++c) {
         const int v = img.pixels[3 * (static_cast<size_t>(y) * img.width + x) + c];
-        bool below = false, above = false;
-        for (int ny = std::max(y - 1, 0); ny <= std::min(y + 1, img.height - 1); ++ny) {
-          for (int nx = std::max(x - 1, 0); nx <= std::min(x + 1, img.width - 1); ++nx) {
-            const int u = img.pixels[3 * (static_cast<size_t>(ny) * img.width + nx) + c];
-            below = below || u < v - 2, above = above || u > v + 2;
-          }
-        }
-        if (below && above) return true;
+        const auto [lo, hi] = image::BlockRange(img, x, y, c);
+        if (lo < v - 2 && hi > v + 2) return true;
       }
       return false;
     };
@@ -162,20 +154,14 @@ struct Mutations : ::testing::Test {
     return Render(list);
   }
 
-  static gl::Context* context;
-  static text::GlyphAtlas* atlas;
-  static draw::DrawList* frame;
-  static gl::Renderer* renderer;
-  static image::Rgb8* original;
-  static std::vector<std::string> table;  // one row per case: each design right or wrong
+  static inline std::unique_ptr<gl::Context> context;
+  static inline std::unique_ptr<text::GlyphAtlas> atlas;
+  static inline std::unique_ptr<draw::DrawList> frame;
+  static inline std::unique_ptr<gl::Renderer> renderer;
+  static inline std::unique_ptr<image::Rgb8> original;
+  static inline std::vector<std::string> table;  // one row per case: each design right or wrong
 };
 
-gl::Context* Mutations::context = nullptr;
-text::GlyphAtlas* Mutations::atlas = nullptr;
-draw::DrawList* Mutations::frame = nullptr;
-gl::Renderer* Mutations::renderer = nullptr;
-image::Rgb8* Mutations::original = nullptr;
-std::vector<std::string> Mutations::table;
 
 const dashboard::Layout kLayout = dashboard::LayoutOf({1280, 720});
 
@@ -334,14 +320,8 @@ TEST_F(Mutations, TwelveLevelsOnAntialiasedEdgePixelsPasses) {
       if (std::equal(aliased.begin() + i, aliased.begin() + i + 3, original->pixels.begin() + i)) continue;
       ++edge_pixels;
       const int delta = coin(rng) ? 12 : -12;
-      for (size_t c = 0; c < 3; ++c) {
-        int lo = 255, hi = 0;
-        for (int ny = std::max(y - 1, 0); ny <= std::min(y + 1, h - 1); ++ny) {
-          for (int nx = std::max(x - 1, 0); nx <= std::min(x + 1, w - 1); ++nx) {
-            const int v = original->pixels[3 * (static_cast<size_t>(ny) * w + nx) + c];
-            lo = std::min(lo, v), hi = std::max(hi, v);
-          }
-        }
+      for (int c = 0; c < 3; ++c) {
+        const auto [lo, hi] = image::BlockRange(*original, x, y, c);
         shifted.pixels[i + c] = static_cast<uint8_t>(std::clamp(int(original->pixels[i + c]) + delta, lo, hi));
       }
     }
