@@ -7,7 +7,12 @@ function(aeroform_test name)
                                              AEROFORM_BINARY="$<TARGET_FILE:aeroform>")
   set(env "")
   if(AEROFORM_SANITIZE)
-    set(env "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
+    # intercept_tls_get_addr=0: GCC 12's __tls_get_addr interceptor takes a dynamic TLS block that
+    # happens to start 16 bytes into a page for a pre-2.25 glibc header and reads garbage from it, so
+    # LeakSanitizer's tracer now and then dies at exit (Mesa's driver has dynamic TLS). With it off,
+    # leaks are still found; pointers held only in dynamic TLS would show as leaks, not hide them.
+    # (a common flag, so LSAN_OPTIONS carries it: gtest_discover_tests keeps one ENVIRONMENT entry)
+    set(env "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0:intercept_tls_get_addr=0")
   endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} ENVIRONMENT "${env}" DISCOVERY_TIMEOUT 60)
 endfunction()
