@@ -22,6 +22,7 @@ find_package(SUNDIALS 6 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math's root finders
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 include(GNUInstallDirs)

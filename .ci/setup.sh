@@ -5,7 +5,7 @@ AEROFORM_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 AEROFORM_PACKAGES=(
   cmake g++ make pkg-config
   libeigen3-dev libsundials-dev libpng-dev
-  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfreetype-dev
+  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfreetype-dev libboost-dev
   python3-glad                               # generates the GL loader at build time
   libegl-dev libegl-mesa0 libgl1-mesa-dri    # the EGL back end and Mesa's llvmpipe behind it
   libosmesa6-dev                             # the OSMesa back end (Mesa before 25.1)

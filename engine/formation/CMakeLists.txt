@@ -1,3 +1,4 @@
-# aeroform_formation: LQR formation control with drag and lift (thesis chapter 2); Eigen only
+# aeroform_formation: LQR formation control with drag and lift (thesis chapter 2); Eigen, and
+# Boost.Math's root finder inside allocation.cc (header-only, so not a dependency of consumers)
 add_library(aeroform_formation STATIC allocation.cc lqr.cc lqr_controller.cc)
-target_link_libraries(aeroform_formation PUBLIC aeroform_engine PRIVATE aeroform_flags)
+target_link_libraries(aeroform_formation PUBLIC aeroform_engine PRIVATE aeroform_flags $<BUILD_INTERFACE:Boost::headers>)

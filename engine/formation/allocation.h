@@ -1,12 +1,13 @@
 #pragma once
-// Attitude allocation (models.md §5.1, K-46, K-47): from a demanded ũ = (f2 − f1)/k to the plate
-// angles θ1, θ2 and φ2 (φ1 = φ2 + π), and the exact admissible region of ũ.
+// Attitude allocation (docs/models.md §5.1, K-46, K-47): from a demanded ũ = (f2 − f1)/k to the
+// plate angles θ1, θ2 and φ2 (φ1 = φ2 + π), and the exact admissible region of ũ.
 //
 // ũ1 = p(θ2) − p(θ1) and the lateral magnitude L = |g(θ1) + g(θ2)| along (ũ2, ũ3), with
 // φ2 = atan2(−ũ3, −ũ2) since g ≤ 0. For a given ũ1 the pairs (θ1, θ2) form a curve; L on it spans
 // [L_min(ũ1), L_max(ũ1)], and L_min > 0 for 0 < |ũ1| < max|p|: small lateral demands cannot be
 // met exactly (the gap).
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,17 +34,26 @@ struct LateralBounds {
   double lo = 0.0, hi = 0.0;
 };
 
+/// The outer limits of the region, cheap to compute (no tables).
+struct AllocationLimits {
+  double u1 = 0.0;       // max|p| = |p(π/2)|: the along-track limit of ũ1
+  double lateral = 0.0;  // the largest lateral magnitude, at ũ1 = 0
+};
+AllocationLimits LimitsOf(const PlateSurface& surface);
+
 /// The allocation for one plate surface (both satellites alike).
+///
+/// Construction tabulates the ũ1 curves once (about a millisecond), so that each Allocate
+/// locates the extrema and the roots on interpolated samples and then settles them with a few
+/// exact evaluations: the tables choose where to look, never the answer.
 class Allocator {
  public:
   explicit Allocator(const PlateSurface& surface);
 
-  /// max|p| = |p(π/2)|: the along-track limit of ũ1.
-  double LimitU1() const { return limit_u1_; }
-  /// The largest lateral magnitude, at ũ1 = 0 (both plates at the θ of max|g|).
-  double LimitLateral() const { return limit_lateral_; }
+  double LimitU1() const { return limits_.u1; }
+  double LimitLateral() const { return limits_.lateral; }
 
-  /// [L_min, L_max] of the lateral magnitude for ũ1 (|ũ1| ≤ LimitU1()), exact to ~1e-12.
+  /// [L_min, L_max] of the lateral magnitude for ũ1 (|ũ1| ≤ LimitU1()), exact to ~1e-14.
   LateralBounds Bounds(double u1) const;
 
   /// Angles for the demand ũ under the saturation rules.
@@ -53,21 +63,23 @@ class Allocator {
   double InverseP(double value) const;
 
  private:
-  // On the curve of ũ1 ≥ 0: θ1 of θ2, the curve's end θ2max, and L there.
-  double Theta1(double u1, double theta2) const { return InverseP(PlateP(theta2, s_) - u1); }
-  double Theta2Max(double u1) const;
-  double Lateral(double u1, double theta2) const;
-  // L at evenly spaced θ2 over the curve [0, end] of ũ1 ≥ 0; the bounds refine its extrema
-  struct CurveSamples {
-    double end = 0.0;
-    std::vector<double> lateral;
+  struct Tables;
+  struct Curve;
+  struct Extremum {
+    double theta2 = 0.0, lateral = 0.0;
   };
-  CurveSamples SampleCurve(double u1) const;
-  LateralBounds BoundsOf(double u1, const CurveSamples& curve) const;
+  double InverseS(double p_value) const;  // sin θ of InverseP, without the asin
+  double Theta2Max(double u1) const;
+  Curve CurveOf(double u1) const;
+  double Lateral(const Curve& c, double theta2) const;
+  double LateralSlope(const Curve& c, double theta2) const;  // dL/dθ2 along the curve
+  Extremum Refine(const Curve& c, int sample, double sign) const;
+  LateralBounds BoundsOf(const Curve& c, Extremum* lowest, Extremum* highest) const;
+  double Theta1Of(const Curve& c, double theta2) const;
 
   PlateSurface s_;
-  double limit_u1_ = 0.0;
-  double limit_lateral_ = 0.0;
+  AllocationLimits limits_;
+  std::shared_ptr<const Tables> tables_;  // shared by copies: read-only after construction
 };
 
 /// The admissible region tabulated over ũ1 ∈ [−max|p|, max|p|] (symmetric in ũ1).

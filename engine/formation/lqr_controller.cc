@@ -64,9 +64,9 @@ LqrReport DesignLqr(double omega, double r_x, double r_yz, double q, const Plate
   r.r_yz = r_yz;
   r.q = q;
   r.solution = SolveLqr(omega, Vector6d::Constant(q), {r_x, r_yz, r_yz});
-  const Allocator a(surface);
-  r.limit_u1 = a.LimitU1();
-  r.limit_lateral = a.LimitLateral();
+  const AllocationLimits limits = LimitsOf(surface);
+  r.limit_u1 = limits.u1;
+  r.limit_lateral = limits.lateral;
   r.mode = mode;
   if (r.solution.ok) {
     r.saturation = CheckSaturation(omega, r.solution, k_mps2, r.limit_u1, r.limit_lateral, selection);

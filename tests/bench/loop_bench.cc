@@ -2,11 +2,13 @@
 // one orbit of the avoidance and LQR scenes; compiling (planning, designing) them.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "engine/core/sim.h"
+#include "engine/formation/allocation.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
 #include "engine/scene/study.h"
@@ -67,6 +69,34 @@ void SceneOrbit(benchmark::State& st, const std::string& stem) {
 }
 BENCHMARK_CAPTURE(SceneOrbit, avoid_linear, std::string("k1_avoid_linear"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(SceneOrbit, lqr, std::string("k2_lqr_reconfiguration"))->Unit(benchmark::kMillisecond);
+
+// One allocation (docs/models.md §5.1) over a grid of demands: inside the region, in the gap and
+// beyond it, in both modes; and building an allocator's tables, once per controller.
+void BM_Allocate(benchmark::State& st) {
+  const aeroform::Allocator a(aeroform::PlateSurface{});
+  std::vector<Eigen::Vector3d> demands;
+  for (int i = 0; i <= 20; ++i) {
+    for (int j = 0; j <= 20; ++j) {
+      const double l = 1.2 * a.LimitLateral() * j / 20, dir = 0.9 * j;
+      demands.emplace_back(a.LimitU1() * (-1.0 + 2.0 * i / 20), l * std::cos(dir), l * std::sin(dir));
+    }
+  }
+  size_t k = 0;
+  for (auto _ : st) {
+    const auto mode = k % 2 ? aeroform::AllocationMode::kNearest : aeroform::AllocationMode::kThesis;
+    const aeroform::Allocation al = a.Allocate(demands[k++ % demands.size()], mode);
+    benchmark::DoNotOptimize(al.sat1.theta_rad);
+  }
+}
+BENCHMARK(BM_Allocate)->Unit(benchmark::kMicrosecond);
+
+void BM_AllocatorTables(benchmark::State& st) {
+  for (auto _ : st) {
+    const aeroform::Allocator a(aeroform::PlateSurface{});
+    benchmark::DoNotOptimize(a.LimitU1());
+  }
+}
+BENCHMARK(BM_AllocatorTables)->Unit(benchmark::kMillisecond);
 
 // Simulated orbits per CPU second of the perturbed truth (CVODE, J2, GOST) with the LQR, no frames:
 // with and without the linear twin beside it, and the propagation alone (gravity, 10 s steps).

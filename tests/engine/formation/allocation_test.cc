@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <random>
@@ -125,6 +126,113 @@ TEST(Allocation, SaturationRules) {
   EXPECT_NEAR(gap_thesis.u_tilde(1), -b.hi, 1e-9);
   EXPECT_NEAR(gap_nearest.u_tilde(1), -b.lo, 1e-9);
   EXPECT_NEAR(gap_nearest.u_tilde(0), 0.4, 1e-9);
+}
+
+// An independent reference for one ũ1 ≥ 0 curve: θ1 of θ2 by bisection in θ, the tops found by a
+// dense scan and settled where a central difference of L changes sign.
+struct ReferenceCurve {
+  PlateSurface s;
+  double u1, end;
+  ReferenceCurve(const PlateSurface& surface, double u1_in) : s(surface), u1(u1_in) {
+    end = Theta1(std::min(0.0, u1 + PlateP(kPi / 2, s)));  // θ1 reaches π/2
+  }
+  // the θ with p(θ) = value (p falls on [0, π/2])
+  double Theta1(double value) const {
+    double lo = 0.0, hi = kPi / 2;
+    if (value >= 0.0) return 0.0;
+    for (int i = 0; i < 64; ++i) {  // past the last bit of θ
+      const double mid = 0.5 * (lo + hi);
+      (PlateP(mid, s) > value ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
+  double At(int j, int n) const { return j == n ? end : end * j / n; }
+  double Lateral(double t2) const {
+    const double t1 = t2 >= end ? kPi / 2 : Theta1(PlateP(t2, s) - u1);
+    return -(PlateG(t1, s) + PlateG(t2, s));
+  }
+  // θ2 of the largest (sign = 1) or smallest (sign = −1) L on the curve
+  double Top(double sign) const {
+    const int n = 2000;
+    int best = 0;
+    for (int j = 1; j <= n; ++j) {
+      if (sign * Lateral(At(j, n)) > sign * Lateral(At(best, n))) best = j;
+    }
+    if (best == 0 || best == n) return At(best, n);
+    const double h = 1e-5;
+    auto slope = [&](double t) { return sign * (Lateral(std::min(end, t + h)) - Lateral(std::max(0.0, t - h))); };
+    double lo = At(best - 1, n), hi = At(best + 1, n);
+    if (!(slope(lo) > 0.0 && slope(hi) < 0.0)) return At(best, n);
+    for (int i = 0; i < 100; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (slope(mid) > 0.0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
+};
+
+// θ2 of an allocation on the ũ1 ≥ 0 curve (the satellites swap for ũ1 < 0)
+double CurveTheta2(const Allocation& a, double u1) { return u1 >= 0.0 ? a.sat2.theta_rad : a.sat1.theta_rad; }
+
+// Surfaces whose curves have one top (ε = 0.1) and two (ε = 0.8), and a large η.
+const PlateSurface kSurfaces[] = {{0.1, 0.1}, {0.8, 0.1}, {0.5, 2.0}};
+
+TEST(Allocation, BoundsAndSaturatedAnglesAreTheCurveTopsToANanoradian) {
+  for (const PlateSurface& s : kSurfaces) {
+    const Allocator a(s);
+    for (int i = 0; i <= 40; ++i) {
+      const double u1 = a.LimitU1() * (i == 40 ? 0.999 : i / 40.0) * (i % 2 ? -1.0 : 1.0);
+      const ReferenceCurve ref(s, std::abs(u1));
+      const double t_hi = ref.Top(1.0), t_lo = ref.Top(-1.0);
+      const LateralBounds b = a.Bounds(u1);
+      EXPECT_NEAR(b.hi, ref.Lateral(t_hi), 1e-13) << s.epsilon << " " << s.eta << " " << u1;
+      EXPECT_NEAR(b.lo, ref.Lateral(t_lo), 1e-13) << s.epsilon << " " << s.eta << " " << u1;
+      // outside the region and inside the gap, in every direction: the top, with ũ1 exact
+      for (const double dir : {0.3, 2.3, 4.3}) {
+        const Eigen::Vector3d e(0.0, std::cos(dir), std::sin(dir));
+        const Allocation wide = a.Allocate(Eigen::Vector3d(u1, 0, 0) + 1.5 * b.hi * e, AllocationMode::kThesis);
+        ASSERT_TRUE(wide.saturated);
+        EXPECT_NEAR(CurveTheta2(wide, u1), t_hi, 1e-9) << s.epsilon << " " << s.eta << " " << u1;
+        EXPECT_NEAR(wide.u_tilde(0), u1, 1e-12);
+        if (b.lo <= 1e-9) continue;  // no gap at ũ1 = 0
+        for (const auto mode : {AllocationMode::kThesis, AllocationMode::kNearest}) {
+          const Allocation gap = a.Allocate(Eigen::Vector3d(u1, 0, 0) + 0.5 * b.lo * e, mode);
+          ASSERT_TRUE(gap.unrealisable);
+          EXPECT_NEAR(CurveTheta2(gap, u1), mode == AllocationMode::kThesis ? t_hi : t_lo, 1e-9)
+              << s.epsilon << " " << s.eta << " " << u1;
+          EXPECT_NEAR(gap.u_tilde(0), u1, 1e-12);
+        }
+      }
+    }
+  }
+}
+
+TEST(Allocation, EveryDemandOfADenseGridInsideTheRegionIsMetExactly) {
+  // the region's edges included: L = L_min and L = L_max exactly, and just inside them
+  for (const PlateSurface& s : kSurfaces) {
+    // within 1e-8 rad of face-on a plate angle is as fine as sin θ's last bit allows: cos θ moves
+    // in steps of √(2·2⁻⁵³), and g with it by (η(1 − ε) + 2ε) times that
+    const double face_on_step = (s.eta * (1 - s.epsilon) + 2 * s.epsilon) * std::sqrt(2 * 0x1p-53);
+    const Allocator a(s);
+    for (int i = 0; i <= 60; ++i) {
+      const double u1 = a.LimitU1() * (-1.0 + 2.0 * i / 60) * (i == 60 || i == 0 ? 0.9999 : 1.0);
+      const LateralBounds b = a.Bounds(u1);
+      for (int j = -1; j <= 41; ++j) {
+        // (the bounds themselves by a few ulps inside, so that rounding in |ũ2, ũ3| keeps them in)
+        const double l = j < 0    ? b.lo + 1e-9
+                         : j > 40 ? b.hi - 1e-9
+                                  : std::clamp(b.lo + (b.hi - b.lo) * j / 40, b.lo * (1 + 1e-15), b.hi * (1 - 1e-15));
+        const double dir = 0.7 * j;
+        const Eigen::Vector3d demand(u1, l * std::cos(dir), l * std::sin(dir));
+        const Allocation al = a.Allocate(demand, AllocationMode::kThesis);
+        ASSERT_FALSE(al.saturated || al.unrealisable) << s.epsilon << " " << u1 << " " << j;
+        const bool face_on = std::max(al.sat1.theta_rad, al.sat2.theta_rad) > kPi / 2 - 1e-6;
+        ASSERT_LT(std::abs(al.u_tilde(0) - u1), 1e-12);
+        ASSERT_LT((al.u_tilde - demand).norm(), 1e-12 + (face_on ? face_on_step : 0.0))
+            << s.epsilon << " " << s.eta << " " << u1 << " " << j;
+      }
+    }
+  }
 }
 
 }  // namespace
