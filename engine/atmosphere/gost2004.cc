@@ -1,6 +1,7 @@
 #include "engine/atmosphere/gost2004.h"
 
 #include <cmath>
+#include <iterator>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -62,19 +63,30 @@ std::map<Key, std::array<double, 7>> ReadByF0(const std::string& path, Key (*key
 std::string AsName(const std::string& s) { return s; }
 char AsGroup(const std::string& s) { return s.empty() ? '?' : s[0]; }
 
-double Poly(const std::map<std::string, std::array<double, 7>>& band, const char* prefix, int degree,
-            int f0, double h) {
+// Where each coefficient series starts among Gost2004Tables::bands' slots.
+enum Slot : int { kA = 0, kB = 7, kC = 12, kD = 17, kE = 22, kEt5 = 31, kL = 35, kN = 40, kPhi1 = 43 };
+struct Series {
+  const char* prefix;
+  int first_index, count, slot;
+};
+constexpr Series kSeries[] = {{"a", 0, 7, kA},    {"b", 0, 5, kB},  {"c", 0, 5, kC},  {"d", 0, 5, kD},
+                              {"e", 0, 9, kE},    {"et", 5, 4, kEt5}, {"l", 0, 5, kL}, {"n", 0, 3, kN}};
+constexpr char kGroups[] = {'a', 'b', 'c', 'd', 'e', 'l'};
+static_assert(kPhi1 + 1 == Gost2004Tables::kSlots);
+
+using Band = std::array<std::array<double, 7>, Gost2004Tables::kSlots>;
+
+double Poly(const Band& band, int slot, int degree, int f0, double h) {
   double sum = 0.0, power = 1.0;
-  for (int i = 0; i <= degree; ++i, power *= h) {
-    sum += band.at(prefix + std::to_string(i))[static_cast<size_t>(f0)] * power;
-  }
+  for (int i = 0; i <= degree; ++i, power *= h) sum += band[static_cast<size_t>(slot + i)][static_cast<size_t>(f0)] * power;
   return sum;
 }
 
-// The band holding coefficient group `g` at height h.
-const std::map<std::string, std::array<double, 7>>& Band(const Gost2004Tables& t, char g, int f0, double h) {
-  return h > t.switch_km.at(g)[static_cast<size_t>(f0)] ? t.upper : t.lower;
+// The band holding coefficient group `g` (index into kGroups) at height h.
+const Band& BandOf(const Gost2004Tables& t, int g, int f0, double h) {
+  return t.bands[h > t.switch_by_group[static_cast<size_t>(g)][static_cast<size_t>(f0)] ? 1 : 0];
 }
+enum Group : int { kGroupA, kGroupB, kGroupC, kGroupD, kGroupE, kGroupL };
 
 }  // namespace
 
@@ -86,10 +98,18 @@ Gost2004Tables LoadGost2004(const std::string& dir) {
   for (const char g : {'a', 'b', 'c', 'd', 'e', 'l'}) {
     if (!t.switch_km.count(g)) throw std::runtime_error(dir + ": no switch height for group " + g);
   }
-  for (const auto* band : {&t.lower, &t.upper}) {
-    for (const char* name : {"a6", "b4", "c4", "d4", "e8", "et8", "l4", "n2", "phi1_rad"}) {
-      if (!band->count(name)) throw std::runtime_error(dir + ": coefficient " + name + " missing");
+  for (size_t g = 0; g < std::size(kGroups); ++g) t.switch_by_group[g] = t.switch_km.at(kGroups[g]);
+  for (size_t b = 0; b < 2; ++b) {
+    const auto& named = b == 0 ? t.lower : t.upper;
+    auto take = [&](const std::string& name, int slot) {
+      const auto it = named.find(name);
+      if (it == named.end()) throw std::runtime_error(dir + ": coefficient " + name + " missing");
+      t.bands[b][static_cast<size_t>(slot)] = it->second;
+    };
+    for (const Series& series : kSeries) {
+      for (int i = 0; i < series.count; ++i) take(series.prefix + std::to_string(series.first_index + i), series.slot + i);
     }
+    take("phi1_rad", kPhi1);
   }
   const std::string a_path = dir + "/gost2004_table1_A_semiannual.csv";
   const auto a_rows = ReadCsv(a_path);
@@ -119,23 +139,18 @@ int Gost2004F0Index(double f81) {
 
 Gost2004Polynomials Gost2004HeightPolynomials(const Gost2004Tables& t, int f0, double h) {
   Gost2004Polynomials p;
-  p.rho_night_kg_m3 = 1.58868e-8 * std::exp(Poly(Band(t, 'a', f0, h), "a", 6, f0, h));
-  p.k0_prime = Poly(Band(t, 'l', f0, h), "l", 4, f0, h);
-  p.k1_prime = Poly(Band(t, 'c', f0, h), "c", 4, f0, h);
-  p.k2_prime = Poly(Band(t, 'd', f0, h), "d", 4, f0, h);
-  p.k3_prime = Poly(Band(t, 'b', f0, h), "b", 4, f0, h);
-  p.k4_prime = Poly(Band(t, 'e', f0, h), "e", 4, f0, h);
+  p.rho_night_kg_m3 = 1.58868e-8 * std::exp(Poly(BandOf(t, kGroupA, f0, h), kA, 6, f0, h));
+  p.k0_prime = Poly(BandOf(t, kGroupL, f0, h), kL, 4, f0, h);
+  p.k1_prime = Poly(BandOf(t, kGroupC, f0, h), kC, 4, f0, h);
+  p.k2_prime = Poly(BandOf(t, kGroupD, f0, h), kD, 4, f0, h);
+  p.k3_prime = Poly(BandOf(t, kGroupB, f0, h), kB, 4, f0, h);
+  p.k4_prime = Poly(BandOf(t, kGroupE, f0, h), kE, 4, f0, h);
   return p;
 }
 
 double Gost2004K4Second(const Gost2004Tables& t, int f0, double h, double kp, bool three_hour) {
-  const auto& band = Band(t, 'e', f0, h);
-  const char* prefix = three_hour ? "et" : "e";
-  double sum = 0.0, power = 1.0;
-  for (int i = 5; i <= 8; ++i, power *= kp) {
-    sum += band.at(prefix + std::to_string(i))[static_cast<size_t>(f0)] * power;
-  }
-  return sum;
+  // e5..e8, or et5..et8 for the 3-hour kpp
+  return Poly(BandOf(t, kGroupE, f0, h), three_hour ? kEt5 : kE + 5, 3, f0, kp);
 }
 
 DensityResult Gost2004Density(const Gost2004Tables& t, const SpaceWeather& w, double h,
@@ -165,10 +180,10 @@ DensityResult Gost2004Density(const Gost2004Tables& t, const SpaceWeather& w, do
   out.k0 = 1.0 + p.k0_prime * (w.f81 - out.f0) / out.f0;
 
   // the diurnal bulge: its direction lags the sub-solar point by φ1 in longitude
-  const auto& c_band = Band(t, 'c', f0, h);
-  const double phi1 = c_band.at("phi1_rad")[static_cast<size_t>(f0)];
-  const double n = c_band.at("n0")[static_cast<size_t>(f0)] + c_band.at("n1")[static_cast<size_t>(f0)] * h +
-                   c_band.at("n2")[static_cast<size_t>(f0)] * h * h;
+  const Band& c_band = BandOf(t, kGroupC, f0, h);
+  const auto f = static_cast<size_t>(f0);
+  const double phi1 = c_band[kPhi1][f];
+  const double n = c_band[kN][f] + c_band[kN + 1][f] * h + c_band[kN + 2][f] * h * h;
   const double sidereal_0h = GmstRad(epoch.jd0);
   const double beta = sun.ra_rad - sidereal_0h - kEarthRate_rad_s * epoch.ut_s + phi1;
   const double cos_phi = (r_E.z() * std::sin(sun.dec_rad) +

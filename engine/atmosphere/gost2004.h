@@ -17,6 +17,13 @@ struct Gost2004Tables {
   std::map<std::string, std::array<double, 7>> lower, upper;
   /// coefficient group ("a", "b", "c", "d", "e", "l") → height (km) above which the upper band holds
   std::map<char, std::array<double, 7>> switch_km;
+  /// The same coefficients by position, resolved from their names once at load, so that an
+  /// evaluation never looks a name up: [band: 0 lower, 1 upper][slot][F0 level], slots in the
+  /// order a0..a6, b0..b4, c0..c4, d0..d4, e0..e8, et5..et8, l0..l4, n0..n2, phi1_rad.
+  static constexpr int kSlots = 44;
+  std::array<std::array<std::array<double, 7>, kSlots>, 2> bands{};
+  /// switch_km by group, in the order a, b, c, d, e, l
+  std::array<std::array<double, 7>, 6> switch_by_group{};
   std::array<double, 9> semiannual{};  // A_0..A_8 of A(d)
   struct StaticLayer {
     double h0_km, h_top_km, a_kg_m3, k1_per_km, k2_per_km2;
