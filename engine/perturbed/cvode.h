@@ -1,6 +1,6 @@
 #pragma once
-// A small owner of one CVODE integrator (SUNDIALS 6): the context, the state vector, the
-// fixed-point nonlinear solver for Adams, and the error messages CVODE would print.
+// Small owners of SUNDIALS 6 integrators behind one interface: CVODE's Adams method, and ARKODE's
+// explicit Runge–Kutta (ERKStep); each keeps its context, state vector and error messages.
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
@@ -18,29 +18,66 @@ struct CvodeSettings {
 /// y' = f(t, y). Returns 0, or non-zero with `error` set when f cannot be evaluated there.
 using CvodeRhs = std::function<int(double t, const double* y, double* ydot, std::string& error)>;
 
-class Cvode {
+/// One integration from (t0, y0), advanced to successive times.
+class OdeIntegrator {
+ public:
+  virtual ~OdeIntegrator() = default;
+  /// The state at t_s. Returns false with error() set when the integrator fails.
+  virtual bool Advance(double t_s) = 0;
+  /// Restarts at (t_s, y) (where the right-hand side jumped, or from another state).
+  virtual void Restart(double t_s, const Eigen::VectorXd& y) = 0;
+  virtual double t() const = 0;
+  virtual Eigen::Map<const Eigen::VectorXd> y() const = 0;
+  virtual const std::string& error() const = 0;
+  virtual long rhs_evaluations() const = 0;
+};
+
+class Cvode final : public OdeIntegrator {
  public:
   /// Adams–Moulton with a fixed-point corrector (non-stiff orbits), started at (t0, y0).
   Cvode(CvodeRhs rhs, double t0, const Eigen::VectorXd& y0, const CvodeSettings& settings);
-  ~Cvode();
+  ~Cvode() override;
   Cvode(const Cvode&) = delete;
   Cvode& operator=(const Cvode&) = delete;
 
   /// The state at t_s, interpolated from CVODE's own steps, which may run past t_s: that is
   /// right until the right-hand side changes, and then Restart begins again at t_s. Stopping
   /// at every t_s instead would cap the steps and hold the order low, and the error per step
-  /// would add up over thousands of steps. Returns false with error() set when CVODE fails.
-  bool Advance(double t_s);
-  /// Restarts at (t_s, y) (where the right-hand side jumped, or from another state).
-  void Restart(double t_s, const Eigen::VectorXd& y);
+  /// would add up over thousands of steps. A restart begins again at first order with small
+  /// steps: where the right-hand side jumps at every t_s, RungeKutta is the cheaper choice.
+  bool Advance(double t_s) override;
+  void Restart(double t_s, const Eigen::VectorXd& y) override;
 
-  double t() const;
-  Eigen::Map<const Eigen::VectorXd> y() const;
-  const std::string& error() const;
-  long rhs_evaluations() const;
+  double t() const override;
+  Eigen::Map<const Eigen::VectorXd> y() const override;
+  const std::string& error() const override;
+  long rhs_evaluations() const override;
 
  private:
   struct Impl;  // the SUNDIALS objects, kept out of this header
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Verner's 6(5) explicit Runge–Kutta pair (ARKODE ERKStep), each Advance a fresh integration
+/// from t() to t_s: it keeps no history, so a right-hand side that jumps at every t_s costs it
+/// nothing. For long smooth stretches Cvode is the cheaper.
+class RungeKutta final : public OdeIntegrator {
+ public:
+  RungeKutta(CvodeRhs rhs, double t0, const Eigen::VectorXd& y0, const CvodeSettings& settings);
+  ~RungeKutta() override;
+  RungeKutta(const RungeKutta&) = delete;
+  RungeKutta& operator=(const RungeKutta&) = delete;
+
+  bool Advance(double t_s) override;
+  void Restart(double t_s, const Eigen::VectorXd& y) override;
+
+  double t() const override;
+  Eigen::Map<const Eigen::VectorXd> y() const override;
+  const std::string& error() const override;
+  long rhs_evaluations() const override;
+
+ private:
+  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -13,7 +13,7 @@ using Vector12d = Eigen::Matrix<double, 12, 1>;
 
 // The integrator and what it was last left with; a state that does not match restarts it.
 struct PerturbedWork final : DynamicsWork {
-  std::unique_ptr<Cvode> cvode;
+  std::unique_ptr<OdeIntegrator> cvode;
   const Model* model = nullptr;  // of the current Advance
   std::array<Eigen::Vector3d, 2> n_O_held;
   Vector12d y_end = Vector12d::Constant(kNaN);
@@ -130,12 +130,15 @@ bool PerturbedDynamics::Advance(const Model& model, State& state, std::string& e
         Eigen::Vector3d::Constant(settings_.atol_m), Eigen::Vector3d::Constant(settings_.atol_mps);
     // the callback reads the normals held over the current step
     PerturbedWork* w = &work;
-    work.cvode = std::make_unique<Cvode>(
-        [this, w](double t, const double* y, double* ydot, std::string& err) {
-          return Derivative(*w->model, t, y, w->n_O_held, ydot, err) ? 0 : 1;
-        },
-        t0, y0, cs);
-  } else if (work.cvode->t() != t0 || work.y_end != y0 || work.n_O_held != n_O) {
+    CvodeRhs rhs = [this, w](double t, const double* y, double* ydot, std::string& err) {
+      return Derivative(*w->model, t, y, w->n_O_held, ydot, err) ? 0 : 1;
+    };
+    if (settings_.method == OdeMethod::kRungeKutta) {
+      work.cvode = std::make_unique<RungeKutta>(std::move(rhs), t0, y0, cs);
+    } else {
+      work.cvode = std::make_unique<Cvode>(std::move(rhs), t0, y0, cs);
+    }
+  } else if (work.cvode->t() != t0 || work.y_end != y0 || (settings_.aerodynamics && work.n_O_held != n_O)) {
     // the right-hand side jumps with the plates (or this is not the state the integrator left)
     work.cvode->Restart(t0, y0);
   }

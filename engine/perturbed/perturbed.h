@@ -1,7 +1,7 @@
 #pragma once
 // The perturbed truth model (models.md §6): both satellites in inertial axes under gravity with
 // J2 and the aerodynamic force from their actual plate attitudes and the local density,
-// integrated by CVODE between control ticks with the plates held in satellite 1's orbital frame.
+// integrated between control ticks with the plates held in satellite 1's orbital frame.
 #include <array>
 #include <memory>
 
@@ -12,8 +12,15 @@
 
 namespace aeroform {
 
+/// How the truth is integrated between ticks (models.md §6).
+enum class OdeMethod {
+  kAdams,       // CVODE: long steps across ticks while the right-hand side holds
+  kRungeKutta,  // ARKODE: tick by tick, no history to lose where the plates move
+};
+
 /// Everything the truth needs beyond the Model.
 struct PerturbedSettings {
+  OdeMethod method = OdeMethod::kAdams;
   GravityParams gravity;
   bool aerodynamics = true;           // false: gravity only
   bool corotating_atmosphere = false; // the air turns with the Earth (the thesis: at rest)

@@ -98,6 +98,11 @@ void CompilePerturbed(const SceneSpec& s, Model& m, Checker& check) {
     }
   }
   t.epoch = ParseEpoch(a.epoch).value_or(Epoch{});
+  // Adams loses its history at every restart, and the LQR's plates restart it at every tick
+  // (scripted plates hold between keyframes, where Adams is the cheaper: docs/performance.md)
+  const bool plates_move = s.aero.enabled && s.controller.type == "lqr";
+  t.method = p.integrator == "runge_kutta" || (p.integrator == "auto" && plates_move) ? OdeMethod::kRungeKutta
+                                                                                       : OdeMethod::kAdams;
   t.rtol = p.rtol;
   t.atol_m = p.atol_m;
   t.atol_mps = p.atol_mps;

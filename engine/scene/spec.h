@@ -35,6 +35,7 @@ inline constexpr std::string_view kStudyTypes[] = {"sweep", "monte_carlo"};
 inline constexpr std::string_view kStudyCovariances[] = {"zone", "lqr", "diagonal"};
 inline constexpr std::string_view kSpacings[] = {"linear", "log"};
 inline constexpr std::string_view kPhysicsModels[] = {"linear", "perturbed"};
+inline constexpr std::string_view kIntegrators[] = {"auto", "adams", "runge_kutta"};
 inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
 inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted", "avoid_linear",
                                                         "avoid_optimal", "lqr", "thrust_joint", "thrust_sequential"};
@@ -66,6 +67,7 @@ struct PhysicsSpec {
   double inclination_deg = 51.7;
   double raan_deg = 0.0;
   double argument_of_latitude_deg = 0.0;
+  std::string integrator = "auto";
   double rtol = 1e-14;
   double atol_m = 1e-7;
   double atol_mps = 1e-10;
@@ -98,10 +100,14 @@ struct PhysicsSpec {
              .min = -360, .max = 360});
     v.Field("argument_of_latitude_deg", argument_of_latitude_deg,
             {.unit = "deg", .doc = "perturbed: its argument of latitude at the epoch", .min = -360, .max = 360});
-    v.Field("rtol", rtol, {.doc = "perturbed: CVODE relative tolerance", .min = 1e-15, .max = 1e-3});
-    v.Field("atol_m", atol_m, {.unit = "m", .doc = "perturbed: CVODE absolute tolerance of positions",
+    v.Field("integrator", integrator,
+            {.doc = "perturbed: adams (CVODE), runge_kutta (ARKODE, Verner 6(5)), or auto: runge_kutta under "
+                    "the LQR with the air on, adams otherwise",
+             .choices = kIntegrators});
+    v.Field("rtol", rtol, {.doc = "perturbed: the integrator's relative tolerance", .min = 1e-15, .max = 1e-3});
+    v.Field("atol_m", atol_m, {.unit = "m", .doc = "perturbed: its absolute tolerance of positions",
                                .min = 0, .min_open = true});
-    v.Field("atol_mps", atol_mps, {.unit = "m/s", .doc = "perturbed: CVODE absolute tolerance of velocities",
+    v.Field("atol_mps", atol_mps, {.unit = "m/s", .doc = "perturbed: its absolute tolerance of velocities",
                                    .min = 0, .min_open = true});
   }
 };

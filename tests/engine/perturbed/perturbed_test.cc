@@ -5,6 +5,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdlib>
+#include <memory>
+#include <vector>
 
 #include "engine/core/sim.h"
 #include "engine/core/units.h"
@@ -89,32 +91,50 @@ TEST(Orbit, J2AccelerationIsTheGradientOfItsPotential) {
   EXPECT_GT(a_j2.norm(), 1e-3 * GravityAccel_I(g, r).norm());  // J2 is there
 }
 
-TEST(Cvode, AFailingRightHandSideIsAnErrorWithItsReason) {
+TEST(Integrators, AFailingRightHandSideIsAnErrorWithItsReason) {
   Eigen::VectorXd y0(1), atol(1);
   y0 << 1.0;
-  atol << 1e-9;
-  Cvode cvode([](double t, const double* y, double* ydot, std::string& error) {
-                ydot[0] = -y[0];
-                if (t > 2.0) {
-                  error = "beyond the table";
-                  return 1;
-                }
-                return 0;
-              },
-              0.0, y0, {1e-10, atol, 1000});
-  ASSERT_TRUE(cvode.Advance(1.0));
-  EXPECT_NEAR(cvode.y()(0), std::exp(-1.0), 1e-8);
-  EXPECT_FALSE(cvode.Advance(3.0));
-  EXPECT_NE(cvode.error().find("beyond the table"), std::string::npos) << cvode.error();
+  atol << 1e-12;
+  const CvodeRhs rhs = [](double t, const double* y, double* ydot, std::string& error) {
+    ydot[0] = -y[0];
+    if (t > 2.0) {
+      error = "beyond the table";
+      return 1;
+    }
+    return 0;
+  };
+  // (ARKODE's global error is tens of times its local tolerance: 8e-9 over [0, 1] at 1e-10)
+  const CvodeSettings settings{1e-12, atol, 100000};
+  std::vector<std::unique_ptr<OdeIntegrator>> all;
+  all.push_back(std::make_unique<Cvode>(rhs, 0.0, y0, settings));
+  all.push_back(std::make_unique<RungeKutta>(rhs, 0.0, y0, settings));
+  for (const auto& ode : all) {
+    SCOPED_TRACE(ode.get() == all.front().get() ? "adams" : "runge_kutta");
+    ASSERT_TRUE(ode->Advance(1.0));
+    EXPECT_NEAR(ode->y()(0), std::exp(-1.0), 1e-8);
+    // a restart from another state continues from there
+    Eigen::VectorXd y1(1);
+    y1 << 2.0;
+    ode->Restart(1.0, y1);
+    ASSERT_TRUE(ode->Advance(1.5));
+    EXPECT_NEAR(ode->y()(0), 2.0 * std::exp(-0.5), 1e-8);
+    EXPECT_FALSE(ode->Advance(3.0));
+    EXPECT_NE(ode->error().find("beyond the table"), std::string::npos) << ode->error();
+    EXPECT_GT(ode->rhs_evaluations(), 0);
+  }
 }
 
 TEST(Perturbed, KeplerOrbitKeepsEnergyMomentumAndPositionOverAnOrbit) {
   // at each tolerance the invariants hold to what ~350 Adams steps of that tolerance allow
   // (2000 × rtol), and at the default the position after an orbit is good to a millimetre
+  // (the Runge–Kutta integrator steps exactly to each of the 5431 ticks, and holds the same bounds)
+  for (const char* integrator : {"adams", "runge_kutta"})
   for (const char* rtol : {"1e-10", "1e-12", ""}) {
     const std::string tolerance = *rtol ? std::string("rtol = ") + rtol + "\n" : "";
-    const auto m = Compile(Scene("j2 = 0\n" + tolerance + "[aero]\nenabled = false\n[time]\nduration_orbits = 1\n"));
+    const auto m = Compile(Scene("j2 = 0\nintegrator = \"" + std::string(integrator) + "\"\n" + tolerance +
+                                 "[aero]\nenabled = false\n[time]\nduration_orbits = 1\n"));
     ASSERT_TRUE(m);
+    SCOPED_TRACE(integrator);
     const double bound = 2000.0 * (*rtol ? std::atof(rtol) : 1e-14);
     const State end = RunToEnd(*m);
     const GravityParams g{kMu, 0.0, 6378e3};
