@@ -10,11 +10,10 @@
 #include <stdexcept>
 
 namespace aeroform {
-namespace {
 
 // What both integrators hold: the SUNDIALS context, the state and tolerance vectors, and the
 // messages of a failure.
-struct SundialsCommon {
+struct OdeIntegrator::Common {
   CvodeRhs rhs;
   SUNContext context = nullptr;
   N_Vector y = nullptr, atol = nullptr;
@@ -23,7 +22,7 @@ struct SundialsCommon {
   std::string error, rhs_error;
   const char* name;
 
-  SundialsCommon(const char* name_in, CvodeRhs rhs_in, double t0, const Eigen::VectorXd& y0, const CvodeSettings& s)
+  Common(const char* name_in, CvodeRhs rhs_in, double t0, const Eigen::VectorXd& y0, const CvodeSettings& s)
       : rhs(std::move(rhs_in)), t(t0), n(static_cast<sunindextype>(y0.size())), name(name_in) {
     if (SUNContext_Create(nullptr, &context) != 0) throw std::runtime_error("SUNContext_Create failed");
     y = N_VNew_Serial(n, context);
@@ -32,27 +31,32 @@ struct SundialsCommon {
     Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y), n) = y0;
     Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(atol), n) = s.atol;
   }
-  SundialsCommon(const SundialsCommon&) = delete;
-  SundialsCommon& operator=(const SundialsCommon&) = delete;
-  ~SundialsCommon() {
+  Common(const Common&) = delete;
+  Common& operator=(const Common&) = delete;
+  ~Common() {
     if (atol != nullptr) N_VDestroy(atol);
     if (y != nullptr) N_VDestroy(y);
     if (context != nullptr) SUNContext_Free(&context);
   }
 
   static int Rhs(realtype t, N_Vector y, N_Vector ydot, void* self) {
-    SundialsCommon& c = *static_cast<SundialsCommon*>(self);
+    Common& c = *static_cast<Common*>(self);
     // a positive return asks for a retry with a smaller step; a model that cannot be evaluated is final
     return c.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), c.rhs_error) == 0 ? 0 : -1;
   }
 
   static void OnError(int code, const char* /*module*/, const char* function, char* message, void* self) {
-    SundialsCommon& c = *static_cast<SundialsCommon*>(self);
+    Common& c = *static_cast<Common*>(self);
     c.error = std::string(c.name) + " " + function + " (flag " + std::to_string(code) + "): " + message;
   }
 
   void Check(int flag, const char* what) const {
     if (flag < 0) throw std::runtime_error(std::string(name) + " set-up failed in " + what + ": " + error);
+  }
+
+  void Clear() {
+    error.clear();
+    rhs_error.clear();
   }
 
   // After a failed advance: the model's own reason where it gave one, and the last good time.
@@ -72,12 +76,15 @@ struct SundialsCommon {
   }
 };
 
-}  // namespace
+OdeIntegrator::OdeIntegrator(std::unique_ptr<Common> common) : common_(std::move(common)) {}
+OdeIntegrator::~OdeIntegrator() = default;
+double OdeIntegrator::t() const { return common_->t; }
+Eigen::Map<const Eigen::VectorXd> OdeIntegrator::y() const { return {N_VGetArrayPointer(common_->y), common_->n}; }
+const std::string& OdeIntegrator::error() const { return common_->error; }
 
-struct Cvode::Impl : SundialsCommon {
+struct Cvode::Impl {
   SUNNonlinearSolver solver = nullptr;
   void* cvode = nullptr;
-  using SundialsCommon::SundialsCommon;
   ~Impl() {
     if (cvode != nullptr) CVodeFree(&cvode);
     if (solver != nullptr) SUNNonlinSolFree(solver);
@@ -85,48 +92,39 @@ struct Cvode::Impl : SundialsCommon {
 };
 
 Cvode::Cvode(CvodeRhs rhs, double t0, const Eigen::VectorXd& y0, const CvodeSettings& s)
-    : impl_(std::make_unique<Impl>("CVODE", std::move(rhs), t0, y0, s)) {
+    : OdeIntegrator(std::make_unique<Common>("CVODE", std::move(rhs), t0, y0, s)), impl_(std::make_unique<Impl>()) {
+  Common& c = *common_;
   Impl& m = *impl_;
-  m.cvode = CVodeCreate(CV_ADAMS, m.context);
+  m.cvode = CVodeCreate(CV_ADAMS, c.context);
   if (m.cvode == nullptr) throw std::runtime_error("CVODE: out of memory");
-  m.Check(CVodeSetErrHandlerFn(m.cvode, &Impl::OnError, static_cast<SundialsCommon*>(&m)), "CVodeSetErrHandlerFn");
-  m.Check(CVodeInit(m.cvode, &Impl::Rhs, t0, m.y), "CVodeInit");
-  m.Check(CVodeSetUserData(m.cvode, static_cast<SundialsCommon*>(&m)), "CVodeSetUserData");
-  m.Check(CVodeSVtolerances(m.cvode, s.rtol, m.atol), "CVodeSVtolerances");
-  m.Check(CVodeSetMaxNumSteps(m.cvode, s.max_steps), "CVodeSetMaxNumSteps");
+  c.Check(CVodeSetErrHandlerFn(m.cvode, &Common::OnError, &c), "CVodeSetErrHandlerFn");
+  c.Check(CVodeInit(m.cvode, &Common::Rhs, t0, c.y), "CVodeInit");
+  c.Check(CVodeSetUserData(m.cvode, &c), "CVodeSetUserData");
+  c.Check(CVodeSVtolerances(m.cvode, s.rtol, c.atol), "CVodeSVtolerances");
+  c.Check(CVodeSetMaxNumSteps(m.cvode, s.max_steps), "CVodeSetMaxNumSteps");
   // Adams alone fails at the first CVode call (SUNDIALS 6.4: "Setting linear solver solve function
   // failed"): it needs a nonlinear solver, here the fixed-point corrector
-  m.solver = SUNNonlinSol_FixedPoint(m.y, 0, m.context);
+  m.solver = SUNNonlinSol_FixedPoint(c.y, 0, c.context);
   if (m.solver == nullptr) throw std::runtime_error("CVODE: out of memory");
-  m.Check(CVodeSetNonlinearSolver(m.cvode, m.solver), "CVodeSetNonlinearSolver");
+  c.Check(CVodeSetNonlinearSolver(m.cvode, m.solver), "CVodeSetNonlinearSolver");
 }
 
 Cvode::~Cvode() = default;
 
 bool Cvode::Advance(double t_s) {
-  Impl& m = *impl_;
-  m.error.clear();
-  m.rhs_error.clear();
-  realtype t_reached = m.t;
+  Common& c = *common_;
+  c.Clear();
+  realtype t_reached = c.t;
   // on failure the state CVODE returns is its last successful one
-  if (CVode(m.cvode, t_s, m.y, &t_reached, CV_NORMAL) < 0) return m.Failed(t_reached);
-  m.t = t_s;
+  if (CVode(impl_->cvode, t_s, c.y, &t_reached, CV_NORMAL) < 0) return c.Failed(t_reached);
+  c.t = t_s;
   return true;
 }
 
 void Cvode::Restart(double t_s, const Eigen::VectorXd& y) {
-  Impl& m = *impl_;
-  m.Set(t_s, y);
-  m.Check(CVodeReInit(m.cvode, t_s, m.y), "CVodeReInit");
+  common_->Set(t_s, y);
+  common_->Check(CVodeReInit(impl_->cvode, t_s, common_->y), "CVodeReInit");
 }
-
-double Cvode::t() const { return impl_->t; }
-
-Eigen::Map<const Eigen::VectorXd> Cvode::y() const {
-  return {N_VGetArrayPointer(impl_->y), impl_->n};
-}
-
-const std::string& Cvode::error() const { return impl_->error; }
 
 long Cvode::rhs_evaluations() const {
   long n = 0;
@@ -134,58 +132,41 @@ long Cvode::rhs_evaluations() const {
   return n;
 }
 
-struct RungeKutta::Impl : SundialsCommon {
-  void* erk = nullptr;
-  using SundialsCommon::SundialsCommon;
-  ~Impl() {
-    if (erk != nullptr) ERKStepFree(&erk);
-  }
-};
-
 RungeKutta::RungeKutta(CvodeRhs rhs, double t0, const Eigen::VectorXd& y0, const CvodeSettings& s)
-    : impl_(std::make_unique<Impl>("ARKODE", std::move(rhs), t0, y0, s)) {
-  Impl& m = *impl_;
-  m.erk = ERKStepCreate(&Impl::Rhs, t0, m.y, m.context);
-  if (m.erk == nullptr) throw std::runtime_error("ARKODE: out of memory");
-  m.Check(ERKStepSetErrHandlerFn(m.erk, &Impl::OnError, static_cast<SundialsCommon*>(&m)), "ERKStepSetErrHandlerFn");
-  m.Check(ERKStepSetUserData(m.erk, static_cast<SundialsCommon*>(&m)), "ERKStepSetUserData");
-  m.Check(ERKStepSetTableNum(m.erk, ARKODE_VERNER_8_5_6), "ERKStepSetTableNum");
-  m.Check(ERKStepSVtolerances(m.erk, s.rtol, m.atol), "ERKStepSVtolerances");
-  m.Check(ERKStepSetMaxNumSteps(m.erk, s.max_steps), "ERKStepSetMaxNumSteps");
+    : OdeIntegrator(std::make_unique<Common>("ARKODE", std::move(rhs), t0, y0, s)) {
+  Common& c = *common_;
+  erk_ = ERKStepCreate(&Common::Rhs, t0, c.y, c.context);
+  if (erk_ == nullptr) throw std::runtime_error("ARKODE: out of memory");
+  c.Check(ERKStepSetErrHandlerFn(erk_, &Common::OnError, &c), "ERKStepSetErrHandlerFn");
+  c.Check(ERKStepSetUserData(erk_, &c), "ERKStepSetUserData");
+  c.Check(ERKStepSetTableNum(erk_, ARKODE_VERNER_8_5_6), "ERKStepSetTableNum");
+  c.Check(ERKStepSVtolerances(erk_, s.rtol, c.atol), "ERKStepSVtolerances");
+  c.Check(ERKStepSetMaxNumSteps(erk_, s.max_steps), "ERKStepSetMaxNumSteps");
 }
 
-RungeKutta::~RungeKutta() = default;
+RungeKutta::~RungeKutta() {
+  if (erk_ != nullptr) ERKStepFree(&erk_);
+}
 
 bool RungeKutta::Advance(double t_s) {
-  Impl& m = *impl_;
-  m.error.clear();
-  m.rhs_error.clear();
+  Common& c = *common_;
+  c.Clear();
   // Each interval afresh, its length the first step: continued across stop times, ARKODE 5.4
   // ended a Kepler orbit at 1 s ticks 3.8 mm off, against 0.4 µm this way (rtol 1e-14).
-  m.Check(ERKStepSetInitStep(m.erk, t_s - m.t), "ERKStepSetInitStep");
-  m.Check(ERKStepReset(m.erk, m.t, m.y), "ERKStepReset");
-  m.Check(ERKStepSetStopTime(m.erk, t_s), "ERKStepSetStopTime");
-  realtype t_reached = m.t;
-  if (ERKStepEvolve(m.erk, t_s, m.y, &t_reached, ARK_NORMAL) < 0) return m.Failed(t_reached);
-  m.t = t_s;
+  c.Check(ERKStepSetInitStep(erk_, t_s - c.t), "ERKStepSetInitStep");
+  c.Check(ERKStepReset(erk_, c.t, c.y), "ERKStepReset");
+  c.Check(ERKStepSetStopTime(erk_, t_s), "ERKStepSetStopTime");
+  realtype t_reached = c.t;
+  if (ERKStepEvolve(erk_, t_s, c.y, &t_reached, ARK_NORMAL) < 0) return c.Failed(t_reached);
+  c.t = t_s;
   return true;
 }
 
-void RungeKutta::Restart(double t_s, const Eigen::VectorXd& y) {
-  impl_->Set(t_s, y);
-}
-
-double RungeKutta::t() const { return impl_->t; }
-
-Eigen::Map<const Eigen::VectorXd> RungeKutta::y() const {
-  return {N_VGetArrayPointer(impl_->y), impl_->n};
-}
-
-const std::string& RungeKutta::error() const { return impl_->error; }
+void RungeKutta::Restart(double t_s, const Eigen::VectorXd& y) { common_->Set(t_s, y); }
 
 long RungeKutta::rhs_evaluations() const {
   long n = 0;
-  ERKStepGetNumRhsEvals(impl_->erk, &n);
+  ERKStepGetNumRhsEvals(erk_, &n);
   return n;
 }
 

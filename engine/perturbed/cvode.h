@@ -21,15 +21,25 @@ using CvodeRhs = std::function<int(double t, const double* y, double* ydot, std:
 /// One integration from (t0, y0), advanced to successive times.
 class OdeIntegrator {
  public:
-  virtual ~OdeIntegrator() = default;
+  virtual ~OdeIntegrator();
+  OdeIntegrator(const OdeIntegrator&) = delete;
+  OdeIntegrator& operator=(const OdeIntegrator&) = delete;
+
   /// The state at t_s. Returns false with error() set when the integrator fails.
   virtual bool Advance(double t_s) = 0;
   /// Restarts at (t_s, y) (where the right-hand side jumped, or from another state).
   virtual void Restart(double t_s, const Eigen::VectorXd& y) = 0;
-  virtual double t() const = 0;
-  virtual Eigen::Map<const Eigen::VectorXd> y() const = 0;
-  virtual const std::string& error() const = 0;
   virtual long rhs_evaluations() const = 0;
+
+  double t() const;
+  Eigen::Map<const Eigen::VectorXd> y() const;
+  const std::string& error() const;
+
+  struct Common;  // the SUNDIALS context, the state vector and the messages (cvode.cc)
+
+ protected:
+  explicit OdeIntegrator(std::unique_ptr<Common> common);
+  std::unique_ptr<Common> common_;
 };
 
 class Cvode final : public OdeIntegrator {
@@ -37,8 +47,6 @@ class Cvode final : public OdeIntegrator {
   /// Adams–Moulton with a fixed-point corrector (non-stiff orbits), started at (t0, y0).
   Cvode(CvodeRhs rhs, double t0, const Eigen::VectorXd& y0, const CvodeSettings& settings);
   ~Cvode() override;
-  Cvode(const Cvode&) = delete;
-  Cvode& operator=(const Cvode&) = delete;
 
   /// The state at t_s, interpolated from CVODE's own steps, which may run past t_s: that is
   /// right until the right-hand side changes, and then Restart begins again at t_s. Stopping
@@ -47,14 +55,10 @@ class Cvode final : public OdeIntegrator {
   /// steps: where the right-hand side jumps at every t_s, RungeKutta is the cheaper choice.
   bool Advance(double t_s) override;
   void Restart(double t_s, const Eigen::VectorXd& y) override;
-
-  double t() const override;
-  Eigen::Map<const Eigen::VectorXd> y() const override;
-  const std::string& error() const override;
   long rhs_evaluations() const override;
 
  private:
-  struct Impl;  // the SUNDIALS objects, kept out of this header
+  struct Impl;  // CVODE's own objects, freed before the common ones
   std::unique_ptr<Impl> impl_;
 };
 
@@ -65,20 +69,13 @@ class RungeKutta final : public OdeIntegrator {
  public:
   RungeKutta(CvodeRhs rhs, double t0, const Eigen::VectorXd& y0, const CvodeSettings& settings);
   ~RungeKutta() override;
-  RungeKutta(const RungeKutta&) = delete;
-  RungeKutta& operator=(const RungeKutta&) = delete;
 
   bool Advance(double t_s) override;
   void Restart(double t_s, const Eigen::VectorXd& y) override;
-
-  double t() const override;
-  Eigen::Map<const Eigen::VectorXd> y() const override;
-  const std::string& error() const override;
   long rhs_evaluations() const override;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  void* erk_ = nullptr;  // ARKODE's memory
 };
 
 }  // namespace aeroform
