@@ -57,6 +57,8 @@ class Dynamics {
   /// state's instant with the plate normal n_O, m/s^2.
   virtual Eigen::Vector3d AeroForce_O(const Model& model, const State& state, int index,
                                       const Eigen::Vector3d& n_O) const = 0;
+  /// Whether the air acts on the satellites at all.
+  virtual bool AirActs() const { return true; }
   /// Moves the state one step on, the plate normals in state.sat held in the orbital frame.
   /// On failure returns false with the reason in `error` (the state is then not to be used).
   virtual bool Advance(const Model& model, State& state, std::string& error) const = 0;

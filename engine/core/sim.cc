@@ -171,6 +171,7 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
   snap.u_cmd = state.u_cmd;
   snap.u_dem = state.u_dem;
   snap.k_mps2 = model.sat[0].k_mps2;
+  snap.air = !model.dynamics || model.dynamics->AirActs();
   snap.control_effort_s = state.control_effort_s;
   snap.duration_s = model.TimeOf(model.n_ticks);
   snap.period_s = model.orbit.period_s;

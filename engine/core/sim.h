@@ -115,6 +115,7 @@ struct Snapshot {
   Eigen::Vector3d du_mps2 = Eigen::Vector3d::Zero();
   Eigen::Vector3d u, u_cmd, u_dem;    // control of the last step, model units (NaN: none)
   double k_mps2 = 0.0;                // ρV²S/m of satellite 1: the scale of the plate forces
+  bool air = true;                    // the air acts on the plates (false: aero.enabled = false)
   double control_effort_s = 0.0;      // ∫|u|² dt so far
   double duration_s = 0.0;            // of the whole run
   double period_s = 0.0;              // T_orb

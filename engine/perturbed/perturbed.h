@@ -46,6 +46,7 @@ class PerturbedDynamics final : public Dynamics {
   Eigen::Vector3d AeroForce_O(const Model& model, const State& state, int index,
                               const Eigen::Vector3d& n_O) const override;
   bool Advance(const Model& model, State& state, std::string& error) const override;
+  bool AirActs() const override { return settings_.aerodynamics; }
 
   const PerturbedSettings& settings() const { return settings_; }
 

@@ -249,10 +249,10 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   p.Line({bar0, bar0 + Vec2(step_px, 0)}, 3.0f, kText);
   p.Label(bar0 + Vec2(0.5f * step_px, -7 * u), Format("%g m", step_m), 13, kText, Align::kCenter, Align::kEnd);
 
-  // the oncoming air: streaks moving in −x
+  // the oncoming air: streaks moving in −x (none where the air is switched off)
   const float spacing = 96 * u, phase = std::fmod(static_cast<float>(s.t_s) * 8.0f * u, spacing);
   int row = 0;
-  for (float y = view.y + 40 * u; y < view.y + view.h - 36 * u; y += 64 * u, ++row) {
+  for (float y = view.y + 40 * u; s.air && y < view.y + view.h - 36 * u; y += 64 * u, ++row) {
     for (float x = view.x + view.w + static_cast<float>(row % 2) * 0.5f * spacing - phase; x > view.x; x -= spacing) {
       p.Line({{std::max(view.x, x - 24 * u), y}, {x, y}}, 1.5f, kFlow.WithAlpha(0.5f));
     }
@@ -314,7 +314,8 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
           view_.camera_3d ? "formation, 3-D view (grid in the x-y plane)"
                           : "formation, Oxz plane (y normal, out of the page)",
           13, kMuted);
-  p.Label({view.x + view.w - 12 * u, view.y + 10 * u}, "← oncoming air", 13, kFlow.WithAlpha(1.0f), Align::kEnd);
+  p.Label({view.x + view.w - 12 * u, view.y + 10 * u}, s.air ? "← oncoming air" : "air off (gravity alone)", 13,
+          s.air ? kFlow.WithAlpha(1.0f) : kMuted, Align::kEnd);
 
   // both satellites: octagonal body and plate glyph at the actual attitude; the control vector
   const float body_r = 8 * u, plate_half = 24 * u;
@@ -457,7 +458,8 @@ void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {
   Painter p{list, box, u};
   Painter{list, list.Full(), u}.Add(draw::Fill{box, kPanel});
   p.Label({box.x + 12 * u, box.y + 10 * u}, "attitude close-up (Oxz)", 13, kMuted);
-  p.Label({box.x + box.w - 12 * u, box.y + 10 * u}, "← air", 13, kFlow.WithAlpha(1.0f), Align::kEnd);
+  p.Label({box.x + box.w - 12 * u, box.y + 10 * u}, s.air ? "← air" : "air off: no plate forces", 13,
+          s.air ? kFlow.WithAlpha(1.0f) : kMuted, Align::kEnd);
   const Color colors[2] = {kSat1, kSat2};
   const Camera oxz = Camera::Of({});
   const float plate_half = std::min(0.16f * box.w, 0.26f * box.h);
@@ -466,6 +468,7 @@ void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {
     const Snapshot::Satellite& sat = s.sat[i];
     // the flow arriving
     for (float dy : {-0.55f, 0.0f, 0.55f}) {
+      if (!s.air) break;
       const Vec2 from = c + Vec2(1.45f * plate_half, dy * plate_half);
       p.Arrow(from, {-0.45f * plate_half, 0}, 1.5f, kFlow.WithAlpha(0.8f));
     }
@@ -484,7 +487,7 @@ void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {
     p.Body(c, 13 * u, colors[i]);
     p.Arrow(c, OxzOf(sat.n_O) * 0.8f * plate_half, 2.0f, kPlate);
     // the plate's force: drag along the flow, lift across it (in Oxz), 0.8·plate for a force of k
-    if (s.k_mps2 > 0.0) {
+    if (s.air && s.k_mps2 > 0.0) {
       const double scale = 0.8 * plate_half / s.k_mps2;
       const Vec2 drag{static_cast<float>(sat.f_O_mps2.x() * scale), 0};
       const Vec2 lift{0, static_cast<float>(-sat.f_O_mps2.z() * scale)};
@@ -498,14 +501,18 @@ void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {
                 Format("  φ %.1f°", RadToDeg(sat.angles.phi_rad)),
             12, kText, Align::kCenter, Align::kEnd);
   }
-  // key to the arrows
+  // key to the arrows: only those drawn
   const float ky = box.y + 38 * u;
-  p.Line({{box.x + 12 * u, ky}, {box.x + 30 * u, ky}}, 2.5f, kDrag);
-  p.Label({box.x + 34 * u, ky}, "drag", 12, kMuted, Align::kStart, Align::kCenter);
-  p.Line({{box.x + 76 * u, ky}, {box.x + 94 * u, ky}}, 2.5f, kLift);
-  p.Label({box.x + 98 * u, ky}, "lift", 12, kMuted, Align::kStart, Align::kCenter);
-  p.Line({{box.x + 132 * u, ky}, {box.x + 150 * u, ky}}, 1.5f, kMuted, 6, 4);
-  p.Label({box.x + 154 * u, ky}, "commanded", 12, kMuted, Align::kStart, Align::kCenter);
+  float kx = box.x + 12 * u;
+  if (s.air) {
+    p.Line({{kx, ky}, {kx + 18 * u, ky}}, 2.5f, kDrag);
+    p.Label({kx + 22 * u, ky}, "drag", 12, kMuted, Align::kStart, Align::kCenter);
+    p.Line({{kx + 64 * u, ky}, {kx + 82 * u, ky}}, 2.5f, kLift);
+    p.Label({kx + 86 * u, ky}, "lift", 12, kMuted, Align::kStart, Align::kCenter);
+    kx += 120 * u;
+  }
+  p.Line({{kx, ky}, {kx + 18 * u, ky}}, 1.5f, kMuted, 6, 4);
+  p.Label({kx + 22 * u, ky}, "commanded", 12, kMuted, Align::kStart, Align::kCenter);
 }
 
 void Dashboard::Numbers(const Snapshot& s, draw::DrawList& list) {

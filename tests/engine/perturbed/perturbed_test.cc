@@ -293,6 +293,18 @@ TEST(Perturbed, CorotatingAirMovesWithTheEarth) {
   EXPECT_NEAR(b.AirVelocity_I(x).norm(), x.tail<3>().norm() - kEarthRate_rad_s * kR1, 1e-9);
 }
 
+TEST(Perturbed, SnapshotsSayWhetherTheAirActs) {
+  // the frames leave out the flow and the plate forces when it does not
+  const auto off = Compile(Scene("[aero]\nenabled = false\n"));
+  const auto on = Compile(Scene(""));
+  ASSERT_TRUE(off && on);
+  EXPECT_FALSE(MakeSnapshot(*off, InitialState(*off), 0).air);
+  EXPECT_TRUE(MakeSnapshot(*on, InitialState(*on), 0).air);
+  const auto linear = Compile("[physics]\nmodel = \"linear\"\n");
+  ASSERT_TRUE(linear);
+  EXPECT_TRUE(MakeSnapshot(*linear, InitialState(*linear), 0).air);
+}
+
 TEST(Perturbed, TheControllerKeepsTheLinearModelAndTheAssumedDensity) {
   const auto m = Compile(Scene("[atmosphere]\nmodel = \"gost2004\"\n[aero]\ndensity_kg_m3 = 7e-12\n"));
   ASSERT_TRUE(m);

@@ -4,8 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "engine/core/units.h"
+#include "render/dashboard/theme.h"
 
 namespace aeroform::dashboard {
 namespace {
@@ -190,6 +194,39 @@ TEST_F(DashboardTest, TheThreeDViewDrawsTheZoneAsASphereAndAllThreeAxes) {
     }
   }
   EXPECT_EQ(oxz_labels, 2);
+}
+
+TEST_F(DashboardTest, WithTheAirOffThereAreNoStreaksFlowArrowsOrPlateForces) {
+  // what a frame draws in the air's colour, and the labels that speak of the air
+  auto air_things = [&](const Snapshot& s) {
+    Dashboard d({1280, 720}, atlas);
+    d.Observe(s);
+    int flow = 0, forces = 0;
+    std::vector<std::string> labels;
+    for (const draw::Item& item : d.Compose(s).items) {
+      if (const auto* t = std::get_if<draw::Text>(&item.shape)) {
+        if (t->utf8.find("air") != std::string::npos || t->utf8 == "drag" || t->utf8 == "lift") labels.push_back(t->utf8);
+      }
+      const draw::Color* c = nullptr;
+      if (const auto* l = std::get_if<draw::Polyline>(&item.shape)) c = &l->color;
+      if (const auto* f = std::get_if<draw::Triangles>(&item.shape)) c = &f->color;
+      if (c == nullptr) continue;
+      flow += c->r == theme::kFlow.r && c->g == theme::kFlow.g && c->b == theme::kFlow.b;
+      forces += (c->r == theme::kDrag.r && c->g == theme::kDrag.g && c->b == theme::kDrag.b) ||
+                (c->r == theme::kLift.r && c->g == theme::kLift.g && c->b == theme::kLift.b);
+    }
+    return std::tuple{flow, forces, labels};
+  };
+  Snapshot s = Synthetic(0.0, false);
+  const auto [flow_on, forces_on, labels_on] = air_things(s);
+  EXPECT_GT(flow_on, 20);  // streaks and the close-up's arrows
+  EXPECT_GT(forces_on, 2);
+  EXPECT_EQ(labels_on, (std::vector<std::string>{"← oncoming air", "← air", "drag", "lift"}));
+  s.air = false;
+  const auto [flow_off, forces_off, labels_off] = air_things(s);
+  EXPECT_EQ(flow_off, 0);
+  EXPECT_EQ(forces_off, 0);
+  EXPECT_EQ(labels_off, (std::vector<std::string>{"air off (gravity alone)", "air off: no plate forces"}));
 }
 
 }  // namespace
