@@ -46,7 +46,8 @@ double RootIn(F&& f, double lo, double f_lo, double hi, double f_hi) {
 }  // namespace
 
 struct Allocator::Tables {
-  std::array<double, kInverseKnots> s_of_p{};         // at p = p(π/2)·i/(kInverseKnots − 1)
+  double p_end = 0.0;                                  // p(π/2)
+  std::array<double, kInverseKnots> s_of_p{};         // at p = p_end·i/(kInverseKnots − 1)
   std::vector<std::array<double, kSamples + 1>> rows;  // L at θ2 = end·j/kSamples, for each row's ũ1
 };
 
@@ -68,9 +69,9 @@ AllocationLimits LimitsOf(const PlateSurface& surface) {
 Allocator::Allocator(const PlateSurface& surface) : s_(surface), limits_(LimitsOf(surface)) {
   auto tables = std::make_shared<Tables>();
   const Surface f(s_);
-  const double p_end = f.P(1.0);
+  tables->p_end = f.P(1.0);
   for (int i = 0; i < kInverseKnots; ++i) {
-    const double target = p_end * i / (kInverseKnots - 1);
+    const double target = tables->p_end * i / (kInverseKnots - 1);
     tables->s_of_p[static_cast<size_t>(i)] = Bisect([&](double s) { return f.P(s) - target; }, 0.0, 1.0, 200, 0.0);
   }
   tables_ = tables;  // InverseS starts from it below
@@ -87,7 +88,7 @@ double Allocator::InverseS(double value) const {
   // p falls monotonically in s on [0, 1]: Newton from the tabulated inverse settles in two or
   // three steps; where the cubic is flat (ε = 1 at s = 0) bisection takes over
   const Surface f(s_);
-  const double p_end = f.P(1.0);
+  const double p_end = tables_->p_end;
   if (value >= 0.0) return 0.0;
   if (value <= p_end) return 1.0;
   const double x_knot = value / p_end * (kInverseKnots - 1);
@@ -118,20 +119,27 @@ double Allocator::Theta1Of(const Curve& c, double theta2) const {
   return theta2 >= c.end ? kPi / 2.0 : InverseP(PlateP(theta2, s_) - c.u1);
 }
 
+Allocator::CurvePoint Allocator::PointOf(const Curve& c, double theta2) const {
+  CurvePoint q{0.0, 0.0, std::sin(theta2), std::cos(theta2)};
+  if (theta2 >= c.end) {
+    q.s1 = 1.0;  // the end, as Theta1Of takes it
+  } else {
+    q.s1 = InverseS(Surface(s_).P(q.s2) - c.u1);
+    q.c1 = std::sqrt(std::max(0.0, 1.0 - q.s1 * q.s1));
+  }
+  return q;
+}
+
 double Allocator::Lateral(const Curve& c, double theta2) const {
   const Surface f(s_);
-  const double s2 = std::sin(theta2), c2 = std::cos(theta2);
-  if (theta2 >= c.end) return -f.G(s2, c2);
-  const double s1 = InverseS(f.P(s2) - c.u1), c1 = std::sqrt(std::max(0.0, 1.0 - s1 * s1));
-  return -(f.G(s1, c1) + f.G(s2, c2));
+  const CurvePoint q = PointOf(c, theta2);
+  return -(f.G(q.s1, q.c1) + f.G(q.s2, q.c2));
 }
 
 double Allocator::LateralSlope(const Curve& c, double theta2) const {
   // p(θ1) = p(θ2) − ũ1 gives dθ1/dθ2 = p'(θ2)/p'(θ1), with p'(θ) = cos θ · dp/ds
   const Surface f(s_);
-  const double s2 = std::sin(theta2), c2 = std::cos(theta2);
-  const bool end = theta2 >= c.end;
-  const double s1 = end ? 1.0 : InverseS(f.P(s2) - c.u1), c1 = end ? 0.0 : std::sqrt(std::max(0.0, 1.0 - s1 * s1));
+  const auto [s1, c1, s2, c2] = PointOf(c, theta2);
   const double dp1 = c1 * f.DpDs(s1), dp2 = c2 * f.DpDs(s2);
   // at the curve's end θ1 = π/2 and the slope is unbounded: L falls steeply into the end
   const double dtheta1 = std::abs(dp1) > 1e-150 ? dp2 / dp1 : 1e150;

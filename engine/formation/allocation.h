@@ -71,6 +71,10 @@ class Allocator {
   double InverseS(double p_value) const;  // sin θ of InverseP, without the asin
   double Theta2Max(double u1) const;
   Curve CurveOf(double u1) const;
+  struct CurvePoint {
+    double s1, c1, s2, c2;  // sin and cos of θ1 and θ2
+  };
+  CurvePoint PointOf(const Curve& c, double theta2) const;  // θ1 of θ2 on the curve
   double Lateral(const Curve& c, double theta2) const;
   double LateralSlope(const Curve& c, double theta2) const;  // dL/dθ2 along the curve
   Extremum Refine(const Curve& c, int sample, double sign) const;

@@ -13,14 +13,14 @@ using Vector12d = Eigen::Matrix<double, 12, 1>;
 
 // The integrator and what it was last left with; a state that does not match restarts it.
 struct PerturbedWork final : DynamicsWork {
-  std::unique_ptr<OdeIntegrator> cvode;
+  std::unique_ptr<OdeIntegrator> integrator;
   const Model* model = nullptr;  // of the current Advance
   std::array<Eigen::Vector3d, 2> n_O_held;
   Vector12d y_end = Vector12d::Constant(kNaN);
 
   // both the copy and the original start CVODE afresh at their next step, from the same state
   std::shared_ptr<DynamicsWork> Fork() override {
-    cvode.reset();
+    integrator.reset();
     y_end.setConstant(kNaN);
     return std::make_shared<PerturbedWork>();
   }
@@ -122,7 +122,7 @@ bool PerturbedDynamics::Advance(const Model& model, State& state, std::string& e
   const double t0 = model.TimeOf(state.tick), t1 = model.TimeOf(state.tick + 1);
   const std::array<Eigen::Vector3d, 2> n_O = {state.sat[0].plate.n_O, state.sat[1].plate.n_O};
   const Vector12d y0 = Stack(truth.x_I);
-  if (!work.cvode) {
+  if (!work.integrator) {
     CvodeSettings cs;
     cs.rtol = settings_.rtol;
     cs.atol.resize(12);
@@ -134,22 +134,22 @@ bool PerturbedDynamics::Advance(const Model& model, State& state, std::string& e
       return Derivative(*w->model, t, y, w->n_O_held, ydot, err) ? 0 : 1;
     };
     if (settings_.method == OdeMethod::kRungeKutta) {
-      work.cvode = std::make_unique<RungeKutta>(std::move(rhs), t0, y0, cs);
+      work.integrator = std::make_unique<RungeKutta>(std::move(rhs), t0, y0, cs);
     } else {
-      work.cvode = std::make_unique<Cvode>(std::move(rhs), t0, y0, cs);
+      work.integrator = std::make_unique<Cvode>(std::move(rhs), t0, y0, cs);
     }
-  } else if (work.cvode->t() != t0 || work.y_end != y0 || (settings_.aerodynamics && work.n_O_held != n_O)) {
+  } else if (work.integrator->t() != t0 || work.y_end != y0 || (settings_.aerodynamics && work.n_O_held != n_O)) {
     // the right-hand side jumps with the plates (or this is not the state the integrator left)
-    work.cvode->Restart(t0, y0);
+    work.integrator->Restart(t0, y0);
   }
   work.model = &model;
   work.n_O_held = n_O;
-  if (!work.cvode->Advance(t1)) {
-    error = work.cvode->error();
+  if (!work.integrator->Advance(t1)) {
+    error = work.integrator->error();
     work.y_end.setConstant(kNaN);
     return false;
   }
-  work.y_end = work.cvode->y();
+  work.y_end = work.integrator->y();
   truth.x_I = {work.y_end.head<6>(), work.y_end.tail<6>()};
   for (size_t i = 0; i < 2; ++i) {
     if (!Atmosphere(truth.x_I[i].head<3>(), t1, truth.density_kg_m3[i], truth.height_m[i], error)) {
