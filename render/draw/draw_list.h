@@ -89,10 +89,20 @@ struct Mesh {
   bool cull_back_faces = true;
 };
 
-/// One thing to draw, clipped to `clip` (in pixels).
+/// What an item is to a label written over it (the label placement and draw::FindCollisions).
+enum class Layer : uint8_t {
+  kSolid,     // satellites, plates, arrows, markers: no text may cover them
+  kPath,      // trails, paths, plotted series: text may cross them only on a halo
+  kBackdrop,  // panels, grids, flow streaks, translucent fills: text may sit on them
+  kHalo,      // the backing of a label: hides the paths beneath it
+};
+
+/// One thing to draw, clipped to `clip` (in pixels). Text is always solid to other text; a Fill
+/// is opaque and hides whatever is beneath it.
 struct Item {
   Rect clip;
   std::variant<Fill, Triangles, Polyline, Disc, Text, Mesh> shape;
+  Layer layer = Layer::kSolid;
 };
 
 /// A whole frame.

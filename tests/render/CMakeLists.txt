@@ -8,7 +8,7 @@ add_dependencies(render_golden_test aeroform)
 aeroform_test(render_dashboard_test LABEL unit SOURCES dashboard/dashboard_test.cc dashboard/region_chart_test.cc
               dashboard/study_chart_test.cc
               LIBS aeroform_dashboard)
-aeroform_test(render_draw_test LABEL unit SOURCES draw/draw_list_test.cc LIBS aeroform_draw)
+aeroform_test(render_draw_test LABEL unit SOURCES draw/draw_list_test.cc draw/overlap_test.cc LIBS aeroform_draw)
 aeroform_test(render_chart_test LABEL unit SOURCES chart/chart_test.cc LIBS aeroform_chart)
 aeroform_test(render_bad_input_test LABEL cli SOURCES cli/bad_input_test.cc LIBS)
 add_dependencies(render_bad_input_test aeroform)
