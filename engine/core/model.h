@@ -86,6 +86,7 @@ struct Model {
   std::shared_ptr<const LqrReport> lqr;              // the LQR design (§5), when used
   std::shared_ptr<const ThrustReport> thrust;        // the time-optimal manoeuvre (§8), when flown
   double thrust_scale_m = 0.0;                       // its K = 2a/λ²
+  double thrust_accel_mps2 = 0.0;                    // and its a
   PlanOverlay overlay;
   bool require_no_zone_violation = false;  // run.require_no_zone_violation
 

@@ -179,6 +179,7 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
   snap.assumed_density_kg_m3 = model.density_kg_m3;
   snap.secular_m = SecularVariables(snap.rel_O, model.orbit.omega_rad_s);
   snap.thrust_scale_m = model.thrust_scale_m;
+  snap.thrust_accel_mps2 = model.thrust_accel_mps2;
   if (state.truth) {
     snap.density_kg_m3 = state.truth->density_kg_m3;
     snap.height_m = state.truth->height_m;

@@ -127,6 +127,7 @@ struct Snapshot {
   std::optional<Vector6d> linear_rel_O;  // the linear twin's relative state now
   Vector6d secular_m = Vector6d::Zero();  // (Δr_cp, ΔL_cp, l_x, l_y, x_z, y_z) of rel_O (§8), m
   double thrust_scale_m = 0.0;            // K = 2a/λ² of a thrust manoeuvre (0: none)
+  double thrust_accel_mps2 = 0.0;         // its engine's acceleration a (0: none)
   // paths in frame O relative to satellite 1, [m]; empty when the scene has none
   std::vector<Eigen::Vector3d> predicted_free_path;  // one orbit of free motion from now
   std::vector<Eigen::Vector3d> reference_path;       // the whole reference orbit

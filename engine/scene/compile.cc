@@ -361,6 +361,7 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
       }
       m.thrust = report;
       m.thrust_scale_m = report->scales.LengthM();
+      m.thrust_accel_mps2 = report->scales.accel_mps2;
       if (s.run.simulate && !s.time.duration_s && !s.time.duration_orbits) {
         // the manoeuvre and a tenth of it coasting at the target, within the step limit
         m.n_ticks = ticks_of(1.1 * report->Duration() / o.omega_rad_s, "time.step_s", "the manoeuvre");

@@ -120,17 +120,20 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
   for (double t : xt) {
     const float x = X(t);
-    list.items.push_back({plot, draw::Polyline{{{x, plot.y}, {x, plot.y + plot.h}}, 1.0f, kGrid}});
+    list.items.push_back({plot, draw::Polyline{{{x, plot.y}, {x, plot.y + plot.h}}, 1.0f, kGrid}, draw::Layer::kBackdrop});
     // a label centred on its tick, but kept inside the chart's panel at either end
     const std::string label = TickText(t, xstep);
     const float half = 0.5f * atlas.Measure(draw::Font::kSans, static_cast<int>(std::lround(f)), label).width;
     const float lx = std::clamp(x, c.area.x + half + 2.0f, c.area.x + c.area.w - half - 2.0f);
-    list.items.push_back({full, draw::Text{{lx, plot.y + plot.h + 0.35f * f}, label, f, kMuted,
+    // below the lowest y label, which is centred on the plot's bottom edge
+    list.items.push_back({full, draw::Text{{lx, plot.y + plot.h + 0.5f * f}, label, f, kMuted,
                                            draw::Font::kSans, draw::Align::kCenter, draw::Align::kStart}});
   }
   for (double t : yt) {
     const float y = Y(t);
-    list.items.push_back({plot, draw::Polyline{{{plot.x, y}, {plot.x + plot.w, y}}, 1.0f, kGrid}});
+    list.items.push_back({plot, draw::Polyline{{{plot.x, y}, {plot.x + plot.w, y}}, 1.0f, kGrid}, draw::Layer::kBackdrop});
+    // (none where it would reach into the title's row)
+    if (y - 0.6f * f < c.area.y + 1.7f * f) continue;
     list.items.push_back({full, draw::Text{{plot.x - 0.4f * f, y}, TickText(t, ystep), f, kMuted,
                                            draw::Font::kSans, draw::Align::kEnd, draw::Align::kCenter}});
   }
@@ -138,7 +141,7 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
                         {plot.x, plot.y + plot.h}},
                        1.0f, kAxis};
   frame.closed = true;
-  list.items.push_back({full, frame});
+  list.items.push_back({full, frame, draw::Layer::kBackdrop});
   list.items.push_back({full, draw::Text{{plot.x + 0.5f * plot.w, c.area.y + c.area.h - 0.25f * f}, c.x_label, f,
                                          kMuted, draw::Font::kSans, draw::Align::kCenter, draw::Align::kEnd}});
   list.items.push_back({full, draw::Text{{c.area.x + 0.6f * f, c.area.y + 0.45f * f}, c.title, f, kText,
@@ -147,18 +150,18 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
   // bands, series, markers, cursor
   for (const Band& b : c.bands) {
     const float y0 = std::clamp(Y(b.y1), plot.y, plot.y + plot.h), y1 = std::clamp(Y(b.y0), plot.y, plot.y + plot.h);
-    list.items.push_back({plot, draw::RectOf({plot.x, y0, plot.w, y1 - y0}, b.color)});
+    list.items.push_back({plot, draw::RectOf({plot.x, y0, plot.w, y1 - y0}, b.color), draw::Layer::kBackdrop});
   }
   for (const XBand& b : c.x_bands) {
     const float x0 = std::clamp(X(b.x0), plot.x, plot.x + plot.w), x1 = std::clamp(X(b.x1), plot.x, plot.x + plot.w);
-    list.items.push_back({plot, draw::RectOf({x0, plot.y, x1 - x0, plot.h}, b.color)});
+    list.items.push_back({plot, draw::RectOf({x0, plot.y, x1 - x0, plot.h}, b.color), draw::Layer::kBackdrop});
   }
   for (const VLine& v : c.v_lines) {
     const float x = X(v.x);
     draw::Polyline line{{{x, plot.y}, {x, plot.y + plot.h}}, 1.5f, v.color};
     line.dash_on_px = 0.5f * f;
     line.dash_off_px = 0.35f * f;
-    list.items.push_back({plot, line});
+    list.items.push_back({plot, line, draw::Layer::kPath});
     const bool right = x < plot.x + 0.6f * plot.w;
     list.items.push_back({plot, draw::Text{{x + (right ? 0.4f : -0.4f) * f, plot.y + plot.h - 0.4f * f}, v.label, f,
                                            v.color, draw::Font::kSans, right ? draw::Align::kStart : draw::Align::kEnd,
@@ -169,7 +172,7 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
     draw::Polyline line{{{plot.x, y}, {plot.x + plot.w, y}}, 1.5f, l.color};
     line.dash_on_px = 0.5f * f;
     line.dash_off_px = 0.35f * f;
-    list.items.push_back({plot, line});
+    list.items.push_back({plot, line, draw::Layer::kPath});
     const bool below = y - plot.y < 1.6f * f;  // no room above the line
     list.items.push_back({plot, draw::Text{{plot.x + plot.w - 0.4f * f, below ? y + 0.3f * f : y - 0.2f * f}, l.label,
                                            f, l.color, draw::Font::kSans, draw::Align::kEnd,
@@ -180,7 +183,7 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
     line.dash_on_px = s.dash_on_px;
     line.dash_off_px = s.dash_off_px;
     auto flush = [&] {
-      if (line.points.size() >= 2) list.items.push_back({plot, line});
+      if (line.points.size() >= 2) list.items.push_back({plot, line, draw::Layer::kPath});
       line.points.clear();
     };
     for (const auto& p : s.points) {
@@ -195,7 +198,7 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
   for (const Contour& k : c.contours) {
     for (const double level : k.levels) {
       for (const auto& [a, b] : ContourSegments(k, level)) {
-        list.items.push_back({plot, draw::Polyline{{{X(a.x()), Y(a.y())}, {X(b.x()), Y(b.y())}}, k.width_px, k.color}});
+        list.items.push_back({plot, draw::Polyline{{{X(a.x()), Y(a.y())}, {X(b.x()), Y(b.y())}}, k.width_px, k.color}, draw::Layer::kPath});
       }
     }
   }
@@ -204,35 +207,48 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
   }
   if (c.cursor_x) {
     const float x = X(*c.cursor_x);
-    list.items.push_back({plot, draw::Polyline{{{x, plot.y}, {x, plot.y + plot.h}}, 1.5f, kText.WithAlpha(0.6f)}});
+    list.items.push_back({plot, draw::Polyline{{{x, plot.y}, {x, plot.y + plot.h}}, 1.5f, kText.WithAlpha(0.6f)}, draw::Layer::kPath});
   }
 
-  // legend: right-aligned on the title row, or inside the plot's top right when the title leaves
-  // no room for it
+  // legend: right-aligned on the title row, or else in rows inside the plot's top right, as many
+  // as its width needs, on a backing
   const int size = static_cast<int>(std::lround(f));
+  std::vector<std::pair<const Series*, float>> entries;  // right to left, with their widths
   float legend_w = 0;
-  for (const Series& sr : c.series) {
-    if (!sr.label.empty()) legend_w += atlas.Measure(draw::Font::kSans, size, sr.label).width + 2.8f * f;
+  for (auto it = c.series.rbegin(); it != c.series.rend(); ++it) {
+    if (it->label.empty()) continue;
+    entries.emplace_back(&*it, atlas.Measure(draw::Font::kSans, size, it->label).width + 2.8f * f);
+    legend_w += entries.back().second;
   }
   const float title_w = atlas.Measure(draw::Font::kSansBold, size, c.title).width;
   const bool on_title_row = title_w + legend_w + 2.0f * f <= c.area.w;
-  float lx = on_title_row ? c.area.x + c.area.w - 0.6f * f : plot.x + plot.w - 0.4f * f;
-  const float ly = on_title_row ? c.area.y + 0.45f * f : plot.y + 0.35f * f;
-  if (!on_title_row && legend_w > 0) {
-    list.items.push_back({plot, draw::RectOf({lx - legend_w - 0.2f * f, ly - 0.2f * f, legend_w + 0.4f * f, 1.5f * f},
-                                             kPanel.WithAlpha(0.88f))});
+  std::vector<std::vector<std::pair<const Series*, float>>> rows(1);
+  float row_w = 0;
+  for (const auto& e : entries) {
+    if (!on_title_row && !rows.back().empty() && row_w + e.second > plot.w - 0.8f * f) rows.emplace_back(), row_w = 0;
+    rows.back().push_back(e);
+    row_w += e.second;
   }
-  for (auto it = c.series.rbegin(); it != c.series.rend(); ++it) {
-    if (it->label.empty()) continue;
-    const float w = atlas.Measure(draw::Font::kSans, size, it->label).width;
-    list.items.push_back({full, draw::Text{{lx, ly}, it->label, f, kMuted, draw::Font::kSans, draw::Align::kEnd,
-                                           draw::Align::kStart}});
-    lx -= w + 0.4f * f;
-    draw::Polyline swatch{{{lx - 1.6f * f, ly + 0.6f * f}, {lx, ly + 0.6f * f}}, 2.0f, it->color};
-    swatch.dash_on_px = it->dash_on_px;
-    swatch.dash_off_px = it->dash_off_px;
-    list.items.push_back({full, swatch});
-    lx -= 2.4f * f;
+  for (size_t r = 0; r < rows.size() && !entries.empty(); ++r) {
+    float lx = on_title_row ? c.area.x + c.area.w - 0.6f * f : plot.x + plot.w - 0.4f * f;
+    const float ly = on_title_row ? c.area.y + 0.45f * f : plot.y + 0.35f * f + 1.5f * f * static_cast<float>(r);
+    if (!on_title_row) {
+      float w = 0;
+      for (const auto& e : rows[r]) w += e.second;
+      list.items.push_back({plot, draw::RectOf({lx - w - 0.2f * f, ly - 0.2f * f, w + 0.4f * f, 1.5f * f},
+                                               kPanel.WithAlpha(0.88f)),
+                            draw::Layer::kHalo});
+    }
+    for (const auto& [series, width] : rows[r]) {
+      list.items.push_back({full, draw::Text{{lx, ly}, series->label, f, kMuted, draw::Font::kSans,
+                                             draw::Align::kEnd, draw::Align::kStart}});
+      lx -= width - 2.4f * f;
+      draw::Polyline swatch{{{lx - 1.6f * f, ly + 0.6f * f}, {lx, ly + 0.6f * f}}, 2.0f, series->color};
+      swatch.dash_on_px = series->dash_on_px;
+      swatch.dash_off_px = series->dash_off_px;
+      list.items.push_back({full, swatch});
+      lx -= 2.4f * f;
+    }
   }
 }
 

@@ -24,9 +24,7 @@ FramePipeline::FramePipeline(const ViewSpec& view, const std::filesystem::path& 
                              int encoder_threads, int64_t contact_sheet_frames, std::FILE* stream)
     : context_(MakeContext()),
       atlas_(std::make_unique<text::GlyphAtlas>(text::AssetsDir())),
-      dashboard_({static_cast<int>(view.width_px), static_cast<int>(view.height_px), view.camera == "3d",
-                  view.camera_azimuth_deg, view.camera_elevation_deg, view.plots},
-                 *atlas_),
+      dashboard_(dashboard::ViewOptionsOf(view), *atlas_),
       stream_(stream) {
   if (!stream_) {
     sink_.emplace(frames_dir, encoder_threads, image::PngOptions{static_cast<int>(view.png_compression_level), false});

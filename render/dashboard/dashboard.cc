@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <tuple>
 
 #include "engine/core/units.h"
 #include "render/chart/chart.h"
+#include "render/dashboard/labels.h"
 #include "render/dashboard/theme.h"
 
 namespace aeroform::dashboard {
@@ -54,13 +56,17 @@ struct Painter {
   float u;  // layout unit: 1 px at 720p
 
   template <class Shape>
-  void Add(Shape shape) { list.items.push_back({clip, std::move(shape)}); }
-  void Line(std::vector<Vec2> pts, float w, Color c, float dash_on = 0, float dash_off = 0) {
+  void Add(Shape shape, draw::Layer layer = draw::Layer::kSolid) {
+    list.items.push_back({clip, std::move(shape), layer});
+  }
+  void Line(std::vector<Vec2> pts, float w, Color c, float dash_on = 0, float dash_off = 0,
+            draw::Layer layer = draw::Layer::kSolid) {
     draw::Polyline l{std::move(pts), w * u, c};
     l.dash_on_px = dash_on * u;
     l.dash_off_px = dash_off * u;
-    Add(std::move(l));
+    Add(std::move(l), layer);
   }
+  void Grid(std::vector<Vec2> pts) { Line(std::move(pts), 1.0f, kGrid, 0, 0, draw::Layer::kBackdrop); }
   void Label(Vec2 at, std::string s, float size, Color c, Align h = Align::kStart, Align v = Align::kStart,
              draw::Font f = draw::Font::kSans) {
     Add(draw::Text{at, std::move(s), size * u, c, f, h, v});
@@ -97,6 +103,11 @@ struct Painter {
 };
 
 }  // namespace
+
+ViewOptions ViewOptionsOf(const ViewSpec& view) {
+  return {static_cast<int>(view.width_px), static_cast<int>(view.height_px), view.camera == "3d",
+          view.camera_azimuth_deg, view.camera_elevation_deg, view.plots};
+}
 
 Layout LayoutOf(const ViewOptions& view) {
   const float w = static_cast<float>(view.width_px), h = static_cast<float>(view.height_px);
@@ -217,6 +228,7 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   Painter full{list, list.Full(), u};
   Painter p{list, view, u};
   full.Add(draw::Fill{view, kPanel});
+  const size_t first_item = list.items.size();
   const double px_per_m = FormationScale();
   const Camera cam = Camera::Of(view_);
   const Vec2 sat1_px{view.x + 0.5f * view.w, view.y + 0.5f * view.h};
@@ -230,31 +242,30 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   if (!view_.camera_3d) {
     for (float x = sat1_px.x() - std::floor((sat1_px.x() - view.x) / step_px) * step_px; x <= view.x + view.w;
          x += step_px) {
-      p.Line({{x, view.y}, {x, view.y + view.h}}, 1.0f, kGrid);
+      p.Grid({{x, view.y}, {x, view.y + view.h}});
     }
     for (float y = sat1_px.y() - std::floor((sat1_px.y() - view.y) / step_px) * step_px; y <= view.y + view.h;
          y += step_px) {
-      p.Line({{view.x, y}, {view.x + view.w, y}}, 1.0f, kGrid);
+      p.Grid({{view.x, y}, {view.x + view.w, y}});
     }
   } else {
     const int n_lines = static_cast<int>(std::ceil(1.2 * extent_m_ / step_m));
     const double half = n_lines * step_m;
     for (int k = -n_lines; k <= n_lines; ++k) {
       const double a = k * step_m;
-      p.Line({rel_px({a, -half, 0}), rel_px({a, half, 0})}, 1.0f, kGrid);
-      p.Line({rel_px({-half, a, 0}), rel_px({half, a, 0})}, 1.0f, kGrid);
+      p.Grid({rel_px({a, -half, 0}), rel_px({a, half, 0})});
+      p.Grid({rel_px({-half, a, 0}), rel_px({half, a, 0})});
     }
   }
   const Vec2 bar0{view.x + 18 * u, view.y + view.h - 18 * u};
   p.Line({bar0, bar0 + Vec2(step_px, 0)}, 3.0f, kText);
-  p.Label(bar0 + Vec2(0.5f * step_px, -7 * u), Format("%g m", step_m), 13, kText, Align::kCenter, Align::kEnd);
 
   // the oncoming air: streaks moving in −x (none where the air is switched off)
   const float spacing = 96 * u, phase = std::fmod(static_cast<float>(s.t_s) * 8.0f * u, spacing);
   int row = 0;
   for (float y = view.y + 40 * u; s.air && y < view.y + view.h - 36 * u; y += 64 * u, ++row) {
     for (float x = view.x + view.w + static_cast<float>(row % 2) * 0.5f * spacing - phase; x > view.x; x -= spacing) {
-      p.Line({{std::max(view.x, x - 24 * u), y}, {x, y}}, 1.5f, kFlow.WithAlpha(0.5f));
+      p.Line({{std::max(view.x, x - 24 * u), y}, {x, y}}, 1.5f, kFlow.WithAlpha(0.5f), 0, 0, draw::Layer::kBackdrop);
     }
   }
 
@@ -272,28 +283,15 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
       vp.row(1).head<3>() = sy * cam.up.cast<float>().transpose();
       vp.row(2).head<3>() = -sz * cam.toward.cast<float>().transpose();
       vp(3, 3) = 1.0f;
-      p.Add(draw::SphereMesh(Eigen::Vector3f::Zero(), static_cast<float>(s.zone.radius_m), c.WithAlpha(0.3f), vp));
+      p.Add(draw::SphereMesh(Eigen::Vector3f::Zero(), static_cast<float>(s.zone.radius_m), c.WithAlpha(0.3f), vp),
+            draw::Layer::kBackdrop);
     } else {
-      p.Add(draw::Disc{sat1_px, r, 0.0f, c.WithAlpha(0.14f)});
+      p.Add(draw::Disc{sat1_px, r, 0.0f, c.WithAlpha(0.14f)}, draw::Layer::kBackdrop);
     }
-    p.Add(draw::Disc{sat1_px, r, r - 2.0f * u, c.WithAlpha(0.85f)});
-    // below right of the circle: the plan's markers sit on its upper side in the thesis' case
-    p.Label(sat1_px + Vec2(0.72f * r, 0.72f * r) + Vec2(4 * u, 4 * u),
-            Format("zone R = %.1f m", s.zone.radius_m) + (s.zone.violated ? "  VIOLATED" : ""), 13, c,
-            Align::kStart, Align::kStart);
+    p.Add(draw::Disc{sat1_px, r, r - 2.0f * u, c.WithAlpha(0.85f)}, draw::Layer::kPath);
   }
 
   DrawPaths(s, list, view, rel_px);
-  for (const auto& [marker, label] : {std::pair{&s.entry_marker, "entry"}, std::pair{&s.start_marker, "start"},
-                                      std::pair{&s.tangency_marker, "tangency"}}) {
-    if (!*marker) continue;
-    // labels point away from satellite 1, clear of the zone
-    const Vec2 at = rel_px(**marker);
-    const Vec2 out = (at - sat1_px).norm() > 1.0f ? Vec2((at - sat1_px).normalized()) : Vec2(1.0f, 0.0f);
-    p.Label(at + out * 8.0f * u, label, 12, kPlanned,
-            out.x() > 0.3f ? Align::kStart : out.x() < -0.3f ? Align::kEnd : Align::kCenter,
-            out.y() > 0.3f ? Align::kStart : out.y() < -0.3f ? Align::kEnd : Align::kCenter);
-  }
 
   // axes through satellite 1
   const struct { Eigen::Vector3d e; const char* label; } axes[3] = {
@@ -306,16 +304,7 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
       continue;
     }
     p.Arrow(sat1_px, d, 2.0f, kAxis);
-    const Vec2 at = sat1_px + d * 1.1f;
-    p.Label(at, a.label, 13, kMuted, d.x() > 8 * u ? Align::kStart : d.x() < -8 * u ? Align::kEnd : Align::kCenter,
-            d.y() < -8 * u ? Align::kEnd : d.y() > 8 * u ? Align::kStart : Align::kCenter);
   }
-  p.Label({view.x + 12 * u, view.y + 10 * u},
-          view_.camera_3d ? "formation, 3-D view (grid in the x-y plane)"
-                          : "formation, Oxz plane (y normal, out of the page)",
-          13, kMuted);
-  p.Label({view.x + view.w - 12 * u, view.y + 10 * u}, s.air ? "← oncoming air" : "air off (gravity alone)", 13,
-          s.air ? kFlow.WithAlpha(1.0f) : kMuted, Align::kEnd);
 
   // both satellites: octagonal body and plate glyph at the actual attitude; the control vector
   const float body_r = 8 * u, plate_half = 24 * u;
@@ -328,44 +317,126 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
     outline.closed = true;
     p.Add(std::move(outline));
     p.Body(at[i], body_r, colors[i]);
-    p.Label(at[i] + Vec2(-body_r - 5 * u, body_r + 3 * u), i == 0 ? "1" : "2", 14, colors[i], Align::kEnd,
-            Align::kStart, draw::Font::kSansBold);
   }
+  // the control at satellite 2: the engine's thrust direction (70 px), or f2 − f1 (60 px for k)
+  std::optional<std::pair<Vec2, const char*>> control;  // the arrow, and its label
   if (s.thrust_scale_m > 0.0 && std::isfinite(s.u.x()) && s.u.norm() > 1e-9) {
-    // the engine's thrust direction at satellite 2: 70 px
-    const Vec2 d = cam.Dir(s.u.normalized()) * 70.0f * u;
-    p.Arrow(at[1], d, 3.0f, kDrag);
-    p.Label(at[1] + d + Vec2(4 * u, 0), "thrust", 12, kDrag, Align::kStart, Align::kCenter);
+    control = {cam.Dir(s.u.normalized()) * 70.0f * u, "thrust"};
+    p.Arrow(at[1], control->first, 3.0f, kDrag);
   } else if (s.k_mps2 > 0.0 && s.du_mps2.norm() > 1e-3 * s.k_mps2) {
-    // f2 − f1 at satellite 2: 60 px for a force of k
-    const Vec2 d = cam.Dir(s.du_mps2 / s.k_mps2) * 60.0f * u;
-    p.Arrow(at[1], d, 2.5f, kText);
-    p.Label(at[1] + d + Vec2(4 * u, 0), "f₂ − f₁", 12, kText, Align::kStart, Align::kCenter);
+    control = {cam.Dir(s.du_mps2 / s.k_mps2) * 60.0f * u, "f₂ − f₁"};
+    p.Arrow(at[1], control->first, 2.5f, kText);
   }
 
   if (s.zone.radius_m > 0.0 && s.zone.radius_m * px_per_m < 0.08 * std::min(view.w, view.h)) {
     ZoneInset(s, view, rel_px, list);
   }
 
-  // legend of the paths
-  float ly = view.y + view.h - 16 * u;
-  // right-aligned by the widest label, measured
+  // the labels, last: placed where they hide the least of what is drawn
+  Anchors anchors{{at[0], at[1]}, body_r, plate_half, control, {}, {}, 0.0f,
+                  bar0 + Vec2(0.5f * step_px, -7 * u), Format("%g m", step_m)};
+  for (const auto& a : axes) {
+    const Vec2 d = cam.Dir(a.e) * 64.0f * u;
+    if (d.norm() >= 8.0f * u) anchors.axes.emplace_back(d, a.label);
+  }
+  for (const auto& [marker, label] : {std::pair{&s.entry_marker, "entry"}, std::pair{&s.start_marker, "start"},
+                                      std::pair{&s.tangency_marker, "tangency"}}) {
+    if (*marker) anchors.markers.emplace_back(rel_px(**marker), label);
+  }
+  anchors.zone_radius_px = static_cast<float>(s.zone.radius_m * px_per_m);
+  FormationLabels(s, anchors, first_item, list);
+}
+
+void Dashboard::FormationLabels(const Snapshot& s, const Anchors& a, size_t first_item, draw::DrawList& list) {
+  // render/dashboard/labels.h: each label among candidate spots around what it names
+  const float u = static_cast<float>(view_.height_px) / 720.0f;
+  const draw::Rect& view = layout_.formation;
+  LabelPlacer labels(list, view, 3.0f * u, atlas_, label_spots_);
+  labels.MarkFrom(first_item);
+  // opaque: a path seen faintly through a halo would be edges of too little contrast for the
+  // snapshot comparison to tell from noise (docs/snapshots.md)
+  const Color halo = kPanel;
+  auto fixed = [&](const std::string& key, draw::Text t) {
+    labels.Place(key, t, {{t.pos, t.halign, t.valign}}, halo);
+  };
+  fixed("title", {{view.x + 12 * u, view.y + 10 * u},
+                  view_.camera_3d ? "formation, 3-D view (grid in the x-y plane)"
+                                  : "formation, Oxz plane (y normal, out of the page)",
+                  13 * u, kMuted});
+  fixed("air", {{view.x + view.w - 12 * u, view.y + 10 * u}, s.air ? "← oncoming air" : "air off (gravity alone)",
+                13 * u, s.air ? kFlow.WithAlpha(1.0f) : kMuted, draw::Font::kSans, Align::kEnd});
+  fixed("scale", {a.scale_label_px, a.scale_label, 13 * u, kText, draw::Font::kSans, Align::kCenter, Align::kEnd});
+  labels.MarkFrom(list.items.size() - Legend(s, view, list));
+  const Color colors[2] = {kSat1, kSat2};
+  for (size_t i = 0; i < 2; ++i) {
+    // below left first; then around the body, then around the plate
+    const float b = a.body_r_px, h = a.plate_half_px;
+    labels.Place(i == 0 ? "sat1" : "sat2", {{}, i == 0 ? "1" : "2", 14 * u, colors[i], draw::Font::kSansBold},
+                 SpotsAround(a.sat_px[i], {b + 3 * u, h + 4 * u, h + 20 * u, h + 48 * u}, {-1, 1}), halo);
+  }
+  if (a.control) {
+    const auto& [d, label] = *a.control;
+    labels.Place("control", {{}, label, 12 * u, label[0] == 't' ? kDrag : kText},
+                 SpotsAround(a.sat_px[1] + d, {4 * u, 20 * u, 44 * u, 70 * u}, d), halo);
+  }
+  for (const auto& [d, label] : a.axes) {
+    // past the arrow's tip first, then beside it, then further out
+    const Vec2 tip = a.sat_px[0] + d, side(-d.y() / d.norm(), d.x() / d.norm());
+    std::vector<LabelSpot> spots = SpotsAround(tip, 5 * u, d);
+    spots.push_back(SpotToward(a.sat_px[0] + 0.6f * d, side, 6 * u));
+    spots.push_back(SpotToward(a.sat_px[0] + 0.6f * d, -side, 6 * u));
+    for (const LabelSpot& k : SpotsAround(tip, {24 * u, 48 * u, 80 * u}, d)) spots.push_back(k);
+    labels.Place(label, {{}, label, 13 * u, kMuted}, spots, halo);
+  }
+  for (const auto& [at, label] : a.markers) {
+    // away from satellite 1 first, clear of the zone
+    const Vec2 out = (at - a.sat_px[0]).norm() > 1.0f ? Vec2((at - a.sat_px[0]).normalized()) : Vec2(1.0f, 0.0f);
+    labels.Place(label, {{}, label, 12 * u, kPlanned}, SpotsAround(at, {8 * u, 24 * u, 48 * u}, out), halo);
+  }
+  if (s.zone.radius_m > 0.0) {
+    // outside the circle, below right first: the plan's markers sit on its upper side in the thesis' case
+    std::vector<LabelSpot> spots;
+    for (const float gap : {4 * u, 20 * u}) {
+      for (const double deg : {45.0, 135.0, -45.0, -135.0, 90.0, -90.0, 0.0, 180.0}) {
+        const Vec2 e(static_cast<float>(std::cos(DegToRad(deg))), static_cast<float>(std::sin(DegToRad(deg))));
+        spots.push_back(SpotToward(a.sat_px[0], e, a.zone_radius_px + gap));
+      }
+    }
+    labels.Place("zone", {{}, Format("zone R = %.1f m", s.zone.radius_m) + (s.zone.violated ? "  VIOLATED" : ""),
+                          13 * u, s.zone.violated ? kViolated : kZone},
+                 spots, halo);
+  }
+}
+
+size_t Dashboard::Legend(const Snapshot& s, const draw::Rect& view, draw::DrawList& list) {
+  // the paths drawn, bottom right on a backing of their own: right-aligned by the widest label
+  const float u = static_cast<float>(view_.height_px) / 720.0f;
+  Painter p{list, view, u};
+  const size_t before = list.items.size();
+  struct Row {
+    const char* label;
+    Color color;
+    float on, off;
+  };
+  std::vector<Row> rows = {{"travelled", kSat2, 0, 0}};
+  if (!s.predicted_free_path.empty()) rows.push_back({"free motion, 1 orbit", kPredicted, 3, 4});
+  if (!s.reference_path.empty()) rows.push_back({"reference orbit", kReference, 8, 5});
+  if (!s.planned_path.empty()) rows.push_back({"planned", kPlanned, 10, 4});
   const int legend_px = std::max(1, static_cast<int>(std::lround(12 * u)));
   float widest = 0;
-  for (const char* label : {"travelled", "free motion, 1 orbit", "reference orbit", "planned"}) {
-    widest = std::max(widest, atlas_.Measure(draw::Font::kSans, legend_px, label).width);
-  }
+  for (const Row& r : rows) widest = std::max(widest, atlas_.Measure(draw::Font::kSans, legend_px, r.label).width);
   const float lx = view.x + view.w - widest - 44 * u;
-  auto legend = [&](const char* label, Color c, float on, float off, bool show) {
-    if (!show) return;
-    p.Line({{lx, ly}, {lx + 26 * u, ly}}, 2.0f, c, on, off);
-    p.Label({lx + 32 * u, ly}, label, 12, kMuted, Align::kStart, Align::kCenter);
+  const float bottom = view.y + view.h - 16 * u;
+  const float top = bottom - 18 * u * static_cast<float>(rows.size() - 1);
+  p.Add(draw::RectOf({lx - 6 * u, top - 10 * u, widest + 44 * u, bottom - top + 20 * u}, kPanel),
+        draw::Layer::kHalo);
+  float ly = bottom;
+  for (const Row& r : rows) {
+    p.Line({{lx, ly}, {lx + 26 * u, ly}}, 2.0f, r.color, r.on, r.off);
+    p.Label({lx + 32 * u, ly}, r.label, 12, kMuted, Align::kStart, Align::kCenter);
     ly -= 18 * u;
-  };
-  legend("travelled", kSat2, 0, 0, true);
-  legend("free motion, 1 orbit", kPredicted, 3, 4, !s.predicted_free_path.empty());
-  legend("reference orbit", kReference, 8, 5, !s.reference_path.empty());
-  legend("planned", kPlanned, 10, 4, !s.planned_path.empty());
+  }
+  return list.items.size() - before;
 }
 
 void Dashboard::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::Rect& clip,
@@ -376,7 +447,7 @@ void Dashboard::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::R
   auto path = [&](const std::vector<Eigen::Vector3d>& pts, Color c, float w, float on, float off) {
     std::vector<Vec2> px;
     for (const auto& q : pts) px.push_back(rel_px(q));
-    if (px.size() >= 2) p.Line(std::move(px), w, c, on, off);
+    if (px.size() >= 2) p.Line(std::move(px), w, c, on, off, draw::Layer::kPath);
   };
   path(s.reference_path, kReference.WithAlpha(0.8f), 1.5f, 8, 5);
   path(s.predicted_free_path, kPredicted.WithAlpha(0.7f), 1.5f, 3, 4);
@@ -389,7 +460,7 @@ void Dashboard::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::R
     const float age = static_cast<float>(i + 1) / static_cast<float>(n);
     trail.point_colors.push_back(kSat2.WithAlpha(0.12f + 0.8f * age));
   }
-  p.Add(std::move(trail));
+  p.Add(std::move(trail), draw::Layer::kPath);
   if (s.reference_now) {
     p.Add(draw::Disc{rel_px(*s.reference_now), 4.5f * u, 2.5f * u, kReference});
   }
@@ -437,22 +508,61 @@ void Dashboard::ZoneInset(const Snapshot& s, const draw::Rect& view,
     return Vec2(centre + cam.Dir(rel) * static_cast<float>(px_per_m));
   };
   const float r = static_cast<float>(s.zone.radius_m * px_per_m);
-  p.Add(draw::Disc{centre, r, 0.0f, c.WithAlpha(0.14f)});
-  p.Add(draw::Disc{centre, r, r - 2.0f * u, c.WithAlpha(0.85f)});
+  p.Add(draw::Disc{centre, r, 0.0f, c.WithAlpha(0.14f)}, draw::Layer::kBackdrop);
+  p.Add(draw::Disc{centre, r, r - 2.0f * u, c.WithAlpha(0.85f)}, draw::Layer::kPath);
   DrawPaths(s, list, box, rel_px);
   p.Body(centre, 5 * u, kSat1);
   p.Body(rel_px(s.rel_O.head<3>()), 5 * u, kSat2);
-  p.Add(draw::RectOf({box.x, box.y, box.w, 22 * u}, kPanel.WithAlpha(0.9f)));  // under the labels
+  p.Add(draw::Fill{{box.x, box.y, box.w, 22 * u}, kPanel});  // a header strip under the labels
   draw::Polyline border{{{box.x, box.y}, {box.x + box.w, box.y}, {box.x + box.w, box.y + box.h}, {box.x, box.y + box.h}},
                         1.5f * u, kAxis};
   border.closed = true;
-  p.Add(std::move(border));
+  p.Add(std::move(border), draw::Layer::kBackdrop);
   p.Label({box.x + 8 * u, box.y + 6 * u}, "zone close-up", 12, kMuted);
   p.Label({box.x + box.w - 8 * u, box.y + 6 * u}, Format("clearance %+.2f m", s.zone.clearance_m), 12, c,
           Align::kEnd);
 }
 
+void Dashboard::ThrustCloseUp(const Snapshot& s, draw::DrawList& list) {
+  // §8: the thrust direction u = (cos α cos β, sin α cos β, sin β) in (transverse, radial, lateral):
+  // α turns it in the orbit plane (Oxz, as the formation view), β lifts it out of the plane
+  const float u = static_cast<float>(view_.height_px) / 720.0f;
+  const draw::Rect& box = layout_.close_up;
+  Painter p{list, box, u};
+  Painter{list, list.Full(), u}.Add(draw::Fill{box, kPanel});
+  const bool on = std::isfinite(s.u.x()) && s.u.norm() > 1e-9;
+  p.Label({box.x + 12 * u, box.y + 10 * u}, "thrust direction", 13, kMuted);
+  p.Label({box.x + box.w - 12 * u, box.y + 10 * u},
+          std::string(on ? "engine on" : "engine off") + Format(", a = %.2e m/s²", s.thrust_accel_mps2), 13,
+          on ? kDrag : kMuted, Align::kEnd);
+  const double alpha = on ? std::atan2(s.u.z(), s.u.x()) : 0.0;
+  const double beta = on ? std::asin(std::clamp(s.u.y() / s.u.norm(), -1.0, 1.0)) : 0.0;
+  const float radius = std::min(0.17f * box.w, 0.27f * box.h);
+  const struct Dial {
+    float x;
+    const char *right, *up, *name;
+    double angle;
+  } dials[2] = {{0.27f, "x", "z", "α (in the orbit plane)", alpha}, {0.73f, "x-z", "y", "β (out of the plane)", beta}};
+  for (const Dial& d : dials) {
+    const Vec2 c{box.x + d.x * box.w, box.y + 0.5f * box.h};
+    p.Add(draw::Disc{c, radius, radius - 1.5f * u, kAxis}, draw::Layer::kBackdrop);
+    p.Line({c - Vec2(radius, 0), c + Vec2(radius, 0)}, 1.0f, kGrid, 0, 0, draw::Layer::kBackdrop);
+    p.Line({c - Vec2(0, radius), c + Vec2(0, radius)}, 1.0f, kGrid, 0, 0, draw::Layer::kBackdrop);
+    p.Label(c + Vec2(radius + 4 * u, 0), d.right, 11, kMuted, Align::kStart, Align::kCenter);
+    p.Label(c - Vec2(0, radius + 4 * u), d.up, 11, kMuted, Align::kCenter, Align::kEnd);
+    if (on) {
+      const Vec2 dir(static_cast<float>(std::cos(d.angle)), static_cast<float>(-std::sin(d.angle)));
+      p.Arrow(c, dir * radius, 3.0f, kDrag);
+    }
+    p.Body(c, 5 * u, kSat2);
+    p.Label({c.x(), box.y + box.h - 12 * u},
+            std::string(d.name) + (on ? Format(" = %+.1f°", RadToDeg(d.angle)) : ""), 12, kText, Align::kCenter,
+            Align::kEnd);
+  }
+}
+
 void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {
+  if (s.thrust_scale_m > 0.0) return ThrustCloseUp(s, list);
   const float u = static_cast<float>(view_.height_px) / 720.0f;
   const draw::Rect& box = layout_.close_up;
   Painter p{list, box, u};
@@ -462,9 +572,11 @@ void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {
           s.air ? kFlow.WithAlpha(1.0f) : kMuted, Align::kEnd);
   const Color colors[2] = {kSat1, kSat2};
   const Camera oxz = Camera::Of({});
-  const float plate_half = std::min(0.16f * box.w, 0.26f * box.h);
+  // a plate seen face on may turn its corners out to √2 of its half size: clear of the key
+  const float centre_y = box.y + 0.47f * box.h, key_bottom = box.y + 46 * u;
+  const float plate_half = std::min({0.16f * box.w, 0.26f * box.h, (centre_y - key_bottom) / std::sqrt(2.0f)});
   for (size_t i = 0; i < 2; ++i) {
-    const Vec2 c{box.x + box.w * (i == 0 ? 0.27f : 0.73f), box.y + 0.47f * box.h};
+    const Vec2 c{box.x + box.w * (i == 0 ? 0.27f : 0.73f), centre_y};
     const Snapshot::Satellite& sat = s.sat[i];
     // the flow arriving
     for (float dy : {-0.55f, 0.0f, 0.55f}) {
@@ -526,6 +638,17 @@ void Dashboard::Numbers(const Snapshot& s, draw::DrawList& list) {
     p.Label({box.x + box.w - 14 * u, y}, value, 14, c, Align::kEnd, Align::kStart, draw::Font::kMono);
     y += 22 * u;
   };
+  if (s.thrust_scale_m > 0.0) {
+    // §8: |u| is 1 while the engine burns, so ∫|u|² dt is the burn time
+    line("thrust-on time", Format("%.0f s", s.control_effort_s), kText);
+    line("Δv used", Format("%.3f m/s", s.thrust_accel_mps2 * s.control_effort_s), kText);
+    line("to the target |X|", Format("%.3f K", (s.secular_m / s.thrust_scale_m).norm()), kText);
+    line("K = 2a/λ²", Format("%.1f m", s.thrust_scale_m), kMuted);
+    line("distance |r|", Format("%.2f m", s.rel_O.head<3>().norm()), kText);
+    line("r (x, y, z)", Format("%.0f, ", s.rel_O.x()) + Format("%.0f, ", s.rel_O.y()) + Format("%.0f m", s.rel_O.z()),
+         kText);
+    return;
+  }
   const double dalpha = RadToDeg(s.sat[0].angles.theta_rad - s.sat[1].angles.theta_rad);
   line("Δα = θ1 − θ2", Format("%+.1f°", dalpha), kText);
   line("distance |r|", Format("%.2f m", s.rel_O.head<3>().norm()), kText);
@@ -533,6 +656,7 @@ void Dashboard::Numbers(const Snapshot& s, draw::DrawList& list) {
     line("clearance to the zone", Format("%+.2f m", s.zone.clearance_m), s.zone.violated ? kViolated : kZone);
   }
   line("r (x, z)", Format("%.1f, ", s.rel_O.x()) + Format("%.1f m", s.rel_O.z()), kText);
+  if (!s.air) return;  // no plate forces, hence no control of them
   line("|f2 − f1|", Format("%.3g m/s²", s.du_mps2.norm()), kText);
   if (std::isfinite(s.u.x())) line("u realised", Format("%+.3f", s.u.x()), kText);
   line("J = ∫|u|² dt", Format("%.1f s", s.control_effort_s), kText);

@@ -1,10 +1,14 @@
 #pragma once
 // Snapshots → a draw list: the frame a user sees. Draws from snapshots only, plus its own history.
+#include <map>
+#include <optional>
+#include <utility>
 #include <string>
 #include <functional>
 #include <vector>
 
 #include "engine/core/sim.h"
+#include "engine/scene/spec.h"
 #include "render/draw/draw_list.h"
 #include "render/text/text.h"
 
@@ -19,6 +23,9 @@ struct ViewOptions {
   double camera_elevation_deg = 25.0;
   std::vector<std::string> plots = {"control", "angles", "distance"};  // the strip, left to right
 };
+
+/// The frame options of a scene's [view].
+ViewOptions ViewOptionsOf(const ViewSpec& view);
 
 /// Where the parts of a frame go, in pixels (for tests and for the parts themselves).
 struct Layout {
@@ -61,7 +68,24 @@ class Dashboard {
   void ZoneInset(const Snapshot& s, const draw::Rect& view,
                  const std::function<draw::Vec2(const Eigen::Vector3d&)>& formation_px,
                  draw::DrawList& list) const;
+  // what the formation view's labels name, in pixels
+  struct Anchors {
+    draw::Vec2 sat_px[2];
+    float body_r_px, plate_half_px;
+    std::optional<std::pair<draw::Vec2, const char*>> control;  // the arrow at satellite 2, its label
+    std::vector<std::pair<draw::Vec2, const char*>> axes;       // the arrows at satellite 1, labels
+    std::vector<std::pair<draw::Vec2, const char*>> markers;    // where, and the label
+    float zone_radius_px;
+    draw::Vec2 scale_label_px;
+    std::string scale_label;
+  };
+  // the formation view's labels, placed over what list.items[first_item, end) drew
+  void FormationLabels(const Snapshot& s, const Anchors& anchors, size_t first_item, draw::DrawList& list);
+  // the key to the paths drawn, bottom right; returns the number of items it added
+  size_t Legend(const Snapshot& s, const draw::Rect& view, draw::DrawList& list);
   void CloseUp(const Snapshot& s, draw::DrawList& list);
+  // the close-up of a thrust manoeuvre: the engine's direction instead of the plates
+  void ThrustCloseUp(const Snapshot& s, draw::DrawList& list);
   void Numbers(const Snapshot& s, draw::DrawList& list);
   void Plots(const Snapshot& s, draw::DrawList& list);
 
@@ -71,6 +95,7 @@ class Dashboard {
   static constexpr size_t kMaxHistory = 8192;
   std::vector<Sample> history_;
   std::string title_source_, title_;  // the name last given, and its elided title
+  std::map<std::string, size_t> label_spots_;  // each label's spot in the last frame (labels.h)
   double extent_m_ = 1.0;  // largest |x| or |z| seen (trail, zone, reference), for the auto-fit
 };
 

@@ -6,7 +6,7 @@ aeroform_test(render_frames_test LABEL unit SOURCES frames/frame_sink_test.cc LI
 aeroform_test(render_golden_test LABEL golden SOURCES golden/golden_test.cc LIBS)
 add_dependencies(render_golden_test aeroform)
 aeroform_test(render_dashboard_test LABEL unit SOURCES dashboard/dashboard_test.cc dashboard/region_chart_test.cc
-              dashboard/study_chart_test.cc
+              dashboard/study_chart_test.cc dashboard/labels_test.cc
               LIBS aeroform_dashboard)
 aeroform_test(render_draw_test LABEL unit SOURCES draw/draw_list_test.cc draw/overlap_test.cc LIBS aeroform_draw)
 aeroform_test(render_chart_test LABEL unit SOURCES chart/chart_test.cc LIBS aeroform_chart)
@@ -15,3 +15,5 @@ add_dependencies(render_bad_input_test aeroform)
 aeroform_test(render_text_test LABEL unit SOURCES text/text_test.cc LIBS aeroform_text)
 aeroform_test(render_mutation_test LABEL golden SOURCES golden/mutation_test.cc
               LIBS aeroform_scene aeroform_dashboard aeroform_gl aeroform_image)
+aeroform_test(render_scene_overlap_test LABEL golden SOURCES dashboard/scene_overlap_test.cc
+              LIBS aeroform_scene aeroform_dashboard)

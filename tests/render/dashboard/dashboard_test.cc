@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -227,6 +229,59 @@ TEST_F(DashboardTest, WithTheAirOffThereAreNoStreaksFlowArrowsOrPlateForces) {
   EXPECT_EQ(flow_off, 0);
   EXPECT_EQ(forces_off, 0);
   EXPECT_EQ(labels_off, (std::vector<std::string>{"air off (gravity alone)", "air off: no plate forces"}));
+}
+
+TEST_F(DashboardTest, AThrustManoeuvreShowsItsEngineInsteadOfThePlates) {
+  // §8's engine at 1e-4 m/s², burning for the 1000 s so far along α = 30°, β = 10°
+  Snapshot s = Synthetic(0.0, false);
+  s.thrust_scale_m = 151.7;
+  s.thrust_accel_mps2 = 1e-4;
+  s.control_effort_s = 1000.0;
+  const double a = DegToRad(30.0), b = DegToRad(10.0);
+  s.u = s.u_cmd = s.u_dem = Eigen::Vector3d(std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b));
+  s.secular_m << 3 * 151.7, 0, 0, 4 * 151.7, 0, 0;  // |X| = 5 K
+  Dashboard d({1280, 720}, atlas);
+  d.Observe(s);
+  std::map<std::string, std::string> numbers;  // label → the value right of it on its row
+  std::vector<std::string> texts;  // of the close-up and the numbers
+  const draw::DrawList list = d.Compose(s);
+  const Layout l = LayoutOf({1280, 720});
+  std::map<float, std::string> row_label;
+  for (const draw::Item& item : list.items) {
+    const auto* t = std::get_if<draw::Text>(&item.shape);
+    if (t == nullptr) continue;
+    if (Inside(l.close_up, {t->pos.x(), t->pos.y(), 0, 0})) texts.push_back(t->utf8);
+    if (!Inside(l.numbers, {t->pos.x(), t->pos.y(), 0, 0})) continue;
+    texts.push_back(t->utf8);
+    if (t->halign == draw::Align::kStart) row_label[t->pos.y()] = t->utf8;
+    else numbers[row_label[t->pos.y()]] = t->utf8;
+  }
+  EXPECT_EQ(numbers["thrust-on time"], "1000 s");
+  EXPECT_EQ(numbers["Δv used"], "0.100 m/s");  // a · t
+  EXPECT_EQ(numbers["to the target |X|"], "5.000 K");
+  for (const char* gone : {"J = ∫|u|² dt", "u realised", "Δα = θ1 − θ2", "drag", "lift", "commanded"}) {
+    EXPECT_EQ(std::count(texts.begin(), texts.end(), gone), 0) << gone;
+  }
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "α (in the orbit plane) = +30.0°"), 1);
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "β (out of the plane) = +10.0°"), 1);
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "engine on, a = 1.00e-04 m/s²"), 1);
+  // the close-up's arrows point along α and β: the one of the α dial from its centre at 30° up
+  int along_alpha = 0;
+  for (const draw::Item& item : list.items) {
+    const auto* line = std::get_if<draw::Polyline>(&item.shape);
+    if (line == nullptr || line->points.size() != 2 || !Inside(l.close_up, {line->points[0].x(), line->points[0].y(), 0, 0})) continue;
+    const draw::Vec2 v = line->points[1] - line->points[0];
+    along_alpha += line->color.r == theme::kDrag.r && std::abs(std::atan2(-v.y(), v.x()) - a) < 1e-4;
+  }
+  EXPECT_EQ(along_alpha, 1);
+  // and once the engine is off, no arrows and "engine off"
+  s.u = s.u_cmd = s.u_dem = Eigen::Vector3d::Zero();
+  texts.clear();
+  for (const draw::Item& item : d.Compose(s).items) {
+    if (const auto* t = std::get_if<draw::Text>(&item.shape)) texts.push_back(t->utf8);
+  }
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "engine off, a = 1.00e-04 m/s²"), 1);
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "α (in the orbit plane)"), 1);
 }
 
 }  // namespace

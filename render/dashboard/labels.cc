@@ -1,0 +1,189 @@
+#include "render/dashboard/labels.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/draw/overlap.h"
+
+namespace aeroform::dashboard {
+
+using draw::Align;
+using draw::Rect;
+using draw::Vec2;
+
+LabelSpot SpotToward(Vec2 at, Vec2 e, float gap) {
+  return {at + e * gap, e.x() > 0.3f ? Align::kStart : e.x() < -0.3f ? Align::kEnd : Align::kCenter,
+          e.y() < -0.3f ? Align::kEnd : e.y() > 0.3f ? Align::kStart : Align::kCenter};
+}
+
+std::vector<LabelSpot> SpotsAround(Vec2 at, float gap, Vec2 toward) {
+  std::vector<LabelSpot> spots;
+  std::vector<float> along;
+  for (int k = 0; k < 8; ++k) {
+    const float a = static_cast<float>(k) * static_cast<float>(M_PI) / 4.0f;
+    const Vec2 e(std::cos(a), -std::sin(a));  // screen y is down: k = 2 is up
+    spots.push_back(SpotToward(at, e, gap));
+    along.push_back(toward.norm() > 0.0f ? -e.dot(toward.normalized()) : 0.0f);
+  }
+  std::vector<size_t> order(8);
+  for (size_t i = 0; i < 8; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return along[a] < along[b]; });
+  std::vector<LabelSpot> sorted;
+  for (const size_t i : order) sorted.push_back(spots[i]);
+  return sorted;
+}
+
+std::vector<LabelSpot> SpotsAround(Vec2 at, std::initializer_list<float> gaps, Vec2 toward) {
+  std::vector<LabelSpot> spots;
+  for (const float gap : gaps) {
+    for (const LabelSpot& s : SpotsAround(at, gap, toward)) spots.push_back(s);
+  }
+  return spots;
+}
+
+LabelPlacer::LabelPlacer(draw::DrawList& list, const Rect& region, float cell_px, text::GlyphAtlas& atlas,
+                         std::map<std::string, size_t>& memory)
+    : list_(list),
+      region_(region),
+      cell_(cell_px),
+      nx_(static_cast<int>(std::ceil(region.w / cell_px)) + 1),
+      ny_(static_cast<int>(std::ceil(region.h / cell_px)) + 1),
+      cells_(static_cast<size_t>(nx_) * static_cast<size_t>(ny_), kFree),
+      atlas_(atlas),
+      memory_(memory) {}
+
+Rect LabelPlacer::BoxOf(const draw::Text& t) {
+  const text::Metrics m = atlas_.Measure(t.font, std::max(1, static_cast<int>(std::lround(t.size_px))), t.utf8);
+  return draw::TextBox(t, m.width, m.ascent, m.descent);
+}
+
+void LabelPlacer::MarkRect(const Rect& r, Mark mark) {
+  const Rect in = draw::Intersection(r, region_);
+  if (!(in.w >= 0.0f && in.h >= 0.0f)) return;
+  const int x0 = std::max(0, static_cast<int>(std::floor((in.x - region_.x) / cell_)));
+  const int y0 = std::max(0, static_cast<int>(std::floor((in.y - region_.y) / cell_)));
+  const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((in.x + in.w - region_.x) / cell_)));
+  const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((in.y + in.h - region_.y) / cell_)));
+  for (int y = y0; y <= y1; ++y) {
+    uint8_t* row = &cells_[static_cast<size_t>(y) * static_cast<size_t>(nx_)];
+    for (int x = x0; x <= x1; ++x) row[x] = std::max<uint8_t>(row[x], mark);
+  }
+}
+
+void LabelPlacer::MarkItem(const draw::Item& item) {
+  if (item.layer == draw::Layer::kBackdrop || item.layer == draw::Layer::kHalo) return;
+  const Mark mark = item.layer == draw::Layer::kPath ? kPathCell : kTaken;
+  // every mark is clipped to the item's clip, and covers at least what the item paints
+  auto mark_clipped = [&](const Rect& r, Mark m) { MarkRect(draw::Intersection(r, item.clip), m); };
+  if (const auto* t = std::get_if<draw::Text>(&item.shape)) {
+    mark_clipped(BoxOf(*t), kTaken);
+  } else if (const auto* f = std::get_if<draw::Fill>(&item.shape)) {
+    mark_clipped(f->rect, kTaken);
+  } else if (const auto* tri = std::get_if<draw::Triangles>(&item.shape)) {
+    for (size_t i = 0; i + 2 < tri->corners.size(); i += 3) {
+      const Vec2 &a = tri->corners[i], &b = tri->corners[i + 1], &c = tri->corners[i + 2];
+      const float x0 = std::min({a.x(), b.x(), c.x()}), y0 = std::min({a.y(), b.y(), c.y()});
+      const float x1 = std::max({a.x(), b.x(), c.x()}), y1 = std::max({a.y(), b.y(), c.y()});
+      mark_clipped({x0, y0, x1 - x0, y1 - y0}, mark);
+    }
+  } else if (const auto* l = std::get_if<draw::Polyline>(&item.shape)) {
+    // samples half a cell apart, each grown by the half width and half a cell: no gap between them
+    const float pad = 0.5f * l->width_px + 0.5f * cell_;
+    const size_t n = l->points.size();
+    for (size_t i = 0; i < n; ++i) {
+      if (i + 1 == n && !(l->closed && n > 2)) {
+        mark_clipped({l->points[i].x() - pad, l->points[i].y() - pad, 2 * pad, 2 * pad}, mark);
+        break;
+      }
+      const Vec2 a = l->points[i], b = l->points[(i + 1) % n];
+      const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.5f * cell_))));
+      for (int k = 0; k < steps; ++k) {
+        const Vec2 p = a + (b - a) * (static_cast<float>(k) / static_cast<float>(steps));
+        mark_clipped({p.x() - pad, p.y() - pad, 2 * pad, 2 * pad}, mark);
+      }
+    }
+  } else if (const auto* d = std::get_if<draw::Disc>(&item.shape)) {
+    // the cells whose nearest point is within the radius and whose farthest is outside the hole
+    const Rect bounds = draw::Intersection(
+        draw::Intersection({d->center.x() - d->radius_px, d->center.y() - d->radius_px, 2 * d->radius_px,
+                            2 * d->radius_px},
+                           item.clip),
+        region_);
+    if (!(bounds.w >= 0.0f && bounds.h >= 0.0f)) return;
+    const int x0 = static_cast<int>(std::floor((bounds.x - region_.x) / cell_));
+    const int y0 = static_cast<int>(std::floor((bounds.y - region_.y) / cell_));
+    const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((bounds.x + bounds.w - region_.x) / cell_)));
+    const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((bounds.y + bounds.h - region_.y) / cell_)));
+    for (int y = std::max(0, y0); y <= y1; ++y) {
+      for (int x = std::max(0, x0); x <= x1; ++x) {
+        const float cx0 = region_.x + static_cast<float>(x) * cell_, cy0 = region_.y + static_cast<float>(y) * cell_;
+        const float nx = std::clamp(d->center.x(), cx0, cx0 + cell_) - d->center.x();
+        const float ny = std::clamp(d->center.y(), cy0, cy0 + cell_) - d->center.y();
+        const float fx = std::max(std::abs(cx0 - d->center.x()), std::abs(cx0 + cell_ - d->center.x()));
+        const float fy = std::max(std::abs(cy0 - d->center.y()), std::abs(cy0 + cell_ - d->center.y()));
+        if (std::hypot(nx, ny) <= d->radius_px && std::hypot(fx, fy) >= d->inner_radius_px) {
+          uint8_t& c = cells_[static_cast<size_t>(y) * static_cast<size_t>(nx_) + static_cast<size_t>(x)];
+          c = std::max<uint8_t>(c, mark);
+        }
+      }
+    }
+  }
+}
+
+void LabelPlacer::MarkFrom(size_t first) {
+  for (size_t i = first; i < list_.items.size(); ++i) MarkItem(list_.items[i]);
+}
+
+LabelPlacer::Cost LabelPlacer::CostOf(const Rect& box) const {
+  Cost c;
+  c.outside = box.x < region_.x || box.y < region_.y || box.x + box.w > region_.x + region_.w ||
+              box.y + box.h > region_.y + region_.h;
+  const Rect in = draw::Intersection(box, region_);
+  if (!(in.w >= 0.0f && in.h >= 0.0f)) return c;
+  const int x0 = std::max(0, static_cast<int>(std::floor((in.x - region_.x) / cell_)));
+  const int y0 = std::max(0, static_cast<int>(std::floor((in.y - region_.y) / cell_)));
+  const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((in.x + in.w - region_.x) / cell_)));
+  const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((in.y + in.h - region_.y) / cell_)));
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const uint8_t m = cells_[static_cast<size_t>(y) * static_cast<size_t>(nx_) + static_cast<size_t>(x)];
+      c.taken += m == kTaken;
+      c.paths += m == kPathCell;
+    }
+  }
+  return c;
+}
+
+size_t LabelPlacer::Place(const std::string& key, draw::Text text, const std::vector<LabelSpot>& spots,
+                          draw::Color halo) {
+  std::vector<Cost> costs;
+  std::vector<Rect> boxes;
+  // measured once: the spots move the box, not its size
+  const text::Metrics m = atlas_.Measure(text.font, std::max(1, static_cast<int>(std::lround(text.size_px))), text.utf8);
+  for (const LabelSpot& s : spots) {
+    text.pos = s.pos, text.halign = s.halign, text.valign = s.valign;
+    boxes.push_back(draw::TextBox(text, m.width, m.ascent, m.descent));
+    costs.push_back(CostOf(boxes.back()));
+    costs.back().rank = static_cast<double>(costs.size() - 1);
+  }
+  size_t best = 0;
+  for (size_t i = 1; i < spots.size(); ++i) {
+    if (costs[i].Total() < costs[best].Total()) best = i;
+  }
+  // stay where it was while that is free of everything
+  const auto last = memory_.find(key);
+  if (last != memory_.end() && last->second < spots.size()) {
+    const Cost& c = costs[last->second];
+    if (!c.outside && c.taken == 0 && c.paths == 0) best = last->second;
+  }
+  memory_[key] = best;
+  text.pos = spots[best].pos, text.halign = spots[best].halign, text.valign = spots[best].valign;
+  if (costs[best].taken > 0 || costs[best].paths > 0) {
+    list_.items.push_back({region_, draw::RectOf(draw::Grown(boxes[best], 2.0f), halo), draw::Layer::kHalo});
+  }
+  list_.items.push_back({region_, std::move(text)});
+  MarkRect(draw::Grown(boxes[best], 1.0f), kTaken);
+  return best;
+}
+
+}  // namespace aeroform::dashboard
