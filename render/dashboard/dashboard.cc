@@ -177,6 +177,12 @@ void Dashboard::Observe(const Snapshot& s) {
   };
   extent_m_ = std::max({extent_m_, reach(s.rel_O.head<3>()), s.zone.radius_m});
   for (const auto& q : s.reference_path) extent_m_ = std::max(extent_m_, reach(q));
+  // the labels' spots follow every snapshot, drawn or not, so that a frame is the same whichever
+  // frames were drawn before it (--frames, --resume): the formation view is laid out and dropped
+  draw::DrawList scratch;
+  scratch.width_px = view_.width_px;
+  scratch.height_px = view_.height_px;
+  FormationView(s, scratch);
 }
 
 double Dashboard::FormationScale() const {

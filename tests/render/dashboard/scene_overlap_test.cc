@@ -99,5 +99,54 @@ TEST(SceneOverlap, NoTextInAnyShippedSceneCoversOtherTextOrShapes) {
   }
 }
 
+// Two dashboards see every snapshot; one composes every frame, the other only some. Where labels
+// went must not depend on which frames were drawn before (--frames ranges, --resume).
+class EveryOrSome : public RunObserver {
+ public:
+  EveryOrSome(const ViewOptions& view, text::GlyphAtlas& atlas, std::set<int64_t> some)
+      : every_(view, atlas), some_(view, atlas), wanted_(std::move(some)) {}
+  bool OnFrame(const Snapshot& s) override {
+    every_.Observe(s);
+    some_.Observe(s);
+    const draw::DrawList a = every_.Compose(s);
+    if (!wanted_.count(s.frame)) return true;
+    const draw::DrawList b = some_.Compose(s);
+    ++compared;
+    EXPECT_EQ(Texts(a), Texts(b)) << "frame " << s.frame;
+    return true;
+  }
+  int compared = 0;
+
+ private:
+  static std::vector<std::string> Texts(const draw::DrawList& list) {
+    std::vector<std::string> out;
+    for (const draw::Item& item : list.items) {
+      if (const auto* t = std::get_if<draw::Text>(&item.shape)) {
+        std::ostringstream line;
+        line << t->utf8 << " @ " << t->pos.x() << ", " << t->pos.y() << " " << static_cast<int>(t->halign)
+             << static_cast<int>(t->valign);
+        out.push_back(line.str());
+      }
+    }
+    return out;
+  }
+  Dashboard every_, some_;
+  std::set<int64_t> wanted_;
+};
+
+TEST(SceneOverlap, LabelsGoWhereTheyGoWhicheverFramesWereDrawnBefore) {
+  text::GlyphAtlas atlas{text::AssetsDir()};
+  for (const char* name : {"k1_avoid_linear", "j2_free_flight", "c_variant1_joint"}) {
+    SCOPED_TRACE(name);
+    Loaded<ParsedScene> scene = LoadScene(std::string(AEROFORM_SOURCE_DIR "/scenes/") + name + ".toml");
+    ASSERT_TRUE(scene.ok());
+    Loaded<std::shared_ptr<const Model>> model = CompileScene(*scene.value);
+    ASSERT_TRUE(model.ok());
+    EveryOrSome run(ViewOptionsOf(scene.value->spec.view), atlas, {150, 200, 201, 280});
+    aeroform::Run(**model.value, run, true);
+    EXPECT_EQ(run.compared, 4);
+  }
+}
+
 }  // namespace
 }  // namespace aeroform::dashboard
