@@ -475,6 +475,23 @@ bool ApplyOverride(toml::table& root, const std::string& text, Context& ctx) {
   return true;
 }
 
+// The plot strip that suits a scene's controller and truth model (README, "Frames").
+std::vector<std::string> DefaultPlots(const SceneSpec& s) {
+  const std::string& type = s.controller.type;
+  const bool perturbed = s.physics.model == "perturbed";
+  if (type == "thrust_joint" || type == "thrust_sequential") return {"secular", "amplitudes", "thrust_angles", "distance"};
+  if (type == "avoid_linear" || type == "avoid_optimal") return {"control", "angles", "clearance"};
+  if (type == "lqr" && perturbed) {
+    if (s.run.linear_twin) return {"density", "altitude", "linear_difference", "error"};
+    return {"density", "altitude", "error"};
+  }
+  if (type == "lqr") return {"control", "lateral", "hodograph", "error"};
+  // plates held or scripted
+  if (perturbed && !s.aero.enabled) return {"distance", "altitude"};
+  if (perturbed) return {"control", "angles", "distance", "altitude"};
+  return {"control", "angles", "distance"};
+}
+
 // Fills what depends on other keys: the altitude yields to a directly given radius or speed, and
 // the plot strip defaults to what suits the controller.
 void Resolve(SceneSpec& spec, const std::map<std::string, SourcePos>& sources) {
@@ -482,7 +499,7 @@ void Resolve(SceneSpec& spec, const std::map<std::string, SourcePos>& sources) {
   if ((p.orbit_radius_km || p.flow_speed_mps) && !sources.count("physics.altitude_km")) {
     p.altitude_km.reset();
   }
-  if (!sources.count("view.plots")) spec.view.plots = {"control", "angles", "distance"};
+  if (!sources.count("view.plots")) spec.view.plots = DefaultPlots(spec);
 }
 
 }  // namespace

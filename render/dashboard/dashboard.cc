@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <tuple>
 
 #include "engine/core/units.h"
@@ -815,13 +816,16 @@ void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
       c.y_min = 0.0;
       c.series.push_back(series("R(t)", kZone, [](const Sample& k) { return k.zone_radius_t_m; }));
       c.series.push_back(series("R used", kText, [](const Sample& k) { return k.zone_radius_m; }, 6, 4));
-    } else {  // distance
+    } else if (name == "distance") {
       c = make(slot, s.zone.radius_m > 0.0 ? "distance in Oxz and zone [m]" : "distance |r| [m]");
       c.y_min = 0.0;
       c.series.push_back(series("distance", kText, [](const Sample& k) { return k.distance_m; }));
       if (s.zone.radius_m > 0.0) {
         c.series.push_back(series("zone R", kZone, [](const Sample& k) { return k.zone_radius_m; }, 6, 4));
       }
+    } else {
+      // the scene reader accepts only the names of kPlots (engine/scene/spec.h)
+      throw std::invalid_argument("the dashboard has no plot named \"" + name + "\"");
     }
     chart::Draw(c, atlas_, list);
   }

@@ -269,6 +269,29 @@ TEST(Scene, OverridesApplyAndAreValidated) {
   EXPECT_NE(ResolvedToml(parsed.value->spec).find("altitude_km = 355.0\n"), std::string::npos);
 }
 
+TEST(Scene, ThePlotStripDefaultsToTheControllersAndStaysWhereGiven) {
+  using Plots = std::vector<std::string>;
+  auto plots = [](const std::string& text, std::vector<std::string> overrides = {}) {
+    const auto parsed = ParseScene(text, "s.toml", overrides);
+    EXPECT_TRUE(parsed.ok()) << FormatAll(parsed.diagnostics);
+    return parsed.ok() ? parsed.value->spec.view.plots : Plots{};
+  };
+  EXPECT_EQ(plots(""), (Plots{"control", "angles", "distance"}));
+  EXPECT_EQ(plots("[controller]\ntype = \"avoid_linear\"\n"), (Plots{"control", "angles", "clearance"}));
+  EXPECT_EQ(plots("[controller]\ntype = \"lqr\"\n"), (Plots{"control", "lateral", "hodograph", "error"}));
+  EXPECT_EQ(plots("[controller]\ntype = \"thrust_joint\"\n"),
+            (Plots{"secular", "amplitudes", "thrust_angles", "distance"}));
+  EXPECT_EQ(plots("[physics]\nmodel = \"perturbed\"\n[controller]\ntype = \"lqr\"\n"),
+            (Plots{"density", "altitude", "linear_difference", "error"}));
+  EXPECT_EQ(plots("[physics]\nmodel = \"perturbed\"\n[controller]\ntype = \"lqr\"\n", {"run.linear_twin=false"}),
+            (Plots{"density", "altitude", "error"}));  // no twin to differ from
+  EXPECT_EQ(plots("[physics]\nmodel = \"perturbed\"\n[aero]\nenabled = false\n"), (Plots{"distance", "altitude"}));
+  // an override of the controller takes its strip; a strip given stays
+  EXPECT_EQ(plots("", {"controller.type=lqr"}), (Plots{"control", "lateral", "hodograph", "error"}));
+  EXPECT_EQ(plots("[view]\nplots = [\"phi\"]\n[controller]\ntype = \"lqr\"\n"), (Plots{"phi"}));
+  EXPECT_EQ(plots("[controller]\ntype = \"lqr\"\n", {"view.plots=[\"zone\"]"}), (Plots{"zone"}));
+}
+
 TEST(Scene, AnOverrideReplacesTheAlternativesItContradicts) {
   const auto parsed = ParseScene("[time]\nduration_orbits = 3\n[physics]\naltitude_km = 300\n",
                                  "s.toml", std::vector<std::string>{"time.duration_s=100",

@@ -6,11 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "engine/core/units.h"
+#include "engine/scene/spec.h"
 #include "render/dashboard/theme.h"
 
 namespace aeroform::dashboard {
@@ -229,6 +232,34 @@ TEST_F(DashboardTest, WithTheAirOffThereAreNoStreaksFlowArrowsOrPlateForces) {
   EXPECT_EQ(flow_off, 0);
   EXPECT_EQ(forces_off, 0);
   EXPECT_EQ(labels_off, (std::vector<std::string>{"air off (gravity alone)", "air off: no plate forces"}));
+}
+
+TEST_F(DashboardTest, EveryPlotTheSceneAcceptsDrawsItsOwnTitleAndNoOtherNameDraws) {
+  std::set<std::string> titles;
+  for (const std::string_view name : kPlots) {
+    ViewOptions view{1280, 720};
+    view.plots = {std::string(name)};
+    Dashboard d(view, atlas);
+    const Snapshot s = Synthetic(10.0, false);
+    d.Observe(s);
+    const draw::DrawList list = d.Compose(s);
+    const Layout l = LayoutOf(view);
+    // the chart's title: bold text in the strip
+    std::string title;
+    for (const draw::Item& item : list.items) {
+      const auto* t = std::get_if<draw::Text>(&item.shape);
+      if (t && t->font == draw::Font::kSansBold && Inside(l.plots, {t->pos.x(), t->pos.y(), 0, 0})) title = t->utf8;
+    }
+    EXPECT_FALSE(title.empty()) << name;
+    titles.insert(title);
+  }
+  EXPECT_EQ(titles.size(), std::size(kPlots));  // fifteen different charts, none drawn in place of another
+  ViewOptions bad{1280, 720};
+  bad.plots = {"wind"};
+  Dashboard d(bad, atlas);
+  const Snapshot s = Synthetic(10.0, false);
+  d.Observe(s);
+  EXPECT_THROW(d.Compose(s), std::invalid_argument);
 }
 
 TEST_F(DashboardTest, AThrustManoeuvreShowsItsEngineInsteadOfThePlates) {
