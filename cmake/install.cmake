@@ -6,7 +6,7 @@ include(CMakePackageConfigHelpers)
 
 # every library, exported without its aeroform_ prefix
 set(aeroform_libraries
-  aeroform_engine aeroform_atmosphere aeroform_avoidance aeroform_formation aeroform_perturbed
+  aeroform_io aeroform_engine aeroform_atmosphere aeroform_avoidance aeroform_formation aeroform_perturbed
   aeroform_thrust aeroform_scene aeroform_output aeroform_study
   aeroform_draw aeroform_text aeroform_chart aeroform_glad aeroform_gl aeroform_image aeroform_frames
   aeroform_dashboard)

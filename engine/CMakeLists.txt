@@ -1,4 +1,5 @@
 # engine/: the simulation; never includes render/
+add_subdirectory(io)
 add_subdirectory(core)
 add_subdirectory(atmosphere)
 add_subdirectory(avoidance)

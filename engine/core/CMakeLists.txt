@@ -7,7 +7,6 @@ add_custom_target(aeroform_git_commit
   COMMENT "Reading the git commit"
   VERBATIM)
 add_library(aeroform_engine STATIC
-  assets.cc
   controller.cc
   hcw.cc
   number_text.cc
@@ -20,6 +19,5 @@ add_library(aeroform_engine STATIC
 add_dependencies(aeroform_engine aeroform_git_commit)
 target_include_directories(aeroform_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/aeroform>)
-target_link_libraries(aeroform_engine PUBLIC Eigen3::Eigen PRIVATE aeroform_flags)
-target_compile_definitions(aeroform_engine PRIVATE AEROFORM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
-                                                   AEROFORM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(aeroform_engine PUBLIC Eigen3::Eigen aeroform_io PRIVATE aeroform_flags)
+target_compile_definitions(aeroform_engine PRIVATE AEROFORM_VERSION="${PROJECT_VERSION}")

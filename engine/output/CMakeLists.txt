@@ -1,6 +1,5 @@
-# aeroform_output: atomic output files, telemetry.csv, summary.json (nlohmann_json)
+# aeroform_output: telemetry.csv, summary.json (nlohmann_json), written through engine/io
 add_library(aeroform_output STATIC
-  files.cc
   summary.cc
   telemetry.cc)
 target_link_libraries(aeroform_output PUBLIC aeroform_engine aeroform_avoidance aeroform_formation aeroform_thrust

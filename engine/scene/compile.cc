@@ -6,7 +6,7 @@
 #include "engine/avoidance/avoidance.h"
 #include "engine/core/controller.h"
 #include "engine/core/zone.h"
-#include "engine/core/assets.h"
+#include "engine/io/assets.h"
 #include "engine/core/units.h"
 #include "engine/formation/lqr_controller.h"
 #include "engine/perturbed/perturbed.h"

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/output/files.h"
+#include "engine/io/files.h"
 #include "render/cli/common.h"
 #include "render/image/image.h"
 

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/atmosphere/gost2004.h"
-#include "engine/core/assets.h"
+#include "engine/io/assets.h"
 #include "engine/core/units.h"
 #include "render/cli/common.h"
 

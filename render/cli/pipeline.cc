@@ -5,7 +5,7 @@
 #include <thread>
 #include <stdexcept>
 
-#include "engine/output/files.h"
+#include "engine/io/files.h"
 
 namespace aeroform::cli {
 

@@ -19,7 +19,7 @@
 #include "engine/core/number_text.h"
 #include "engine/core/sim.h"
 #include "engine/formation/lqr_controller.h"
-#include "engine/output/files.h"
+#include "engine/io/files.h"
 #include "engine/output/summary.h"
 #include "engine/scene/study.h"
 #include "render/cli/common.h"

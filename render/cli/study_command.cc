@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/version.h"
-#include "engine/output/files.h"
+#include "engine/io/files.h"
 #include "engine/scene/study.h"
 #include "engine/study/study.h"
 #include "render/cli/common.h"

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "engine/output/files.h"
+#include "engine/io/files.h"
 
 namespace aeroform::frames {
 

@@ -9,7 +9,7 @@
 #include <tuple>
 #include <vector>
 
-#include "engine/core/assets.h"
+#include "engine/io/assets.h"
 #include "render/draw/draw_list.h"
 
 namespace aeroform::text {

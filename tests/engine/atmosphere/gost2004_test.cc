@@ -9,7 +9,7 @@
 
 #include "engine/atmosphere/density.h"
 #include "engine/atmosphere/geodesy.h"
-#include "engine/core/assets.h"
+#include "engine/io/assets.h"
 #include "engine/core/units.h"
 
 namespace aeroform {

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "engine/avoidance/avoidance.h"
-#include "engine/output/files.h"
+#include "engine/io/files.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
 

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <utility>
 
-#include "engine/output/files.h"
+#include "engine/io/files.h"
 
 #include <unistd.h>  // getpid: concurrent test runs on one machine use their own folders
 

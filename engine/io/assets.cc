@@ -1,4 +1,4 @@
-#include "engine/core/assets.h"
+#include "engine/io/assets.h"
 
 #include <cstdlib>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "engine/output/files.h"
+#include "engine/io/files.h"
 
 #include <csignal>
 
