@@ -25,7 +25,7 @@ nlohmann::ordered_json OrNull(const std::optional<double>& v) {
   return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json();
 }
 
-// The named results of collision avoidance (README, "Collision avoidance"), null where they do not apply.
+// The named results of collision avoidance (docs/methods.md, "Collision avoidance"), null where they do not apply.
 void AvoidanceResults(const Model& m, const SummaryInfo& info, nlohmann::ordered_json& out) {
   const AvoidanceReport& a = *m.avoidance;
   const double period = m.orbit.period_s;
@@ -76,7 +76,7 @@ void AvoidanceResults(const Model& m, const SummaryInfo& info, nlohmann::ordered
   out["zone_violated"] = info.zone_violated;
 }
 
-// The named results of LQR formation control (README, "Formation control with drag and lift").
+// The named results of LQR formation control (docs/methods.md, "Formation control with drag and lift").
 void LqrResults(const Model& m, const SummaryInfo& info, nlohmann::ordered_json& out) {
   const LqrReport& l = *m.lqr;
   nlohmann::ordered_json k = nlohmann::ordered_json::array();

@@ -1,5 +1,5 @@
 #pragma once
-// summary.json: status, scene, settings, results, timings, versions (README, "Commands").
+// summary.json: status, scene, settings, results, timings, versions (docs/manual.md, "Commands").
 #include <string>
 #include <vector>
 

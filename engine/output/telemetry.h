@@ -1,5 +1,5 @@
 #pragma once
-// telemetry.csv: one row per control step, column names carry their units (README, "Commands").
+// telemetry.csv: one row per control step, column names carry their units (docs/manual.md, "Commands").
 #include <limits>
 #include <ostream>
 #include <string>

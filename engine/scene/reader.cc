@@ -475,7 +475,7 @@ bool ApplyOverride(toml::table& root, const std::string& text, Context& ctx) {
   return true;
 }
 
-// The plot strip that suits a scene's controller and truth model (README, "Frames").
+// The plot strip that suits a scene's controller and truth model (docs/manual.md, "Frames").
 std::vector<std::string> DefaultPlots(const SceneSpec& s) {
   const std::string& type = s.controller.type;
   const bool perturbed = s.physics.model == "perturbed";

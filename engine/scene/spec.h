@@ -2,7 +2,7 @@
 // The scene spec: plain structs as parsed from a scene file, before compilation.
 //
 // Each struct's `Visit` is its one field list: it drives parsing, defaults (the member
-// initialisers), the resolved scene and the README's schema table.
+// initialisers), the resolved scene and the schema table of docs/scenes.md.
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -261,7 +261,7 @@ struct ZoneSpec {
   }
 };
 
-/// [reference]: a free reference relative orbit to draw (and, later, to track).
+/// [reference]: a free reference relative orbit, drawn, and tracked by the LQR (models.md §5.4).
 struct ReferenceSpec {
   std::optional<Vec6> hcw_constants_m;
 

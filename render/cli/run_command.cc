@@ -182,7 +182,7 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
   if (!options.video.empty()) {
     const char* why = !options.render     ? "--video needs the frames; drop --no-render"
                       : stream            ? "--video encodes the PNG frames; with -o - pipe the stream to ffmpeg instead"
-                      : !options.frames.empty() ? "--video encodes a whole run; encode a --frames range with ffmpeg (README)"
+                      : !options.frames.empty() ? "--video encodes a whole run; encode a --frames range with ffmpeg (docs/manual.md)"
                                                 : nullptr;
     if (why) {
       std::cerr << "aeroform: " << why << "\n";

@@ -1,7 +1,7 @@
 // libFuzzer target: a study and its base as one input, "STUDY TEXT\0BASE TEXT", written to
 // study.toml and base.toml in a scratch folder; the study is planned (which follows its chain of
 // bases: cycles, depth) and, when small (at most 4 points over a run of at most 300 steps), run.
-// Seeds: each shipped study with its base (README, "Fuzzing").
+// Seeds: each shipped study with its base (docs/development.md, "Fuzzing").
 #include <cstdint>
 #include <cstring>
 #include <filesystem>

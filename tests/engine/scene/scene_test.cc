@@ -339,10 +339,10 @@ TEST(Scene, FlowSpeedSetsTheOrbitRadius) {
   EXPECT_EQ((*m.value)->orbit.flow_speed_mps, 7690.0);
 }
 
-TEST(Scene, ReadmeDocumentsTheSchema) {
-  // the README's key table is the schema the code parses (regenerate with `aeroform schema`)
-  const std::string readme = ReadText(AEROFORM_SOURCE_DIR "/README.md");
-  EXPECT_NE(readme.find(SchemaMarkdown()), std::string::npos) << SchemaMarkdown();
+TEST(Scene, TheSceneReferenceDocumentsTheSchema) {
+  // docs/scenes.md's key table is the schema the code parses (regenerate: .ci/update-schema-table)
+  const std::string doc = ReadText(AEROFORM_SOURCE_DIR "/docs/scenes.md");
+  EXPECT_NE(doc.find(SchemaMarkdown()), std::string::npos) << SchemaMarkdown();
 }
 
 }  // namespace
