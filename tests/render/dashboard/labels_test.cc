@@ -53,7 +53,7 @@ TEST_F(LabelsTest, ALabelAvoidsABodyAndStaysWhereItWentWhileThatIsFree) {
   EXPECT_TRUE(Collisions().empty());
   EXPECT_EQ(Frame({400, 0}, 290), moved);  // the body gone: it stays put, no jump back
   // the body on its new spot: it moves on
-  const LabelSpot& s = SpotsAround({200, 150}, 12.0f)[moved];
+  const LabelSpot s = SpotsAround({200, 150}, 12.0f)[moved];  // a copy: the list is a temporary
   EXPECT_NE(Frame({s.pos.x(), s.pos.y()}, 290), moved);
   EXPECT_TRUE(Collisions().empty());
 }
