@@ -29,6 +29,13 @@ std::string Format(const char* fmt, double v) {
   return buf;
 }
 
+// §8: the angles of a thrust direction u (x, y, z = transverse, lateral, radial), u_T = cos α cos β,
+// u_S = sin α cos β, u_W = sin β; none while the engine is off (u zero or NaN)
+std::optional<std::pair<double, double>> ThrustAnglesRad(const Eigen::Vector3d& u) {
+  if (!std::isfinite(u.x()) || u.norm() <= 1e-9) return std::nullopt;
+  return std::pair{std::atan2(u.z(), u.x()), std::asin(std::clamp(u.y() / u.norm(), -1.0, 1.0))};
+}
+
 Vec2 OxzOf(const Eigen::Vector3d& v) { return {static_cast<float>(v.x()), static_cast<float>(-v.z())}; }
 
 // An orthographic camera on frame O: screen right and up, and the direction toward the camera.
@@ -157,9 +164,9 @@ void Dashboard::Observe(const Snapshot& s) {
     const double nan = std::numeric_limits<double>::quiet_NaN(), K = s.thrust_scale_m;
     const Vector6d v = K > 0.0 ? Vector6d(s.secular_m / K) : Vector6d::Constant(nan);
     k.dr_cp = v(0), k.dl_cp = v(1), k.l = std::hypot(v(2), v(3)), k.l_z = std::hypot(v(4), v(5));
-    const bool on = K > 0.0 && std::isfinite(s.u.x()) && s.u.norm() > 1e-9;
-    k.alpha_deg = on ? RadToDeg(std::atan2(s.u.z(), s.u.x())) : nan;
-    k.beta_deg = on ? RadToDeg(std::asin(std::clamp(s.u.y() / s.u.norm(), -1.0, 1.0))) : nan;
+    const auto angles = K > 0.0 ? ThrustAnglesRad(s.u) : std::nullopt;
+    k.alpha_deg = angles ? RadToDeg(angles->first) : nan;
+    k.beta_deg = angles ? RadToDeg(angles->second) : nan;
   }
   // bounded: at kMaxHistory samples the older three quarters keep every other sample, so that the
   // memory and the cost of a frame stay flat over long runs while the recent quarter (over an orbit
@@ -180,10 +187,14 @@ void Dashboard::Observe(const Snapshot& s) {
   for (const auto& q : s.reference_path) extent_m_ = std::max(extent_m_, reach(q));
   // the labels' spots follow every snapshot, drawn or not, so that a frame is the same whichever
   // frames were drawn before it (--frames, --resume): the formation view is laid out and dropped
+  // (kept for Compose of the same snapshot, which then need not lay it out again)
   draw::DrawList scratch;
   scratch.width_px = view_.width_px;
   scratch.height_px = view_.height_px;
   FormationView(s, scratch);
+  formation_items_ = std::move(scratch.items);
+  formation_frame_ = s.frame;
+  formation_t_s_ = s.t_s;
 }
 
 double Dashboard::FormationScale() const {
@@ -207,7 +218,13 @@ draw::DrawList Dashboard::Compose(const Snapshot& s) {
               std::string(s.controller_name),
           15, kText, Align::kEnd, Align::kCenter);
 
-  FormationView(s, list);
+  if (formation_frame_ == s.frame && formation_t_s_ == s.t_s && !formation_items_.empty()) {
+    list.items.insert(list.items.end(), std::make_move_iterator(formation_items_.begin()),
+                      std::make_move_iterator(formation_items_.end()));
+    formation_items_.clear();
+  } else {
+    FormationView(s, list);
+  }
   CloseUp(s, list);
   Numbers(s, list);
   Plots(s, list);
@@ -327,7 +344,7 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   }
   // the control at satellite 2: the engine's thrust direction (70 px), or f2 − f1 (60 px for k)
   std::optional<std::pair<Vec2, const char*>> control;  // the arrow, and its label
-  if (s.thrust_scale_m > 0.0 && std::isfinite(s.u.x()) && s.u.norm() > 1e-9) {
+  if (s.thrust_scale_m > 0.0 && ThrustAnglesRad(s.u)) {
     control = {cam.Dir(s.u.normalized()) * 70.0f * u, "thrust"};
     p.Arrow(at[1], control->first, 3.0f, kDrag);
   } else if (s.k_mps2 > 0.0 && s.du_mps2.norm() > 1e-3 * s.k_mps2) {
@@ -537,13 +554,13 @@ void Dashboard::ThrustCloseUp(const Snapshot& s, draw::DrawList& list) {
   const draw::Rect& box = layout_.close_up;
   Painter p{list, box, u};
   Painter{list, list.Full(), u}.Add(draw::Fill{box, kPanel});
-  const bool on = std::isfinite(s.u.x()) && s.u.norm() > 1e-9;
+  const auto angles = ThrustAnglesRad(s.u);
+  const bool on = angles.has_value();
   p.Label({box.x + 12 * u, box.y + 10 * u}, "thrust direction", 13, kMuted);
   p.Label({box.x + box.w - 12 * u, box.y + 10 * u},
           std::string(on ? "engine on" : "engine off") + Format(", a = %.2e m/s²", s.thrust_accel_mps2), 13,
           on ? kDrag : kMuted, Align::kEnd);
-  const double alpha = on ? std::atan2(s.u.z(), s.u.x()) : 0.0;
-  const double beta = on ? std::asin(std::clamp(s.u.y() / s.u.norm(), -1.0, 1.0)) : 0.0;
+  const double alpha = on ? angles->first : 0.0, beta = on ? angles->second : 0.0;
   const float radius = std::min(0.17f * box.w, 0.27f * box.h);
   const struct Dial {
     float x;

@@ -96,6 +96,10 @@ class Dashboard {
   std::vector<Sample> history_;
   std::string title_source_, title_;  // the name last given, and its elided title
   std::map<std::string, size_t> label_spots_;  // each label's spot in the last frame (labels.h)
+  // the formation view Observe laid out, for Compose of that snapshot (frame and time)
+  std::vector<draw::Item> formation_items_;
+  int64_t formation_frame_ = -1;
+  double formation_t_s_ = 0.0;
   double extent_m_ = 1.0;  // largest |x| or |z| seen (trail, zone, reference), for the auto-fit
 };
 

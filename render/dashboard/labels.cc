@@ -57,13 +57,19 @@ Rect LabelPlacer::BoxOf(const draw::Text& t) {
   return draw::TextBox(t, m.width, m.ascent, m.descent);
 }
 
-void LabelPlacer::MarkRect(const Rect& r, Mark mark) {
+bool LabelPlacer::CellsOf(const Rect& r, int& x0, int& y0, int& x1, int& y1) const {
   const Rect in = draw::Intersection(r, region_);
-  if (!(in.w >= 0.0f && in.h >= 0.0f)) return;
-  const int x0 = std::max(0, static_cast<int>(std::floor((in.x - region_.x) / cell_)));
-  const int y0 = std::max(0, static_cast<int>(std::floor((in.y - region_.y) / cell_)));
-  const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((in.x + in.w - region_.x) / cell_)));
-  const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((in.y + in.h - region_.y) / cell_)));
+  if (!(in.w >= 0.0f && in.h >= 0.0f)) return false;
+  x0 = std::max(0, static_cast<int>(std::floor((in.x - region_.x) / cell_)));
+  y0 = std::max(0, static_cast<int>(std::floor((in.y - region_.y) / cell_)));
+  x1 = std::min(nx_ - 1, static_cast<int>(std::floor((in.x + in.w - region_.x) / cell_)));
+  y1 = std::min(ny_ - 1, static_cast<int>(std::floor((in.y + in.h - region_.y) / cell_)));
+  return true;
+}
+
+void LabelPlacer::MarkRect(const Rect& r, Mark mark) {
+  int x0, y0, x1, y1;
+  if (!CellsOf(r, x0, y0, x1, y1)) return;
   for (int y = y0; y <= y1; ++y) {
     uint8_t* row = &cells_[static_cast<size_t>(y) * static_cast<size_t>(nx_)];
     for (int x = x0; x <= x1; ++x) row[x] = std::max<uint8_t>(row[x], mark);
@@ -104,18 +110,15 @@ void LabelPlacer::MarkItem(const draw::Item& item) {
     }
   } else if (const auto* d = std::get_if<draw::Disc>(&item.shape)) {
     // the cells whose nearest point is within the radius and whose farthest is outside the hole
-    const Rect bounds = draw::Intersection(
-        draw::Intersection({d->center.x() - d->radius_px, d->center.y() - d->radius_px, 2 * d->radius_px,
-                            2 * d->radius_px},
-                           item.clip),
-        region_);
-    if (!(bounds.w >= 0.0f && bounds.h >= 0.0f)) return;
-    const int x0 = static_cast<int>(std::floor((bounds.x - region_.x) / cell_));
-    const int y0 = static_cast<int>(std::floor((bounds.y - region_.y) / cell_));
-    const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((bounds.x + bounds.w - region_.x) / cell_)));
-    const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((bounds.y + bounds.h - region_.y) / cell_)));
-    for (int y = std::max(0, y0); y <= y1; ++y) {
-      for (int x = std::max(0, x0); x <= x1; ++x) {
+    int x0, y0, x1, y1;
+    if (!CellsOf(draw::Intersection({d->center.x() - d->radius_px, d->center.y() - d->radius_px, 2 * d->radius_px,
+                                     2 * d->radius_px},
+                                    item.clip),
+                 x0, y0, x1, y1)) {
+      return;
+    }
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
         const float cx0 = region_.x + static_cast<float>(x) * cell_, cy0 = region_.y + static_cast<float>(y) * cell_;
         const float nx = std::clamp(d->center.x(), cx0, cx0 + cell_) - d->center.x();
         const float ny = std::clamp(d->center.y(), cy0, cy0 + cell_) - d->center.y();
@@ -138,12 +141,8 @@ LabelPlacer::Cost LabelPlacer::CostOf(const Rect& box) const {
   Cost c;
   c.outside = box.x < region_.x || box.y < region_.y || box.x + box.w > region_.x + region_.w ||
               box.y + box.h > region_.y + region_.h;
-  const Rect in = draw::Intersection(box, region_);
-  if (!(in.w >= 0.0f && in.h >= 0.0f)) return c;
-  const int x0 = std::max(0, static_cast<int>(std::floor((in.x - region_.x) / cell_)));
-  const int y0 = std::max(0, static_cast<int>(std::floor((in.y - region_.y) / cell_)));
-  const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((in.x + in.w - region_.x) / cell_)));
-  const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((in.y + in.h - region_.y) / cell_)));
+  int x0, y0, x1, y1;
+  if (!CellsOf(box, x0, y0, x1, y1)) return c;
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       const uint8_t m = cells_[static_cast<size_t>(y) * static_cast<size_t>(nx_) + static_cast<size_t>(x)];

@@ -58,6 +58,8 @@ class LabelPlacer {
   enum Mark : uint8_t { kFree = 0, kPathCell = 1, kTaken = 2 };
   draw::Rect BoxOf(const draw::Text& text);
   Cost CostOf(const draw::Rect& box) const;
+  // the cells [x0, x1] × [y0, y1] that `r` meets inside the region; false when none
+  bool CellsOf(const draw::Rect& r, int& x0, int& y0, int& x1, int& y1) const;
   void MarkRect(const draw::Rect& r, Mark mark);
   void MarkItem(const draw::Item& item);
 
