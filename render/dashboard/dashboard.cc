@@ -572,8 +572,8 @@ void Dashboard::ThrustCloseUp(const Snapshot& s, draw::DrawList& list) {
     p.Add(draw::Disc{c, radius, radius - 1.5f * u, kAxis}, draw::Layer::kBackdrop);
     p.Line({c - Vec2(radius, 0), c + Vec2(radius, 0)}, 1.0f, kGrid, 0, 0, draw::Layer::kBackdrop);
     p.Line({c - Vec2(0, radius), c + Vec2(0, radius)}, 1.0f, kGrid, 0, 0, draw::Layer::kBackdrop);
-    p.Label(c + Vec2(radius + 4 * u, 0), d.right, 11, kMuted, Align::kStart, Align::kCenter);
-    p.Label(c - Vec2(0, radius + 4 * u), d.up, 11, kMuted, Align::kCenter, Align::kEnd);
+    p.Label(c + Vec2(radius + 4 * u, 0), d.right, 12, kMuted, Align::kStart, Align::kCenter);
+    p.Label(c - Vec2(0, radius + 4 * u), d.up, 12, kMuted, Align::kCenter, Align::kEnd);
     if (on) {
       const Vec2 dir(static_cast<float>(std::cos(d.angle)), static_cast<float>(-std::sin(d.angle)));
       p.Arrow(c, dir * radius, 3.0f, kDrag);
