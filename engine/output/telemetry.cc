@@ -34,14 +34,8 @@ std::vector<std::string> MakeColumns() {
   return c;
 }
 
-void Cell(std::string& row, double v) {
-  row += ',';
-  if (!std::isnan(v)) row += FormatNumber(v);
-}
-
-void Cells(std::string& row, const Eigen::Vector3d& v) {
-  for (int i = 0; i < 3; ++i) Cell(row, v(i));
-}
+// Appends the three components of v.
+void Append3(std::vector<double>& out, const Eigen::Vector3d& v) { out.insert(out.end(), {v(0), v(1), v(2)}); }
 
 }  // namespace
 
@@ -56,40 +50,47 @@ std::string TelemetryHeader() {
   return s + "\n";
 }
 
-std::string TelemetryRow(const StepRecord& r, const ZoneStatus& z) {
-  std::string row = FormatNumber(r.t_s);
-  for (const Vector6d& x : r.x_O) {
-    for (int i = 0; i < 6; ++i) Cell(row, x(i));
-  }
+bool TelemetryColumnIsFlag(size_t index) {
+  static const size_t first = [] {
+    const auto& c = TelemetryColumns();
+    return static_cast<size_t>(std::find(c.begin(), c.end(), "saturated") - c.begin());
+  }();
+  return index >= first && index < first + 3;  // saturated, unrealisable, zone_violated
+}
+
+void AppendTelemetryValues(const StepRecord& r, const ZoneStatus& z, std::vector<double>& out) {
+  out.push_back(r.t_s);
+  for (const Vector6d& x : r.x_O) out.insert(out.end(), x.data(), x.data() + 6);
   const Vector6d rel = r.x_O[1] - r.x_O[0];
-  for (int i = 0; i < 6; ++i) Cell(row, rel(i));
+  out.insert(out.end(), rel.data(), rel.data() + 6);
   for (const auto* normals : {&r.n_O, &r.n_cmd_O}) {
     for (const Eigen::Vector3d& n : *normals) {
       const PlateAngles a = AnglesOfNormal(n);
-      Cell(row, RadToDeg(a.theta_rad));
-      Cell(row, RadToDeg(a.phi_rad));
+      out.insert(out.end(), {RadToDeg(a.theta_rad), RadToDeg(a.phi_rad)});
     }
   }
-  Cell(row, RadToDeg(r.slew_rate_rad_s[0]));
-  Cell(row, RadToDeg(r.slew_rate_rad_s[1]));
-  Cells(row, r.u);
-  Cells(row, r.u_cmd);
-  Cells(row, r.u_dem);
-  Cells(row, r.du_mps2);
-  Cells(row, r.du_cmd_mps2);
-  Cells(row, r.du_dem_mps2);
+  out.insert(out.end(), {RadToDeg(r.slew_rate_rad_s[0]), RadToDeg(r.slew_rate_rad_s[1])});
+  for (const Eigen::Vector3d* v : {&r.u, &r.u_cmd, &r.u_dem, &r.du_mps2, &r.du_cmd_mps2, &r.du_dem_mps2}) Append3(out, *v);
   // without a zone only the distance exists (3-D); with one, the Oxz distance against it
   const bool zone = z.radius_m > 0.0;
-  Cell(row, zone ? z.radius_m : kNaN);
-  Cell(row, zone ? z.radius_t_m : kNaN);
-  Cell(row, z.distance_m);
-  Cell(row, zone ? z.clearance_m : kNaN);
-  row += r.saturated ? ",1" : ",0";
-  row += r.unrealisable ? ",1" : ",0";
-  row += z.violated ? ",1" : ",0";
-  for (const double v : r.density_kg_m3) Cell(row, v);
-  for (const double v : r.height_m) Cell(row, v);
-  for (int i = 0; i < 3; ++i) Cell(row, r.linear_rel_O(i));
+  out.insert(out.end(), {zone ? z.radius_m : kNaN, zone ? z.radius_t_m : kNaN, z.distance_m,
+                         zone ? z.clearance_m : kNaN, r.saturated ? 1.0 : 0.0, r.unrealisable ? 1.0 : 0.0,
+                         z.violated ? 1.0 : 0.0});
+  out.insert(out.end(), r.density_kg_m3.begin(), r.density_kg_m3.end());
+  out.insert(out.end(), r.height_m.begin(), r.height_m.end());
+  out.insert(out.end(), r.linear_rel_O.data(), r.linear_rel_O.data() + 3);
+}
+
+std::string TelemetryRow(const StepRecord& r, const ZoneStatus& z) {
+  std::vector<double> values;
+  values.reserve(TelemetryColumns().size());
+  AppendTelemetryValues(r, z, values);
+  std::string row;
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) row += ',';
+    if (TelemetryColumnIsFlag(i)) row += values[i] != 0.0 ? '1' : '0';
+    else if (!std::isnan(values[i])) row += FormatNumber(values[i]);
+  }
   return row + "\n";
 }
 

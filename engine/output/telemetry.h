@@ -16,8 +16,15 @@ const std::vector<std::string>& TelemetryColumns();
 /// The header line (with newline).
 std::string TelemetryHeader();
 
-/// One row (with newline) for a step record and the zone status at its state (ZoneOf); NaN
-/// values are written as empty cells.
+/// Whether column `index` is a flag (0 or 1) rather than a number.
+bool TelemetryColumnIsFlag(size_t index);
+
+/// One row's values, a number per column in TelemetryColumns() order, for a step record and the
+/// zone status at its state (ZoneOf); flags are 0 or 1, a quantity the run lacks is NaN.
+/// Appends to `out`, so that a caller can keep whole columns without text (the Python module).
+void AppendTelemetryValues(const StepRecord& record, const ZoneStatus& zone, std::vector<double>& out);
+
+/// One row (with newline) of the same values; NaN values are written as empty cells.
 std::string TelemetryRow(const StepRecord& record, const ZoneStatus& zone);
 
 }  // namespace aeroform
