@@ -1,5 +1,7 @@
 #include "engine/core/sim.h"
 
+#include <stdexcept>
+
 #include "engine/core/zone.h"
 
 #include <cmath>
@@ -71,6 +73,10 @@ StepRecord Step(const Model& model, State& state) {
   rec.tick = state.tick;
   rec.t_s = model.TimeOf(state.tick);
 
+  // controller → commanded normals, before anything changes: a controller that throws (an
+  // external one) leaves the state as it was
+  const ControlCommand cmd = model.controller->Command(model, state);
+
   // the linear twin flies the same step on its own; a twin that fails fails the step
   StepStatus twin_status = StepStatus::kOk;
   if (!state.linear_twin.empty()) {
@@ -83,9 +89,6 @@ StepRecord Step(const Model& model, State& state) {
     rec.density_kg_m3 = state.truth->density_kg_m3;
     rec.height_m = state.truth->height_m;
   }
-
-  // controller → commanded normals
-  const ControlCommand cmd = model.controller->Command(model, state);
 
   // slew-limited actual attitudes, then forces from them
   std::array<Eigen::Vector3d, 2> f_cmd_O;
@@ -218,7 +221,14 @@ RunResult Run(const Model& model, RunObserver& observer, bool frames) {
     }
   }
   while (result.status == RunResult::Status::kComplete && state.tick < model.n_ticks) {
-    const StepRecord rec = Step(model, state);
+    StepRecord rec;
+    try {
+      rec = Step(model, state);
+    } catch (const std::exception& e) {
+      result.status = RunResult::Status::kControllerFailed;
+      result.error = e.what();
+      break;
+    }
     if (rec.status != StepStatus::kOk) {
       result.status = rec.status == StepStatus::kDynamicsFailed ? RunResult::Status::kDynamicsFailed
                                                                : RunResult::Status::kNonFinite;

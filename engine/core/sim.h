@@ -155,15 +155,16 @@ class RunObserver {
 
 /// How a run ended.
 struct RunResult {
-  enum class Status { kComplete, kStopped, kNonFinite, kDynamicsFailed } status = Status::kComplete;
-  std::string error;  // kDynamicsFailed: the truth model's reason
+  enum class Status { kComplete, kStopped, kNonFinite, kDynamicsFailed, kControllerFailed } status = Status::kComplete;
+  std::string error;  // kDynamicsFailed: the truth model's reason; kControllerFailed: the controller's
   State final_state;
   int64_t ticks_done = 0;
   int64_t frames_done = 0;
 };
 
 /// Runs the model from its initial state for model.n_ticks steps, feeding `observer`.
-/// Snapshots are made only when `frames` is true.
+/// Snapshots are made only when `frames` is true. A controller that throws (an external one)
+/// ends the run as kControllerFailed at the state before that step; everything observed stays.
 RunResult Run(const Model& model, RunObserver& observer, bool frames);
 
 }  // namespace aeroform

@@ -6,7 +6,7 @@ add_library(aeroform_scene STATIC
   reader.cc
   study.cc
   writer.cc)
-target_link_libraries(aeroform_scene PUBLIC aeroform_engine aeroform_atmosphere aeroform_avoidance aeroform_formation aeroform_perturbed aeroform_thrust PRIVATE aeroform_flags)
+target_link_libraries(aeroform_scene PUBLIC aeroform_engine aeroform_atmosphere aeroform_avoidance aeroform_formation aeroform_perturbed aeroform_thrust aeroform_external PRIVATE aeroform_flags)
 if(AEROFORM_SANITIZE OR AEROFORM_FUZZ)
   # toml++ header-only, so that the sanitizers and the fuzzer's coverage reach the parser (Debian ships
   # it compiled; the .inl files it also ships make the header-only build)

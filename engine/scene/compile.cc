@@ -6,6 +6,7 @@
 #include "engine/avoidance/avoidance.h"
 #include "engine/core/controller.h"
 #include "engine/core/zone.h"
+#include "engine/external/external_controller.h"
 #include "engine/io/assets.h"
 #include "engine/core/units.h"
 #include "engine/formation/lqr_controller.h"
@@ -100,7 +101,7 @@ void CompilePerturbed(const SceneSpec& s, Model& m, Checker& check) {
   t.epoch = ParseEpoch(a.epoch).value_or(Epoch{});
   // Adams loses its history at every restart, and the LQR's plates restart it at every tick
   // (scripted plates hold between keyframes, where Adams is the cheaper: docs/performance.md)
-  const bool plates_move = s.aero.enabled && s.controller.type == "lqr";
+  const bool plates_move = s.aero.enabled && (s.controller.type == "lqr" || s.controller.type == "external");
   t.method = p.integrator == "runge_kutta" || (p.integrator == "auto" && plates_move) ? OdeMethod::kRungeKutta
                                                                                        : OdeMethod::kAdams;
   t.rtol = p.rtol;
@@ -143,7 +144,7 @@ SelectionSettings SelectionSettingsOf(const LqrControllerSpec& l) {
   return sel;
 }
 
-Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
+Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, const CompileOptions& options) {
   const SceneSpec& s = scene.spec;
   Checker check(scene);
   auto model = std::make_shared<Model>();
@@ -328,6 +329,12 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene) {
     }
     m.lqr = report;
     m.controller = std::make_shared<LqrController>(report, m.surface);
+  } else if (type == "external") {
+    if (!options.external_law) {
+      check.Error("controller.type", "\"external\" flies a controller written in Python "
+                                     "(aeroform.Simulation(scene, controller=f)); here there is none to call");
+    }
+    m.controller = std::make_shared<ExternalController>();
   }
   if (type == "thrust_joint" || type == "thrust_sequential") {
     // §8: solve both schemes once; the scene's state (or boundary conditions) starts the manoeuvre

@@ -48,8 +48,15 @@ Loaded<ParsedScene> LoadScene(const std::string& path,
 /// file alone when neither was given).
 Diagnostic DiagnosticAt(const ParsedScene& scene, const std::string& key, std::string message);
 
+/// What the caller of CompileScene can provide beyond the scene.
+struct CompileOptions {
+  /// The caller binds a law to controller.type = "external" (BindExternalLaw); without one such a
+  /// scene is bad input (the command line has nothing to call).
+  bool external_law = false;
+};
+
 /// Validates consistency and derives every constant: the const Model of a run.
-Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene);
+Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, const CompileOptions& options = {});
 
 /// The selection (§5.3) settings of a scene's [controller.lqr]: its σ of the initial error.
 SelectionSettings SelectionSettingsOf(const LqrControllerSpec& lqr);

@@ -38,7 +38,8 @@ inline constexpr std::string_view kPhysicsModels[] = {"linear", "perturbed"};
 inline constexpr std::string_view kIntegrators[] = {"auto", "adams", "runge_kutta"};
 inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
 inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted", "avoid_linear",
-                                                        "avoid_optimal", "lqr", "thrust_joint", "thrust_sequential"};
+                                                        "avoid_optimal", "lqr", "thrust_joint", "thrust_sequential",
+                                                        "external"};
 inline constexpr std::string_view kAllocationModes[] = {"thesis", "nearest"};
 inline constexpr std::string_view kZoneModels[] = {"fixed", "covariance"};
 inline constexpr std::string_view kCameras[] = {"oxz", "3d"};
@@ -413,7 +414,8 @@ struct ControllerSpec {
   void Visit(V& v) {
     v.Field("type", type,
             {.doc = "none (plates hold their initial attitude), fixed, scripted, avoid_linear (§4.3), "
-                    "avoid_optimal (§4.4), lqr (§5), thrust_joint or thrust_sequential (§8)",
+                    "avoid_optimal (§4.4), lqr (§5), thrust_joint or thrust_sequential (§8), external (a "
+                    "Python function: aeroform.Simulation(scene, controller=f))",
              .choices = kControllerTypes});
     v.Section("fixed", fixed);
     v.Section("scripted", scripted);

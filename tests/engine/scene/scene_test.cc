@@ -90,7 +90,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "s.toml:2:15: physics.altitude_km: must be a finite number, got nan\n"},
         BadInput{"unknown controller", "[controller]\ntype = \"pid\"\n", {},
                  "s.toml:2:8: controller.type: must be one of \"none\", \"fixed\", \"scripted\", "
-                 "\"avoid_linear\", \"avoid_optimal\", \"lqr\", \"thrust_joint\", \"thrust_sequential\"; got \"pid\"\n"},
+                 "\"avoid_linear\", \"avoid_optimal\", \"lqr\", \"thrust_joint\", \"thrust_sequential\", \"external\"; got \"pid\"\n"},
         BadInput{"avoidance with lift", "[controller]\ntype = \"avoid_linear\"\n[zone]\nmodel = \"covariance\"\n", {},
                  "s.toml:2:8: controller.type: \"avoid_linear\" plans with the drag-only model of "
                  "§3.1; set aero.force_model = \"drag_only\"\n"},
