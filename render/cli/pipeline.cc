@@ -9,31 +9,12 @@
 
 namespace aeroform::cli {
 
-namespace {
-
-std::unique_ptr<gl::Context> MakeContext() {
-  std::string error;
-  auto ctx = gl::CreateContext(&error);
-  if (!ctx) throw std::runtime_error(error);
-  return ctx;
-}
-
-}  // namespace
-
 FramePipeline::FramePipeline(const ViewSpec& view, const std::filesystem::path& frames_dir,
                              int encoder_threads, int64_t contact_sheet_frames, std::FILE* stream)
-    : context_(MakeContext()),
-      atlas_(std::make_unique<text::GlyphAtlas>(text::AssetsDir())),
-      dashboard_(dashboard::ViewOptionsOf(view), *atlas_),
-      stream_(stream) {
+    : view_(view), stream_(stream) {
   if (!stream_) {
     sink_.emplace(frames_dir, encoder_threads, image::PngOptions{static_cast<int>(view.png_compression_level), false});
   }
-  std::string error;
-  renderer_ = gl::Renderer::Create(static_cast<int>(view.width_px), static_cast<int>(view.height_px),
-                                   gl::Antialiasing{view.antialias, static_cast<int>(view.msaa_samples)},
-                                   *atlas_, &error);
-  if (!renderer_) throw std::runtime_error(error);
   if (contact_sheet_frames > 0) {
     sheet_.emplace(contact_sheet_frames, static_cast<int>(view.width_px), static_cast<int>(view.height_px));
   }
@@ -42,19 +23,16 @@ FramePipeline::FramePipeline(const ViewSpec& view, const std::filesystem::path& 
 void FramePipeline::WriteContactSheet(const std::filesystem::path& dir) {
   if (!sheet_) return;
   WriteFileAtomic(dir / "contact_sheet.png",
-                  image::EncodePng(sheet_->Compose(*atlas_), image::PngOptions{6, true}));
+                  image::EncodePng(sheet_->Compose(view_.atlas()), image::PngOptions{6, true}));
 }
 
 bool FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
-  dashboard_.Observe(s);
+  view_.Observe(s);
   if (s.frame < range.first || s.frame >= range.last) return true;
   const auto start = std::chrono::steady_clock::now();
-  renderer_->Draw(dashboard_.Compose(s));
   image::Rgb8 frame;
   if (sink_) frame.pixels = sink_->TakeBuffer();
-  frame.width = renderer_->width_px();
-  frame.height = renderer_->height_px();
-  renderer_->ReadRgb(frame.pixels);
+  view_.Draw(s, frame);
   if (sheet_ && sheet_->Wants(s.frame)) sheet_->Add(s.frame, s.t_s, s.t_orbits, frame);
   render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (sink_) {
@@ -75,25 +53,11 @@ bool FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
   return ok;
 }
 
-std::vector<uint8_t> RenderPng(const std::function<draw::DrawList(text::GlyphAtlas&)>& compose, int width_px,
-                               int height_px) {
-  const auto context = MakeContext();
-  text::GlyphAtlas atlas(text::AssetsDir());
-  std::string error;
-  const auto renderer = gl::Renderer::Create(width_px, height_px, gl::Antialiasing{true, 0}, atlas, &error);
-  if (!renderer) throw std::runtime_error(error);
-  renderer->Draw(compose(atlas));
-  image::Rgb8 frame;
-  frame.width = width_px;
-  frame.height = height_px;
-  renderer->ReadRgb(frame.pixels);
-  return image::EncodePng(frame, image::PngOptions{6, false});
-}
-
 RunOutputs::RunOutputs(const Model& model, std::ostream* telemetry, FramePipeline* frames,
-                       FrameRange range, bool progress, double realtime_speed, const std::atomic<bool>* stop)
+                       FrameRange range, bool progress, double realtime_speed, const std::atomic<bool>* stop,
+                       RunObserver* tee)
     : telemetry_(model, telemetry), sample_every_(model.frame_interval_steps), frames_(frames), range_(range), progress_(progress),
-      step_s_(model.step_s), realtime_speed_(realtime_speed), stop_requested_(stop), start_(std::chrono::steady_clock::now()), last_print_(start_) {}
+      step_s_(model.step_s), realtime_speed_(realtime_speed), stop_requested_(stop), tee_(tee), start_(std::chrono::steady_clock::now()), last_print_(start_) {}
 
 bool RunOutputs::OnStep(const StepRecord& record) {
   if (record.tick % sample_every_ == 0) {
@@ -105,6 +69,7 @@ bool RunOutputs::OnStep(const StepRecord& record) {
     telemetry_errno_ = errno;  // the failed write's reason (a full disk, a file-size limit)
     return false;
   }
+  if (tee_ && !tee_->OnStep(record)) return false;
   if (realtime_speed_ > 0.0) {
     // the step ends at simulated t + Δt, due at start + (t + Δt) / speed on the wall clock
     const auto due = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -119,6 +84,7 @@ bool RunOutputs::OnStep(const StepRecord& record) {
 }
 
 bool RunOutputs::OnFrame(const Snapshot& s) {
+  if (tee_ && !tee_->OnFrame(s)) return false;
   if (frames_ == nullptr) return true;
   if (!frames_->OnFrame(s, range_)) {
     stop_ = frames_->error().empty() ? StopReason::kStreamClosed : StopReason::kFrameWrite;

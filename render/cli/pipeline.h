@@ -13,11 +13,9 @@
 #include "engine/core/sim.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/spec.h"
-#include "render/dashboard/dashboard.h"
 #include "render/frames/contact_sheet.h"
 #include "render/frames/frame_sink.h"
-#include "render/gl/context.h"
-#include "render/gl/renderer.h"
+#include "render/offscreen/offscreen.h"
 
 namespace aeroform::cli {
 
@@ -53,15 +51,12 @@ class FramePipeline {
   }
 
   int64_t written() const { return sink_ ? sink_->written() : streamed_; }
-  const gl::Context& context() const { return *context_; }
+  const gl::Context& context() const { return view_.context(); }
   double render_seconds() const { return render_s_; }
   double encode_seconds() const { return sink_ ? sink_->encode_seconds() : 0.0; }
 
  private:
-  std::unique_ptr<gl::Context> context_;
-  std::unique_ptr<text::GlyphAtlas> atlas_;
-  std::unique_ptr<gl::Renderer> renderer_;
-  dashboard::Dashboard dashboard_;
+  offscreen::DashboardRenderer view_;
   std::optional<frames::FrameSink> sink_;  // PNG files, or
   std::FILE* stream_ = nullptr;            // PPM to a pipe
   int64_t streamed_ = 0;
@@ -69,11 +64,6 @@ class FramePipeline {
   std::optional<frames::ContactSheet> sheet_;
   double render_s_ = 0.0;
 };
-
-/// Renders one draw list offscreen (its own GL context) and encodes it as PNG; throws
-/// std::runtime_error when there is no GL.
-std::vector<uint8_t> RenderPng(const std::function<draw::DrawList(text::GlyphAtlas&)>& compose, int width_px,
-                               int height_px);
 
 /// Why the outputs stopped a run early.
 enum class StopReason { kNone, kTelemetry, kFrameWrite, kStreamClosed, kSignal };
@@ -84,9 +74,13 @@ class RunOutputs final : public RunObserver {
   /// `realtime_speed` > 0 paces simulated time to the wall clock, that many times faster. When
   /// `stop` turns true (a signal), the run stops after the current frame (or step, unrendered).
   RunOutputs(const Model& model, std::ostream* telemetry, FramePipeline* frames, FrameRange range,
-             bool progress, double realtime_speed = 0.0, const std::atomic<bool>* stop = nullptr);
+             bool progress, double realtime_speed = 0.0, const std::atomic<bool>* stop = nullptr,
+             RunObserver* tee = nullptr);
   bool OnStep(const StepRecord& record) override;
-  void OnEnd(const State& state) override { telemetry_.OnEnd(state); }
+  void OnEnd(const State& state) override {
+    telemetry_.OnEnd(state);
+    if (tee_) tee_->OnEnd(state);
+  }
   bool OnFrame(const Snapshot& snapshot) override;
 
   const TelemetryRecorder& telemetry() const { return telemetry_; }
@@ -107,6 +101,7 @@ class RunOutputs final : public RunObserver {
   double step_s_;
   double realtime_speed_;
   const std::atomic<bool>* stop_requested_;
+  RunObserver* tee_;  // sees what the outputs see (the Python module), or null
   StopReason stop_ = StopReason::kNone;
   int telemetry_errno_ = 0;
   std::chrono::steady_clock::time_point start_, last_print_;

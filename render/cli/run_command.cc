@@ -199,7 +199,7 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     return kExitBadInput;
   }
   const fs::path dir = options.out_dir.empty() || stream ? DefaultOutputDir(scene_path) : fs::path(options.out_dir);
-  auto compiled_or = CompileScene(*parsed);
+  auto compiled_or = CompileScene(*parsed, {.external_law = static_cast<bool>(options.external_law)});
   if (!compiled_or.ok()) {
     std::cerr << FormatAll(compiled_or.diagnostics);
     if (!OnlySolverFailures(compiled_or.diagnostics)) return kExitBadInput;
@@ -221,7 +221,8 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     }
     return kExitRunFailed;
   }
-  const std::shared_ptr<const Model> compiled = *compiled_or.value;
+  const std::shared_ptr<const Model> compiled =
+      options.external_law ? BindExternalLaw(**compiled_or.value, options.external_law) : *compiled_or.value;
   const ParsedScene& scene = *parsed;
   const Model& model = *compiled;
   FrameRange range;
@@ -250,7 +251,7 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     resumed_frames = CompleteFrames(dir / "frames", model.FrameCount());
     range.first = resumed_frames;
   }
-  InstallStopHandlers();
+  if (options.handle_signals) InstallStopHandlers();
   try {
     PrepareOutputDir(dir);
     WriteFileAtomic(dir / "scene.resolved.toml", resolved);
@@ -283,7 +284,7 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     // the loop, with telemetry streamed into a file that appears only when complete
     AtomicFile telemetry(dir / "telemetry.csv");
     RunOutputs outputs(model, &telemetry.stream(), frames.get(), range, !options.quiet && isatty(STDERR_FILENO), speed,
-                       &g_stop);
+                       &g_stop, options.tee);
     const auto start = std::chrono::steady_clock::now();
     const RunResult run = Run(model, outputs, options.render);
     // the first output that could not be written; the run's outputs stay valid up to it
@@ -340,9 +341,12 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
         break;
       case RunResult::Status::kNonFinite:
       case RunResult::Status::kDynamicsFailed:
+      case RunResult::Status::kControllerFailed:
         info.status = "failed";
         info.message = run.status == RunResult::Status::kNonFinite
                            ? "the state stopped being finite at t = " + FormatNumber(info.valid_until_s) + " s"
+                       : run.status == RunResult::Status::kControllerFailed
+                           ? "the controller failed at t = " + FormatNumber(info.valid_until_s) + " s: " + run.error
                            : "the truth model failed at t = " + FormatNumber(info.valid_until_s) + " s: " + run.error;
         // the non-finite state is the step's end; the one before it is the last valid
         if (run.status == RunResult::Status::kNonFinite) info.valid_until_s = model.TimeOf(std::max<int64_t>(0, run.ticks_done - 1));
@@ -364,7 +368,7 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
       if (frames) {
         attempt([&] {
           WriteFileAtomic(dir / "admissible_region.png",
-                          RenderPng([&](text::GlyphAtlas& atlas) { return dashboard::RegionChart(region, 1280, 720, atlas); },
+                          offscreen::RenderPng([&](text::GlyphAtlas& atlas) { return dashboard::RegionChart(region, 1280, 720, atlas); },
                                     1280, 720));
         });
       }

@@ -4,6 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/sim.h"
+#include "engine/external/external_controller.h"
+
 namespace aeroform::cli {
 
 struct RunOptions {
@@ -16,6 +19,11 @@ struct RunOptions {
   std::string realtime;     // SPEED (simulated seconds per wall-clock second), or empty
   std::string video;        // a video file to encode the frames into with ffmpeg, or empty
   bool resume = false;      // continue an interrupted render from its last complete frame
+  // from the Python module: the law of controller.type = "external", and an observer that sees
+  // every step and frame beside the outputs (runs only)
+  ExternalLaw external_law;
+  RunObserver* tee = nullptr;
+  bool handle_signals = true;  // SIGINT and SIGTERM stop after the current frame
 };
 
 /// Runs a scene file (a run or a study) with `--set` overrides; returns the exit code.

@@ -48,7 +48,7 @@ int WriteStudyOutputs(const fs::path& dir, const StudyPlan& plan, const StudyTab
     if (best.found) chart.best = best.point;
     try {
       WriteFileAtomic(dir / "chart.png",
-                      RenderPng([&](text::GlyphAtlas& atlas) { return dashboard::StudyChart(t, chart, atlas); },
+                      offscreen::RenderPng([&](text::GlyphAtlas& atlas) { return dashboard::StudyChart(t, chart, atlas); },
                                 chart.width_px, chart.height_px));
     } catch (const IoError&) {
       throw;
