@@ -48,6 +48,30 @@ if(NOT AEROFORM_GLAD)
 endif()
 message(STATUS "aeroform GL back ends: EGL ${AEROFORM_EGL}, OSMesa ${AEROFORM_OSMESA}")
 
+# the Python module: on by default where an interpreter with its headers and numpy, and pybind11,
+# are found (Debian: python3-dev python3-numpy pybind11-dev; -DPython3_EXECUTABLE=/usr/bin/python3
+# when python3 on the PATH is another interpreter)
+find_package(Python3 3.8 QUIET COMPONENTS Interpreter Development.Module NumPy)
+if(Python3_FOUND)
+  find_package(pybind11 2.6 QUIET CONFIG)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(python_found ON)
+else()
+  set(python_found OFF)
+endif()
+option(AEROFORM_PYTHON "Build the Python module aeroform (pybind11)" ${python_found})
+if(AEROFORM_PYTHON)
+  if(NOT python_found)
+    message(FATAL_ERROR "AEROFORM_PYTHON is ON but no Python 3 with its headers and numpy, or no pybind11, is found "
+                        "(Debian: apt-get install python3-dev python3-numpy pybind11-dev; "
+                        "-DPython3_EXECUTABLE=/usr/bin/python3)")
+  endif()
+  # the libraries go into a shared module too
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  message(STATUS "aeroform Python module: ${Python3_EXECUTABLE} ${Python3_VERSION}, numpy ${Python3_NumPy_VERSION}")
+endif()
+
 # warnings and floating-point determinism for every aeroform target
 add_library(aeroform_flags INTERFACE)
 target_compile_options(aeroform_flags INTERFACE
@@ -72,6 +96,9 @@ endif()
 
 add_subdirectory(engine)
 add_subdirectory(render)
+if(AEROFORM_PYTHON)
+  add_subdirectory(python)
+endif()
 include(cmake/install.cmake)
 if(AEROFORM_FUZZ)
   add_subdirectory(tests/fuzz)

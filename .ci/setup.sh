@@ -12,6 +12,8 @@ AEROFORM_PACKAGES=(
   libgtest-dev libbenchmark-dev
   ffmpeg                                     # --video, and its test
   dpkg-dev debootstrap                       # the Debian package's Depends, and its fresh-system test
+  python3-dev pybind11-dev python3-numpy     # the Python module
+  python3-pytest python3-pil                 # its tests (PIL reads the PNG frames they compare)
 )
 
 # Installs the Debian packages that are not installed yet (as root, or with sudo).
@@ -32,8 +34,13 @@ aeroform_install_missing() {
 }
 
 # Configures and builds into $1 with the remaining arguments passed to cmake.
+# The Python module is built and tested with Debian's interpreter: python3 on the PATH may be
+# another one (pyenv) without numpy.
+AEROFORM_PYTHON3=/usr/bin/python3
 aeroform_build() {
   local dir="$1"; shift
-  cmake -S "$AEROFORM_ROOT" -B "$AEROFORM_ROOT/$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
+  echo "aeroform: the Python module is built for $AEROFORM_PYTHON3 ($("$AEROFORM_PYTHON3" --version 2>&1))"
+  cmake -S "$AEROFORM_ROOT" -B "$AEROFORM_ROOT/$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DPython3_EXECUTABLE="$AEROFORM_PYTHON3" "$@" >/dev/null
   cmake --build "$AEROFORM_ROOT/$dir" -j "$(nproc)"
 }

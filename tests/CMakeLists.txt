@@ -34,6 +34,17 @@ if(NOT AEROFORM_SANITIZE)
                        PROPERTIES LABELS install SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
 
+# the Python module, with the interpreter it was built for (docs/python.md); one ctest entry per file
+if(AEROFORM_PYTHON)
+  file(GLOB python_tests ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file IN LISTS python_tests)
+    get_filename_component(stem ${file} NAME_WE)
+    add_test(NAME python.${stem} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
+    set_tests_properties(python.${stem} PROPERTIES LABELS python ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;AEROFORM_SOURCE_DIR=${PROJECT_SOURCE_DIR};AEROFORM_BINARY=$<TARGET_FILE:aeroform>")
+  endforeach()
+endif()
+
 # every citation of docs/models.md (and every X.md) in the project resolves inside it
 add_test(NAME docs.EveryCitationResolves COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/citations.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.EveryCitationResolves PROPERTIES LABELS unit)

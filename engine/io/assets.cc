@@ -15,11 +15,21 @@ bool IsAssetsDir(const fs::path& dir) {
   return fs::is_regular_file(dir / "fonts" / "DejaVuSans.ttf", ec);
 }
 
+std::string& InstalledAssetsDir() {
+  static std::string dir;
+  return dir;
+}
+
 }  // namespace
+
+void SetInstalledAssetsDir(const std::string& dir) {
+  if (IsAssetsDir(dir)) InstalledAssetsDir() = dir;
+}
 
 std::string AssetsDir() {
   const char* env = std::getenv("AEROFORM_ASSETS");
   if (env != nullptr && *env != '\0') return env;
+  if (!InstalledAssetsDir().empty()) return InstalledAssetsDir();
   // installed: <prefix>/bin/aeroform beside <prefix>/share/aeroform
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);

@@ -40,4 +40,19 @@ unshare -m bash -euo pipefail -c '
   want=$(sed -n "/\"final_relative_state\"/,/]/p" "$work/expected/summary.json" | sed "1d;\$d" | tr -d " ," | paste -sd,)
   if [ "$got" != "$want" ]; then echo "FAIL: the consumer ended at $got, the program at $want"; exit 1; fi
   echo "installed aeroform ran from $PWD with the source hidden; the consumer ended at $got"
+
+  # the installed Python module, when it was built: the same telemetry, and a frame (the fonts)
+  if [ -d "$prefix/lib/python3/dist-packages/aeroform" ]; then
+    PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c "
+import aeroform, numpy
+scene = aeroform.load_scene(\"$prefix/share/aeroform/scenes/demo.toml\")
+result = aeroform.run(scene, out=\"py\")
+assert result.summary[\"status\"] == \"complete\"
+assert aeroform._aeroform.assets_dir().startswith(\"$prefix/\"), aeroform._aeroform.assets_dir()
+sim = aeroform.Simulation(scene, render=True)
+assert sim.frame().std() > 0
+print(\"installed Python module:\", aeroform.__file__)
+"
+    cmp py/telemetry.csv "$work/expected/telemetry.csv"
+  fi
 '

@@ -1,0 +1,359 @@
+// aeroform._aeroform: the native half of the Python module, thin glue over the engine, the
+// offscreen dashboard and the command line's run (docs/python.md). The public API, its
+// docstrings and SceneError live in python/aeroform/__init__.py.
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/core/sim.h"
+#include "engine/core/units.h"
+#include "engine/core/version.h"
+#include "engine/external/external_controller.h"
+#include "engine/io/assets.h"
+#include "engine/output/summary.h"
+#include "engine/output/telemetry.h"
+#include "engine/scene/scene.h"
+#include "render/cli/run_command.h"
+#include "render/offscreen/offscreen.h"
+
+namespace py = pybind11;
+
+namespace aeroform::python {
+namespace {
+
+// Raises aeroform.SceneError with every diagnostic, as the command line prints them.
+[[noreturn]] void RaiseSceneError(const Diagnostics& diagnostics) {
+  py::list items;
+  for (const Diagnostic& d : diagnostics) {
+    items.append(py::make_tuple(d.file, d.line, d.column, d.key, d.message, d.Format()));
+  }
+  const py::object type = py::module_::import("aeroform._errors").attr("SceneError");
+  const py::object error = type(FormatAll(diagnostics), items);
+  PyErr_SetObject(type.ptr(), error.ptr());
+  throw py::error_already_set();
+}
+
+// A parsed scene and how it was given (a run with outputs parses it again from there).
+struct Scene {
+  ParsedScene parsed;
+  std::string path;
+  std::vector<std::string> overrides;
+};
+
+Scene LoadSceneOrRaise(const std::string& path, const std::vector<std::string>& overrides) {
+  Loaded<ParsedScene> loaded = LoadScene(path, overrides);
+  if (!loaded.ok()) RaiseSceneError(loaded.diagnostics);
+  return Scene{std::move(*loaded.value), path, overrides};
+}
+
+// Telemetry rows kept as numbers, a flat row-major table of TelemetryColumns().
+class TelemetryTable final : public RunObserver {
+ public:
+  explicit TelemetryTable(const Model& model) : model_(model) {}
+  bool OnStep(const StepRecord& record) override {
+    Add(record);
+    return true;
+  }
+  void Add(const StepRecord& record) {
+    AppendTelemetryValues(record, ZoneOf(model_, record.x_O[1] - record.x_O[0], record.t_s), values_);
+  }
+  // (rows × columns) float64, one copy of the table
+  py::array_t<double> Array() const {
+    const auto columns = static_cast<py::ssize_t>(TelemetryColumns().size());
+    const auto rows = static_cast<py::ssize_t>(values_.size()) / columns;
+    py::array_t<double> a({rows, columns});
+    std::copy(values_.begin(), values_.end(), a.mutable_data());
+    return a;
+  }
+
+ private:
+  const Model& model_;
+  std::vector<double> values_;
+};
+
+// One satellite's or the formation's state as numpy-friendly values for a Python controller.
+py::dict StateDict(const Model& model, const State& state) {
+  py::dict d;
+  d["t_s"] = model.TimeOf(state.tick);
+  d["tick"] = state.tick;
+  d["omega_rad_s"] = model.orbit.omega_rad_s;  // the orbit's rate λ
+  d["k_mps2"] = model.sat[0].k_mps2;            // ρV²S/m of satellite 1's plate: the force scale
+  const Vector6d rel = state.sat[1].x_O - state.sat[0].x_O;
+  d["rel_O"] = py::array_t<double>(6, rel.data());
+  py::list sats;
+  for (const SatelliteState& s : state.sat) {
+    py::dict one;
+    one["x_O"] = py::array_t<double>(6, s.x_O.data());
+    one["n_O"] = py::array_t<double>(3, s.plate.n_O.data());
+    one["n_cmd_O"] = py::array_t<double>(3, s.n_cmd_O.data());
+    const PlateAngles a = AnglesOfNormal(s.plate.n_O);
+    one["theta_deg"] = RadToDeg(a.theta_rad);
+    one["phi_deg"] = RadToDeg(a.phi_rad);
+    one["rate_deg_s"] = RadToDeg(s.plate.w_rad_s_O.norm());
+    one["f_O_mps2"] = py::array_t<double>(3, s.f_O.data());
+    sats.append(one);
+  }
+  d["sat"] = sats;
+  d["u"] = py::array_t<double>(3, state.u.data());
+  d["du_mps2"] = py::array_t<double>(3, (state.sat[1].f_O - state.sat[0].f_O + state.thrust_O_mps2).eval().data());
+  return d;
+}
+
+// The command of what a Python controller returned: 2×2 angles in degrees (θ, φ per plate), 2×3
+// plate normals in frame O, or a dict with "angles_deg" or "normals_O" and optionally "u_dem" and
+// "du_dem_mps2".
+ControlCommand CommandOf(const py::object& returned) {
+  ControlCommand c;
+  py::object plates = returned;
+  if (py::isinstance<py::dict>(returned)) {
+    const py::dict d = returned.cast<py::dict>();
+    const bool angles = d.contains("angles_deg"), normals = d.contains("normals_O");
+    if (angles == normals) {
+      throw py::value_error("the controller's dict must hold one of 'angles_deg' (2x2) or 'normals_O' (2x3)");
+    }
+    plates = d[angles ? "angles_deg" : "normals_O"];
+    for (const auto& [key, target] : {std::pair{"u_dem", &c.u_dem}, std::pair{"du_dem_mps2", &c.du_dem_mps2}}) {
+      if (!d.contains(key)) continue;
+      const auto v = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(d[key]);
+      if (!v || v.size() != 3) throw py::value_error(std::string("the controller's '") + key + "' must have 3 numbers");
+      *target = Eigen::Vector3d(v.data()[0], v.data()[1], v.data()[2]);
+    }
+  }
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(plates);
+  if (!a || a.ndim() != 2 || a.shape(0) != 2 || (a.shape(1) != 2 && a.shape(1) != 3)) {
+    throw py::value_error("the controller must return each plate's (theta_deg, phi_deg) as a 2x2 array, "
+                          "or its normal in frame O as a 2x3 array (or a dict with 'angles_deg' or 'normals_O')");
+  }
+  const double* v = a.data();
+  for (int i = 0; i < 2; ++i) {
+    Eigen::Vector3d n;
+    if (a.shape(1) == 2) {
+      n = PlateNormal({DegToRad(v[2 * i]), DegToRad(v[2 * i + 1])});
+    } else {
+      n = Eigen::Vector3d(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+      if (!(n.norm() > 0.0) || !n.allFinite()) throw py::value_error("a plate normal must be finite and non-zero");
+      n.normalize();
+    }
+    if (!n.allFinite()) throw py::value_error("the controller returned angles that are not finite");
+    c.n_cmd_O[static_cast<size_t>(i)] = n;
+  }
+  return c;
+}
+
+// Where a run that catches a controller's exception (Run) keeps the Python one, to raise it
+// again, traceback and all, once the run's outputs are complete.
+using RaisedSlot = std::shared_ptr<std::optional<py::error_already_set>>;
+
+// The law of controller.type = "external": calls f(t_s, state) in Python. With a slot, a Python
+// exception is kept there and the engine sees a std::runtime_error with its text.
+ExternalLaw LawOf(py::object controller, RaisedSlot raised = nullptr) {
+  return [controller = std::move(controller), raised](const Model& model, const State& state) {
+    if (!raised) return CommandOf(controller(model.TimeOf(state.tick), StateDict(model, state)));
+    try {
+      return CommandOf(controller(model.TimeOf(state.tick), StateDict(model, state)));
+    } catch (py::error_already_set& e) {
+      const std::string what = e.what();
+      raised->emplace(std::move(e));
+      throw std::runtime_error(what);
+    } catch (const py::builtin_exception& e) {  // what CommandOf found wrong with the return
+      e.set_error();
+      raised->emplace();
+      throw std::runtime_error(e.what());
+    }
+  };
+}
+
+// Raises again what the controller raised during a run, if it did.
+void RaiseKept(const RaisedSlot& raised) {
+  if (raised && raised->has_value()) throw py::error_already_set(**raised);
+}
+
+// Compiles a scene, binding `controller` when given; SceneError on bad input.
+std::shared_ptr<const Model> CompileOrRaise(const Scene& scene, const py::object& controller,
+                                            const RaisedSlot& raised = nullptr) {
+  const bool external = !controller.is_none();
+  if (external && scene.parsed.spec.controller.type != "external") {
+    throw py::value_error("a controller was given, but the scene has controller.type = \"" +
+                          scene.parsed.spec.controller.type +
+                          "\"; set controller.type = \"external\" (e.g. overrides={\"controller.type\": \"external\"})");
+  }
+  if (scene.parsed.spec.kind != "run") {
+    throw py::value_error("scene '" + scene.path + "' is a study (kind = \"" + scene.parsed.spec.kind + "\"), not a run");
+  }
+  auto compiled = CompileScene(scene.parsed, {.external_law = external});
+  if (!compiled.ok()) RaiseSceneError(compiled.diagnostics);
+  return external ? BindExternalLaw(**compiled.value, LawOf(controller, raised)) : *compiled.value;
+}
+
+// Stepping a run from Python: the engine's State, its telemetry and (optionally) its frames.
+class Simulation {
+ public:
+  Simulation(const Scene& scene, const py::object& controller, bool render)
+      : model_(CompileOrRaise(scene, controller)), view_(scene.parsed.spec.view), state_(InitialState(*model_)),
+        table_(*model_) {
+    if (render) {
+      try {
+        renderer_ = std::make_unique<offscreen::DashboardRenderer>(view_);
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error(std::string("cannot render: ") + e.what());
+      }
+      ObserveIfFrame();
+    }
+  }
+
+  // n steps; a controller's exception leaves the state of the step before
+  void StepN(int64_t n) {
+    for (int64_t i = 0; i < n; ++i) {
+      const StepRecord record = Step(*model_, state_);
+      if (record.status != StepStatus::kOk) {
+        throw std::runtime_error(record.status == StepStatus::kNonFinite
+                                     ? "the state stopped being finite at t = " + std::to_string(record.t_s) + " s"
+                                     : "the truth model failed at t = " + std::to_string(record.t_s) + " s: " + record.error);
+      }
+      table_.Add(record);
+      ObserveIfFrame();
+    }
+  }
+
+  double t_s() const { return model_->TimeOf(state_.tick); }
+  int64_t tick() const { return state_.tick; }
+  int64_t n_ticks() const { return model_->n_ticks; }
+  double step_s() const { return model_->step_s; }
+  py::dict StatePy() const { return StateDict(*model_, state_); }
+  py::dict Zone() const {
+    const ZoneStatus z = ZoneOf(*model_, state_.sat[1].x_O - state_.sat[0].x_O, t_s());
+    py::dict d;
+    d["radius_m"] = z.radius_m;
+    d["radius_t_m"] = z.radius_t_m;
+    d["distance_m"] = z.distance_m;
+    d["clearance_m"] = z.clearance_m;
+    d["violated"] = z.violated;
+    return d;
+  }
+  py::array_t<double> Telemetry() const { return table_.Array(); }
+
+  // H×W×3 uint8, the dashboard of the current state with the history of the frames so far
+  py::array_t<uint8_t> Frame() {
+    if (!renderer_) throw std::runtime_error("frames need aeroform.Simulation(scene, render=True)");
+    const int64_t interval = model_->frame_interval_steps;
+    const int64_t index = state_.tick % interval == 0 ? state_.tick / interval : frames_observed_;
+    renderer_->Draw(MakeSnapshot(*model_, state_, index), frame_);
+    py::array_t<uint8_t> a({static_cast<py::ssize_t>(frame_.height), static_cast<py::ssize_t>(frame_.width),
+                            py::ssize_t{3}});
+    std::copy(frame_.pixels.begin(), frame_.pixels.end(), a.mutable_data());
+    return a;
+  }
+
+ private:
+  // the dashboard's history holds the frames a run renders: every frame_interval_steps ticks
+  void ObserveIfFrame() {
+    if (!renderer_ || state_.tick % model_->frame_interval_steps != 0) return;
+    renderer_->Observe(MakeSnapshot(*model_, state_, frames_observed_++));
+  }
+
+  std::shared_ptr<const Model> model_;
+  ViewSpec view_;
+  State state_;
+  TelemetryTable table_;
+  std::unique_ptr<offscreen::DashboardRenderer> renderer_;
+  int64_t frames_observed_ = 0;
+  image::Rgb8 frame_;
+};
+
+// What a whole run gives Python: the summary (JSON text) and the telemetry table.
+py::tuple RunInMemory(const Scene& scene, const py::object& controller) {
+  const auto raised = std::make_shared<std::optional<py::error_already_set>>();
+  const std::shared_ptr<const Model> model = CompileOrRaise(scene, controller, raised);
+  TelemetryRecorder recorder(*model, nullptr);
+  TelemetryTable table(*model);
+  struct Both final : RunObserver {
+    TelemetryRecorder& recorder;
+    TelemetryTable& table;
+    Both(TelemetryRecorder& r, TelemetryTable& t) : recorder(r), table(t) {}
+    bool OnStep(const StepRecord& record) override { return recorder.OnStep(record) && table.OnStep(record); }
+    void OnEnd(const State& state) override { recorder.OnEnd(state); }
+  } both(recorder, table);
+  const auto start = std::chrono::steady_clock::now();
+  const RunResult run = Run(*model, both, false);
+  SummaryInfo info;
+  info.scene_file = scene.path;
+  info.kind = scene.parsed.spec.kind;
+  info.version = Version();
+  info.wall_s = info.simulation_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  AddRunStatistics(recorder, info);
+  info.valid_until_s = model->TimeOf(run.ticks_done);
+  if (run.status != RunResult::Status::kComplete) {
+    info.status = "failed";
+    info.message = run.error.empty() ? "the state stopped being finite" : run.error;
+  }
+  RaiseKept(raised);
+  return py::make_tuple(SummaryJson(*model, run, info), table.Array());
+}
+
+// A run with the command line's outputs in `out` (the same files as `aeroform run`): its exit
+// code and the telemetry table.
+py::tuple RunToFolder(const Scene& scene, const std::string& out, bool render, const py::object& controller) {
+  const auto raised = std::make_shared<std::optional<py::error_already_set>>();
+  // the same checks and errors as the other calls; the table's zone needs the model
+  const std::shared_ptr<const Model> model = CompileOrRaise(scene, controller);
+  TelemetryTable table(*model);
+  cli::RunOptions options;
+  options.out_dir = out;
+  options.render = render;
+  options.quiet = true;
+  options.handle_signals = false;  // Python keeps its own SIGINT handler
+  options.tee = &table;
+  if (!controller.is_none()) options.external_law = LawOf(controller, raised);
+  const int code = cli::RunScene(scene.path, scene.overrides, options);
+  RaiseKept(raised);  // after the outputs: what was written stays valid
+  return py::make_tuple(code, table.Array());
+}
+
+}  // namespace
+}  // namespace aeroform::python
+
+PYBIND11_MODULE(_aeroform, m) {
+  using namespace aeroform;
+  using namespace aeroform::python;
+  m.doc() = "aeroform's native module; use the package aeroform";
+  m.attr("__version__") = Version();
+  m.def("assets_dir", &AssetsDir);
+  m.def("set_installed_assets_dir", &SetInstalledAssetsDir);
+  m.def("telemetry_columns", &TelemetryColumns);
+  m.def("telemetry_flags", [] {
+    std::vector<bool> flags;
+    for (size_t i = 0; i < TelemetryColumns().size(); ++i) flags.push_back(TelemetryColumnIsFlag(i));
+    return flags;
+  });
+  py::class_<Scene>(m, "Scene")
+      .def_property_readonly("path", [](const Scene& s) { return s.path; })
+      .def_property_readonly("overrides", [](const Scene& s) { return s.overrides; })
+      .def_property_readonly("name", [](const Scene& s) { return s.parsed.spec.name; })
+      .def_property_readonly("kind", [](const Scene& s) { return s.parsed.spec.kind; })
+      .def_property_readonly("controller_type", [](const Scene& s) { return s.parsed.spec.controller.type; })
+      .def("resolved_toml", [](const Scene& s) { return ResolvedToml(s.parsed.spec); });
+  m.def("load_scene", &LoadSceneOrRaise, py::arg("path"), py::arg("overrides"));
+  py::class_<Simulation>(m, "Simulation")
+      .def(py::init<const Scene&, const py::object&, bool>(), py::arg("scene"), py::arg("controller"),
+           py::arg("render"))
+      .def("step", &Simulation::StepN, py::arg("n") = 1)
+      .def_property_readonly("t_s", &Simulation::t_s)
+      .def_property_readonly("tick", &Simulation::tick)
+      .def_property_readonly("n_ticks", &Simulation::n_ticks)
+      .def_property_readonly("step_s", &Simulation::step_s)
+      .def_property_readonly("state", &Simulation::StatePy)
+      .def_property_readonly("zone", &Simulation::Zone)
+      .def("telemetry_table", &Simulation::Telemetry)
+      .def("frame", &Simulation::Frame);
+  m.def("run_in_memory", &RunInMemory, py::arg("scene"), py::arg("controller"));
+  m.def("run_to_folder", &RunToFolder, py::arg("scene"), py::arg("out"), py::arg("render"), py::arg("controller"));
+}

@@ -1,0 +1,37 @@
+"""The examples in examples/python/ run, and do what they say (so that they cannot rot)."""
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+SOURCE = os.environ["AEROFORM_SOURCE_DIR"]
+EXAMPLES = os.path.join(SOURCE, "examples", "python")
+sys.path.insert(0, EXAMPLES)
+
+import pd_along_track  # noqa: E402
+
+
+def test_the_pd_law_brings_the_along_track_centre_back_through_the_slew_limited_plates():
+    result, _, error = pd_along_track.fly(orbits=6)
+    assert result.status == "complete"
+    assert abs(error[0]) == 150.0
+    # critically damped at a quarter of the orbital rate: e(t) = (e0 + w e0 t) exp(−w t) falls
+    # below 1 % of e0 in about 5.5 orbits; the plates' drag is not linear in θ, so allow 2 %
+    assert abs(error[-1]) < 0.02 * 150.0
+    assert np.all(np.abs(error[len(error) // 2:]) < np.abs(error[0]))
+    t = result.telemetry
+    assert t["rate2_deg_s"].max() > 0.0  # the plates turned, slew-limited
+    assert np.isfinite(t["du_x_dem_mps2"]).all()  # the law's demand is in the telemetry
+
+
+def test_the_example_runs_as_a_program_and_writes_frames(tmp_path):
+    out = tmp_path / "pd"
+    done = subprocess.run([sys.executable, os.path.join(EXAMPLES, "pd_along_track.py"), "--orbits", "0.2",
+                           "-o", str(out)], capture_output=True, text=True, check=True)
+    assert "complete" in done.stdout
+    summary = json.load(open(out / "summary.json"))
+    assert summary["status"] == "complete" and summary["valid_frames"] > 100
+    assert len(os.listdir(out / "frames")) == summary["valid_frames"]
+    assert (out / "contact_sheet.png").stat().st_size > 0
