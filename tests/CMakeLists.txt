@@ -36,7 +36,7 @@ endif()
 
 # the Python module, with the interpreter it was built for (docs/python.md); one ctest entry per file
 if(AEROFORM_PYTHON)
-  file(GLOB python_tests ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
   foreach(file IN LISTS python_tests)
     get_filename_component(stem ${file} NAME_WE)
     add_test(NAME python.${stem} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})

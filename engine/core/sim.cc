@@ -88,6 +88,7 @@ StepRecord Step(const Model& model, State& state) {
   if (state.truth) {
     rec.density_kg_m3 = state.truth->density_kg_m3;
     rec.height_m = state.truth->height_m;
+    rec.x_I = state.truth->x_I;
   }
 
   // slew-limited actual attitudes, then forces from them
@@ -208,6 +209,28 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
   }
   if (model.has_reference) snap.reference_now = HcwFreeMotion(model.reference_c_m, w, snap.t_s).head<3>();
   return snap;
+}
+
+ObserverList::ObserverList(std::vector<RunObserver*> observers) {
+  for (RunObserver* o : observers) {
+    if (o != nullptr) observers_.push_back(o);
+  }
+}
+
+bool ObserverList::OnStep(const StepRecord& record) {
+  bool go_on = true;
+  for (RunObserver* o : observers_) go_on = o->OnStep(record) && go_on;
+  return go_on;
+}
+
+bool ObserverList::OnFrame(const Snapshot& snapshot) {
+  bool go_on = true;
+  for (RunObserver* o : observers_) go_on = o->OnFrame(snapshot) && go_on;
+  return go_on;
+}
+
+void ObserverList::OnEnd(const State& state) {
+  for (RunObserver* o : observers_) o->OnEnd(state);
 }
 
 RunResult Run(const Model& model, RunObserver& observer, bool frames) {

@@ -76,6 +76,7 @@ struct StepRecord {
   // the perturbed model at t_s (NaN on the linear model)
   std::array<double, 2> density_kg_m3{kNaN, kNaN};
   std::array<double, 2> height_m{kNaN, kNaN};
+  std::array<Vector6d, 2> x_I{Vector6d::Constant(kNaN), Vector6d::Constant(kNaN)};  // inertial, [m, m/s]
   // the linear twin at t_s (NaN without one): its relative state and force difference
   Vector6d linear_rel_O = Vector6d::Constant(kNaN);
   Eigen::Vector3d linear_du_mps2 = Eigen::Vector3d::Constant(kNaN);
@@ -151,6 +152,18 @@ class RunObserver {
   virtual bool OnFrame(const Snapshot&) { return true; }
   /// Called once with the state the run ended in (also when it stopped early).
   virtual void OnEnd(const State&) {}
+};
+
+/// Several observers as one: each sees everything; the run stops when one asks.
+class ObserverList final : public RunObserver {
+ public:
+  explicit ObserverList(std::vector<RunObserver*> observers);  // nulls are skipped
+  bool OnStep(const StepRecord& record) override;
+  bool OnFrame(const Snapshot& snapshot) override;
+  void OnEnd(const State& state) override;
+
+ private:
+  std::vector<RunObserver*> observers_;
 };
 
 /// How a run ended.

@@ -469,6 +469,7 @@ struct RunSpec {
   bool require_no_zone_violation = false;
   bool simulate = true;
   bool linear_twin = true;
+  bool write_oem = false;
 
   template <class V>
   void Visit(V& v) {
@@ -478,6 +479,9 @@ struct RunSpec {
             {.doc = "perturbed: fly the scene on the linear model alongside, for comparison (J_ratio, linear_difference)"});
     v.Field("simulate", simulate,
             {.doc = "false: the design and its analysis only (no steps; one frame at t = 0)"});
+    v.Field("write_oem", write_oem,
+            {.doc = "write sat1.oem and sat2.oem, CCSDS OEM 2.0 (KVN): inertial (TOD) under the perturbed "
+                    "model, about O in RTN axes under the linear one (also --oem)"});
   }
 };
 

@@ -83,6 +83,7 @@ int aeroform::cli::Main(int argc, char** argv) {
                 "pace simulated time to the wall clock, SPEED times faster (--realtime=SPEED, default 1)");
   run->add_option("--video", run_options.video, "encode the frames into this video file with ffmpeg (e.g. run.mp4)");
   run->add_flag("--resume", run_options.resume, "continue an interrupted render from its last complete frame");
+  run->add_flag("--oem", run_options.oem, "write sat1.oem and sat2.oem, CCSDS OEM 2.0 trajectories (run.write_oem)");
   run->add_flag("-q,--quiet", run_options.quiet, "print nothing but errors");
 
   std::vector<std::string> merge_inputs;

@@ -20,6 +20,7 @@
 #include "engine/core/sim.h"
 #include "engine/formation/lqr_controller.h"
 #include "engine/io/files.h"
+#include "engine/output/oem.h"
 #include "engine/output/summary.h"
 #include "engine/scene/study.h"
 #include "render/cli/common.h"
@@ -283,8 +284,11 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
 
     // the loop, with telemetry streamed into a file that appears only when complete
     AtomicFile telemetry(dir / "telemetry.csv");
+    std::unique_ptr<OemRecorder> oem;
+    if (options.oem || scene.spec.run.write_oem) oem = std::make_unique<OemRecorder>(model);
+    ObserverList also({options.tee, oem.get()});
     RunOutputs outputs(model, &telemetry.stream(), frames.get(), range, !options.quiet && isatty(STDERR_FILENO), speed,
-                       &g_stop, options.tee);
+                       &g_stop, &also);
     const auto start = std::chrono::steady_clock::now();
     const RunResult run = Run(model, outputs, options.render);
     // the first output that could not be written; the run's outputs stay valid up to it
@@ -321,6 +325,13 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     info.valid_until_s = model.TimeOf(run.ticks_done);
     // every row written is valid, also of a run that stopped early
     if (outputs.stop_reason() != StopReason::kTelemetry) attempt([&] { telemetry.Commit(); });
+    if (oem) {
+      const Epoch epoch = ParseEpoch(scene.spec.atmosphere.epoch).value_or(Epoch{});  // checked by CompileScene
+      const std::string created = OemNow();
+      for (int i = 0; i < 2; ++i) {
+        attempt([&] { WriteFileAtomic(dir / ("sat" + std::to_string(i + 1) + ".oem"), oem->Message(i, epoch, created)); });
+      }
+    }
     int code = kExitOk;
     switch (run.status) {
       case RunResult::Status::kComplete:
@@ -399,7 +410,7 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
           << " s), " << info.valid_frames << " frames in " << wall_s << " s\n"
           << "results in " << dir.string() << "/: " << (frames && !stream ? "frames/ " : "")
           << (whole && complete ? "contact_sheet.png " : "")
-          << "telemetry.csv summary.json scene.resolved.toml\n";
+          << "telemetry.csv summary.json scene.resolved.toml" << (oem ? " sat1.oem sat2.oem" : "") << "\n";
       if (!options.video.empty() && video_error.empty()) say << "video: " << options.video << "\n";
     }
     if (!video_error.empty()) std::cerr << "aeroform: --video: " << video_error << "\n";

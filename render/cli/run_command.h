@@ -19,6 +19,7 @@ struct RunOptions {
   std::string realtime;     // SPEED (simulated seconds per wall-clock second), or empty
   std::string video;        // a video file to encode the frames into with ffmpeg, or empty
   bool resume = false;      // continue an interrupted render from its last complete frame
+  bool oem = false;         // write sat1.oem and sat2.oem (also run.write_oem)
   // from the Python module: the law of controller.type = "external", and an observer that sees
   // every step and frame beside the outputs (runs only)
   ExternalLaw external_law;
