@@ -12,8 +12,10 @@ See docs/python.md for the whole API and examples/python/ for worked examples.
 """
 from __future__ import annotations
 
+import csv
 import json
 import os
+import tempfile
 import tomllib
 from dataclasses import dataclass
 from typing import Any, Callable, Mapping, Optional
@@ -29,8 +31,8 @@ __version__: str = _aeroform.__version__
 # <prefix>/share/aeroform (in the build tree the native module knows the source's assets/)
 _aeroform.set_installed_assets_dir(
     os.path.normpath(os.path.join(os.path.dirname(__file__), *[os.pardir] * 4, "share", "aeroform")))
-__all__ = ["Diagnostic", "Result", "Scene", "SceneError", "Simulation", "load_scene", "run",
-           "telemetry_columns", "__version__"]
+__all__ = ["Diagnostic", "Result", "Scene", "SceneError", "Simulation", "StudyResult", "compare", "density",
+           "load_scene", "run", "run_study", "telemetry_columns", "__version__"]
 
 #: f(t_s, state) -> the plates' commands; see Simulation.
 Controller = Callable[[float, dict], Any]
@@ -220,3 +222,78 @@ class Simulation:
     def frame(self) -> np.ndarray:
         """The dashboard now as an H x W x 3 uint8 array (the PNG frame's pixels at frame ticks)."""
         return self._native.frame()
+
+
+@dataclass
+class StudyResult:
+    """What a study gives: study.csv as columns (numpy float64 where every cell is a number or
+    empty, bool where every cell is true or false, else str), its summary (summary.json as a dict) and the folder of its files."""
+
+    columns: dict[str, np.ndarray]
+    summary: dict
+    out: Optional[str] = None
+
+
+def _read_study_csv(path: str) -> dict[str, np.ndarray]:
+    with open(path, newline="", encoding="utf-8") as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    columns = {}
+    for j, name in enumerate(header):
+        cells = [r[j] for r in body]
+        if cells and all(c in ("true", "false") for c in cells):
+            columns[name] = np.array([c == "true" for c in cells])
+            continue
+        try:
+            columns[name] = np.array([float(c) if c else np.nan for c in cells], dtype=np.float64)
+        except ValueError:
+            columns[name] = np.array(cells, dtype=str)
+    return columns
+
+
+def run_study(scene: Scene, out: Optional[str | os.PathLike] = None, jobs: int = 0,
+              render: bool = False) -> StudyResult:
+    """Runs a study scene (kind = "study") as `aeroform run` does, its points on `jobs` threads
+    (0: one per core). With out, its files stay there (study.csv, summary.json,
+    scene.resolved.toml, and chart.png with render=True); without, they go to a temporary folder
+    that is removed."""
+
+    def into(folder: str) -> StudyResult:
+        code = _aeroform.run_study_to_folder(scene._native, folder, jobs, render)
+        if code != 0 or not os.path.exists(os.path.join(folder, "study.csv")):
+            raise RuntimeError(f"the study {scene.path} failed with exit code {code} (its message is on standard error)")
+        with open(os.path.join(folder, "summary.json"), encoding="utf-8") as f:
+            summary = json.load(f)
+        return StudyResult(_read_study_csv(os.path.join(folder, "study.csv")), summary, folder)
+
+    if out is not None:
+        return into(os.fspath(out))
+    with tempfile.TemporaryDirectory(prefix="aeroform_study_") as folder:
+        result = into(folder)
+    result.out = None
+    return result
+
+
+def density(*, altitude_km: Optional[float] = None, lat_deg: Optional[float] = None,
+            lon_deg: Optional[float] = None, ecef_m=None, eci_m=None, epoch: Optional[str] = None,
+            model: Optional[str] = None, f107: Optional[float] = None, f81: Optional[float] = None,
+            kp: Optional[float] = None, kpp: Optional[float] = None, density_kg_m3: Optional[float] = None,
+            reference_height_km: Optional[float] = None, scale_height_km: Optional[float] = None) -> dict:
+    """The atmosphere model at a point and epoch, as `aeroform density` prints it (the same keys:
+    rho_kg_m3, rho_night_kg_m3, K0..K4, F0, the geodetic point, the Sun, the space weather).
+
+    Give the point as altitude_km (with lat_deg, lon_deg), ecef_m or eci_m ([x, y, z] in m).
+    Keywords left out take the command line's defaults. ValueError for bad input."""
+    given = {k: v for k, v in locals().items() if v is not None}
+    for key in ("ecef_m", "eci_m"):
+        if key in given:
+            given[key] = [float(x) for x in given[key]]
+    return json.loads(_aeroform.density_json(**given))
+
+
+def compare(expected, actual, **options) -> dict:
+    """Compares two images (PNG paths or H x W x 3 uint8 arrays) as `aeroform compare` does: agree,
+    counted_px, edge_px, largest_cluster_px and its box, max_channel, mean_channel. options are
+    tolerance, edge_slack, edge_contrast, max_cluster_px and max_fraction (docs/snapshots.md); the
+    defaults are the snapshot tests'."""
+    return _aeroform.compare(expected, actual, **options)

@@ -22,7 +22,10 @@
 #include "engine/output/summary.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
+#include "render/cli/common.h"
+#include "render/cli/density_command.h"
 #include "render/cli/run_command.h"
+#include "render/image/compare.h"
 #include "render/offscreen/offscreen.h"
 
 namespace py = pybind11;
@@ -318,6 +321,95 @@ py::tuple RunToFolder(const Scene& scene, const std::string& out, bool render, c
   return py::make_tuple(code, table.Array());
 }
 
+// `aeroform density` with the keywords given (the others at the command line's defaults): its
+// JSON text; ValueError for bad input, OSError when the tables cannot be read.
+std::string DensityJson(const py::kwargs& given) {
+  cli::DensityOptions o;
+  for (const auto& [key_object, value] : given) {
+    const std::string key = py::str(key_object);
+    if (key == "altitude_km") o.altitude_km = value.cast<double>();
+    else if (key == "lat_deg") o.lat_deg = value.cast<double>();
+    else if (key == "lon_deg") o.lon_deg = value.cast<double>();
+    else if (key == "ecef_m") o.ecef_m = value.cast<std::vector<double>>();
+    else if (key == "eci_m") o.eci_m = value.cast<std::vector<double>>();
+    else if (key == "epoch") o.epoch = value.cast<std::string>();
+    else if (key == "model") o.model = value.cast<std::string>();
+    else if (key == "f107") o.settings.weather.f107 = value.cast<double>();
+    else if (key == "f81") o.settings.weather.f81 = value.cast<double>();
+    else if (key == "kp") o.settings.weather.kp = value.cast<double>();
+    else if (key == "kpp") o.kpp = value.cast<double>();
+    else if (key == "density_kg_m3") o.settings.constant_kg_m3 = value.cast<double>();
+    else if (key == "reference_height_km") o.settings.reference_height_km = value.cast<double>();
+    else if (key == "scale_height_km") o.settings.scale_height_km = value.cast<double>();
+    else throw py::type_error("density() got an unexpected keyword '" + key + "'");
+  }
+  for (const auto* v : {&o.ecef_m, &o.eci_m}) {
+    if (!v->empty() && v->size() != 3) throw py::value_error("a position needs 3 numbers (x, y, z in m)");
+  }
+  if (o.model != "gost2004" && o.model != "exponential" && o.model != "constant") {
+    throw py::value_error("model must be \"gost2004\", \"exponential\" or \"constant\", got \"" + o.model + "\"");
+  }
+  const cli::DensityReport report = cli::EvaluateDensityReport(o);
+  if (report.code == cli::kExitIo) {
+    PyErr_SetString(PyExc_OSError, report.error.c_str());
+    throw py::error_already_set();
+  }
+  if (report.code != cli::kExitOk) throw py::value_error(report.error);
+  return report.json.dump(2);
+}
+
+// An H×W×3 uint8 array, or a PNG file's pixels.
+image::Rgb8 ImageOf(const py::object& given) {
+  if (py::isinstance<py::str>(given) || py::hasattr(given, "__fspath__")) {
+    const std::string path = py::str(py::module_::import("os").attr("fspath")(given));
+    try {
+      return image::ReadPng(path);
+    } catch (const std::runtime_error& e) {
+      throw py::value_error(e.what());
+    }
+  }
+  const auto a = py::array_t<uint8_t, py::array::c_style | py::array::forcecast>::ensure(given);
+  if (!a || a.ndim() != 3 || a.shape(2) != 3) throw py::value_error("an image is a PNG path or an HxWx3 uint8 array");
+  image::Rgb8 out;
+  out.height = static_cast<int>(a.shape(0));
+  out.width = static_cast<int>(a.shape(1));
+  out.pixels.assign(a.data(), a.data() + a.size());
+  return out;
+}
+
+// `aeroform compare` of two images, with its settings (the snapshot tests' by default).
+py::dict CompareImagesPy(const py::object& expected, const py::object& actual, int tolerance, int edge_slack,
+                         int edge_contrast, int64_t max_cluster_px, double max_fraction) {
+  const image::Comparison c = image::CompareImages(
+      ImageOf(expected), ImageOf(actual), {tolerance, edge_slack, edge_contrast, max_cluster_px, max_fraction});
+  py::dict d;
+  d["agree"] = c.agree;
+  d["same_size"] = c.same_size;
+  d["max_channel"] = c.max_channel;
+  d["mean_channel"] = c.mean_channel;
+  d["counted_px"] = c.counted_px;
+  d["edge_px"] = c.edge_px;
+  d["largest_cluster_px"] = c.largest_cluster_px;
+  d["largest_cluster_box"] = py::make_tuple(c.cluster_x, c.cluster_y, c.cluster_w, c.cluster_h);
+  return d;
+}
+
+// A study with the command line's outputs in `out`; the exit code.
+int RunStudyToFolder(const Scene& scene, const std::string& out, int jobs, bool render) {
+  if (scene.parsed.spec.kind != "study") {
+    throw py::value_error("scene '" + scene.path + "' is a run (kind = \"" + scene.parsed.spec.kind +
+                          "\"); aeroform.run flies it");
+  }
+  cli::RunOptions options;
+  options.out_dir = out;
+  options.render = render;
+  options.quiet = true;
+  options.jobs = jobs;
+  options.handle_signals = false;
+  py::gil_scoped_release release;  // the points run on threads in C++ alone
+  return cli::RunScene(scene.path, scene.overrides, options);
+}
+
 }  // namespace
 }  // namespace aeroform::python
 
@@ -355,5 +447,11 @@ PYBIND11_MODULE(_aeroform, m) {
       .def("telemetry_table", &Simulation::Telemetry)
       .def("frame", &Simulation::Frame);
   m.def("run_in_memory", &RunInMemory, py::arg("scene"), py::arg("controller"));
+  m.def("density_json", &DensityJson);
+  const image::CompareOptions d;
+  m.def("compare", &CompareImagesPy, py::arg("expected"), py::arg("actual"), py::arg("tolerance") = d.tolerance,
+        py::arg("edge_slack") = d.edge_slack, py::arg("edge_contrast") = d.edge_contrast,
+        py::arg("max_cluster_px") = d.max_cluster_px, py::arg("max_fraction") = d.max_fraction);
+  m.def("run_study_to_folder", &RunStudyToFolder, py::arg("scene"), py::arg("out"), py::arg("jobs"), py::arg("render"));
   m.def("run_to_folder", &RunToFolder, py::arg("scene"), py::arg("out"), py::arg("render"), py::arg("controller"));
 }

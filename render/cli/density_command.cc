@@ -12,12 +12,10 @@
 
 namespace aeroform::cli {
 
-int Density(DensityOptions o) {
+DensityReport EvaluateDensityReport(DensityOptions o) {
   const auto epoch = ParseEpoch(o.epoch);
   if (!epoch) {
-    std::cerr << "aeroform density: --epoch " << o.epoch
-              << ": expected an ISO 8601 UTC date, e.g. 2012-01-01T00:00:00Z (years 1900-2100)\n";
-    return kExitBadInput;
+    return {kExitBadInput, "--epoch " + o.epoch + ": expected an ISO 8601 UTC date, e.g. 2012-01-01T00:00:00Z (years 1900-2100)", {}};
   }
   DensityPoint point;
   if (o.altitude_km) {
@@ -29,9 +27,7 @@ int Density(DensityOptions o) {
     point.kind = DensityPoint::Kind::kEci;
     point.r_m = {o.eci_m[0], o.eci_m[1], o.eci_m[2]};
   } else {
-    std::cerr << "aeroform density: give the point: --altitude-km (with --lat-deg, --lon-deg), "
-                 "--ecef-m X,Y,Z or --eci-m X,Y,Z\n";
-    return kExitBadInput;
+    return {kExitBadInput, "give the point: --altitude-km (with --lat-deg, --lon-deg), --ecef-m X,Y,Z or --eci-m X,Y,Z", {}};
   }
   if (o.kpp) {
     o.settings.weather.kp = *o.kpp;
@@ -45,15 +41,13 @@ int Density(DensityOptions o) {
     try {
       tables = LoadGost2004(AssetsDir() + "/gost2004");
     } catch (const std::runtime_error& e) {
-      std::cerr << "aeroform density: " << e.what() << "\n";
-      return kExitIo;
+      return {kExitIo, e.what(), {}};
     }
   }
   const DensityAnswer a =
       EvaluateDensity(o.settings, tables ? &*tables : nullptr, point, *epoch);
   if (!a.result) {
-    std::cerr << "aeroform density: " << a.error << "\n";
-    return kExitBadInput;
+    return {kExitBadInput, a.error, {}};
   }
   const DensityResult& r = *a.result;
   const bool gost = o.settings.model == DensityModel::kGost2004;
@@ -75,7 +69,16 @@ int Density(DensityOptions o) {
   j["f107"] = o.settings.weather.f107;
   j["f81"] = o.settings.weather.f81;
   j[o.settings.weather.three_hour ? "kpp" : "kp"] = o.settings.weather.kp;
-  std::cout << j.dump(2) << "\n";
+  return {kExitOk, "", std::move(j)};
+}
+
+int Density(DensityOptions options) {
+  const DensityReport report = EvaluateDensityReport(std::move(options));
+  if (report.code != kExitOk) {
+    std::cerr << "aeroform density: " << report.error << "\n";
+    return report.code;
+  }
+  std::cout << report.json.dump(2) << "\n";
   return kExitOk;
 }
 

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/atmosphere/density.h"
 
 namespace aeroform::cli {
@@ -18,6 +20,16 @@ struct DensityOptions {
   DensitySettings settings;
   std::optional<double> kpp;
 };
+
+/// The answer of `aeroform density`: the JSON object, or why there is none and the exit code.
+struct DensityReport {
+  int code = 0;           // kExitOk, kExitBadInput or kExitIo
+  std::string error;      // when code != 0, the message after "aeroform density: "
+  nlohmann::ordered_json json;
+};
+
+/// Evaluates the density at the options' point and epoch (the Python module's density() too).
+DensityReport EvaluateDensityReport(DensityOptions options);
 
 /// Evaluates the density and prints it as JSON; 2 for bad input.
 int Density(DensityOptions options);
