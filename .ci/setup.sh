@@ -14,6 +14,7 @@ AEROFORM_PACKAGES=(
   dpkg-dev debootstrap                       # the Debian package's Depends, and its fresh-system test
   python3-dev pybind11-dev python3-numpy     # the Python module
   python3-pytest python3-pil                 # its tests (PIL reads the PNG frames they compare)
+  python3-matplotlib                         # and its examples' plots
 )
 
 # Installs the Debian packages that are not installed yet (as root, or with sudo).

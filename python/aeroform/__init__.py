@@ -193,6 +193,11 @@ class Simulation:
         return self._native.tick
 
     @property
+    def step_s(self) -> float:
+        """The control and physics step (time.step_s), s."""
+        return self._native.step_s
+
+    @property
     def n_ticks(self) -> int:
         """Steps in the scene's run (step() may go on beyond them)."""
         return self._native.n_ticks

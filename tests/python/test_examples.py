@@ -5,6 +5,7 @@ import subprocess
 import sys
 
 import numpy as np
+from PIL import Image
 
 SOURCE = os.environ["AEROFORM_SOURCE_DIR"]
 EXAMPLES = os.path.join(SOURCE, "examples", "python")
@@ -35,3 +36,22 @@ def test_the_example_runs_as_a_program_and_writes_frames(tmp_path):
     assert summary["status"] == "complete" and summary["valid_frames"] > 100
     assert len(os.listdir(out / "frames")) == summary["valid_frames"]
     assert (out / "contact_sheet.png").stat().st_size > 0
+
+
+def run_example(name, *args, cwd):
+    return subprocess.run([sys.executable, os.path.join(EXAMPLES, name), *args], capture_output=True, text=True,
+                          check=True, cwd=cwd).stdout
+
+
+def test_the_study_script_plots_the_start_time_study(tmp_path):
+    out = run_example("study_chart.py", "-o", "chart.png", cwd=tmp_path)
+    assert "50 leads" in out and "realisable" in out
+    chart = np.asarray(Image.open(tmp_path / "chart.png").convert("RGB"))
+    assert chart.shape == (600, 800, 3) and chart.std() > 10
+
+
+def test_the_imshow_script_shows_the_frame_at_the_closest_approach(tmp_path):
+    out = run_example("show_frame.py", "-o", "closest.png", cwd=tmp_path)
+    assert "closest approach at t = " in out
+    figure = np.asarray(Image.open(tmp_path / "closest.png").convert("RGB"))
+    assert figure.shape[0] == 440 and figure.std() > 10
