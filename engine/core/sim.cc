@@ -247,6 +247,10 @@ RunResult Run(const Model& model, RunObserver& observer, bool frames) {
     StepRecord rec;
     try {
       rec = Step(model, state);
+    } catch (const StopRun& e) {
+      result.status = RunResult::Status::kStopped;
+      result.error = e.what();
+      break;
     } catch (const std::exception& e) {
       result.status = RunResult::Status::kControllerFailed;
       result.error = e.what();

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -152,6 +153,13 @@ class RunObserver {
   virtual bool OnFrame(const Snapshot&) { return true; }
   /// Called once with the state the run ended in (also when it stopped early).
   virtual void OnEnd(const State&) {}
+};
+
+/// Thrown by a controller to stop the run before the current step, as a signal stops it (Ctrl-C
+/// in the Python module): the run ends kStopped with what() as its reason.
+class StopRun : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// Several observers as one: each sees everything; the run stops when one asks.

@@ -158,14 +158,22 @@ using RaisedSlot = std::shared_ptr<std::optional<py::error_already_set>>;
 
 // The law of controller.type = "external": calls f(t_s, state) in Python. With a slot, a Python
 // exception is kept there and the engine sees a std::runtime_error with its text.
-ExternalLaw LawOf(py::object controller, RaisedSlot raised = nullptr) {
-  return [controller = std::move(controller), raised](const Model& model, const State& state) {
-    if (!raised) return CommandOf(controller(model.TimeOf(state.tick), StateDict(model, state)));
+// A perturbed scene's linear twin calls the law too, with its own state: the dict says which.
+ExternalLaw LawOf(py::object controller, bool perturbed, RaisedSlot raised = nullptr) {
+  return [controller = std::move(controller), perturbed, raised](const Model& model, const State& state) {
+    auto call = [&] {
+      py::dict d = StateDict(model, state);
+      d["linear_twin"] = perturbed && !model.dynamics;
+      return CommandOf(controller(model.TimeOf(state.tick), d));
+    };
+    if (!raised) return call();
     try {
-      return CommandOf(controller(model.TimeOf(state.tick), StateDict(model, state)));
+      return call();
     } catch (py::error_already_set& e) {
       const std::string what = e.what();
+      const bool interrupt = e.matches(PyExc_KeyboardInterrupt);
       raised->emplace(std::move(e));
+      if (interrupt) throw StopRun("interrupted by KeyboardInterrupt");  // as a signal: the outputs stay valid
       throw std::runtime_error(what);
     } catch (const py::builtin_exception& e) {  // what CommandOf found wrong with the return
       e.set_error();
@@ -174,6 +182,21 @@ ExternalLaw LawOf(py::object controller, RaisedSlot raised = nullptr) {
     }
   };
 }
+
+// Ctrl-C in Python during a run: checked every 1024 steps, it stops the run (its outputs stay
+// valid) and KeyboardInterrupt is raised after them.
+class SignalCheck final : public RunObserver {
+ public:
+  explicit SignalCheck(RaisedSlot raised) : raised_(std::move(raised)) {}
+  bool OnStep(const StepRecord& record) override {
+    if (record.tick % 1024 != 1023 || PyErr_CheckSignals() == 0) return true;
+    raised_->emplace();  // takes the KeyboardInterrupt set by the check
+    return false;  // (the summary says "interrupted")
+  }
+
+ private:
+  RaisedSlot raised_;
+};
 
 // Raises again what the controller raised during a run, if it did.
 void RaiseKept(const RaisedSlot& raised) {
@@ -194,7 +217,8 @@ std::shared_ptr<const Model> CompileOrRaise(const Scene& scene, const py::object
   }
   auto compiled = CompileScene(scene.parsed, {.external_law = external});
   if (!compiled.ok()) RaiseSceneError(compiled.diagnostics);
-  return external ? BindExternalLaw(**compiled.value, LawOf(controller, raised)) : *compiled.value;
+  const bool perturbed = scene.parsed.spec.physics.model == "perturbed";
+  return external ? BindExternalLaw(**compiled.value, LawOf(controller, perturbed, raised)) : *compiled.value;
 }
 
 // Stepping a run from Python: the engine's State, its telemetry and (optionally) its frames.
@@ -224,6 +248,7 @@ class Simulation {
       }
       table_.Add(record);
       ObserveIfFrame();
+      if (i % 1024 == 1023 && PyErr_CheckSignals() != 0) throw py::error_already_set();  // Ctrl-C
     }
   }
 
@@ -278,15 +303,10 @@ py::tuple RunInMemory(const Scene& scene, const py::object& controller) {
   const std::shared_ptr<const Model> model = CompileOrRaise(scene, controller, raised);
   TelemetryRecorder recorder(*model, nullptr);
   TelemetryTable table(*model);
-  struct Both final : RunObserver {
-    TelemetryRecorder& recorder;
-    TelemetryTable& table;
-    Both(TelemetryRecorder& r, TelemetryTable& t) : recorder(r), table(t) {}
-    bool OnStep(const StepRecord& record) override { return recorder.OnStep(record) && table.OnStep(record); }
-    void OnEnd(const State& state) override { recorder.OnEnd(state); }
-  } both(recorder, table);
+  SignalCheck signals(raised);
+  ObserverList all({&recorder, &table, &signals});
   const auto start = std::chrono::steady_clock::now();
-  const RunResult run = Run(*model, both, false);
+  const RunResult run = Run(*model, all, false);
   SummaryInfo info;
   info.scene_file = scene.path;
   info.kind = scene.parsed.spec.kind;
@@ -294,7 +314,10 @@ py::tuple RunInMemory(const Scene& scene, const py::object& controller) {
   info.wall_s = info.simulation_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   AddRunStatistics(recorder, info);
   info.valid_until_s = model->TimeOf(run.ticks_done);
-  if (run.status != RunResult::Status::kComplete) {
+  if (run.status == RunResult::Status::kStopped) {
+    info.status = "interrupted";
+    info.message = run.error.empty() ? "interrupted by KeyboardInterrupt" : run.error;
+  } else if (run.status != RunResult::Status::kComplete) {
     info.status = "failed";
     info.message = run.error.empty() ? "the state stopped being finite" : run.error;
   }
@@ -309,13 +332,17 @@ py::tuple RunToFolder(const Scene& scene, const std::string& out, bool render, c
   // the same checks and errors as the other calls; the table's zone needs the model
   const std::shared_ptr<const Model> model = CompileOrRaise(scene, controller);
   TelemetryTable table(*model);
+  SignalCheck signals(raised);
+  ObserverList also({&table, &signals});
   cli::RunOptions options;
   options.out_dir = out;
   options.render = render;
   options.quiet = true;
   options.handle_signals = false;  // Python keeps its own SIGINT handler
-  options.tee = &table;
-  if (!controller.is_none()) options.external_law = LawOf(controller, raised);
+  options.tee = &also;
+  if (!controller.is_none()) {
+    options.external_law = LawOf(controller, scene.parsed.spec.physics.model == "perturbed", raised);
+  }
   const int code = cli::RunScene(scene.path, scene.overrides, options);
   RaiseKept(raised);  // after the outputs: what was written stays valid
   return py::make_tuple(code, table.Array());

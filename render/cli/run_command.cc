@@ -344,6 +344,9 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
                          std::to_string(info.valid_frames) + " frames, at t = " + FormatNumber(info.valid_until_s) +
                          " s" + (frames && !stream && options.frames.empty() ? "; --resume continues" : "");
           code = 128 + signal;  // as the shell reports a signal
+        } else if (!run.error.empty()) {  // the controller stopped it (Ctrl-C in Python)
+          info.message = run.error + " after " + std::to_string(info.valid_frames) + " frames, at t = " +
+                         FormatNumber(info.valid_until_s) + " s";
         } else if (outputs.stop_reason() == StopReason::kStreamClosed) {
           info.message = "the frame stream (standard output) was closed after " + std::to_string(info.valid_frames) +
                          " frames, at t = " + FormatNumber(info.valid_until_s) + " s";

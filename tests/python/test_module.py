@@ -3,6 +3,7 @@ import csv
 import math
 import os
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -186,3 +187,49 @@ def test_the_resolved_scene_loads_back_to_itself(tmp_path):
     assert aeroform.load_scene(tmp_path / "resolved.toml").resolved_toml() == scene.resolved_toml()
     assert aeroform.__version__ == subprocess.run([BINARY, "--version"], capture_output=True,
                                                   text=True).stdout.split()[1]
+
+
+def test_a_perturbed_scenes_linear_twin_calls_the_law_with_its_own_state():
+    perturbed = os.path.join(SOURCE, "scenes", "k2_perturbed_reconfiguration.toml")
+    calls = []
+
+    def law(t_s, state):
+        calls.append((t_s, state["linear_twin"]))
+        return hold_fixed_angles(t_s, state)
+
+    scene = aeroform.load_scene(perturbed, {"controller.type": "external", "time.duration_s": 20})
+    result = aeroform.run(scene, controller=law)
+    assert result.status == "complete"
+    assert sorted(calls) == sorted([(float(t), twin) for t in range(20) for twin in (False, True)])
+    calls.clear()
+    aeroform.run(aeroform.load_scene(perturbed, {"controller.type": "external", "time.duration_s": 20,
+                                                 "run.linear_twin": False}), controller=law)
+    assert calls == [(float(t), False) for t in range(20)]
+
+
+CTRL_C = """
+import json, sys, aeroform
+scene = aeroform.load_scene(sys.argv[1], {"time.duration_orbits": 40, "controller.type": "external"})
+print("started", flush=True)
+try:
+    aeroform.run(scene, out=sys.argv[2], controller=lambda t, s: [[0.0, 90.0], [0.0, 90.0]])
+except KeyboardInterrupt:
+    print("KeyboardInterrupt", json.load(open(sys.argv[2] + "/summary.json"))["status"])
+"""
+
+
+def test_ctrl_c_stops_a_run_from_python_with_its_outputs_complete(tmp_path):
+    import signal
+    import time
+    script = tmp_path / "ctrl_c.py"
+    script.write_text(CTRL_C)
+    out = tmp_path / "out"
+    child = subprocess.Popen([sys.executable, str(script), DEMO, str(out)], stdout=subprocess.PIPE, text=True,
+                             env=dict(os.environ))
+    assert child.stdout.readline().strip() == "started"
+    time.sleep(0.5)
+    child.send_signal(signal.SIGINT)
+    printed, _ = child.communicate(timeout=60)
+    assert printed.strip() == "KeyboardInterrupt interrupted"
+    header, rows = read_csv(out / "telemetry.csv")
+    assert 0 < len(rows) < 40 * 5400 and rows[-1][0] == str(len(rows) - 1)
