@@ -68,6 +68,11 @@ if(AEROFORM_EGL)
   # EGL's surfaceless platform renders with Mesa's DRI drivers (llvmpipe), which no library links
   set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "libgl1-mesa-dri")
 endif()
+if(AEROFORM_PYTHON)
+  # the Python module, built for this interpreter's version, imports numpy
+  set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS
+      "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}.99), python3-numpy")
+endif()
 set(CPACK_PACKAGE_NAME aeroform)
 set(CPACK_PACKAGE_VENDOR "aeroform")
 set(CPACK_PACKAGE_CONTACT "aeroform developers <aeroform@localhost>")

@@ -45,6 +45,14 @@ debootstrap --variant=minbase bookworm "$work/fresh" >"$work/debootstrap.log" 2>
   { tail -5 "$work/debootstrap.log"; exit 1; }
 cp /etc/resolv.conf "$work/fresh/etc/resolv.conf"
 cp "$deb" "$work/fresh/tmp/"
+# the Python module, with what the package recommends (python3, numpy), on the fresh system
+cat >"$work/fresh/tmp/import_test.py" <<'PY'
+import aeroform
+result = aeroform.run(aeroform.load_scene("/usr/share/aeroform/scenes/demo.toml"))
+assert result.status == "complete", result.summary
+print("python3 imports aeroform", aeroform.__version__, "from", aeroform.__file__, ":",
+      len(result.telemetry["t_s"]), "telemetry rows")
+PY
 export work version
 unshare -m bash -euo pipefail -c '
   mount -t proc proc "$work/fresh/proc"
@@ -57,6 +65,7 @@ unshare -m bash -euo pipefail -c '
     test \$(ls /tmp/demo/frames | wc -l) -gt 500
     grep -q \"\\\"status\\\": \\\"complete\\\"\" /tmp/demo/summary.json
     grep \"gl_backend\" /tmp/demo/summary.json
+    if [ -d /usr/lib/python3/dist-packages/aeroform ]; then python3 /tmp/import_test.py; fi
   "
 '
 echo "the package installed on a fresh Debian 12 and rendered the demo"
