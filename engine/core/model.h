@@ -89,6 +89,7 @@ struct Model {
   double thrust_accel_mps2 = 0.0;                    // and its a
   PlanOverlay overlay;
   bool require_no_zone_violation = false;  // run.require_no_zone_violation
+  double plate_travel_after_s = 0.0;       // run.plate_travel_after_s: also report the plates' motion after it
 
   /// Time of tick `tick` in s.
   double TimeOf(int64_t tick) const { return static_cast<double>(tick) * step_s; }

@@ -192,6 +192,7 @@ void AddRunStatistics(const TelemetryRecorder& recorder, SummaryInfo& info) {
   info.lqr_cost = recorder.lqr_cost();
   info.lqr_cost_linear = recorder.lqr_cost_linear();
   info.truth = recorder.truth();
+  info.plates = recorder.plate_motion();
 }
 
 std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo& info) {
@@ -229,6 +230,15 @@ std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo&
   results["min_distance_m"] = info.min_distance_m;
   results["min_distance_time_s"] = info.min_distance_time_s;
   results["control_effort_s"] = run.final_state.control_effort_s;
+  // how far the plates turned and how often they reversed (chatter shows here)
+  const PlateMotion& p = info.plates;
+  results["plate_travel_deg"] = {RadToDeg(p.travel_rad[0]), RadToDeg(p.travel_rad[1])};
+  results["plate_rate_reversals"] = {p.reversals[0], p.reversals[1]};
+  if (m.plate_travel_after_s > 0.0) {
+    results["plate_travel_after_s"] = m.plate_travel_after_s;
+    results["plate_travel_after_deg"] = {RadToDeg(p.travel_after_rad[0]), RadToDeg(p.travel_after_rad[1])};
+    results["plate_rate_reversals_after"] = {p.reversals_after[0], p.reversals_after[1]};
+  }
   if (m.zone_radius_m > 0.0) {
     results["zone_radius_m"] = m.zone_radius_m;
     if (m.zone_chi > 0.0) results["zone_radius_max_time_s"] = m.zone_radius_time_s;

@@ -25,6 +25,7 @@ struct SummaryInfo {
   std::vector<Vector6d> orbit_error_constants;    // after each whole orbit (reference orbit)
   double lqr_cost = 0.0, lqr_cost_linear = 0.0;   // ∫(eᵀQe + uᵀRu) dt, truth and linear twin
   TruthStatistics truth;                          // the perturbed model
+  PlateMotion plates;                             // how much the plates turned
   double simulation_s = 0.0;        // the loop with telemetry, rendering excluded
   double rendering_s = 0.0;
   double encoding_s = 0.0;        // CPU time of the encoder threads (beside the loop)

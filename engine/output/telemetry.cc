@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "engine/core/number_text.h"
 #include "engine/core/units.h"
 #include "engine/formation/lqr_controller.h"
@@ -130,6 +132,27 @@ bool TelemetryRecorder::OnStep(const StepRecord& record) {
     truth_.density1_mean_kg_m3 += (record.density_kg_m3[0] - truth_.density1_mean_kg_m3) / double(rows_ + 1);
     const double d = (rel - record.linear_rel_O).head<3>().norm();
     if (d > truth_.linear_difference_max_m) truth_.linear_difference_max_m = d, truth_.linear_difference_max_time_s = record.t_s;
+  }
+  for (size_t i = 0; i < 2; ++i) {
+    const bool after = model_.plate_travel_after_s > 0.0 && record.t_s >= model_.plate_travel_after_s;
+    if (rows_ > 0) {
+      // the turn's axis, with the plate two-sided (a normal and its opposite are one attitude)
+      const Eigen::Vector3d& n = record.n_O[i];
+      const Eigen::Vector3d before = n.dot(last_n_O_[i]) < 0.0 ? Eigen::Vector3d(-last_n_O_[i]) : last_n_O_[i];
+      const Eigen::Vector3d axis = before.cross(n);
+      const double turn = std::atan2(axis.norm(), n.dot(before));
+      // a reversal: the turn's axis against the last turn's (steps at rest do not count)
+      const bool moved = turn > 1e-12;
+      const bool reversed = moved && axis.dot(last_axis_O_[i]) < 0.0;
+      if (moved) last_axis_O_[i] = axis;
+      plates_.travel_rad[i] += turn;
+      plates_.reversals[i] += reversed;
+      if (after) {
+        plates_.travel_after_rad[i] += turn;
+        plates_.reversals_after[i] += reversed;
+      }
+    }
+    last_n_O_[i] = record.n_O[i];
   }
   ++rows_;
   if (out_ == nullptr) return true;

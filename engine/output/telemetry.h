@@ -1,5 +1,6 @@
 #pragma once
 // telemetry.csv: one row per control step, column names carry their units (docs/manual.md, "Commands").
+#include <array>
 #include <limits>
 #include <ostream>
 #include <string>
@@ -42,6 +43,14 @@ struct TruthStatistics {
   double linear_difference_final_m = 0.0;
 };
 
+/// How much each plate turned: the sum of the angles between successive actual normals (the plate
+/// two-sided, so a normal and its opposite are the same attitude), and how often it turned back
+/// (the axis of a step's turn against the last turn's); over the run, and after a chosen time.
+struct PlateMotion {
+  std::array<double, 2> travel_rad{}, travel_after_rad{};
+  std::array<int64_t, 2> reversals{}, reversals_after{};
+};
+
 /// Streams telemetry rows into an open stream and keeps simple run statistics.
 class TelemetryRecorder final : public RunObserver {
  public:
@@ -62,6 +71,7 @@ class TelemetryRecorder final : public RunObserver {
   double lqr_cost() const { return lqr_cost_; }
   double lqr_cost_linear() const { return lqr_cost_linear_; }
   const TruthStatistics& truth() const { return truth_; }
+  const PlateMotion& plate_motion() const { return plates_; }
   /// HCW constants of the error r − r_ref after each whole orbit (with a reference orbit).
   const std::vector<Vector6d>& orbit_error_constants() const { return orbit_error_constants_; }
 
@@ -76,6 +86,9 @@ class TelemetryRecorder final : public RunObserver {
   double j_mps2_ = 0.0;
   double lqr_cost_ = 0.0, lqr_cost_linear_ = 0.0;
   TruthStatistics truth_;
+  PlateMotion plates_;
+  std::array<Eigen::Vector3d, 2> last_n_O_;
+  std::array<Eigen::Vector3d, 2> last_axis_O_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::vector<Vector6d> orbit_error_constants_;
   // the error constants at the first state at or after each whole orbit
   void SampleOrbitError(double t_s, const Vector6d& rel_O);

@@ -377,6 +377,7 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, cons
     }
   }
   m.require_no_zone_violation = s.run.require_no_zone_violation;
+  m.plate_travel_after_s = s.run.plate_travel_after_s;
 
   if (!ParseEpoch(s.atmosphere.epoch)) {
     check.Error("atmosphere.epoch", "expected an ISO 8601 UTC date, e.g. \"2012-01-01T00:00:00Z\" "

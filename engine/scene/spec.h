@@ -470,6 +470,7 @@ struct RunSpec {
   bool simulate = true;
   bool linear_twin = true;
   bool write_oem = false;
+  double plate_travel_after_s = 0.0;
 
   template <class V>
   void Visit(V& v) {
@@ -479,6 +480,9 @@ struct RunSpec {
             {.doc = "perturbed: fly the scene on the linear model alongside, for comparison (J_ratio, linear_difference)"});
     v.Field("simulate", simulate,
             {.doc = "false: the design and its analysis only (no steps; one frame at t = 0)"});
+    v.Field("plate_travel_after_s", plate_travel_after_s,
+            {.unit = "s", .doc = "> 0: summary.json also gives the plates' travel and rate reversals after this "
+                                 "time (e.g. once the error has converged)", .min = 0});
     v.Field("write_oem", write_oem,
             {.doc = "write sat1.oem and sat2.oem, CCSDS OEM 2.0 (KVN): inertial (TOD) under the perturbed "
                     "model, about O in RTN axes under the linear one (also --oem)"});

@@ -1,0 +1,59 @@
+"""summary.json's plate travel and rate reversals against the path the script commands."""
+import math
+import os
+
+import numpy as np
+
+import aeroform
+
+SOURCE = os.environ["AEROFORM_SOURCE_DIR"]
+DEMO = os.path.join(SOURCE, "scenes", "demo.toml")
+
+
+def normal(theta_deg, phi_deg):
+    t, p = math.radians(theta_deg), math.radians(phi_deg)
+    return np.array([math.sin(t), math.cos(t) * math.cos(p), math.cos(t) * math.sin(p)])
+
+
+def scripted_path(keyframes, samples=20000):
+    """The length on the unit sphere of the normals the script interpolates, and how often the
+    path turns back (the axis of its turn against the one before)."""
+    total, turns_back, last_axis = 0.0, 0, None
+    for (t0, th0, ph0), (t1, th1, ph1) in zip(keyframes, keyframes[1:]):
+        s = np.linspace(0.0, 1.0, samples)
+        n = np.array([normal(th0 + (th1 - th0) * x, ph0 + (ph1 - ph0) * x) for x in s])
+        dots = np.abs(np.sum(n[1:] * n[:-1], axis=1)).clip(max=1.0)
+        total += np.degrees(np.arccos(dots)).sum()
+        if th0 == th1 and ph0 == ph1:
+            continue
+        axis = np.cross(n[0], n[1])
+        if last_axis is not None and np.dot(axis, last_axis) < 0.0:
+            turns_back += 1
+        last_axis = np.cross(n[-2], n[-1])
+    return total, turns_back
+
+
+def test_the_plates_travel_the_scripted_path():
+    scene = aeroform.load_scene(DEMO)
+    script = scene.to_dict()["controller"]["scripted"]
+    result = aeroform.run(scene)
+    travel = result.summary["results"]["plate_travel_deg"]
+    reversals = result.summary["results"]["plate_rate_reversals"]
+    # satellite 1: 0° → 90° → held → back to 20°, along one meridian: 160°, turning back once
+    assert abs(travel[0] - 160.0) < 1e-6 and reversals[0] == 1
+    # satellite 2: θ and φ swept together; the slew-limited plate lags but follows the same path
+    length, turns_back = scripted_path(script["sat2"])
+    assert abs(travel[1] - length) < 0.5 and reversals[1] == turns_back
+
+
+def test_each_turnaround_is_one_rate_reversal_and_travel_after_counts_from_its_time():
+    script = [[0.0, 0.0, 90.0], [300.0, 30.0, 90.0], [600.0, 0.0, 90.0], [900.0, 30.0, 90.0], [1200.0, 0.0, 90.0]]
+    scene = aeroform.load_scene(DEMO, {"controller.scripted.sat1": script, "controller.scripted.sat2": [],
+                                       "time.duration_s": 1500, "run.plate_travel_after_s": 650})
+    r = aeroform.run(scene).summary["results"]
+    assert r["plate_rate_reversals"][0] == 3  # at 300, 600 and 900 s
+    assert abs(r["plate_travel_deg"][0] - 120.0) < 1e-6
+    assert r["plate_travel_deg"][1] == 0.0 and r["plate_rate_reversals"][1] == 0
+    assert r["plate_travel_after_s"] == 650
+    assert r["plate_rate_reversals_after"][0] == 1  # at 900 s
+    assert abs(r["plate_travel_after_deg"][0] - 55.0) < 0.2  # from 5° at 650 s: up to 30°, down to 0°
