@@ -168,6 +168,7 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
     out.f_O_mps2 = s.f_O;
     out.angles = AnglesOfNormal(s.plate.n_O);
     out.angles_cmd = AnglesOfNormal(s.n_cmd_O);
+    out.slew_rate_rad_s = s.plate.w_rad_s_O.norm();
   }
   snap.rel_O = state.sat[1].x_O - state.sat[0].x_O;
   snap.du_mps2 = state.sat[1].f_O - state.sat[0].f_O + state.thrust_O_mps2;

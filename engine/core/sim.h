@@ -111,6 +111,7 @@ struct Snapshot {
     Eigen::Vector3d n_O, n_cmd_O;  // actual and commanded plate normals
     Eigen::Vector3d f_O_mps2;      // aero specific force of the last step
     PlateAngles angles, angles_cmd;
+    double slew_rate_rad_s = 0.0;  // |w| of the plate now
   };
   std::array<Satellite, 2> sat;
   Vector6d rel_O = Vector6d::Zero();  // r2 − r1, [m, m/s]

@@ -43,7 +43,7 @@ inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "script
 inline constexpr std::string_view kAllocationModes[] = {"thesis", "nearest"};
 inline constexpr std::string_view kZoneModels[] = {"fixed", "covariance"};
 inline constexpr std::string_view kCameras[] = {"oxz", "3d"};
-inline constexpr std::string_view kPlots[] = {"control", "angles", "phi", "distance", "clearance", "zone",
+inline constexpr std::string_view kPlots[] = {"control", "angles", "phi", "rates", "distance", "clearance", "zone",
                                               "lateral", "error", "hodograph", "density", "altitude",
                                               "linear_difference", "secular", "amplitudes", "thrust_angles"};
 inline constexpr std::string_view kDensityModels[] = {"constant", "exponential", "gost2004"};

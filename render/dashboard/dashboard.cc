@@ -147,6 +147,8 @@ void Dashboard::Observe(const Snapshot& s) {
   k.theta2_cmd_deg = RadToDeg(s.sat[1].angles_cmd.theta_rad);
   k.phi1_deg = RadToDeg(s.sat[0].angles.phi_rad);
   k.phi2_deg = RadToDeg(s.sat[1].angles.phi_rad);
+  k.rate1_deg_s = RadToDeg(s.sat[0].slew_rate_rad_s);
+  k.rate2_deg_s = RadToDeg(s.sat[1].slew_rate_rad_s);
   k.distance_m = s.zone.distance_m;
   k.error_m = s.reference_now ? (s.rel_O.head<3>() - *s.reference_now).norm()
                               : std::numeric_limits<double>::quiet_NaN();
@@ -737,6 +739,12 @@ void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
       c.y_max = 360.0;
       c.series.push_back(series("φ1", kSat1, [](const Sample& k) { return k.phi1_deg; }));
       c.series.push_back(series("φ2", kSat2, [](const Sample& k) { return k.phi2_deg; }));
+    } else if (name == "rates") {
+      // how busy the plates are: chatter shows as a dense band, a settled law as a flat line
+      c = make(slot, "plate slew rate [deg/s]");
+      c.y_min = 0.0;
+      c.series.push_back(series("plate 1", kSat1, [](const Sample& k) { return k.rate1_deg_s; }));
+      c.series.push_back(series("plate 2", kSat2, [](const Sample& k) { return k.rate2_deg_s; }));
     } else if (name == "clearance") {
       // distance − R near the zone: the skim is a small fraction of the approach
       c = make(slot, "clearance to the zone [m]");

@@ -53,6 +53,7 @@ class Dashboard {
     Eigen::Vector3d rel_O_m;
     Eigen::Vector3d u, u_cmd, u_dem;
     double theta1_deg, theta2_deg, theta1_cmd_deg, theta2_cmd_deg, phi1_deg, phi2_deg;
+    double rate1_deg_s, rate2_deg_s;  // the plates' slew rates
     double distance_m, zone_radius_m, zone_radius_t_m, error_m;
     Eigen::Vector3d n1_O, n2_O;  // plate normals
     double density1_kg_m3, height1_m, linear_difference_m;  // the perturbed model (NaN otherwise)

@@ -57,3 +57,16 @@ def test_each_turnaround_is_one_rate_reversal_and_travel_after_counts_from_its_t
     assert r["plate_travel_after_s"] == 650
     assert r["plate_rate_reversals_after"][0] == 1  # at 900 s
     assert abs(r["plate_travel_after_deg"][0] - 55.0) < 0.2  # from 5° at 650 s: up to 30°, down to 0°
+
+
+def test_k2_lqr_smooth_converges_better_than_the_thesis_scene_with_far_less_plate_travel():
+    scenes = os.path.join(SOURCE, "scenes")
+    thesis = aeroform.run(aeroform.load_scene(os.path.join(scenes, "k2_lqr_reconfiguration.toml"),
+                                              {"run.plate_travel_after_s": 13000})).summary["results"]
+    smooth = aeroform.run(aeroform.load_scene(os.path.join(scenes, "k2_lqr_smooth.toml"))).summary["results"]
+    for axis in ("inplane", "outofplane"):
+        assert smooth[f"final_error_amplitude_{axis}_m"] < thesis[f"final_error_amplitude_{axis}_m"]
+    for i in (0, 1):
+        assert smooth["plate_travel_deg"][i] * 6 < thesis["plate_travel_deg"][i]
+        assert smooth["plate_travel_after_deg"][i] * 8 < thesis["plate_travel_after_deg"][i]
+        assert smooth["plate_rate_reversals"][i] * 10 < thesis["plate_rate_reversals"][i]

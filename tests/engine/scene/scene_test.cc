@@ -63,7 +63,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "s.toml:2:9: atmosphere.model: the linear model flies in the constant "
                  "aero.density_kg_m3; \"gost2004\" needs the perturbed model\n"},
         BadInput{"unknown plot", "[view]\nplots = [\"control\", \"wind\"]\n", {},
-                 "s.toml:2:21: view.plots[1]: must be one of \"control\", \"angles\", \"phi\", "
+                 "s.toml:2:21: view.plots[1]: must be one of \"control\", \"angles\", \"phi\", \"rates\", "
                  "\"distance\", \"clearance\", \"zone\", \"lateral\", \"error\", \"hodograph\", \"density\", "
                  "\"altitude\", \"linear_difference\", \"secular\", \"amplitudes\", \"thrust_angles\"; got \"wind\"\n"},
         BadInput{"no plots", "[view]\nplots = []\n", {},
