@@ -198,6 +198,22 @@ std::vector<std::pair<double, double>> SearchTangencyRoots(const AvoidanceProble
   return roots;
 }
 
+namespace {
+
+// Whether the free motion from the tangency state s_T stays outside the zone for an orbit.
+bool CoastStaysOut(const AvoidanceProblem& p, const Vector4d& s_T) {
+  constexpr int kSamples = 720;
+  const Matrix4d step = InPlaneTransition(p.omega_rad_s, p.period_s / kSamples);
+  Vector4d s = s_T;
+  for (int k = 1; k <= kSamples; ++k) {
+    s = step * s;
+    if (InPlaneDistance(s) < p.zone_radius_m * (1.0 - 1e-6)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p, RootChoice choice) {
   LinearLawPlan plan;
   const double R = p.zone_radius_m;
@@ -247,6 +263,23 @@ LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p, RootChoice choice) {
     }
   }
   if (best) plan.smallest_abs_u0 = std::abs(best->first);
+  if (choice == RootChoice::kOutside) {
+    // the admissible roots (Newton's among them) whose coast stays out, the least |u0| first
+    std::optional<std::pair<double, double>> out;
+    auto offer = [&](double ru0, double rT) {
+      if (out && std::abs(ru0) >= std::abs(out->first)) return;
+      if (CoastStaysOut(p, LinearLawTangency(p, ru0, rT).s_T)) out = std::pair{ru0, rT};
+    };
+    if (newton_ok) offer(u0, t_T);
+    for (const auto& [ru0, rT] : roots) {
+      if (CheckLinearLaw(p, ru0, rT).ok()) offer(ru0, rT);
+    }
+    if (out) {
+      accept(out->first, out->second, newton_ok && out->first == u0 && out->second == t_T ? "newton" : "root search");
+      plan.required_abs_u0.reset();
+      return plan;
+    }
+  }
   if (newton_ok && !(choice == RootChoice::kSmallest && best && std::abs(best->first) < std::abs(u0))) {
     accept(u0, t_T, "newton");
     plan.required_abs_u0.reset();

@@ -93,7 +93,12 @@ struct LinearLawPlan {
 };
 /// Which admissible root to fly: Newton's from (0, T0) (the thesis' method; the search's smallest
 /// |u0| when Newton's is not admissible), or the smallest |u0| of all.
-enum class RootChoice { kNewton, kSmallest };
+enum class RootChoice {
+  kNewton,    // Newton's root from (0, T0) when admissible (the thesis)
+  kSmallest,  // the admissible root with the least |u0|
+  kOutside,   // of the admissible roots whose coast after the tangency stays out of the zone for
+              // an orbit, the least |u0|; Newton's or the smallest when none does
+};
 LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p, RootChoice choice = RootChoice::kNewton);
 
 /// The minimum-energy control from s(t0) to s_T in τ = T − t0 (models.md §4.4): u*(σ) =

@@ -301,7 +301,9 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, cons
       const auto plan = std::make_shared<const AvoidanceReport>(PlanAvoidance(
           o.omega_rad_s, o.period_s, m.b_x_mps2, m.zone_radius_m, m.x0_O[1] - m.x0_O[0],
           {s.controller.avoid.lead_orbits, type == "avoid_optimal",
-           s.controller.avoid.root == "smallest" ? RootChoice::kSmallest : RootChoice::kNewton}));
+           s.controller.avoid.root == "smallest"  ? RootChoice::kSmallest
+           : s.controller.avoid.root == "outside" ? RootChoice::kOutside
+                                                  : RootChoice::kNewton}));
       m.avoidance = plan;
       m.overlay.planned_path_O = plan->flies() ? plan->planned_path_O : std::vector<Eigen::Vector3d>{};
       m.overlay.entry_point_O = plan->entry_point_O;

@@ -328,7 +328,7 @@ struct ScriptedControllerSpec {
 };
 
 /// [controller.avoid]: collision avoidance by differential drag (models.md §4.2–4.4).
-inline constexpr std::string_view kRootChoices[] = {"newton", "smallest"};
+inline constexpr std::string_view kRootChoices[] = {"newton", "smallest", "outside"};
 
 struct AvoidControllerSpec {
   double lead_orbits = 0.3;
@@ -341,7 +341,8 @@ struct AvoidControllerSpec {
              .max = 1, .min_open = true});
     v.Field("root", root,
             {.doc = "newton: Newton's root from (0, T0) if admissible (the thesis); smallest: the admissible "
-                    "root with the least |u0|",
+                    "root with the least |u0|; outside: of the admissible roots whose coast after the "
+                    "tangency stays out of the zone for an orbit, the least |u0|",
              .choices = kRootChoices});
   }
 };
