@@ -40,7 +40,7 @@ aeroform_install_missing() {
 AEROFORM_PYTHON3=/usr/bin/python3
 aeroform_build() {
   local dir="$1"; shift
-  echo "aeroform: the Python module is built for $AEROFORM_PYTHON3 ($("$AEROFORM_PYTHON3" --version 2>&1))"
+  echo "aeroform: configuring $dir; the Python module, where it is on, for $AEROFORM_PYTHON3 ($("$AEROFORM_PYTHON3" --version 2>&1))"
   cmake -S "$AEROFORM_ROOT" -B "$AEROFORM_ROOT/$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DPython3_EXECUTABLE="$AEROFORM_PYTHON3" "$@" >/dev/null
   cmake --build "$AEROFORM_ROOT/$dir" -j "$(nproc)"
