@@ -21,7 +21,6 @@ class OemRecorder final : public RunObserver {
 
   /// Satellite `index`'s message (0 or 1): `epoch` is t = 0 (UTC), `created` the CREATION_DATE.
   std::string Message(int index, const Epoch& epoch, const std::string& created) const;
-  size_t size() const { return t_s_.size(); }
 
  private:
   const Model& model_;
