@@ -6,10 +6,7 @@
 #include <limits>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "engine/core/model.h"
-#include "engine/core/plate.h"
 #include "engine/core/search.h"
-#include "engine/core/sim.h"
 #include "engine/core/units.h"
 
 namespace aeroform {
@@ -200,21 +197,27 @@ std::vector<std::pair<double, double>> SearchTangencyRoots(const AvoidanceProble
 
 namespace {
 
-// Whether the free motion from the tangency state s_T stays outside the zone for an orbit.
-bool CoastStaysOut(const AvoidanceProblem& p, const Vector4d& s_T) {
+// The closest distance of the free motion from the tangency state s_T over an orbit, sampled.
+double CoastMinDistance(const AvoidanceProblem& p, const Vector4d& s_T) {
   constexpr int kSamples = 720;
   const Matrix4d step = InPlaneTransition(p.omega_rad_s, p.period_s / kSamples);
   Vector4d s = s_T;
+  double min_m = std::numeric_limits<double>::infinity();
   for (int k = 1; k <= kSamples; ++k) {
     s = step * s;
-    if (InPlaneDistance(s) < p.zone_radius_m * (1.0 - 1e-6)) return false;
+    min_m = std::min(min_m, InPlaneDistance(s));
   }
-  return true;
+  return min_m;
+}
+
+// Whether that coast stays outside the zone (to a millionth of R).
+bool CoastStaysOut(const AvoidanceProblem& p, const Vector4d& s_T) {
+  return CoastMinDistance(p, s_T) >= p.zone_radius_m * (1.0 - 1e-6);
 }
 
 }  // namespace
 
-LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p, RootChoice choice) {
+LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p, RootChoice choice, const std::optional<NewtonStart>& warm) {
   LinearLawPlan plan;
   const double R = p.zone_radius_m;
   auto accept = [&](double u0, double t_T, const std::string& solver) {
@@ -227,7 +230,7 @@ LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p, RootChoice choice) {
   };
 
   // Newton (K-18) from (0, T0), stopping on a small step (K-19) with a small residual
-  double u0 = 0.0, t_T = p.entry_time_s;
+  double u0 = warm ? warm->u0 : 0.0, t_T = warm ? warm->tangency_time_s : p.entry_time_s;
   bool converged = false;
   for (int it = 0; it < 60 && std::isfinite(u0) && std::isfinite(t_T); ++it) {
     plan.newton_iterations = it + 1;
@@ -247,6 +250,11 @@ LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p, RootChoice choice) {
     }
   }
   const bool newton_ok = converged && CheckLinearLaw(p, u0, t_T).ok();
+  if (warm && newton_ok &&
+      (choice != RootChoice::kOutside || CoastStaysOut(p, LinearLawTangency(p, u0, t_T).s_T))) {
+    accept(u0, t_T, "newton");
+    return plan;
+  }
 
   const std::vector<std::pair<double, double>> roots = SearchTangencyRoots(p);
   plan.roots_found = static_cast<int>(roots.size());
@@ -387,21 +395,68 @@ FreeTimeOptimum PlanOptimalFreeTime(const AvoidanceProblem& p, const Vector4d& s
   return best;
 }
 
-double AvoidanceReport::PlannedU(double w, double b_x, double t_s) const {
-  if (!flies() || t_s < start_time_s || t_s > EndTimeS()) return 0.0;
-  const double sigma = t_s - start_time_s;
-  if (fly_optimal) return optimal_free_t->control.U(w, b_x, sigma);
-  return linear->u0 * (1.0 - sigma / (linear->tangency_time_s - start_time_s));
+double FlownLaw::U(double w, double b_x, double t_s) const {
+  if (!flies || t_s < start_s || t_s > end_s) return 0.0;
+  const double sigma = t_s - start_s;
+  if (optimal) return optimal->U(w, b_x, sigma);
+  return u0 * (1.0 - sigma / (end_s - start_s));
 }
 
-double AvoidanceReport::PlannedMeanU(double w, double b_x, double t_s, double step_s) const {
-  // over the part of the step inside [t0, end], by 3-point Gauss–Legendre (exact for the ramp)
-  const double a = std::max(t_s, start_time_s), b = std::min(t_s + step_s, EndTimeS());
-  if (!flies() || !(b > a)) return 0.0;
+double FlownLaw::MeanU(double w, double b_x, double t_s, double step_s) const {
+  // over the part of the step inside [start, end], by 3-point Gauss–Legendre (exact for the ramp)
+  const double a = std::max(t_s, start_s), b = std::min(t_s + step_s, end_s);
+  if (!flies || !(b > a)) return 0.0;
   const double mid = 0.5 * (a + b), half = 0.5 * (b - a), node = half * std::sqrt(0.6);
-  const double integral = half * (5.0 / 9.0 * PlannedU(w, b_x, mid - node) + 8.0 / 9.0 * PlannedU(w, b_x, mid) +
-                                  5.0 / 9.0 * PlannedU(w, b_x, mid + node));
+  const double integral = half * (5.0 / 9.0 * U(w, b_x, mid - node) + 8.0 / 9.0 * U(w, b_x, mid) +
+                                  5.0 / 9.0 * U(w, b_x, mid + node));
   return integral / step_s;
+}
+
+PlanSamples SamplePlan(const AvoidanceProblem& p, const Vector4d& s_t0, const FlownLaw& law,
+                       const Vector4d& s_end, const std::function<double(double)>& y_m, int samples,
+                       int draw_every) {
+  // sampled densely for the closest approach (a tangency is a local minimum only: the free motion
+  // after it may come back into the zone), every 20th sample kept for drawing
+  const double w = p.omega_rad_s, period_s = p.period_s;
+  const double tau_end = law.end_s - law.start_s;
+  Vector8d z;
+  Matrix8d step;
+  if (law.optimal) {
+    z << s_t0, -2.0 * InPlaneTransition(w, law.optimal->tau_s).transpose() * law.optimal->nu;
+    step = StateCostateStep(w, p.b_x_mps2, period_s / samples);
+  }
+  PlanSamples out;
+  out.min_distance_m = std::numeric_limits<double>::infinity();
+  double after_min_m = std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= samples; ++k) {
+    const double sigma = period_s * k / samples;
+    Vector4d s;
+    if (!law.optimal) {
+      s = LinearLawState(p, s_t0, law.u0, tau_end, sigma);
+    } else if (sigma <= tau_end) {
+      s = z.head<4>();
+    } else {
+      s = InPlaneTransition(w, sigma - tau_end) * s_end;
+    }
+    if (law.optimal) z = step * z;
+    const double d = InPlaneDistance(s);
+    if (d < out.min_distance_m) out.min_distance_m = d, out.min_distance_sigma_s = sigma;
+    if (sigma > tau_end + 0.5 * period_s / samples) after_min_m = std::min(after_min_m, d);
+    if (k % draw_every == 0) out.path_O.emplace_back(s(0), y_m(sigma), s(2));
+  }
+  out.reenters_zone = after_min_m < p.zone_radius_m * (1.0 - 1e-6);
+  return out;
+}
+
+FlownLaw AvoidanceReport::Law() const {
+  FlownLaw law;
+  if (!flies()) return law;
+  law.flies = true;
+  law.start_s = start_time_s;
+  law.end_s = EndTimeS();
+  law.u0 = linear->u0;
+  if (fly_optimal) law.optimal = optimal_free_t->control;
+  return law;
 }
 
 double AvoidanceReport::EndTimeS() const {
@@ -445,53 +500,13 @@ AvoidanceReport PlanAvoidance(double w, double period_s, double b_x, double radi
   r.tangency_state_O << lin.s_T(0), free_T(1), lin.s_T(2), lin.s_T(1), free_T(4), lin.s_T(3);
   r.tangency_point_O = r.tangency_state_O.head<3>();
 
-  // the flown plan from t0 over one orbit: the controlled arc, then free motion; sampled densely
-  // for its closest approach (the tangency at T is a local minimum only: the free motion after it
-  // may come back into the zone), every 20th sample kept for drawing
-  const double tau_end = r.EndTimeS() - p.t0_s;
-  constexpr int kSamples = 4800, kDrawEvery = 20;
-  Vector8d z;
-  Matrix8d step;
-  if (r.fly_optimal) {
-    const OptimalControl& oc = r.optimal_free_t->control;
-    z << s_t0, -2.0 * InPlaneTransition(w, oc.tau_s).transpose() * oc.nu;
-    step = StateCostateStep(w, b_x, period_s / kSamples);
-  }
-  r.planned_min_distance_m = std::numeric_limits<double>::infinity();
-  double after_min_m = std::numeric_limits<double>::infinity();
-  for (int k = 0; k <= kSamples; ++k) {
-    const double sigma = period_s * k / kSamples;
-    Vector4d s;
-    if (!r.fly_optimal) {
-      s = LinearLawState(p, s_t0, lin.u0, tau_linear, sigma);
-    } else if (sigma <= tau_end) {
-      s = z.head<4>();
-    } else {
-      s = InPlaneTransition(w, sigma - tau_end) * lin.s_T;
-    }
-    if (r.fly_optimal) z = step * z;
-    const double d = InPlaneDistance(s);
-    if (d < r.planned_min_distance_m) r.planned_min_distance_m = d, r.planned_min_distance_time_s = p.t0_s + sigma;
-    if (sigma > tau_end + 0.5 * period_s / kSamples) after_min_m = std::min(after_min_m, d);
-    if (k % kDrawEvery == 0) r.planned_path_O.emplace_back(s(0), free_at(p.t0_s + sigma).y(), s(2));
-  }
-  r.planned_reenters_zone = after_min_m < radius_m * (1.0 - 1e-6);
+  // the flown plan from t0 over one orbit: the controlled arc, then free motion
+  const PlanSamples samples = SamplePlan(p, s_t0, r.Law(), lin.s_T, [&](double sigma) { return free_at(p.t0_s + sigma).y(); });
+  r.planned_min_distance_m = samples.min_distance_m;
+  r.planned_min_distance_time_s = p.t0_s + samples.min_distance_sigma_s;
+  r.planned_path_O = samples.path_O;
+  r.planned_reenters_zone = samples.reenters_zone;
   return r;
-}
-
-ControlCommand AvoidanceController::Command(const Model& model, const State& state) const {
-  const double u = std::clamp(
-      plan_->PlannedMeanU(model.orbit.omega_rad_s, model.b_x_mps2, model.TimeOf(state.tick), model.step_s),
-      -1.0, 1.0);
-  const double alpha_rad = std::asin(std::abs(u));
-  ControlCommand c;
-  const PlateAngles edge_on{0.0, kPi / 2.0}, turned{alpha_rad, kPi / 2.0};
-  c.n_cmd_O[0] = PlateNormal(u < 0.0 ? turned : edge_on);
-  c.n_cmd_O[1] = PlateNormal(u > 0.0 ? turned : edge_on);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  c.u_dem = {u, nan, nan};
-  c.du_dem_mps2 = {model.b_x_mps2 * u, 0.0, 0.0};
-  return c;
 }
 
 }  // namespace aeroform

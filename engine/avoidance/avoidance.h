@@ -6,12 +6,12 @@
 // b = [0, B_x, 0, 0] and u = sin α2 − sin α1 ∈ [−1, 1] (models.md §3.1). Times are absolute, in s
 // from t = 0 unless the name says otherwise (σ: time since the manoeuvre's start t0).
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "engine/core/controller.h"
 #include "engine/core/hcw.h"
 
 namespace aeroform {
@@ -99,7 +99,15 @@ enum class RootChoice {
   kOutside,   // of the admissible roots whose coast after the tangency stays out of the zone for
               // an orbit, the least |u0|; Newton's or the smallest when none does
 };
-LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p, RootChoice choice = RootChoice::kNewton);
+/// Where Newton starts (the thesis: u0 = 0 at T0). A re-plan starts from the law it replaces.
+struct NewtonStart {
+  double u0 = 0.0;
+  double tangency_time_s = 0.0;
+};
+/// With `warm`, Newton starts there and its root, when admissible (and for kOutside staying out),
+/// is taken without the root search.
+LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p, RootChoice choice = RootChoice::kNewton,
+                            const std::optional<NewtonStart>& warm = std::nullopt);
 
 /// The minimum-energy control from s(t0) to s_T in τ = T − t0 (models.md §4.4): u*(σ) =
 /// bᵀΦ(τ − σ)ᵀν with ν = W(τ)⁻¹(s_T − Φ(τ)s(t0)) and W the controllability Gramian. u* lies in
@@ -129,6 +137,33 @@ struct FreeTimeOptimum {
 FreeTimeOptimum PlanOptimalFreeTime(const AvoidanceProblem& p, const Vector4d& s_t0,
                                     const Vector4d& s_T, double tau_linear_s);
 
+/// A law as flown, in absolute time: the linear ramp u0 (1 − σ/τ) or a minimum-energy control u*
+/// from start_s to end_s, and no control outside.
+struct FlownLaw {
+  bool flies = false;
+  double start_s = 0.0;
+  double end_s = 0.0;
+  double u0 = 0.0;                       // the ramp's
+  std::optional<OptimalControl> optimal; // when set, u* instead of the ramp
+  /// The control at t_s.
+  double U(double omega_rad_s, double b_x_mps2, double t_s) const;
+  /// The mean over the step [t_s, t_s + step_s]: held over the step, it gives the law's impulse,
+  /// also where the start or the end falls inside the step.
+  double MeanU(double omega_rad_s, double b_x_mps2, double t_s, double step_s) const;
+};
+
+/// A law's path sampled over one orbit from its start (the controlled arc, then free motion to the
+/// end state s_end), for its closest approach and for drawing.
+struct PlanSamples {
+  double min_distance_m = 0.0;
+  double min_distance_sigma_s = 0.0;  // when, after the start
+  bool reenters_zone = false;         // the free motion after the end comes back into the zone
+  std::vector<Eigen::Vector3d> path_O;  // every `draw_every`th sample, y from `y_m`
+};
+PlanSamples SamplePlan(const AvoidanceProblem& p, const Vector4d& s_start, const FlownLaw& law,
+                       const Vector4d& s_end, const std::function<double(double sigma_s)>& y_m,
+                       int samples = 4800, int draw_every = 20);
+
 /// Everything the avoidance planner found at t = 0, for the controller, summary and frames.
 struct AvoidanceReport {
   double zone_radius_m = 0.0;
@@ -141,6 +176,7 @@ struct AvoidanceReport {
   std::optional<OptimalControl> optimal_fixed_t;  // to the linear law's end point, same T
   std::optional<FreeTimeOptimum> optimal_free_t;
   bool fly_optimal = false;         // the controller flies the free-T optimum, else the linear law
+  double replan_interval_s = 0.0;   // how often the controller re-plans in flight (0: never)
   Vector6d tangency_state_O = Vector6d::Zero();  // 6-D, y from free motion
   // the flown plan over one orbit from t0: its closest approach, and whether the free motion
   // after the tangency comes back into the zone (the method asks only for tangency at T)
@@ -151,11 +187,12 @@ struct AvoidanceReport {
   std::vector<Eigen::Vector3d> planned_path_O;  // from t0 to the tangency, then one orbit free
   std::optional<Eigen::Vector3d> entry_point_O, start_point_O, tangency_point_O;
 
+  /// The law the plan flies (flies = false when none).
+  FlownLaw Law() const;
   /// The planned control at t_s (0 outside the manoeuvre).
-  double PlannedU(double omega_rad_s, double b_x_mps2, double t_s) const;
-  /// The plan's mean over the step [t_s, t_s + step_s]: held over the step, it gives the plan's
-  /// impulse, also where t0 or the end falls inside the step.
-  double PlannedMeanU(double omega_rad_s, double b_x_mps2, double t_s, double step_s) const;
+  double PlannedU(double omega_rad_s, double b_x_mps2, double t_s) const {
+    return Law().U(omega_rad_s, b_x_mps2, t_s);
+  }
   /// Whether a manoeuvre is flown.
   bool flies() const { return linear && linear->realisable; }
   /// End of the flown manoeuvre.
@@ -173,18 +210,5 @@ struct AvoidanceSettings {
 AvoidanceReport PlanAvoidance(double omega_rad_s, double period_s, double b_x_mps2,
                               double zone_radius_m, const Vector6d& rel0_O,
                               const AvoidanceSettings& settings);
-
-/// Flies the plan with the drag-only model: u > 0 turns satellite 2 to α2 = arcsin u, u < 0
-/// satellite 1 to α1 = arcsin(−u) (θ = α, φ = 90°); the other plate stays edge-on. Each step holds
-/// the plan's mean over it, so the steps carry the plan's impulse.
-class AvoidanceController final : public Controller {
- public:
-  explicit AvoidanceController(std::shared_ptr<const AvoidanceReport> plan) : plan_(std::move(plan)) {}
-  std::string_view Name() const override { return plan_->fly_optimal ? "avoid_optimal" : "avoid_linear"; }
-  ControlCommand Command(const Model& model, const State& state) const override;
-
- private:
-  std::shared_ptr<const AvoidanceReport> plan_;
-};
 
 }  // namespace aeroform

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <limits>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,6 +14,17 @@ namespace aeroform {
 
 struct Model;
 struct State;
+struct Snapshot;
+
+/// What a controller keeps between steps (a re-planning controller's current plan). Immutable: a
+/// controller that changes it returns a new one with its command, and the state carries it, so
+/// a state still determines its command.
+class ControllerMemory {
+ public:
+  virtual ~ControllerMemory() = default;
+  /// Adds what the memory has to show to a frame (e.g. the plans made so far).
+  virtual void AddToSnapshot(const Model&, double /*t_s*/, Snapshot&) const {}
+};
 
 /// What a controller asks for at one tick.
 struct ControlCommand {
@@ -25,10 +37,13 @@ struct ControlCommand {
   bool unrealisable = false;  // demand inside its inner gap
   /// An engine's specific force on satellite 2 in frame O, mean over the step (thrust of §8).
   Eigen::Vector3d thrust_O_mps2 = Eigen::Vector3d::Zero();
+  /// The controller's memory from this step on (null: unchanged).
+  std::shared_ptr<const ControllerMemory> memory;
 };
 
-/// A control law. Constant once built (its plan lives in the model), so `Command` is const
-/// and the same state always gives the same command.
+/// A control law. Constant once built (its plan lives in the model, what it learns in flight in
+/// the state's ControllerMemory), so `Command` is const and the same state always gives the same
+/// command.
 class Controller {
  public:
   virtual ~Controller() = default;

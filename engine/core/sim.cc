@@ -76,6 +76,7 @@ StepRecord Step(const Model& model, State& state) {
   // controller → commanded normals, before anything changes: a controller that throws (an
   // external one) leaves the state as it was
   const ControlCommand cmd = model.controller->Command(model, state);
+  if (cmd.memory) state.controller_memory = cmd.memory;
 
   // the linear twin flies the same step on its own; a twin that fails fails the step
   StepStatus twin_status = StepStatus::kOk;
@@ -197,6 +198,7 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
   snap.entry_marker = model.overlay.entry_point_O;
   snap.start_marker = model.overlay.start_point_O;
   snap.tangency_marker = model.overlay.tangency_point_O;
+  if (state.controller_memory) state.controller_memory->AddToSnapshot(model, snap.t_s, snap);
   // one orbit of free motion from now, and the reference orbit, sampled for drawing
   constexpr int kSamples = 160;
   const double w = model.orbit.omega_rad_s;

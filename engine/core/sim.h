@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -44,6 +45,7 @@ struct State {
   Eigen::Vector3d thrust_O_mps2 = Eigen::Vector3d::Zero();  // the engine's force of the last step
   std::optional<TruthState> truth;  // under a Dynamics (perturbed model) only
   std::vector<State> linear_twin;   // the linear twin's state, when the model has one
+  std::shared_ptr<const ControllerMemory> controller_memory;  // null until a controller keeps one
 };
 
 /// The forbidden zone at one instant (models.md §4.1): distance in the Oxz plane against R.
@@ -135,6 +137,11 @@ struct Snapshot {
   std::vector<Eigen::Vector3d> predicted_free_path;  // one orbit of free motion from now
   std::vector<Eigen::Vector3d> reference_path;       // the whole reference orbit
   std::vector<Eigen::Vector3d> planned_path;         // a controller's plan (avoidance)
+  struct EarlierPlan {
+    std::vector<Eigen::Vector3d> path;
+    double age_s = 0.0;  // since it was replaced
+  };
+  std::vector<EarlierPlan> earlier_plans;            // plans a re-planning controller replaced, newest first
   std::optional<Eigen::Vector3d> reference_now;      // where the reference is now
   std::optional<Eigen::Vector3d> entry_marker;       // first entry into the zone (avoidance)
   std::optional<Eigen::Vector3d> start_marker;       // where the manoeuvre starts (avoidance)

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/avoidance/avoidance.h"
+#include "engine/avoidance/controller.h"
 #include "engine/core/units.h"
 #include "engine/formation/lqr_controller.h"
 #include "engine/thrust/controller.h"
@@ -17,6 +18,15 @@ nlohmann::ordered_json Array(const Vector6d& v) {
   nlohmann::ordered_json a = nlohmann::ordered_json::array();
   for (int i = 0; i < 6; ++i) a.push_back(v(i));
   return a;
+}
+
+// What re-planning in flight did (docs/methods.md, "Re-planning in flight").
+void ReplanResults(const State& final_state, nlohmann::ordered_json& out) {
+  const auto* memory = dynamic_cast<const AvoidanceMemory*>(final_state.controller_memory.get());
+  out["replans"] = memory ? memory->replans : 0;
+  out["replan_failures"] = memory ? memory->failures : 0;
+  out["replan_max_correction_u"] = memory ? memory->max_correction_u : 0.0;
+  out["replanned_end_time_s"] = memory ? nlohmann::ordered_json(memory->law.end_s) : nlohmann::ordered_json();
 }
 
 std::optional<double> When(bool ok, double v) { return ok ? std::optional<double>(v) : std::nullopt; }
@@ -249,6 +259,7 @@ std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo&
   if (m.thrust) ThrustResults(m, run, results);
   if (m.avoidance) {
     AvoidanceResults(m, info, results);
+    if (m.avoidance->replan_interval_s > 0.0) ReplanResults(run.final_state, results);
     // the realised control, slew-limited, beside the plan's Q
     results["Q_simulated"] = 0.0 - run.final_state.control_effort_s;
   }

@@ -4,6 +4,7 @@
 
 #include "engine/atmosphere/sun.h"
 #include "engine/avoidance/avoidance.h"
+#include "engine/avoidance/controller.h"
 #include "engine/core/controller.h"
 #include "engine/core/zone.h"
 #include "engine/external/external_controller.h"
@@ -298,12 +299,14 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, cons
                                      "\"covariance\", or \"fixed\" with zone.radius_m");
     }
     if (check.Empty()) {
-      const auto plan = std::make_shared<const AvoidanceReport>(PlanAvoidance(
-          o.omega_rad_s, o.period_s, m.b_x_mps2, m.zone_radius_m, m.x0_O[1] - m.x0_O[0],
-          {s.controller.avoid.lead_orbits, type == "avoid_optimal",
-           s.controller.avoid.root == "smallest"  ? RootChoice::kSmallest
-           : s.controller.avoid.root == "outside" ? RootChoice::kOutside
-                                                  : RootChoice::kNewton}));
+      const RootChoice root_choice = s.controller.avoid.root == "smallest" ? RootChoice::kSmallest
+                                     : s.controller.avoid.root == "outside" ? RootChoice::kOutside
+                                                                            : RootChoice::kNewton;
+      AvoidanceReport report = PlanAvoidance(o.omega_rad_s, o.period_s, m.b_x_mps2, m.zone_radius_m,
+                                             m.x0_O[1] - m.x0_O[0],
+                                             {s.controller.avoid.lead_orbits, type == "avoid_optimal", root_choice});
+      report.replan_interval_s = s.controller.avoid.replan_interval_s;
+      const auto plan = std::make_shared<const AvoidanceReport>(std::move(report));
       m.avoidance = plan;
       m.overlay.planned_path_O = plan->flies() ? plan->planned_path_O : std::vector<Eigen::Vector3d>{};
       m.overlay.entry_point_O = plan->entry_point_O;
@@ -311,7 +314,9 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, cons
         m.overlay.start_point_O = plan->start_point_O;
         m.overlay.tangency_point_O = plan->tangency_point_O;
       }
-      m.controller = std::make_shared<AvoidanceController>(plan);
+      const AvoidControllerSpec& a = s.controller.avoid;
+      m.controller = std::make_shared<AvoidanceController>(
+          plan, ReplanSettings{a.replan_interval_s, a.replan_stop_before_s, root_choice});
     }
   } else if (type == "lqr") {
     if (m.force_model != ForceModel::kPlate) {

@@ -332,7 +332,9 @@ inline constexpr std::string_view kRootChoices[] = {"newton", "smallest", "outsi
 
 struct AvoidControllerSpec {
   double lead_orbits = 0.3;
-  std::string root = "newton";
+  std::string root = "outside";
+  double replan_interval_s = 60.0;
+  double replan_stop_before_s = 60.0;
 
   template <class V>
   void Visit(V& v) {
@@ -340,10 +342,16 @@ struct AvoidControllerSpec {
             {.unit = "T_orb", .doc = "start the manoeuvre this long before the predicted entry", .min = 0,
              .max = 1, .min_open = true});
     v.Field("root", root,
-            {.doc = "newton: Newton's root from (0, T0) if admissible (the thesis); smallest: the admissible "
-                    "root with the least |u0|; outside: of the admissible roots whose coast after the "
-                    "tangency stays out of the zone for an orbit, the least |u0|",
+            {.doc = "outside: of the admissible roots whose coast after the tangency stays out of the zone "
+                    "for an orbit, the least |u0|; newton: Newton's root from (0, T0) if admissible (the "
+                    "thesis); smallest: the admissible root with the least |u0|",
              .choices = kRootChoices});
+    v.Field("replan_interval_s", replan_interval_s,
+            {.unit = "s", .doc = "re-plan from the state reached this often once the manoeuvre has begun, so that "
+                                 "what the slew-limited plate lost is made up; 0: fly the plan made at t = 0 (the thesis)",
+             .min = 0});
+    v.Field("replan_stop_before_s", replan_stop_before_s,
+            {.unit = "s", .doc = "no re-plan closer than this to the planned end of the manoeuvre", .min = 0});
   }
 };
 

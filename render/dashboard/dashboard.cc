@@ -448,6 +448,7 @@ size_t Dashboard::Legend(const Snapshot& s, const draw::Rect& view, draw::DrawLi
   if (!s.predicted_free_path.empty()) rows.push_back({"free motion, 1 orbit", kPredicted, 3, 4});
   if (!s.reference_path.empty()) rows.push_back({"reference orbit", kReference, 8, 5});
   if (!s.planned_path.empty()) rows.push_back({"planned", kPlanned, 10, 4});
+  if (!s.earlier_plans.empty()) rows.push_back({"earlier plans", kPlanned.WithAlpha(0.35f), 10, 4});
   const int legend_px = std::max(1, static_cast<int>(std::lround(12 * u)));
   float widest = 0;
   for (const Row& r : rows) widest = std::max(widest, atlas_.Measure(draw::Font::kSans, legend_px, r.label).width);
@@ -477,6 +478,11 @@ void Dashboard::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::R
   };
   path(s.reference_path, kReference.WithAlpha(0.8f), 1.5f, 8, 5);
   path(s.predicted_free_path, kPredicted.WithAlpha(0.7f), 1.5f, 3, 4);
+  // plans a re-planning controller replaced: thinner, fading with the time since (a few minutes)
+  for (const Snapshot::EarlierPlan& e : s.earlier_plans) {
+    const double fade = std::exp(-e.age_s / (0.05 * s.period_s));
+    path(e.path, kPlanned.WithAlpha(static_cast<float>(0.08 + 0.4 * fade)), 1.25f, 10, 4);
+  }
   path(s.planned_path, kPlanned, 2.0f, 10, 4);
   draw::Polyline trail;
   trail.width_px = 2.5f * u;

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "engine/avoidance/avoidance.h"
+#include "engine/avoidance/controller.h"
+#include "engine/core/hcw.h"
 #include "engine/io/files.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
@@ -148,6 +150,103 @@ TEST(AvoidanceRun, SlewLimitsMakeTheRealisedControlDifferFromThePlan) {
   // the plate needs seconds to reach α0 at t0: part of the first, strongest push is lost
   EXPECT_LT(run.final_state.control_effort_s, -plan.linear->q);
   EXPECT_LT(recorder.min_distance_m(), plan.planned_min_distance_m);
+}
+
+// Re-planning in flight (docs/methods.md, "Re-planning in flight").
+const AvoidanceController& AvoidanceOf(const Model& model) {
+  return dynamic_cast<const AvoidanceController&>(*model.controller);
+}
+
+TEST(AvoidanceReplan, FromAStateOnThePlanItFindsThePlanAgain) {
+  // the rest of a ramp from any point of its own path is a ramp that ends in the same tangency:
+  // re-planning from the state the plan predicts must give that ramp back
+  const auto model = RepositoryScene("k1_avoid_replan");
+  const AvoidanceReport& plan = *model->avoidance;
+  ASSERT_TRUE(plan.flies());
+  const double w = model->orbit.omega_rad_s, b_x = model->b_x_mps2;
+  const double t0 = plan.start_time_s, t_T = plan.linear->tangency_time_s;
+  const Vector6d rel0 = model->x0_O[1] - model->x0_O[0];
+  AvoidanceProblem p;
+  p.omega_rad_s = w;
+  p.b_x_mps2 = b_x;
+  const Vector4d s_t0 = InPlaneOf(HcwTransition(w, t0) * rel0);
+  for (const double t : {t0 + 60.0, 0.5 * (t0 + t_T), t_T - 200.0}) {
+    const Vector4d s = LinearLawState(p, s_t0, plan.linear->u0, t_T - t0, t - t0);
+    const Vector6d free = HcwTransition(w, t) * rel0;  // y is not controlled
+    const Vector6d rel = (Vector6d() << s(0), free(1), s(2), s(1), free(4), s(3)).finished();
+    const auto memory = AvoidanceOf(*model).Replan(*model, nullptr, t, rel);
+    ASSERT_TRUE(memory);
+    EXPECT_EQ(memory->replans, 1) << t;
+    EXPECT_EQ(memory->failures, 0) << t;
+    EXPECT_NEAR(memory->law.u0, plan.PlannedU(w, b_x, t), 1e-9) << t;
+    EXPECT_NEAR(memory->law.end_s, t_T, 1e-6) << t;
+    EXPECT_LT(memory->max_correction_u, 1e-9) << t;
+    // the new plan's path starts where the satellite is and ends on the zone
+    ASSERT_FALSE(memory->path_O->empty());
+    EXPECT_LT((memory->path_O->front() - rel.head<3>()).norm(), 1e-9) << t;
+    EXPECT_NEAR(std::hypot(memory->tangency_point_O->x(), memory->tangency_point_O->z()), plan.zone_radius_m, 1e-6);
+  }
+}
+
+struct Flight {
+  double min_distance_m, effort_s;
+  bool violated;
+  int replans;
+};
+Flight Fly(const std::shared_ptr<const Model>& model) {
+  TelemetryRecorder recorder(*model, nullptr);
+  const RunResult run = aeroform::Run(*model, recorder, false);
+  const auto* memory = dynamic_cast<const AvoidanceMemory*>(run.final_state.controller_memory.get());
+  return {recorder.min_distance_m(), run.final_state.control_effort_s, recorder.zone_violated(),
+          memory ? memory->replans : 0};
+}
+
+TEST(AvoidanceReplan, KeepsTheSlewLimitedFlightOutOfTheZone) {
+  for (const char* type : {"avoid_linear", "avoid_optimal"}) {
+    const std::string set_type = std::string("controller.type=\"") + type + "\"";
+    const auto closed = RepositoryScene("k1_avoid_replan", {set_type});
+    const auto open = RepositoryScene("k1_avoid_replan", {set_type, "controller.avoid.replan_interval_s=0"});
+    const Flight c = Fly(closed), o = Fly(open);
+    const double radius = closed->zone_radius_m;
+    // the same plan flown open loop enters: the slew-limited plate loses part of the first push
+    EXPECT_TRUE(o.violated) << type;
+    EXPECT_LT(o.min_distance_m, radius - 0.01) << type;
+    // re-planned every 60 s it stays out, for about as much effort as the plan's own
+    EXPECT_FALSE(c.violated) << type;
+    EXPECT_GE(c.min_distance_m, radius - closed->zone_tolerance_m) << type;
+    EXPECT_GT(c.replans, 20) << type;
+    const double q_plan = type == std::string("avoid_linear") ? -closed->avoidance->linear->q
+                                                              : closed->avoidance->optimal_free_t->control.cost_s;
+    EXPECT_LT(c.effort_s, 1.1 * q_plan) << type;
+  }
+}
+
+TEST(AvoidanceReplan, WithInstantSlewsThereIsNothingToCorrect) {
+  const auto model = RepositoryScene("k1_avoid_replan", {"satellites.sat1.max_angular_accel_deg_s2=1e9",
+                                                         "satellites.sat2.max_angular_accel_deg_s2=1e9"});
+  TelemetryRecorder recorder(*model, nullptr);
+  const RunResult run = aeroform::Run(*model, recorder, false);
+  const auto* memory = dynamic_cast<const AvoidanceMemory*>(run.final_state.controller_memory.get());
+  ASSERT_NE(memory, nullptr);
+  EXPECT_GT(memory->replans, 20);
+  // only the step's held mean differs from the ramp: corrections of order u0·(step/τ)² at most
+  EXPECT_LT(memory->max_correction_u, 1e-5);
+  EXPECT_NEAR(recorder.min_distance_m(), model->avoidance->planned_min_distance_m, 1e-4);
+}
+
+TEST(AvoidanceReplan, TheStateCarriesThePlanSoAStateGivesOneCommand) {
+  // two copies of a state part-way through the manoeuvre step alike, re-plans included
+  const auto model = RepositoryScene("k1_avoid_replan");
+  State a = InitialState(*model);
+  while (model->TimeOf(a.tick) < model->avoidance->start_time_s + 130.0) Step(*model, a);
+  ASSERT_NE(a.controller_memory, nullptr);
+  State b = a;
+  for (int i = 0; i < 200; ++i) {
+    const StepRecord ra = Step(*model, a), rb = Step(*model, b);
+    ASSERT_EQ(ra.x_O[1], rb.x_O[1]);
+    ASSERT_EQ(ra.u_dem(0), rb.u_dem(0));
+  }
+  EXPECT_EQ(a.sat[1].x_O, b.sat[1].x_O);
 }
 
 TEST(AvoidanceRun, NoEntryNoManoeuvre) {
