@@ -25,6 +25,36 @@ std::string TickText(double v, double step) {
   return buf;
 }
 
+// Dashed vertical lines with their labels at the bottom of the plot; the labels of lines close
+// together go up a row each, so that none covers another.
+template <class ToX>
+void VLines(const std::vector<VLine>& lines, const draw::Rect& plot, float f, const ToX& X, text::GlyphAtlas& atlas,
+            draw::DrawList& list) {
+  std::vector<std::vector<std::pair<float, float>>> rows;  // the x spans taken in each row
+  for (const VLine& v : lines) {
+    const float x = X(v.x);
+    draw::Polyline line{{{x, plot.y}, {x, plot.y + plot.h}}, 1.5f, v.color};
+    line.dash_on_px = 0.5f * f;
+    line.dash_off_px = 0.35f * f;
+    list.items.push_back({plot, line, draw::Layer::kPath});
+    const bool right = x < plot.x + 0.6f * plot.w;
+    const float width = atlas.Measure(draw::Font::kSans, static_cast<int>(std::lround(f)), v.label).width;
+    const float x0 = right ? x + 0.4f * f : x - 0.4f * f - width, x1 = x0 + width;
+    size_t row = 0;
+    for (; row < rows.size(); ++row) {
+      const bool free = std::none_of(rows[row].begin(), rows[row].end(), [&](const std::pair<float, float>& span) {
+        return x0 < span.second + 0.5f * f && span.first < x1 + 0.5f * f;
+      });
+      if (free) break;
+    }
+    if (row == rows.size()) rows.emplace_back();
+    rows[row].emplace_back(x0, x1);
+    const float y = plot.y + plot.h - 0.4f * f - 1.35f * f * static_cast<float>(row);  // a line with its descent
+    list.items.push_back({plot, draw::Text{{right ? x0 : x1, y}, v.label, f, v.color, draw::Font::kSans,
+                                           right ? draw::Align::kStart : draw::Align::kEnd, draw::Align::kEnd}});
+  }
+}
+
 }  // namespace
 
 double NiceStep(double x) {
@@ -156,17 +186,7 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
     const float x0 = std::clamp(X(b.x0), plot.x, plot.x + plot.w), x1 = std::clamp(X(b.x1), plot.x, plot.x + plot.w);
     list.items.push_back({plot, draw::RectOf({x0, plot.y, x1 - x0, plot.h}, b.color), draw::Layer::kBackdrop});
   }
-  for (const VLine& v : c.v_lines) {
-    const float x = X(v.x);
-    draw::Polyline line{{{x, plot.y}, {x, plot.y + plot.h}}, 1.5f, v.color};
-    line.dash_on_px = 0.5f * f;
-    line.dash_off_px = 0.35f * f;
-    list.items.push_back({plot, line, draw::Layer::kPath});
-    const bool right = x < plot.x + 0.6f * plot.w;
-    list.items.push_back({plot, draw::Text{{x + (right ? 0.4f : -0.4f) * f, plot.y + plot.h - 0.4f * f}, v.label, f,
-                                           v.color, draw::Font::kSans, right ? draw::Align::kStart : draw::Align::kEnd,
-                                           draw::Align::kEnd}});
-  }
+  VLines(c.v_lines, plot, f, X, atlas, list);
   for (const HLine& l : c.h_lines) {
     const float y = Y(l.y);
     draw::Polyline line{{{plot.x, y}, {plot.x + plot.w, y}}, 1.5f, l.color};

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "render/dashboard/theme.h"
+#include "render/draw/overlap.h"
 
 namespace aeroform::dashboard {
 namespace {
@@ -69,6 +70,40 @@ TEST(StudyChart, ASweepDrawsItsPointsBandsAndTransitionsWhereTheTableSays) {
   EXPECT_TRUE(has("lead ≈ 3.5"));
   EXPECT_TRUE(has("shaded: ok = false"));
   EXPECT_TRUE(has("sweep: study of time.lead_orbits"));
+}
+
+TEST(StudyChart, PercentileLabelsOfATightDistributionDoNotCoverEachOther) {
+  // most samples at one value and a few far out (a re-planned avoidance's closest distances):
+  // p5 and p50 fall on one pixel and p95 a few pixels on, so their labels go up a row each
+  text::GlyphAtlas atlas(text::AssetsDir());
+  StudyTable t;
+  t.name = "mc";
+  t.columns = {"d_m"};
+  for (int j = 0; j < 100; ++j) {
+    t.points.push_back(static_cast<size_t>(j));
+    t.rows.push_back({Number(j < 94 ? 10.737 + 1e-6 * j : 12.0 + 0.1 * j)});
+  }
+  StudyChartOptions o;
+  o.width_px = 1280;
+  o.height_px = 720;
+  o.keys = {"d_m"};
+  o.monte_carlo = true;
+  const draw::DrawList list = StudyChart(t, o, atlas);
+  std::vector<draw::Rect> boxes;
+  for (const draw::Item& item : list.items) {
+    const auto* text = std::get_if<draw::Text>(&item.shape);
+    if (!text || text->utf8.rfind("p", 0) != 0 || text->utf8.find(' ') == std::string::npos) continue;
+    const text::Metrics m = atlas.Measure(text->font, static_cast<int>(std::lround(text->size_px)), text->utf8);
+    boxes.push_back(draw::TextBox(*text, m.width, m.ascent, m.descent));
+  }
+  ASSERT_EQ(boxes.size(), 3u);
+  for (size_t a = 0; a < boxes.size(); ++a) {
+    for (size_t b = a + 1; b < boxes.size(); ++b) {
+      const draw::Rect &p = boxes[a], &q = boxes[b];
+      const bool apart = p.x + p.w <= q.x || q.x + q.w <= p.x || p.y + p.h <= q.y || q.y + q.h <= p.y;
+      EXPECT_TRUE(apart) << a << " and " << b << ": " << p.x << "," << p.y << " " << p.w << "x" << p.h << " / " << q.x << "," << q.y << " " << q.w << "x" << q.h;
+    }
+  }
 }
 
 }  // namespace
