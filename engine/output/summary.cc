@@ -244,6 +244,9 @@ std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo&
   const PlateMotion& p = info.plates;
   results["plate_travel_deg"] = {RadToDeg(p.travel_rad[0]), RadToDeg(p.travel_rad[1])};
   results["plate_rate_reversals"] = {p.reversals[0], p.reversals[1]};
+  // the larger of the two, as numbers a study can collect and chart
+  results["plate_travel_max_deg"] = RadToDeg(std::max(p.travel_rad[0], p.travel_rad[1]));
+  results["plate_rate_reversals_max"] = std::max(p.reversals[0], p.reversals[1]);
   if (m.plate_travel_after_s > 0.0) {
     results["plate_travel_after_s"] = m.plate_travel_after_s;
     results["plate_travel_after_deg"] = {RadToDeg(p.travel_after_rad[0]), RadToDeg(p.travel_after_rad[1])};

@@ -357,10 +357,12 @@ struct AvoidControllerSpec {
 
 /// [controller.lqr]: LQR formation control with drag and lift (models.md §5).
 struct LqrControllerSpec {
+  // the defaults fly without chatter (docs/methods.md, "Plate motion"); the thesis' example is
+  // r_yz = 4e14 with allocation = "thesis" (scenes/k2_lqr_reconfiguration.toml)
   double r_x = 4.5e13;
-  double r_yz = 4e14;
+  double r_yz = 1e13;
   double q = 1.0;
-  std::string allocation = "thesis";
+  std::string allocation = "nearest";
   double sigma_x_m = 100.0;
   double sigma_y_m = 10.0;
   double sigma_z_m = 100.0;
@@ -376,8 +378,8 @@ struct LqrControllerSpec {
                            .min_open = true});
     v.Field("q", q, {.doc = "Q = q·I on the error state", .min = 0, .min_open = true});
     v.Field("allocation", allocation,
-            {.doc = "inside the gap of the admissible region: thesis (largest lateral force, K-47) or "
-                    "nearest (the achievable force nearest the demand)",
+            {.doc = "inside the gap of the admissible region: nearest (the achievable force nearest the "
+                    "demand) or thesis (largest lateral force, K-47)",
              .choices = kAllocationModes});
     constexpr FieldMeta sigma_m{.unit = "m", .doc = "selection (§5.3): initial error σ", .min = 0};
     constexpr FieldMeta sigma_mps{.unit = "m/s", .doc = "selection (§5.3): initial error σ", .min = 0};

@@ -70,3 +70,30 @@ def test_k2_lqr_smooth_converges_better_than_the_thesis_scene_with_far_less_plat
         assert smooth["plate_travel_deg"][i] * 6 < thesis["plate_travel_deg"][i]
         assert smooth["plate_travel_after_deg"][i] * 8 < thesis["plate_travel_after_deg"][i]
         assert smooth["plate_rate_reversals"][i] * 10 < thesis["plate_rate_reversals"][i]
+
+
+def test_a_new_lqr_scene_gets_the_smooth_allocation_and_the_reproduction_scenes_the_thesis(tmp_path):
+    scenes = os.path.join(SOURCE, "scenes")
+    lqr = lambda path: aeroform.load_scene(path).to_dict()["controller"]["lqr"]
+    new = tmp_path / "new_lqr.toml"
+    new.write_text('[aero]\nforce_model = "plate"\n[reference]\nhcw_constants_m = [0, 0, 100, 0, 10, 0]\n'
+                   '[controller]\ntype = "lqr"\n')
+    smooth = lqr(os.path.join(scenes, "k2_lqr_smooth.toml"))
+    assert (lqr(new)["allocation"], lqr(new)["r_yz"]) == (smooth["allocation"], smooth["r_yz"]) == ("nearest", 1e13)
+    for name in ("k2_lqr_reconfiguration.toml", "k2_perturbed_reconfiguration.toml", "k2_admissible_region.toml"):
+        assert (lqr(os.path.join(scenes, name))["allocation"], lqr(os.path.join(scenes, name))["r_yz"]) == ("thesis", 4e14), name
+
+
+def test_under_j2_and_gost_the_smooth_lqr_lowers_the_floor_of_the_thesis_settings():
+    scenes = os.path.join(SOURCE, "scenes")
+    thesis = aeroform.run(aeroform.load_scene(os.path.join(scenes, "k2_perturbed_reconfiguration.toml"),
+                                              {"run.linear_twin": False})).summary["results"]
+    smooth = aeroform.run(aeroform.load_scene(os.path.join(scenes, "k2_perturbed_smooth.toml"),
+                                              {"run.linear_twin": False})).summary["results"]
+    # docs/methods.md: 1.19 m and 0.56 m against 0.33 m and 0.067 m after orbit 8
+    assert smooth["final_error_amplitude_inplane_m"] * 3 < thesis["final_error_amplitude_inplane_m"]
+    assert smooth["final_error_amplitude_outofplane_m"] * 5 < thesis["final_error_amplitude_outofplane_m"]
+    assert smooth["plate_travel_max_deg"] * 10 < thesis["plate_travel_max_deg"]
+    # a floor, not a slow convergence: the last two orbits' amplitudes agree to a few per cent
+    last = smooth["error_amplitude_inplane_m"][-2:]
+    assert abs(last[1] - last[0]) < 0.05 * last[1]
