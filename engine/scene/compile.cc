@@ -116,6 +116,272 @@ void CompilePerturbed(const SceneSpec& s, Model& m, Checker& check) {
   m.dynamics = std::make_shared<const PerturbedDynamics>(std::move(t));
 }
 
+// The reference orbit of O (§1).
+void CompileOrbit(const SceneSpec& s, Model& m, Checker& check) {
+  OrbitParams& o = m.orbit;
+  o.mu_m3_s2 = s.physics.mu_m3_s2;
+  if (s.physics.orbit_radius_km) {
+    o.r0_m = *s.physics.orbit_radius_km * kMPerKm;
+  } else if (s.physics.flow_speed_mps) {
+    o.r0_m = o.mu_m3_s2 / (*s.physics.flow_speed_mps * *s.physics.flow_speed_mps);
+  } else {
+    // the perturbed model starts satellite 1 at |R1| = R_E,J2 + h (§6)
+    const double base_km = s.physics.model == "perturbed" ? s.physics.earth_radius_j2_km : s.physics.earth_radius_km;
+    o.r0_m = (base_km + s.physics.altitude_km.value_or(340.0)) * kMPerKm;
+  }
+  const double earth_radius_m = s.physics.earth_radius_km * kMPerKm;
+  if (o.r0_m <= earth_radius_m) {
+    // the key that set the radius: on the altitude path only a small R_E,J2 can put it inside
+    const std::string key = s.physics.orbit_radius_km  ? "physics.orbit_radius_km"
+                            : s.physics.flow_speed_mps ? "physics.flow_speed_mps"
+                                                       : "physics.earth_radius_j2_km";
+    check.Error(key, "gives an orbit radius of " + FormatNumber(o.r0_m / kMPerKm) +
+                         " km, inside the Earth (earth_radius_km = " +
+                         FormatNumber(s.physics.earth_radius_km) + ")");
+  }
+  o.omega_rad_s = std::sqrt(o.mu_m3_s2 / (o.r0_m * o.r0_m * o.r0_m));
+  o.period_s = 2.0 * kPi / o.omega_rad_s;
+  o.flow_speed_mps = s.physics.flow_speed_mps.value_or(std::sqrt(o.mu_m3_s2 / o.r0_m));
+}
+
+// Aerodynamics and the satellites (§3, §5.2).
+void CompileSatellites(const SceneSpec& s, Model& m) {
+  const OrbitParams& o = m.orbit;
+  m.force_model = s.aero.force_model == "drag_only" ? ForceModel::kDragOnly : ForceModel::kPlate;
+  m.density_kg_m3 = s.aero.density_kg_m3;
+  m.surface = {s.aero.epsilon, s.aero.eta};
+  const double q_per_kg = m.density_kg_m3 * o.flow_speed_mps * o.flow_speed_mps;  // ρV²
+  const SatelliteSpec* sat_specs[2] = {&s.satellites.sat1, &s.satellites.sat2};
+  for (size_t i = 0; i < 2; ++i) {
+    const SatelliteSpec& in = *sat_specs[i];
+    SatelliteParams& out = m.sat[i];
+    out.mass_kg = in.mass_kg;
+    out.plate_area_m2 = in.plate_area_m2;
+    out.body_area_m2 = in.body_area_m2;
+    out.body_drag_coefficient = in.body_drag_coefficient;
+    out.k_mps2 = q_per_kg * in.plate_area_m2 / in.mass_kg;
+    out.body_accel_mps2 = 0.5 * q_per_kg * in.body_drag_coefficient * in.body_area_m2 / in.mass_kg;
+    out.slew.max_accel_rad_s2 = DegToRad(in.max_angular_accel_deg_s2);
+    if (in.max_angular_rate_deg_s) out.slew.max_rate_rad_s = DegToRad(*in.max_angular_rate_deg_s);
+    out.plate0 = AnglesDeg(in.theta0_deg, in.phi0_deg);
+  }
+  m.b_x_mps2 = -m.sat[0].k_mps2 * (1.0 - m.surface.epsilon);
+}
+
+// The initial conditions (§2), the zone (§4.1) and the reference orbit.
+void CompileStartAndZone(const SceneSpec& s, Model& m, Checker& check) {
+  const OrbitParams& o = m.orbit;
+  Vector6d rel = Vector6d::Zero();
+  if (s.initial.relative_state) {
+    rel = Eigen::Map<const Vector6d>(s.initial.relative_state->data());
+  } else if (s.initial.relative_hcw_constants_m) {
+    rel = StateFromHcwConstants(Eigen::Map<const Vector6d>(s.initial.relative_hcw_constants_m->data()),
+                                o.omega_rad_s);
+  }
+  m.x0_O[0] = Eigen::Map<const Vector6d>(s.initial.sat1_state.data());
+  m.x0_O[1] = m.x0_O[0] + rel;
+
+  // zone (§4.1) and reference orbit
+  m.zone_tolerance_m = s.zone.violation_tolerance_m;
+  if (s.zone.model == "covariance") {
+    if (s.zone.radius_m) {
+      check.Error("zone.radius_m", "a covariance zone computes its radius; give zone.radius_m only "
+                                   "with zone.model = \"fixed\"");
+    }
+    m.zone_chi = std::sqrt(ChiSquare6Quantile(s.zone.probability_epsilon));
+    m.zone_p0 = InitialErrorCovariance(s.zone.sigma_position_m, s.zone.sigma_velocity_mps);
+    const ZoneProfile profile =
+        ZoneRadiusProfile(m.zone_p0, o.omega_rad_s, m.zone_chi, s.zone.horizon_orbits * o.period_s, 1.0);
+    m.zone_radius_m = profile.max_radius_m;
+    m.zone_radius_time_s = profile.max_time_s;
+  } else {
+    m.zone_radius_m = s.zone.radius_m.value_or(0.0);
+  }
+  if (s.reference.hcw_constants_m) {
+    m.has_reference = true;
+    m.reference_c_m = Eigen::Map<const Vector6d>(s.reference.hcw_constants_m->data());
+  }
+}
+
+// ceil(seconds / step) ticks, at least one, within the step limit (an error beyond it on `key`).
+int64_t TicksOf(double seconds, double step_s, const std::string& key, const std::string& what, Checker& check) {
+  const double ticks = std::ceil(seconds / step_s - 1e-9);
+  if (ticks > static_cast<double>(kMaxTicks)) {
+    char steps[32];
+    std::snprintf(steps, sizeof steps, "%.0f", ticks);
+    check.Error(key, what + " would take " + std::string(steps) + " steps of " + FormatNumber(step_s) +
+                         " s; at most " + std::to_string(kMaxTicks));
+  }
+  return std::max<int64_t>(1, static_cast<int64_t>(std::min(ticks, double(kMaxTicks))));
+}
+
+// Time (§2): a duration becomes ceil(duration / step) ticks.
+void CompileTime(const SceneSpec& s, Model& m, Checker& check) {
+  const OrbitParams& o = m.orbit;
+  m.step_s = s.time.step_s;
+  m.frame_interval_steps = s.time.frame_interval_steps;
+  const double duration_s = s.time.duration_s ? *s.time.duration_s
+                            : s.time.duration_orbits ? *s.time.duration_orbits * o.period_s
+                                                     : o.period_s;
+  const int64_t run_ticks =
+      TicksOf(duration_s, m.step_s, s.time.duration_orbits ? "time.duration_orbits" : "time.duration_s", "the run", check);
+  m.n_ticks = s.run.simulate ? run_ticks : 0;
+  m.phi_step = HcwTransition(o.omega_rad_s, m.step_s);
+  m.gamma_step = HcwForceInput(o.omega_rad_s, m.step_s);
+}
+
+// The scripted attitudes, checked whatever the controller type.
+std::array<std::vector<Keyframe>, 2> CompileKeyframes(const SceneSpec& s, Checker& check) {
+  std::array<std::vector<Keyframe>, 2> keyframes;
+  const std::vector<KeyframeRow>* rows[2] = {&s.controller.scripted.sat1,
+                                             &s.controller.scripted.sat2};
+  for (size_t i = 0; i < 2; ++i) {
+    const std::string key = "controller.scripted.sat" + std::to_string(i + 1);
+    for (size_t j = 0; j < rows[i]->size(); ++j) {
+      const KeyframeRow& r = (*rows[i])[j];
+      const std::string row_key = key + "[" + std::to_string(j) + "]";
+      if (r[0] < 0.0) check.Error(row_key, "time must be >= 0, got " + FormatNumber(r[0]));
+      if (j > 0 && !(r[0] > (*rows[i])[j - 1][0])) {
+        check.Error(row_key, "times must increase, got " + FormatNumber(r[0]) + " after " +
+                                 FormatNumber((*rows[i])[j - 1][0]));
+      }
+      if (r[1] < 0.0 || r[1] > 90.0) {
+        check.Error(row_key, "theta must be in [0, 90] deg, got " + FormatNumber(r[1]));
+      }
+      keyframes[i].push_back({r[0], AnglesDeg(r[1], r[2])});
+    }
+  }
+
+  return keyframes;
+}
+
+// Collision avoidance (§4): the plan, made once from the state known at t = 0, and its controller.
+void CompileAvoidance(const SceneSpec& s, Model& m, Checker& check) {
+  const std::string& type = s.controller.type;
+  const OrbitParams& o = m.orbit;
+  if (m.force_model != ForceModel::kDragOnly) {
+    check.Error("controller.type", FormatTomlString(type) + " plans with the drag-only model of "
+                                   "§3.1; set aero.force_model = \"drag_only\"");
+  }
+  if (m.zone_radius_m <= 0.0) {
+    check.Error("controller.type", FormatTomlString(type) + " needs a forbidden zone: zone.model = "
+                                   "\"covariance\", or \"fixed\" with zone.radius_m");
+  }
+  if (check.Empty()) {
+    const RootChoice root_choice = s.controller.avoid.root == "smallest" ? RootChoice::kSmallest
+                                   : s.controller.avoid.root == "outside" ? RootChoice::kOutside
+                                                                          : RootChoice::kNewton;
+    AvoidanceReport report = PlanAvoidance(o.omega_rad_s, o.period_s, m.b_x_mps2, m.zone_radius_m,
+                                           m.x0_O[1] - m.x0_O[0],
+                                           {s.controller.avoid.lead_orbits, type == "avoid_optimal", root_choice});
+    report.replan_interval_s = s.controller.avoid.replan_interval_s;
+    const auto plan = std::make_shared<const AvoidanceReport>(std::move(report));
+    m.avoidance = plan;
+    m.overlay.planned_path_O = plan->flies() ? plan->planned_path_O : std::vector<Eigen::Vector3d>{};
+    m.overlay.entry_point_O = plan->entry_point_O;
+    if (plan->flies()) {
+      m.overlay.start_point_O = plan->start_point_O;
+      m.overlay.tangency_point_O = plan->tangency_point_O;
+    }
+    const AvoidControllerSpec& a = s.controller.avoid;
+    m.controller = std::make_shared<AvoidanceController>(
+        plan, ReplanSettings{a.replan_interval_s, a.replan_stop_before_s, root_choice});
+  }
+}
+
+// LQR formation control (§5): the design and its controller.
+void CompileLqr(const SceneSpec& s, Model& m, Checker& check) {
+  const OrbitParams& o = m.orbit;
+  if (m.force_model != ForceModel::kPlate) {
+    check.Error("controller.type", "\"lqr\" allocates drag and lift (K-6); set aero.force_model = \"plate\"");
+  }
+  if (!m.has_reference) {
+    check.Error("controller.type", "\"lqr\" tracks a reference relative orbit: give reference.hcw_constants_m");
+  }
+  const LqrControllerSpec& l = s.controller.lqr;
+  const SelectionSettings sel = SelectionSettingsOf(l);
+  const auto report = std::make_shared<const LqrReport>(DesignLqr(
+      o.omega_rad_s, l.r_x, l.r_yz, l.q, m.surface,
+      l.allocation == "nearest" ? AllocationMode::kNearest : AllocationMode::kThesis, m.sat[0].k_mps2, sel));
+  if (!report->solution.ok) {
+    check.SolverFailure("controller.lqr", "the Riccati equation has no stabilising solution to 1e-8 for these weights "
+                                  "(relative residual " + FormatNumber(report->solution.residual) + ")");
+  }
+  m.lqr = report;
+  m.controller = std::make_shared<LqrController>(report, m.surface);
+}
+
+// A time-optimal thrust manoeuvre (§8): both schemes solved once, and its controller.
+void CompileThrust(const SceneSpec& s, Model& m, Checker& check) {
+  const std::string& type = s.controller.type;
+  const OrbitParams& o = m.orbit;
+  // §8: solve both schemes once; the scene's state (or boundary conditions) starts the manoeuvre
+  const ThrustControllerSpec& t = s.controller.thrust;
+  auto report = std::make_shared<ThrustReport>();
+  report->scales = {o.omega_rad_s, t.accel_mps2};
+  report->sequential = type == "thrust_sequential";
+  report->dimensional = t.boundary.empty();
+  if (!t.boundary.empty() && t.boundary.size() != 4) {
+    check.Error("controller.thrust.boundary", "expected [Δr_cp0, ΔL_cp0, l0, l_z0], got " +
+                                                  std::to_string(t.boundary.size()) + " numbers");
+  } else if (!t.boundary.empty() && (s.initial.relative_state || s.initial.relative_hcw_constants_m)) {
+    check.Error("controller.thrust.boundary", "conflicts with the [initial] relative state; give only one of them");
+  }
+  if (s.physics.model != "linear") {
+    check.Error("controller.type", FormatTomlString(type) + " flies the linear model of §8: physics.model = \"linear\"");
+  }
+  if (check.Empty()) {
+    if (t.boundary.size() == 4) {
+      report->x0 = ThrustStateOf(t.boundary[0], t.boundary[1], t.boundary[2], DegToRad(t.phase_deg),
+                                 t.boundary[3], DegToRad(t.phase_z_deg));
+      m.x0_O[1] = m.x0_O[0] + HcwStateOfThrustState(report->x0, report->scales);
+    } else {
+      report->x0 = ThrustStateOfHcwState(m.x0_O[1] - m.x0_O[0], report->scales);
+    }
+    report->solutions = SolveBothSchemes(report->x0);
+    const ThrustSolutions& sol = report->solutions;
+    for (const auto& [name, one] : {std::pair{"joint", &sol.joint}, std::pair{"longitudinal", &sol.longitudinal},
+                                    std::pair{"lateral", &sol.lateral}}) {
+      if (!one->ok) check.SolverFailure("controller.type", std::string("the ") + name + " minimum-time problem: " + one->message);
+    }
+    m.thrust = report;
+    m.thrust_scale_m = report->scales.LengthM();
+    m.thrust_accel_mps2 = report->scales.accel_mps2;
+    if (s.run.simulate && !s.time.duration_s && !s.time.duration_orbits) {
+      // the manoeuvre and a tenth of it coasting at the target, within the step limit
+      m.n_ticks = TicksOf(1.1 * report->Duration() / o.omega_rad_s, m.step_s, "time.step_s", "the manoeuvre", check);
+    }
+    m.controller = std::make_shared<ThrustController>(report);
+  }
+}
+
+// The atmosphere keys' checks against the physics model.
+void CheckAtmosphere(const SceneSpec& s, Checker& check) {
+  if (!ParseEpoch(s.atmosphere.epoch)) {
+    check.Error("atmosphere.epoch", "expected an ISO 8601 UTC date, e.g. \"2012-01-01T00:00:00Z\" "
+                                    "(years 1900-2100), got " + FormatTomlString(s.atmosphere.epoch));
+  }
+  if (s.physics.model == "linear" && s.atmosphere.model != "constant") {
+    check.Error("atmosphere.model", "the linear model flies in the constant aero.density_kg_m3; " +
+                                        FormatTomlString(s.atmosphere.model) +
+                                        " needs the perturbed model");
+  }
+  if (s.physics.model == "linear" && !s.aero.enabled) {
+    check.Error("aero.enabled", "only the perturbed model's truth can fly without aerodynamics; "
+                                "set physics.model = \"perturbed\"");
+  }
+}
+
+// The view keys the model's compiler checks.
+void CheckView(const SceneSpec& s, Checker& check) {
+  if (s.view.plots.empty() || s.view.plots.size() > 4) {
+    check.Error("view.plots", "give 1 to 4 plots, got " + std::to_string(s.view.plots.size()));
+  }
+  if (s.view.msaa_samples != 0 && s.view.msaa_samples != 4) {
+    check.Error("view.msaa_samples", "must be 0 or 4, got " + std::to_string(s.view.msaa_samples));
+  }
+}
+
 }  // namespace
 
 Diagnostic DiagnosticAt(const ParsedScene& scene, const std::string& key, std::string message) {
@@ -151,130 +417,12 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, cons
   auto model = std::make_shared<Model>();
   Model& m = *model;
   m.name = s.name;
-
-  // reference orbit (§1)
   check.Exclusive();
-  OrbitParams& o = m.orbit;
-  o.mu_m3_s2 = s.physics.mu_m3_s2;
-  if (s.physics.orbit_radius_km) {
-    o.r0_m = *s.physics.orbit_radius_km * kMPerKm;
-  } else if (s.physics.flow_speed_mps) {
-    o.r0_m = o.mu_m3_s2 / (*s.physics.flow_speed_mps * *s.physics.flow_speed_mps);
-  } else {
-    // the perturbed model starts satellite 1 at |R1| = R_E,J2 + h (§6)
-    const double base_km = s.physics.model == "perturbed" ? s.physics.earth_radius_j2_km : s.physics.earth_radius_km;
-    o.r0_m = (base_km + s.physics.altitude_km.value_or(340.0)) * kMPerKm;
-  }
-  const double earth_radius_m = s.physics.earth_radius_km * kMPerKm;
-  if (o.r0_m <= earth_radius_m) {
-    // the key that set the radius: on the altitude path only a small R_E,J2 can put it inside
-    const std::string key = s.physics.orbit_radius_km  ? "physics.orbit_radius_km"
-                            : s.physics.flow_speed_mps ? "physics.flow_speed_mps"
-                                                       : "physics.earth_radius_j2_km";
-    check.Error(key, "gives an orbit radius of " + FormatNumber(o.r0_m / kMPerKm) +
-                         " km, inside the Earth (earth_radius_km = " +
-                         FormatNumber(s.physics.earth_radius_km) + ")");
-  }
-  o.omega_rad_s = std::sqrt(o.mu_m3_s2 / (o.r0_m * o.r0_m * o.r0_m));
-  o.period_s = 2.0 * kPi / o.omega_rad_s;
-  o.flow_speed_mps = s.physics.flow_speed_mps.value_or(std::sqrt(o.mu_m3_s2 / o.r0_m));
-
-  // aerodynamics and satellites (§3, §5.2)
-  m.force_model = s.aero.force_model == "drag_only" ? ForceModel::kDragOnly : ForceModel::kPlate;
-  m.density_kg_m3 = s.aero.density_kg_m3;
-  m.surface = {s.aero.epsilon, s.aero.eta};
-  const double q_per_kg = m.density_kg_m3 * o.flow_speed_mps * o.flow_speed_mps;  // ρV²
-  const SatelliteSpec* sat_specs[2] = {&s.satellites.sat1, &s.satellites.sat2};
-  for (size_t i = 0; i < 2; ++i) {
-    const SatelliteSpec& in = *sat_specs[i];
-    SatelliteParams& out = m.sat[i];
-    out.mass_kg = in.mass_kg;
-    out.plate_area_m2 = in.plate_area_m2;
-    out.body_area_m2 = in.body_area_m2;
-    out.body_drag_coefficient = in.body_drag_coefficient;
-    out.k_mps2 = q_per_kg * in.plate_area_m2 / in.mass_kg;
-    out.body_accel_mps2 = 0.5 * q_per_kg * in.body_drag_coefficient * in.body_area_m2 / in.mass_kg;
-    out.slew.max_accel_rad_s2 = DegToRad(in.max_angular_accel_deg_s2);
-    if (in.max_angular_rate_deg_s) out.slew.max_rate_rad_s = DegToRad(*in.max_angular_rate_deg_s);
-    out.plate0 = AnglesDeg(in.theta0_deg, in.phi0_deg);
-  }
-  m.b_x_mps2 = -m.sat[0].k_mps2 * (1.0 - m.surface.epsilon);
-
-  // initial conditions (§2)
-  Vector6d rel = Vector6d::Zero();
-  if (s.initial.relative_state) {
-    rel = Eigen::Map<const Vector6d>(s.initial.relative_state->data());
-  } else if (s.initial.relative_hcw_constants_m) {
-    rel = StateFromHcwConstants(Eigen::Map<const Vector6d>(s.initial.relative_hcw_constants_m->data()),
-                                o.omega_rad_s);
-  }
-  m.x0_O[0] = Eigen::Map<const Vector6d>(s.initial.sat1_state.data());
-  m.x0_O[1] = m.x0_O[0] + rel;
-
-  // zone (§4.1) and reference orbit
-  m.zone_tolerance_m = s.zone.violation_tolerance_m;
-  if (s.zone.model == "covariance") {
-    if (s.zone.radius_m) {
-      check.Error("zone.radius_m", "a covariance zone computes its radius; give zone.radius_m only "
-                                   "with zone.model = \"fixed\"");
-    }
-    m.zone_chi = std::sqrt(ChiSquare6Quantile(s.zone.probability_epsilon));
-    m.zone_p0 = InitialErrorCovariance(s.zone.sigma_position_m, s.zone.sigma_velocity_mps);
-    const ZoneProfile profile =
-        ZoneRadiusProfile(m.zone_p0, o.omega_rad_s, m.zone_chi, s.zone.horizon_orbits * o.period_s, 1.0);
-    m.zone_radius_m = profile.max_radius_m;
-    m.zone_radius_time_s = profile.max_time_s;
-  } else {
-    m.zone_radius_m = s.zone.radius_m.value_or(0.0);
-  }
-  if (s.reference.hcw_constants_m) {
-    m.has_reference = true;
-    m.reference_c_m = Eigen::Map<const Vector6d>(s.reference.hcw_constants_m->data());
-  }
-
-  // time (§2): a duration becomes ceil(duration / step) ticks
-  m.step_s = s.time.step_s;
-  m.frame_interval_steps = s.time.frame_interval_steps;
-  const double duration_s = s.time.duration_s ? *s.time.duration_s
-                            : s.time.duration_orbits ? *s.time.duration_orbits * o.period_s
-                                                     : o.period_s;
-  // ceil(duration / step) ticks, at least one, within the step limit (an error beyond it on `key`)
-  auto ticks_of = [&](double seconds, const std::string& key, const std::string& what) {
-    const double ticks = std::ceil(seconds / m.step_s - 1e-9);
-    if (ticks > static_cast<double>(kMaxTicks)) {
-      char steps[32];
-      std::snprintf(steps, sizeof steps, "%.0f", ticks);
-      check.Error(key, what + " would take " + std::string(steps) + " steps of " + FormatNumber(m.step_s) +
-                           " s; at most " + std::to_string(kMaxTicks));
-    }
-    return std::max<int64_t>(1, static_cast<int64_t>(std::min(ticks, double(kMaxTicks))));
-  };
-  const int64_t run_ticks =
-      ticks_of(duration_s, s.time.duration_orbits ? "time.duration_orbits" : "time.duration_s", "the run");
-  m.n_ticks = s.run.simulate ? run_ticks : 0;
-  m.phi_step = HcwTransition(o.omega_rad_s, m.step_s);
-  m.gamma_step = HcwForceInput(o.omega_rad_s, m.step_s);
-
-  // scripted attitudes, checked whatever the controller type
-  std::array<std::vector<Keyframe>, 2> keyframes;
-  const std::vector<KeyframeRow>* rows[2] = {&s.controller.scripted.sat1,
-                                             &s.controller.scripted.sat2};
-  for (size_t i = 0; i < 2; ++i) {
-    const std::string key = "controller.scripted.sat" + std::to_string(i + 1);
-    for (size_t j = 0; j < rows[i]->size(); ++j) {
-      const KeyframeRow& r = (*rows[i])[j];
-      const std::string row_key = key + "[" + std::to_string(j) + "]";
-      if (r[0] < 0.0) check.Error(row_key, "time must be >= 0, got " + FormatNumber(r[0]));
-      if (j > 0 && !(r[0] > (*rows[i])[j - 1][0])) {
-        check.Error(row_key, "times must increase, got " + FormatNumber(r[0]) + " after " +
-                                 FormatNumber((*rows[i])[j - 1][0]));
-      }
-      if (r[1] < 0.0 || r[1] > 90.0) {
-        check.Error(row_key, "theta must be in [0, 90] deg, got " + FormatNumber(r[1]));
-      }
-      keyframes[i].push_back({r[0], AnglesDeg(r[1], r[2])});
-    }
-  }
+  CompileOrbit(s, m, check);
+  CompileSatellites(s, m);
+  CompileStartAndZone(s, m, check);
+  CompileTime(s, m, check);
+  const std::array<std::vector<Keyframe>, 2> keyframes = CompileKeyframes(s, check);
 
   // controller
   const std::string& type = s.controller.type;
@@ -289,53 +437,9 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, cons
   } else if (type == "scripted") {
     m.controller = std::make_shared<ScriptedController>(keyframes);
   } else if (type == "avoid_linear" || type == "avoid_optimal") {
-    // the plan of §4, made once from the state known at t = 0
-    if (m.force_model != ForceModel::kDragOnly) {
-      check.Error("controller.type", FormatTomlString(type) + " plans with the drag-only model of "
-                                     "§3.1; set aero.force_model = \"drag_only\"");
-    }
-    if (m.zone_radius_m <= 0.0) {
-      check.Error("controller.type", FormatTomlString(type) + " needs a forbidden zone: zone.model = "
-                                     "\"covariance\", or \"fixed\" with zone.radius_m");
-    }
-    if (check.Empty()) {
-      const RootChoice root_choice = s.controller.avoid.root == "smallest" ? RootChoice::kSmallest
-                                     : s.controller.avoid.root == "outside" ? RootChoice::kOutside
-                                                                            : RootChoice::kNewton;
-      AvoidanceReport report = PlanAvoidance(o.omega_rad_s, o.period_s, m.b_x_mps2, m.zone_radius_m,
-                                             m.x0_O[1] - m.x0_O[0],
-                                             {s.controller.avoid.lead_orbits, type == "avoid_optimal", root_choice});
-      report.replan_interval_s = s.controller.avoid.replan_interval_s;
-      const auto plan = std::make_shared<const AvoidanceReport>(std::move(report));
-      m.avoidance = plan;
-      m.overlay.planned_path_O = plan->flies() ? plan->planned_path_O : std::vector<Eigen::Vector3d>{};
-      m.overlay.entry_point_O = plan->entry_point_O;
-      if (plan->flies()) {
-        m.overlay.start_point_O = plan->start_point_O;
-        m.overlay.tangency_point_O = plan->tangency_point_O;
-      }
-      const AvoidControllerSpec& a = s.controller.avoid;
-      m.controller = std::make_shared<AvoidanceController>(
-          plan, ReplanSettings{a.replan_interval_s, a.replan_stop_before_s, root_choice});
-    }
+    CompileAvoidance(s, m, check);
   } else if (type == "lqr") {
-    if (m.force_model != ForceModel::kPlate) {
-      check.Error("controller.type", "\"lqr\" allocates drag and lift (K-6); set aero.force_model = \"plate\"");
-    }
-    if (!m.has_reference) {
-      check.Error("controller.type", "\"lqr\" tracks a reference relative orbit: give reference.hcw_constants_m");
-    }
-    const LqrControllerSpec& l = s.controller.lqr;
-    const SelectionSettings sel = SelectionSettingsOf(l);
-    const auto report = std::make_shared<const LqrReport>(DesignLqr(
-        o.omega_rad_s, l.r_x, l.r_yz, l.q, m.surface,
-        l.allocation == "nearest" ? AllocationMode::kNearest : AllocationMode::kThesis, m.sat[0].k_mps2, sel));
-    if (!report->solution.ok) {
-      check.SolverFailure("controller.lqr", "the Riccati equation has no stabilising solution to 1e-8 for these weights "
-                                    "(relative residual " + FormatNumber(report->solution.residual) + ")");
-    }
-    m.lqr = report;
-    m.controller = std::make_shared<LqrController>(report, m.surface);
+    CompileLqr(s, m, check);
   } else if (type == "external") {
     if (!options.external_law) {
       check.Error("controller.type", "\"external\" flies a controller written in Python "
@@ -343,69 +447,13 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, cons
     }
     m.controller = std::make_shared<ExternalController>();
   }
-  if (type == "thrust_joint" || type == "thrust_sequential") {
-    // §8: solve both schemes once; the scene's state (or boundary conditions) starts the manoeuvre
-    const ThrustControllerSpec& t = s.controller.thrust;
-    auto report = std::make_shared<ThrustReport>();
-    report->scales = {o.omega_rad_s, t.accel_mps2};
-    report->sequential = type == "thrust_sequential";
-    report->dimensional = t.boundary.empty();
-    if (!t.boundary.empty() && t.boundary.size() != 4) {
-      check.Error("controller.thrust.boundary", "expected [Δr_cp0, ΔL_cp0, l0, l_z0], got " +
-                                                    std::to_string(t.boundary.size()) + " numbers");
-    } else if (!t.boundary.empty() && (s.initial.relative_state || s.initial.relative_hcw_constants_m)) {
-      check.Error("controller.thrust.boundary", "conflicts with the [initial] relative state; give only one of them");
-    }
-    if (s.physics.model != "linear") {
-      check.Error("controller.type", FormatTomlString(type) + " flies the linear model of §8: physics.model = \"linear\"");
-    }
-    if (check.Empty()) {
-      if (t.boundary.size() == 4) {
-        report->x0 = ThrustStateOf(t.boundary[0], t.boundary[1], t.boundary[2], DegToRad(t.phase_deg),
-                                   t.boundary[3], DegToRad(t.phase_z_deg));
-        m.x0_O[1] = m.x0_O[0] + HcwStateOfThrustState(report->x0, report->scales);
-      } else {
-        report->x0 = ThrustStateOfHcwState(m.x0_O[1] - m.x0_O[0], report->scales);
-      }
-      report->solutions = SolveBothSchemes(report->x0);
-      const ThrustSolutions& sol = report->solutions;
-      for (const auto& [name, one] : {std::pair{"joint", &sol.joint}, std::pair{"longitudinal", &sol.longitudinal},
-                                      std::pair{"lateral", &sol.lateral}}) {
-        if (!one->ok) check.SolverFailure("controller.type", std::string("the ") + name + " minimum-time problem: " + one->message);
-      }
-      m.thrust = report;
-      m.thrust_scale_m = report->scales.LengthM();
-      m.thrust_accel_mps2 = report->scales.accel_mps2;
-      if (s.run.simulate && !s.time.duration_s && !s.time.duration_orbits) {
-        // the manoeuvre and a tenth of it coasting at the target, within the step limit
-        m.n_ticks = ticks_of(1.1 * report->Duration() / o.omega_rad_s, "time.step_s", "the manoeuvre");
-      }
-      m.controller = std::make_shared<ThrustController>(report);
-    }
-  }
+  if (type == "thrust_joint" || type == "thrust_sequential") CompileThrust(s, m, check);
   m.require_no_zone_violation = s.run.require_no_zone_violation;
   m.plate_travel_after_s = s.run.plate_travel_after_s;
 
-  if (!ParseEpoch(s.atmosphere.epoch)) {
-    check.Error("atmosphere.epoch", "expected an ISO 8601 UTC date, e.g. \"2012-01-01T00:00:00Z\" "
-                                    "(years 1900-2100), got " + FormatTomlString(s.atmosphere.epoch));
-  }
-  if (s.physics.model == "linear" && s.atmosphere.model != "constant") {
-    check.Error("atmosphere.model", "the linear model flies in the constant aero.density_kg_m3; " +
-                                        FormatTomlString(s.atmosphere.model) +
-                                        " needs the perturbed model");
-  }
-  if (s.physics.model == "linear" && !s.aero.enabled) {
-    check.Error("aero.enabled", "only the perturbed model's truth can fly without aerodynamics; "
-                                "set physics.model = \"perturbed\"");
-  }
+  CheckAtmosphere(s, check);
   if (s.physics.model == "perturbed") CompilePerturbed(s, m, check);
-  if (s.view.plots.empty() || s.view.plots.size() > 4) {
-    check.Error("view.plots", "give 1 to 4 plots, got " + std::to_string(s.view.plots.size()));
-  }
-  if (s.view.msaa_samples != 0 && s.view.msaa_samples != 4) {
-    check.Error("view.msaa_samples", "must be 0 or 4, got " + std::to_string(s.view.msaa_samples));
-  }
+  CheckView(s, check);
 
   Loaded<std::shared_ptr<const Model>> result;
   result.diagnostics = check.Take();
