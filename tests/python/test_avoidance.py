@@ -42,7 +42,7 @@ def test_replanning_in_flight_keeps_out_of_the_zone_and_reports_itself():
 
 
 def test_replanning_monte_carlo_never_enters_where_the_thesis_plan_mostly_does():
-    # 100 samples instead of the scene's 1000, which take about 20 s on two cores (docs/methods.md)
+    # 100 samples instead of the scene's 1000, which take about 12 s on two cores (docs/methods.md)
     few = {"study.samples": 100}
     closed = aeroform.run_study(aeroform.load_scene(REPLAN_MC, few)).summary["results"]
     opened = aeroform.run_study(aeroform.load_scene(THESIS_MC, few)).summary["results"]
