@@ -416,7 +416,7 @@ PlanSamples SamplePlan(const AvoidanceProblem& p, const Vector4d& s_t0, const Fl
                        const Vector4d& s_end, const std::function<double(double)>& y_m, int samples,
                        int draw_every) {
   // sampled densely for the closest approach (a tangency is a local minimum only: the free motion
-  // after it may come back into the zone), every 20th sample kept for drawing
+  // after it may come back into the zone), every draw_every-th sample kept for drawing
   const double w = p.omega_rad_s, period_s = p.period_s;
   const double tau_end = law.end_s - law.start_s;
   Vector8d z;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "engine/core/model.h"
 #include "engine/core/plate.h"
@@ -24,9 +23,8 @@ bool AvoidanceController::ReplanDue(const AvoidanceMemory* last, double t_s) con
   return t_s >= since + replan_.interval_s && law.end_s - t_s >= replan_.stop_before_s;
 }
 
-std::shared_ptr<const AvoidanceMemory> AvoidanceController::Replan(
-    const Model& model, const std::shared_ptr<const AvoidanceMemory>& last, double t_s,
-    const Vector6d& rel_O) const {
+std::shared_ptr<const AvoidanceMemory> AvoidanceController::Replan(const Model& model, const AvoidanceMemory* last,
+                                                                   double t_s, const Vector6d& rel_O) const {
   const double w = model.orbit.omega_rad_s, b_x = model.b_x_mps2;
   const FlownLaw& old = last ? last->law : law_;
   auto next = std::make_shared<AvoidanceMemory>();
@@ -87,9 +85,9 @@ std::shared_ptr<const AvoidanceMemory> AvoidanceController::Replan(
 
 ControlCommand AvoidanceController::Command(const Model& model, const State& state) const {
   const double t_s = model.TimeOf(state.tick);
-  const auto last = std::dynamic_pointer_cast<const AvoidanceMemory>(state.controller_memory);
+  const auto* last = dynamic_cast<const AvoidanceMemory*>(state.controller_memory.get());
   std::shared_ptr<const AvoidanceMemory> next;
-  if (ReplanDue(last.get(), t_s)) next = Replan(model, last, t_s, state.sat[1].x_O - state.sat[0].x_O);
+  if (ReplanDue(last, t_s)) next = Replan(model, last, t_s, state.sat[1].x_O - state.sat[0].x_O);
   const FlownLaw& law = next ? next->law : last ? last->law : law_;
   const double u = std::clamp(law.MeanU(model.orbit.omega_rad_s, model.b_x_mps2, t_s, model.step_s), -1.0, 1.0);
   const double alpha_rad = std::asin(std::abs(u));
@@ -97,8 +95,7 @@ ControlCommand AvoidanceController::Command(const Model& model, const State& sta
   const PlateAngles edge_on{0.0, kPi / 2.0}, turned{alpha_rad, kPi / 2.0};
   c.n_cmd_O[0] = PlateNormal(u < 0.0 ? turned : edge_on);
   c.n_cmd_O[1] = PlateNormal(u > 0.0 ? turned : edge_on);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  c.u_dem = {u, nan, nan};
+  c.u_dem = {u, kNaN, kNaN};
   c.du_dem_mps2 = {model.b_x_mps2 * u, 0.0, 0.0};
   c.memory = std::move(next);
   return c;

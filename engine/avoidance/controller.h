@@ -56,8 +56,8 @@ class AvoidanceController final : public Controller {
 
   /// The re-planned memory at t_s from the relative state rel_O, after `last` (null: the plan
   /// made at t = 0 is flown).
-  std::shared_ptr<const AvoidanceMemory> Replan(const Model& model, const std::shared_ptr<const AvoidanceMemory>& last,
-                                                double t_s, const Vector6d& rel_O) const;
+  std::shared_ptr<const AvoidanceMemory> Replan(const Model& model, const AvoidanceMemory* last, double t_s,
+                                                const Vector6d& rel_O) const;
 
  private:
   bool ReplanDue(const AvoidanceMemory* last, double t_s) const;
