@@ -41,8 +41,23 @@ if [ "$(id -u)" -ne 0 ] || ! command -v debootstrap >/dev/null || ! unshare -m t
   echo "skipped: the fresh-system install needs root, unshare and debootstrap"
   exit 77
 fi
-debootstrap --variant=minbase bookworm "$work/fresh" >"$work/debootstrap.log" 2>&1 ||
-  { tail -5 "$work/debootstrap.log"; exit 1; }
+# The network steps are bounded, so a stalled mirror ends as a skip that says so instead of the
+# ctest timeout; failures that are the package's (unmet Depends, a broken install) still fail. The
+# host's apt cache serves the .debs it already holds (debootstrap and apt check their hashes).
+cache=/var/cache/apt/archives
+stage() { echo "[$(date +%T)] $*"; }
+unreachable() { echo "skipped: the Debian archive could not be reached ($1); the package itself was not tested"; exit 77; }
+stage "debootstrap bookworm (minbase)"
+rc=0
+timeout -k 10 360 debootstrap --variant=minbase --cache-dir="$cache" bookworm "$work/fresh" \
+  >"$work/debootstrap.log" 2>&1 || rc=$?
+if [ "$rc" -ne 0 ]; then
+  tail -5 "$work/debootstrap.log"
+  [ "$rc" -eq 124 ] && unreachable "debootstrap took over 360 s"
+  grep -Eq "Failed getting release|Couldn't download|Temporary failure|Could not resolve|Connection" \
+    "$work/debootstrap.log" && unreachable "debootstrap could not download"
+  exit 1
+fi
 cp /etc/resolv.conf "$work/fresh/etc/resolv.conf"
 cp "$deb" "$work/fresh/tmp/"
 # the Python module, with what the package recommends (python3, numpy), on the fresh system
@@ -53,13 +68,25 @@ assert result.status == "complete", result.summary
 print("python3 imports aeroform", aeroform.__version__, "from", aeroform.__file__, ":",
       len(result.telemetry["t_s"]), "telemetry rows")
 PY
-export work version
+export work version cache
+stage "apt-get install the package and its Depends"
+rc=0
 unshare -m bash -euo pipefail -c '
   mount -t proc proc "$work/fresh/proc"
+  mount --bind "$cache" "$work/fresh/var/cache/apt/archives"
   chroot "$work/fresh" bash -euo pipefail -c "
-    apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq /tmp/aeroform_${version}_amd64.deb >/tmp/apt.log 2>&1 ||
+    apt() { timeout -k 10 300 apt-get -o Acquire::Retries=3 -o Acquire::http::Timeout=30 \"\$@\"; }
+    apt update -qq >/tmp/apt.log 2>&1 || { tail -5 /tmp/apt.log; exit 75; }
+    rc=0; DEBIAN_FRONTEND=noninteractive apt install -y -qq --download-only /tmp/aeroform_${version}_amd64.deb \
+      >>/tmp/apt.log 2>&1 || rc=\$?
+    if [ \$rc -ne 0 ]; then
+      tail -5 /tmp/apt.log
+      if [ \$rc -eq 124 ] || grep -Eq \"Failed to fetch|Unable to fetch|Temporary failure|Could not resolve\" /tmp/apt.log; then exit 75; fi
+      exit 1
+    fi
+    DEBIAN_FRONTEND=noninteractive apt install -y -qq /tmp/aeroform_${version}_amd64.deb >>/tmp/apt.log 2>&1 ||
       { tail -5 /tmp/apt.log; exit 1; }
+    echo \"[\$(date +%T)] aeroform run the demo\"
     cd /tmp
     aeroform run /usr/share/aeroform/scenes/demo.toml -o /tmp/demo -q
     test \$(ls /tmp/demo/frames | wc -l) -gt 500
@@ -67,5 +94,8 @@ unshare -m bash -euo pipefail -c '
     grep \"gl_backend\" /tmp/demo/summary.json
     if [ -d /usr/lib/python3/dist-packages/aeroform ]; then python3 /tmp/import_test.py; fi
   "
-'
+' || rc=$?
+[ "$rc" -eq 75 ] && unreachable "apt-get could not download within 300 s"
+[ "$rc" -eq 0 ] || exit "$rc"
+stage "done"
 echo "the package installed on a fresh Debian 12 and rendered the demo"
