@@ -1,3 +1,4 @@
-# aeroform_avoidance: collision avoidance by differential drag (thesis chapter 1); Eigen only
-add_library(aeroform_avoidance STATIC avoidance.cc controller.cc)
-target_link_libraries(aeroform_avoidance PUBLIC aeroform_engine PRIVATE aeroform_flags)
+# aeroform_avoidance: collision avoidance by differential drag (thesis chapter 1); its results go
+# into summary.json through aeroform_output
+add_library(aeroform_avoidance STATIC avoidance.cc controller.cc feature.cc)
+target_link_libraries(aeroform_avoidance PUBLIC aeroform_engine aeroform_output PRIVATE aeroform_flags)

@@ -19,5 +19,6 @@ add_library(aeroform_engine STATIC
 add_dependencies(aeroform_engine aeroform_git_commit)
 target_include_directories(aeroform_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/aeroform>)
-target_link_libraries(aeroform_engine PUBLIC Eigen3::Eigen aeroform_io PRIVATE aeroform_flags)
+# nlohmann_json: the feature interface (feature.h) names its JSON type
+target_link_libraries(aeroform_engine PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json aeroform_io PRIVATE aeroform_flags)
 target_compile_definitions(aeroform_engine PRIVATE AEROFORM_VERSION="${PROJECT_VERSION}")

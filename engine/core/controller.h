@@ -51,6 +51,9 @@ class Controller {
   virtual std::string_view Name() const = 0;
   /// The command at the state's tick. Never fails.
   virtual ControlCommand Command(const Model& model, const State& state) const = 0;
+  /// Whether the control u is the command itself (an engine's thrust direction, §8) rather than
+  /// the force difference the plates realise.
+  virtual bool ControlIsDemand() const { return false; }
 };
 
 /// Holds both plates at fixed commanded angles.

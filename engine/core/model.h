@@ -7,6 +7,7 @@
 #include <vector>
 #include <string>
 
+#include "engine/core/feature.h"
 #include "engine/core/hcw.h"
 #include "engine/core/plate.h"
 #include "engine/core/slew.h"
@@ -15,17 +16,6 @@ namespace aeroform {
 
 class Controller;
 class Dynamics;
-struct AvoidanceReport;
-struct LqrReport;
-struct ThrustReport;
-
-/// What a controller planned, for drawing: paths relative to satellite 1 in frame O, in m.
-struct PlanOverlay {
-  std::vector<Eigen::Vector3d> planned_path_O;
-  std::optional<Eigen::Vector3d> entry_point_O;     // where the free motion enters the zone
-  std::optional<Eigen::Vector3d> start_point_O;     // where the manoeuvre starts
-  std::optional<Eigen::Vector3d> tangency_point_O;  // where the plan touches the zone
-};
 
 /// Which aerodynamic force acts on the plates (models.md §3).
 enum class ForceModel {
@@ -82,12 +72,8 @@ struct Model {
   std::shared_ptr<const Dynamics> dynamics;
   // the same scene on the linear model with the constant density, flown alongside for comparison
   std::shared_ptr<const Model> linear_twin;
-  std::shared_ptr<const AvoidanceReport> avoidance;  // the avoidance plan (§4), when planned
-  std::shared_ptr<const LqrReport> lqr;              // the LQR design (§5), when used
-  std::shared_ptr<const ThrustReport> thrust;        // the time-optimal manoeuvre (§8), when flown
-  double thrust_scale_m = 0.0;                       // its K = 2a/λ²
-  double thrust_accel_mps2 = 0.0;                    // and its a
-  PlanOverlay overlay;
+  // the controller family's plan or design (engine/core/feature.h); null: a plain controller
+  std::shared_ptr<const Feature> feature;
   bool require_no_zone_violation = false;  // run.require_no_zone_violation
   double plate_travel_after_s = 0.0;       // run.plate_travel_after_s: also report the plates' motion after it
 
@@ -95,6 +81,11 @@ struct Model {
   double TimeOf(int64_t tick) const { return static_cast<double>(tick) * step_s; }
   /// Number of frames a full run renders (frame i at tick i·frame_interval_steps).
   int64_t FrameCount() const { return n_ticks / frame_interval_steps + 1; }
+  /// The feature as its own type, or null when the model has another or none.
+  template <class T>
+  const T* FeatureAs() const {
+    return dynamic_cast<const T*>(feature.get());
+  }
 };
 
 }  // namespace aeroform

@@ -129,9 +129,10 @@ StepRecord Step(const Model& model, State& state) {
   rec.du_mps2 = state.sat[1].f_O - state.sat[0].f_O + cmd.thrust_O_mps2;
   rec.du_cmd_mps2 = f_cmd_O[1] - f_cmd_O[0] + cmd.thrust_O_mps2;
   rec.du_dem_mps2 = cmd.du_dem_mps2;
-  // §8: the control is the thrust direction (the controller's demand), not the plates' force
-  rec.u = model.thrust ? cmd.u_dem : ControlOfForceDifference(model, rec.du_mps2);
-  rec.u_cmd = model.thrust ? cmd.u_dem : ControlOfForceDifference(model, rec.du_cmd_mps2);
+  // an engine's control is its demand (§8: the thrust direction), not the plates' force
+  const bool engine = model.controller->ControlIsDemand();
+  rec.u = engine ? cmd.u_dem : ControlOfForceDifference(model, rec.du_mps2);
+  rec.u_cmd = engine ? cmd.u_dem : ControlOfForceDifference(model, rec.du_cmd_mps2);
   rec.u_dem = cmd.u_dem;
   rec.saturated = cmd.saturated;
   rec.unrealisable = cmd.unrealisable;
@@ -184,8 +185,6 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
   snap.zone = ZoneOf(model, snap.rel_O, snap.t_s);
   snap.assumed_density_kg_m3 = model.density_kg_m3;
   snap.secular_m = SecularVariables(snap.rel_O, model.orbit.omega_rad_s);
-  snap.thrust_scale_m = model.thrust_scale_m;
-  snap.thrust_accel_mps2 = model.thrust_accel_mps2;
   if (state.truth) {
     snap.density_kg_m3 = state.truth->density_kg_m3;
     snap.height_m = state.truth->height_m;
@@ -194,10 +193,7 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
     const State& twin = state.linear_twin.front();
     snap.linear_rel_O = twin.sat[1].x_O - twin.sat[0].x_O;
   }
-  snap.planned_path = model.overlay.planned_path_O;
-  snap.entry_marker = model.overlay.entry_point_O;
-  snap.start_marker = model.overlay.start_point_O;
-  snap.tangency_marker = model.overlay.tangency_point_O;
+  if (model.feature) model.feature->AddToSnapshot(model, snap);
   if (state.controller_memory) state.controller_memory->AddToSnapshot(model, snap.t_s, snap);
   // one orbit of free motion from now, and the reference orbit, sampled for drawing
   constexpr int kSamples = 160;

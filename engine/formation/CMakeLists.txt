@@ -1,4 +1,4 @@
 # aeroform_formation: LQR formation control with drag and lift (thesis chapter 2); Eigen, and
 # Boost.Math's root finder inside allocation.cc (header-only, so not a dependency of consumers)
-add_library(aeroform_formation STATIC allocation.cc lqr.cc lqr_controller.cc)
-target_link_libraries(aeroform_formation PUBLIC aeroform_engine PRIVATE aeroform_flags $<BUILD_INTERFACE:Boost::headers>)
+add_library(aeroform_formation STATIC allocation.cc feature.cc lqr.cc lqr_controller.cc)
+target_link_libraries(aeroform_formation PUBLIC aeroform_engine aeroform_output PRIVATE aeroform_flags $<BUILD_INTERFACE:Boost::headers>)

@@ -3,5 +3,5 @@ add_library(aeroform_output STATIC
   oem.cc
   summary.cc
   telemetry.cc)
-target_link_libraries(aeroform_output PUBLIC aeroform_engine aeroform_atmosphere aeroform_avoidance aeroform_formation aeroform_thrust
-                      PRIVATE nlohmann_json::nlohmann_json aeroform_flags)
+# (the features write their own results through engine/core/feature.h, so it names none of them)
+target_link_libraries(aeroform_output PUBLIC aeroform_engine aeroform_atmosphere nlohmann_json::nlohmann_json PRIVATE aeroform_flags)

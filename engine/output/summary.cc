@@ -5,177 +5,20 @@
 #include <optional>
 #include <nlohmann/json.hpp>
 
-#include "engine/avoidance/avoidance.h"
-#include "engine/avoidance/controller.h"
+#include "engine/core/feature.h"
 #include "engine/core/units.h"
-#include "engine/formation/lqr_controller.h"
-#include "engine/thrust/controller.h"
+#include "engine/output/results.h"
 
 namespace aeroform {
 namespace {
-
-nlohmann::ordered_json Array(const Vector6d& v) {
-  nlohmann::ordered_json a = nlohmann::ordered_json::array();
-  for (int i = 0; i < 6; ++i) a.push_back(v(i));
-  return a;
-}
-
-// What re-planning in flight did (docs/methods.md, "Re-planning in flight").
-void ReplanResults(const State& final_state, nlohmann::ordered_json& out) {
-  const auto* memory = dynamic_cast<const AvoidanceMemory*>(final_state.controller_memory.get());
-  out["replans"] = memory ? memory->replans : 0;
-  out["replan_failures"] = memory ? memory->failures : 0;
-  out["replan_max_correction_u"] = memory ? memory->max_correction_u : 0.0;
-  out["replanned_end_time_s"] = memory ? nlohmann::ordered_json(memory->law.end_s) : nlohmann::ordered_json();
-}
-
-std::optional<double> When(bool ok, double v) { return ok ? std::optional<double>(v) : std::nullopt; }
-
-nlohmann::ordered_json OrNull(const std::optional<double>& v) {
-  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json();
-}
-
-// The named results of collision avoidance (docs/methods.md, "Collision avoidance"), null where they do not apply.
-void AvoidanceResults(const Model& m, const SummaryInfo& info, nlohmann::ordered_json& out) {
-  const AvoidanceReport& a = *m.avoidance;
-  const double period = m.orbit.period_s;
-  const bool entered = a.prediction.entered;
-  const LinearLawPlan* lin = a.linear ? &*a.linear : nullptr;
-  const bool flies = a.flies();
-  out["zone_radius_m"] = a.zone_radius_m;
-  out["entered"] = entered;
-  out["entry_time_s"] = OrNull(When(entered, a.prediction.entry_time_s));
-  out["closest_approach_m"] = a.prediction.closest_approach_m;
-  out["closest_approach_time_s"] = a.prediction.closest_approach_time_s;
-  out["lead_orbits"] = a.lead_orbits;
-  out["start_time_s"] = OrNull(When(entered, a.start_time_s));
-  out["start_time_clamped_to_zero"] = a.lead_clamped;
-  out["realisable"] = lin ? nlohmann::ordered_json(lin->realisable) : nlohmann::ordered_json();
-  out["solver"] = lin ? nlohmann::ordered_json(lin->solver) : nlohmann::ordered_json();
-  out["u0"] = OrNull(When(flies, lin ? lin->u0 : 0.0));
-  out["smallest_admissible_abs_u0"] = OrNull(lin ? lin->smallest_abs_u0 : std::nullopt);
-  out["required_abs_u0"] = OrNull(lin && !lin->realisable ? lin->required_abs_u0 : std::nullopt);
-  out["delta_alpha_deg"] = OrNull(When(flies, flies ? RadToDeg(std::asin(std::abs(lin->u0))) : 0.0));
-  out["turning_satellite"] =
-      flies ? nlohmann::ordered_json(lin->u0 < 0.0 ? 1 : 2) : nlohmann::ordered_json();
-  const double t_T = flies ? lin->tangency_time_s : 0.0;
-  for (const auto& [key, value] :
-       {std::pair{"tangency_time_s", t_T}, std::pair{"maneuver_duration_s", t_T - a.start_time_s},
-        std::pair{"tangency_after_entry_s", t_T - a.prediction.entry_time_s}}) {
-    out[key] = OrNull(When(flies, value));
-    const std::string k(key);
-    if (k != "tangency_time_s") out[k.substr(0, k.size() - 2) + "_orbits"] = OrNull(When(flies, value / period));
-  }
-  out["tangency_state"] = flies ? Array(a.tangency_state_O) : nlohmann::ordered_json();
-  const std::optional<double> q_lin = When(flies, flies ? lin->q : 0.0);
-  const std::optional<double> q_free = When(flies, flies ? -a.optimal_free_t->control.cost_s : 0.0);
-  const std::optional<double> q_fixed = When(flies, flies ? -a.optimal_fixed_t->cost_s : 0.0);
-  for (const auto& [key, q] : {std::pair{"Q_linear", q_lin}, std::pair{"Q_optimal_free_T", q_free},
-                               std::pair{"Q_optimal_fixed_T", q_fixed}}) {
-    out[key] = OrNull(q);
-    out[std::string(key) + "_orbits"] = OrNull(q ? std::optional<double>(*q / period) : std::nullopt);
-  }
-  out["optimal_T_s"] =
-      OrNull(When(flies, flies ? a.start_time_s + a.optimal_free_t->control.tau_s : 0.0));
-  out["optimal_T_constrained"] =
-      flies ? nlohmann::ordered_json(a.optimal_free_t->constrained) : nlohmann::ordered_json();
-  out["planned_min_distance_m"] = OrNull(When(flies, a.planned_min_distance_m));
-  out["planned_min_distance_time_s"] = OrNull(When(flies, a.planned_min_distance_time_s));
-  out["planned_reenters_zone"] = flies ? nlohmann::ordered_json(a.planned_reenters_zone) : nlohmann::ordered_json();
-  out["flown_law"] = flies ? (a.fly_optimal ? "optimal_free_T" : "linear") : "none";
-  out["zone_violated"] = info.zone_violated;
-}
-
-// The named results of LQR formation control (docs/methods.md, "Formation control with drag and lift").
-void LqrResults(const Model& m, const SummaryInfo& info, nlohmann::ordered_json& out) {
-  const LqrReport& l = *m.lqr;
-  nlohmann::ordered_json k = nlohmann::ordered_json::array();
-  for (int i = 0; i < 3; ++i) {
-    nlohmann::ordered_json row = nlohmann::ordered_json::array();
-    for (int j = 0; j < 6; ++j) row.push_back(l.solution.k(i, j));
-    k.push_back(row);
-  }
-  out["K"] = k;
-  nlohmann::ordered_json eig = nlohmann::ordered_json::array();
-  for (const auto& e : l.solution.closed_loop_eigenvalues) eig.push_back({e.real(), e.imag()});
-  out["closed_loop_eigenvalues"] = eig;
-  out["stability_degree"] = l.solution.stability_degree;
-  out["riccati_relative_residual"] = l.solution.residual;
-  out["stability_degree_inplane"] = l.saturation.stability_degree_inplane;
-  out["stability_degree_outofplane"] = l.saturation.stability_degree_outofplane;
-  out["saturation_ratio_u1"] = l.saturation.ratio_u1;
-  out["saturation_ratio_lateral"] = l.saturation.ratio_lateral;
-  out["saturates"] = l.saturation.saturates;
-  out["limit_u1"] = l.limit_u1;
-  out["limit_lateral"] = l.limit_lateral;
-  nlohmann::ordered_json in_plane = nlohmann::ordered_json::array(), out_of_plane = in_plane, drift = in_plane;
-  for (const Vector6d& c : info.orbit_error_constants) {
-    in_plane.push_back(std::hypot(c(1), c(2)));
-    out_of_plane.push_back(std::hypot(c(4), c(5)));
-    drift.push_back(c(0));
-  }
-  out["error_amplitude_inplane_m"] = in_plane;
-  out["error_amplitude_outofplane_m"] = out_of_plane;
-  out["error_drift_c1_m"] = drift;
-  // the last whole orbit's amplitudes as numbers, for studies to collect
-  out["final_error_amplitude_inplane_m"] = in_plane.empty() ? nlohmann::ordered_json() : in_plane.back();
-  out["final_error_amplitude_outofplane_m"] = out_of_plane.empty() ? nlohmann::ordered_json() : out_of_plane.back();
-  out["unrealised_fraction"] = info.unrealised_fraction;
-  out["J"] = info.j_mps2;
-  out["J_lqr"] = info.lqr_cost;
-  if (m.linear_twin) {
-    out["J_lqr_linear"] = info.lqr_cost_linear;
-    out["J_ratio"] = info.lqr_cost_linear > 0.0 ? nlohmann::ordered_json(info.lqr_cost / info.lqr_cost_linear)
-                                                : nlohmann::ordered_json();
-  }
-}
-
-// The time-optimal manoeuvre's results (§8): both schemes' times, costates and checks.
-void ThrustResults(const Model& m, const RunResult& run, nlohmann::ordered_json& out) {
-  const ThrustReport& r = *m.thrust;
-  const ThrustSolutions& s = r.solutions;
-  const double lambda = r.scales.lambda_rad_s;
-  const std::pair<const char*, double> times[] = {{"t_joint", s.joint.t_f}, {"t_long", s.longitudinal.t_f},
-                                                  {"t_lat", s.lateral.t_f}, {"t_sequential", s.t_sequential()}};
-  for (const auto& [key, t] : times) out[key] = t;
-  if (r.dimensional) {
-    for (const auto& [key, t] : times) out[std::string(key) + "_s"] = t / lambda;
-  }
-  const auto costates = [](const ThrustState& p) {
-    nlohmann::ordered_json a = nlohmann::ordered_json::array();
-    for (int i = 0; i < 6; ++i) a.push_back(p(i));
-    return a;
-  };
-  out["initial_costates"] = costates(s.joint.psi0);
-  out["initial_costates_long"] = costates(s.longitudinal.psi0);
-  out["initial_costates_lat"] = costates(s.lateral.psi0);
-  // the flown scheme's smooth arcs (the lateral stage's switches are flips by definition)
-  const double rate = r.sequential ? s.longitudinal.max_turn_rate_deg : s.joint.max_turn_rate_deg;
-  out["max_thrust_turn_rate_deg_per_unit"] = rate;
-  if (r.dimensional) out["max_thrust_turn_rate_deg_s"] = rate * lambda;
-  out["flown_scheme"] = r.sequential ? "sequential" : "joint";
-  out["length_unit_K_m"] = r.scales.LengthM();
-  out["boundary_conditions"] = costates(r.x0);
-  nlohmann::ordered_json checks;
-  for (const auto& [name, one] : {std::pair{"joint", &s.joint}, std::pair{"longitudinal", &s.longitudinal},
-                                  std::pair{"lateral", &s.lateral}}) {
-    checks[name] = {{"final_residual", one->final_residual},
-                    {"max_abs_hamiltonian", one->max_abs_hamiltonian},
-                    {"max_thrust_law_error", one->max_thrust_law_error},
-                    {"t_f_last_step", one->t_f_last_step}};
-  }
-  out["optimality_checks"] = checks;
-  // the loop flies the programme with the thrust held over each step
-  out["final_miss_m"] = (run.final_state.sat[1].x_O - run.final_state.sat[0].x_O).head<3>().norm();
-}
 
 // The perturbed model's results (§6): both satellites' inertial states, what the truth saw.
 void TruthResults(const Model& m, const RunResult& run, const SummaryInfo& info, nlohmann::ordered_json& out) {
   const State start = InitialState(m);
   for (size_t i = 0; i < 2; ++i) {
     const std::string sat = "sat" + std::to_string(i + 1);
-    out[sat + "_initial_eci"] = Array(start.truth->x_I[i]);
-    out[sat + "_final_eci"] = Array(run.final_state.truth->x_I[i]);
+    out[sat + "_initial_eci"] = JsonArray(start.truth->x_I[i]);
+    out[sat + "_final_eci"] = JsonArray(run.final_state.truth->x_I[i]);
   }
   const TruthStatistics& t = info.truth;
   const bool any = run.ticks_done > 0;
@@ -199,13 +42,13 @@ void AddRunStatistics(const TelemetryRecorder& recorder, SummaryInfo& info) {
   info.unrealised_fraction = recorder.unrealised_fraction();
   info.j_mps2 = recorder.j_mps2();
   info.orbit_error_constants = recorder.orbit_error_constants();
-  info.lqr_cost = recorder.lqr_cost();
-  info.lqr_cost_linear = recorder.lqr_cost_linear();
+  info.controller_cost = recorder.controller_cost();
+  info.controller_cost_linear = recorder.controller_cost_linear();
   info.truth = recorder.truth();
   info.plates = recorder.plate_motion();
 }
 
-std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo& info) {
+nlohmann::ordered_json SummaryValue(const Model& m, const RunResult& run, const SummaryInfo& info) {
   nlohmann::ordered_json j;
   j["status"] = info.status;
   if (!info.message.empty()) j["message"] = info.message;
@@ -235,8 +78,8 @@ std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo&
   nlohmann::ordered_json results;
   results["steps_done"] = run.ticks_done;
   results["final_time_s"] = m.TimeOf(run.ticks_done);
-  results["final_relative_state"] = Array(rel);
-  results["final_relative_hcw_constants_m"] = Array(HcwConstantsFromState(rel, m.orbit.omega_rad_s));
+  results["final_relative_state"] = JsonArray(rel);
+  results["final_relative_hcw_constants_m"] = JsonArray(HcwConstantsFromState(rel, m.orbit.omega_rad_s));
   results["min_distance_m"] = info.min_distance_m;
   results["min_distance_time_s"] = info.min_distance_time_s;
   results["control_effort_s"] = run.final_state.control_effort_s;
@@ -257,15 +100,8 @@ std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo&
     if (m.zone_chi > 0.0) results["zone_radius_max_time_s"] = m.zone_radius_time_s;
     results["zone_violated"] = info.zone_violated;
   }
-  if (m.lqr) LqrResults(m, info, results);
+  if (m.feature) m.feature->AddResults(m, run, info, results);
   if (m.dynamics) TruthResults(m, run, info, results);
-  if (m.thrust) ThrustResults(m, run, results);
-  if (m.avoidance) {
-    AvoidanceResults(m, info, results);
-    if (m.avoidance->replan_interval_s > 0.0) ReplanResults(run.final_state, results);
-    // the realised control, slew-limited, beside the plan's Q
-    results["Q_simulated"] = 0.0 - run.final_state.control_effort_s;
-  }
   j["results"] = results;
 
   const double total_s = info.wall_s > 0 ? info.wall_s : info.simulation_s;
@@ -285,7 +121,11 @@ std::string SummaryJson(const Model& m, const RunResult& run, const SummaryInfo&
     j["versions"]["gl_backend"] = info.gl_backend;
     j["versions"]["gl_renderer"] = info.gl_renderer;
   }
-  return j.dump(2) + "\n";
+  return j;
+}
+
+std::string SummaryJson(const Model& model, const RunResult& run, const SummaryInfo& info) {
+  return SummaryValue(model, run, info).dump(2) + "\n";
 }
 
 }  // namespace aeroform

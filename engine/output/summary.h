@@ -1,5 +1,6 @@
 #pragma once
 // summary.json: status, scene, settings, results, timings, versions (docs/manual.md, "Commands").
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,7 @@ struct SummaryInfo {
   double unrealised_fraction = 0.0;               // share of steps saturated or unrealisable
   double j_mps2 = 0.0;                            // ∫|f2 − f1|² dt
   std::vector<Vector6d> orbit_error_constants;    // after each whole orbit (reference orbit)
-  double lqr_cost = 0.0, lqr_cost_linear = 0.0;   // ∫(eᵀQe + uᵀRu) dt, truth and linear twin
+  double controller_cost = 0.0, controller_cost_linear = 0.0;   // Feature::StepCost summed, truth and linear twin
   TruthStatistics truth;                          // the perturbed model
   PlateMotion plates;                             // how much the plates turned
   double simulation_s = 0.0;        // the loop with telemetry, rendering excluded
@@ -38,7 +39,10 @@ struct SummaryInfo {
 /// Copies the run statistics the telemetry recorder kept (distance, zone, control) into `info`.
 void AddRunStatistics(const TelemetryRecorder& recorder, SummaryInfo& info);
 
-/// The summary as pretty-printed JSON (with a trailing newline).
+/// The summary as a JSON value, its keys in the documented order.
+nlohmann::ordered_json SummaryValue(const Model& model, const RunResult& run, const SummaryInfo& info);
+
+/// The same, pretty-printed (with a trailing newline), as summary.json holds it.
 std::string SummaryJson(const Model& model, const RunResult& run, const SummaryInfo& info);
 
 }  // namespace aeroform

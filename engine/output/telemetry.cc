@@ -7,7 +7,7 @@
 
 #include "engine/core/number_text.h"
 #include "engine/core/units.h"
-#include "engine/formation/lqr_controller.h"
+#include "engine/core/feature.h"
 
 namespace aeroform {
 namespace {
@@ -114,15 +114,12 @@ bool TelemetryRecorder::OnStep(const StepRecord& record) {
   j_mps2_ += record.du_mps2.squaredNorm() * model_.step_s;
   const Vector6d rel = record.x_O[1] - record.x_O[0];
   SampleOrbitError(record.t_s, rel);
-  if (model_.lqr) {
-    // the LQR's own cost ∫(eᵀQe + uᵀRu) dt, of the truth and of the linear twin
-    const Vector6d ref = HcwFreeMotion(model_.reference_c_m, model_.orbit.omega_rad_s, record.t_s);
-    auto cost = [&](const Vector6d& x, const Eigen::Vector3d& u) {
-      const Eigen::Vector3d r(model_.lqr->r_x, model_.lqr->r_yz, model_.lqr->r_yz);
-      return (model_.lqr->q * (x - ref).squaredNorm() + u.cwiseAbs2().dot(r)) * model_.step_s;
-    };
-    lqr_cost_ += cost(rel, record.du_mps2);
-    if (model_.linear_twin) lqr_cost_linear_ += cost(record.linear_rel_O, record.linear_du_mps2);
+  if (model_.feature) {
+    // the controller's own cost (the LQR's), of the truth and of the linear twin
+    controller_cost_ += model_.feature->StepCost(model_, record.t_s, rel, record.du_mps2);
+    if (model_.linear_twin) {
+      controller_cost_linear_ += model_.feature->StepCost(model_, record.t_s, record.linear_rel_O, record.linear_du_mps2);
+    }
   }
   if (model_.dynamics) {
     truth_.height1_min_m = std::min(truth_.height1_min_m, record.height_m[0]);

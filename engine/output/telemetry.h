@@ -67,9 +67,10 @@ class TelemetryRecorder final : public RunObserver {
   double unrealised_fraction() const { return rows_ > 0 ? static_cast<double>(unrealised_) / static_cast<double>(rows_) : 0.0; }
   /// ∫|f2 − f1|² dt of the realised control, (m/s²)² s.
   double j_mps2() const { return j_mps2_; }
-  /// ∫(eᵀQe + uᵀRu) dt of an LQR run (u the realised f2 − f1), and of its linear twin.
-  double lqr_cost() const { return lqr_cost_; }
-  double lqr_cost_linear() const { return lqr_cost_linear_; }
+  /// The controller's own cost summed over the run (Feature::StepCost; the LQR's ∫(eᵀQe + uᵀRu) dt),
+  /// and its linear twin's.
+  double controller_cost() const { return controller_cost_; }
+  double controller_cost_linear() const { return controller_cost_linear_; }
   const TruthStatistics& truth() const { return truth_; }
   const PlateMotion& plate_motion() const { return plates_; }
   /// HCW constants of the error r − r_ref after each whole orbit (with a reference orbit).
@@ -84,7 +85,7 @@ class TelemetryRecorder final : public RunObserver {
   bool zone_violated_ = false;
   int64_t unrealised_ = 0;
   double j_mps2_ = 0.0;
-  double lqr_cost_ = 0.0, lqr_cost_linear_ = 0.0;
+  double controller_cost_ = 0.0, controller_cost_linear_ = 0.0;
   TruthStatistics truth_;
   PlateMotion plates_;
   std::array<Eigen::Vector3d, 2> last_n_O_;

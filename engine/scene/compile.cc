@@ -3,16 +3,16 @@
 #include <cstdio>
 
 #include "engine/atmosphere/sun.h"
-#include "engine/avoidance/avoidance.h"
 #include "engine/avoidance/controller.h"
+#include "engine/avoidance/feature.h"
 #include "engine/core/controller.h"
 #include "engine/core/zone.h"
 #include "engine/external/external_controller.h"
 #include "engine/io/assets.h"
 #include "engine/core/units.h"
-#include "engine/formation/lqr_controller.h"
+#include "engine/formation/feature.h"
 #include "engine/perturbed/perturbed.h"
-#include "engine/thrust/controller.h"
+#include "engine/thrust/feature.h"
 #include "engine/scene/format.h"
 #include "engine/scene/scene.h"
 
@@ -276,13 +276,7 @@ void CompileAvoidance(const SceneSpec& s, Model& m, Checker& check) {
                                            {s.controller.avoid.lead_orbits, type == "avoid_optimal", root_choice});
     report.replan_interval_s = s.controller.avoid.replan_interval_s;
     const auto plan = std::make_shared<const AvoidanceReport>(std::move(report));
-    m.avoidance = plan;
-    m.overlay.planned_path_O = plan->flies() ? plan->planned_path_O : std::vector<Eigen::Vector3d>{};
-    m.overlay.entry_point_O = plan->entry_point_O;
-    if (plan->flies()) {
-      m.overlay.start_point_O = plan->start_point_O;
-      m.overlay.tangency_point_O = plan->tangency_point_O;
-    }
+    m.feature = std::make_shared<const AvoidanceFeature>(plan);
     const AvoidControllerSpec& a = s.controller.avoid;
     m.controller = std::make_shared<AvoidanceController>(
         plan, ReplanSettings{a.replan_interval_s, a.replan_stop_before_s, root_choice});
@@ -307,7 +301,7 @@ void CompileLqr(const SceneSpec& s, Model& m, Checker& check) {
     check.SolverFailure("controller.lqr", "the Riccati equation has no stabilising solution to 1e-8 for these weights "
                                   "(relative residual " + FormatNumber(report->solution.residual) + ")");
   }
-  m.lqr = report;
+  m.feature = std::make_shared<const LqrFeature>(report);
   m.controller = std::make_shared<LqrController>(report, m.surface);
 }
 
@@ -344,9 +338,7 @@ void CompileThrust(const SceneSpec& s, Model& m, Checker& check) {
                                     std::pair{"lateral", &sol.lateral}}) {
       if (!one->ok) check.SolverFailure("controller.type", std::string("the ") + name + " minimum-time problem: " + one->message);
     }
-    m.thrust = report;
-    m.thrust_scale_m = report->scales.LengthM();
-    m.thrust_accel_mps2 = report->scales.accel_mps2;
+    m.feature = std::make_shared<const ThrustFeature>(report);
     if (s.run.simulate && !s.time.duration_s && !s.time.duration_orbits) {
       // the manoeuvre and a tenth of it coasting at the target, within the step limit
       m.n_ticks = TicksOf(1.1 * report->Duration() / o.omega_rad_s, m.step_s, "time.step_s", "the manoeuvre", check);

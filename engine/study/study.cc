@@ -19,7 +19,7 @@ namespace {
 
 StudyValue ValueOf(const nlohmann::json& j) {
   StudyValue v;
-  if (j.is_number()) {
+  if (j.is_number() && std::isfinite(j.get<double>())) {  // summary.json writes ±inf and NaN as null
     v.kind = StudyValue::Kind::kNumber;
     v.number = j.get<double>();
   } else if (j.is_boolean()) {
@@ -28,7 +28,7 @@ StudyValue ValueOf(const nlohmann::json& j) {
   } else if (j.is_string()) {
     v.kind = StudyValue::Kind::kText;
     v.text = j.get<std::string>();
-  } else if (!j.is_null()) {
+  } else if (!j.is_null() && !j.is_number()) {
     v.kind = StudyValue::Kind::kText;  // arrays and objects, as JSON
     v.text = j.dump();
   }
@@ -41,29 +41,22 @@ struct PointOutcome {
   Diagnostics diagnostics;
 };
 
-PointOutcome RunPoint(const std::string& base_text, const StudyPlan& plan, size_t j,
-                      const std::vector<std::string>& base_overrides, int inner_jobs) {
+// A point of a study whose base is itself a study: that study, with the point's overrides on its
+// own base.
+PointOutcome RunInnerStudy(const StudyPlan& inner, const std::vector<std::string>& overrides, int inner_jobs) {
   PointOutcome out;
-  std::vector<std::string> overrides = base_overrides;
-  for (const std::string& o : plan.OverridesOf(j)) overrides.push_back(o);
-  {
-    // a study as the base: the point is that study, with the overrides on its own base
-    const auto as_study = ParseScene(base_text, plan.base_file);
-    if (as_study.ok() && as_study.value->spec.kind == "study") {
-      const auto inner = CompileStudy(*as_study.value);
-      if (!inner.ok()) {
-        out.diagnostics = inner.diagnostics;
-        return out;
-      }
-      const auto table = RunStudy(*inner.value, inner_jobs, overrides);
-      if (!table.ok()) {
-        out.diagnostics = table.diagnostics;
-        return out;
-      }
-      out.results = nlohmann::json::parse(StudyResultsJson(*table.value, *inner.value));
-      return out;
-    }
+  const auto table = RunStudy(inner, inner_jobs, overrides);
+  if (!table.ok()) {
+    out.diagnostics = table.diagnostics;
+    return out;
   }
+  out.results = nlohmann::json(StudyResults(*table.value, inner));
+  return out;
+}
+
+// A point: the base scene with its overrides, compiled and run without rendering.
+PointOutcome RunPoint(const std::string& base_text, const StudyPlan& plan, const std::vector<std::string>& overrides) {
+  PointOutcome out;
   const auto parsed = ParseScene(base_text, plan.base_file, overrides);
   if (!parsed.ok()) {
     out.diagnostics = parsed.diagnostics;
@@ -82,7 +75,7 @@ PointOutcome RunPoint(const std::string& base_text, const StudyPlan& plan, size_
   AddRunStatistics(recorder, info);
   info.valid_until_s = model.TimeOf(run.ticks_done);
   if (run.status != RunResult::Status::kComplete) info.status = "failed";
-  out.results = nlohmann::json::parse(SummaryJson(model, run, info))["results"];
+  out.results = nlohmann::json(SummaryValue(model, run, info)["results"]);
   out.results["status"] = info.status;
   return out;
 }
@@ -127,6 +120,16 @@ Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<s
     return out;
   }
   const std::string base_text = text.str();
+  // a study as the base: compiled once here, each point runs it with its overrides
+  std::optional<StudyPlan> inner;
+  if (const auto as_study = ParseScene(base_text, plan.base_file); as_study.ok() && as_study.value->spec.kind == "study") {
+    auto compiled = CompileStudy(*as_study.value);
+    if (!compiled.ok()) {
+      out.diagnostics = compiled.diagnostics;
+      return out;
+    }
+    inner = std::move(*compiled.value);
+  }
 
   // points are independent: any thread may take any point, each writes only its own slot
   std::vector<size_t> points;
@@ -140,7 +143,11 @@ Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<s
   const int inner_jobs = std::max(1, std::max(1, jobs) / threads_used);
   std::atomic<size_t> next{0};
   auto work = [&] {
-    for (size_t i = next++; i < n; i = next++) outcomes[i] = RunPoint(base_text, plan, points[i], base_overrides, inner_jobs);
+    for (size_t i = next++; i < n; i = next++) {
+      std::vector<std::string> overrides = base_overrides;
+      for (const std::string& o : plan.OverridesOf(points[i])) overrides.push_back(o);
+      outcomes[i] = inner ? RunInnerStudy(*inner, overrides, inner_jobs) : RunPoint(base_text, plan, overrides);
+    }
   };
   std::vector<std::thread> threads;
   for (int t = 1; t < std::min<int>(std::max(1, jobs), static_cast<int>(n)); ++t) threads.emplace_back(work);
@@ -380,7 +387,7 @@ ColumnStatistics StatisticsOf(const StudyTable& t, size_t column) {
   return s;
 }
 
-std::string StudyResultsJson(const StudyTable& t, const StudyPlan& plan) {
+nlohmann::ordered_json StudyResults(const StudyTable& t, const StudyPlan& plan) {
   nlohmann::ordered_json results;
   if (plan.monte_carlo) {
     results["samples"] = t.rows.size();
@@ -403,7 +410,7 @@ std::string StudyResultsJson(const StudyTable& t, const StudyPlan& plan) {
         results[key + suffix] = value(v);
       }
     }
-    return results.dump();
+    return results;
   }
   nlohmann::ordered_json transitions = nlohmann::ordered_json::array();
   if (!plan.feasible.empty()) {
@@ -420,7 +427,7 @@ std::string StudyResultsJson(const StudyTable& t, const StudyPlan& plan) {
     results["best_" + plan.select] = value(best.value);
     results["best_point"] = best.found ? nlohmann::ordered_json(best.point) : nlohmann::ordered_json();
   }
-  return results.dump();
+  return results;
 }
 
 std::vector<std::pair<double, double>> FeasibilityTransitions(const StudyTable& t, const std::string& key) {

@@ -1,6 +1,7 @@
 #pragma once
 // Running a study: every point of a sweep as its own run of the base scene, in parallel, with
 // results independent of the number of threads.
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -90,11 +91,11 @@ ColumnStatistics StatisticsOf(const StudyTable& table, size_t column);
 /// The q-quantile (0..1) of sorted values: linear interpolation at position q·(n − 1).
 double Quantile(const std::vector<double>& sorted, double q);
 
-/// The "results" object of a study's summary.json, as JSON text. A sweep: feasibility_transitions
+/// The "results" object of a study's summary.json. A sweep: feasibility_transitions
 /// and, with a selection, best_<last segment of each parameter>, best_<select> and best_point. A
 /// Monte Carlo study: samples, then per collected key KEY_rate (true/false keys) or KEY_mean,
 /// KEY_std, KEY_min, KEY_p05, KEY_p50, KEY_p95, KEY_max (numbers).
-std::string StudyResultsJson(const StudyTable& table, const StudyPlan& plan);
+nlohmann::ordered_json StudyResults(const StudyTable& table, const StudyPlan& plan);
 
 /// The x intervals [x_a, x_b] between neighbouring points where column `key` (true/false) turns
 /// from false to true, in point order.

@@ -1,3 +1,4 @@
-# aeroform_thrust: time-optimal relative manoeuvres with a finite-thrust engine (article [C]); Eigen only
-add_library(aeroform_thrust STATIC controller.cc min_time.cc model.cc)
-target_link_libraries(aeroform_thrust PUBLIC aeroform_engine PRIVATE aeroform_flags)
+# aeroform_thrust: time-optimal relative manoeuvres with a finite-thrust engine (article [C]); its
+# results go into summary.json through aeroform_output
+add_library(aeroform_thrust STATIC controller.cc feature.cc min_time.cc model.cc)
+target_link_libraries(aeroform_thrust PUBLIC aeroform_engine aeroform_output PRIVATE aeroform_flags)

@@ -25,6 +25,7 @@ class ThrustController final : public Controller {
   explicit ThrustController(std::shared_ptr<const ThrustReport> report) : report_(std::move(report)) {}
   std::string_view Name() const override { return report_->sequential ? "thrust_sequential" : "thrust_joint"; }
   ControlCommand Command(const Model& model, const State& state) const override;
+  bool ControlIsDemand() const override { return true; }
 
  private:
   std::shared_ptr<const ThrustReport> report_;

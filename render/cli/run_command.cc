@@ -18,7 +18,7 @@
 #include "engine/core/version.h"
 #include "engine/core/number_text.h"
 #include "engine/core/sim.h"
-#include "engine/formation/lqr_controller.h"
+#include "engine/formation/feature.h"
 #include "engine/io/files.h"
 #include "engine/output/oem.h"
 #include "engine/output/summary.h"
@@ -372,11 +372,12 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
       code = kExitRunFailed;
     }
     const bool complete = run.status == RunResult::Status::kComplete && io_error.empty();
-    if (model.lqr && complete) {
+    const LqrReport* lqr = LqrOf(model);
+    if (lqr && complete) {
       // the admissible region of the allocation, with this run's demands (thesis Fig. 11-13)
       const Allocator allocator(model.surface);
       dashboard::RegionChartInput region{model.name + ": admissible region of the control", TabulateRegion(allocator),
-                                         model.lqr->limit_u1, model.lqr->limit_lateral, outputs.demanded(),
+                                         lqr->limit_u1, lqr->limit_lateral, outputs.demanded(),
                                          outputs.realised()};
       attempt([&] { WriteFileAtomic(dir / "admissible_region.csv", RegionCsv(region.region)); });
       if (frames) {

@@ -63,7 +63,7 @@ int WriteStudyOutputs(const fs::path& dir, const StudyPlan& plan, const StudyTab
   // the base as the study names it, so that a merge elsewhere writes the same summary
   j["settings"] = {{"base", spec.study.base}, {"type", plan.monte_carlo ? "monte_carlo" : "sweep"},
                    {"parameter", t.parameter}, {"points", t.x.size()}, {"collect", t.columns}};
-  j["results"] = nlohmann::ordered_json::parse(StudyResultsJson(t, plan));
+  j["results"] = StudyResults(t, plan);
   j["timings"] = timings;
   j["versions"] = {{"aeroform", Version()}};
   WriteFileAtomic(dir / "summary.json", j.dump(2) + "\n");

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "engine/core/sim.h"
-#include "engine/formation/lqr_controller.h"
+#include "engine/formation/feature.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
 
@@ -23,7 +23,7 @@ std::shared_ptr<const Model> Reconfiguration(std::vector<std::string> overrides 
 TEST(ClosedLoop, LinearLoopDecaysAtTheRateOfItsSlowestEigenvalue) {
   // the loop's own discretisation (Φ, Γ over a held step) with u = −K e and no allocation
   const auto model = Reconfiguration();
-  const LqrSolution& s = model->lqr->solution;
+  const LqrSolution& s = LqrOf(*model)->solution;
   Vector6d e;
   e << 0, 0, 0, 0, 1.0 * model->orbit.omega_rad_s, 0;  // an out-of-plane error only: the slow mode
   const int steps_per_orbit = static_cast<int>(model->orbit.period_s);

@@ -7,6 +7,7 @@
 
 #include "engine/avoidance/avoidance.h"
 #include "engine/avoidance/controller.h"
+#include "engine/avoidance/feature.h"
 #include "engine/core/hcw.h"
 #include "engine/io/files.h"
 #include "engine/output/telemetry.h"
@@ -134,10 +135,10 @@ TEST(AvoidanceRun, WithInstantSlewsTheSimulationFliesThePlan) {
   // the simulated closest approach and ∫u² dt are the plan's (up to the held-step discretisation)
   const auto model = RepositoryScene("k1_avoid_linear", {"satellites.sat1.max_angular_accel_deg_s2=1e9",
                                                          "satellites.sat2.max_angular_accel_deg_s2=1e9"});
-  ASSERT_TRUE(model->avoidance && model->avoidance->flies());
+  ASSERT_TRUE(AvoidanceOf(*model) && AvoidanceOf(*model)->flies());
   TelemetryRecorder recorder(*model, nullptr);
   const RunResult run = aeroform::Run(*model, recorder, false);
-  const AvoidanceReport& plan = *model->avoidance;
+  const AvoidanceReport& plan = *AvoidanceOf(*model);
   EXPECT_NEAR(recorder.min_distance_m(), plan.planned_min_distance_m, 1e-4);
   EXPECT_NEAR(run.final_state.control_effort_s, -plan.linear->q, 1e-3 * -plan.linear->q);
 }
@@ -146,14 +147,14 @@ TEST(AvoidanceRun, SlewLimitsMakeTheRealisedControlDifferFromThePlan) {
   const auto model = RepositoryScene("k1_avoid_linear");
   TelemetryRecorder recorder(*model, nullptr);
   const RunResult run = aeroform::Run(*model, recorder, false);
-  const AvoidanceReport& plan = *model->avoidance;
+  const AvoidanceReport& plan = *AvoidanceOf(*model);
   // the plate needs seconds to reach α0 at t0: part of the first, strongest push is lost
   EXPECT_LT(run.final_state.control_effort_s, -plan.linear->q);
   EXPECT_LT(recorder.min_distance_m(), plan.planned_min_distance_m);
 }
 
 // Re-planning in flight (docs/methods.md, "Re-planning in flight").
-const AvoidanceController& AvoidanceOf(const Model& model) {
+const AvoidanceController& ControllerOf(const Model& model) {
   return dynamic_cast<const AvoidanceController&>(*model.controller);
 }
 
@@ -161,7 +162,7 @@ TEST(AvoidanceReplan, FromAStateOnThePlanItFindsThePlanAgain) {
   // the rest of a ramp from any point of its own path is a ramp that ends in the same tangency:
   // re-planning from the state the plan predicts must give that ramp back
   const auto model = RepositoryScene("k1_avoid_replan");
-  const AvoidanceReport& plan = *model->avoidance;
+  const AvoidanceReport& plan = *AvoidanceOf(*model);
   ASSERT_TRUE(plan.flies());
   const double w = model->orbit.omega_rad_s, b_x = model->b_x_mps2;
   const double t0 = plan.start_time_s, t_T = plan.linear->tangency_time_s;
@@ -174,7 +175,7 @@ TEST(AvoidanceReplan, FromAStateOnThePlanItFindsThePlanAgain) {
     const Vector4d s = LinearLawState(p, s_t0, plan.linear->u0, t_T - t0, t - t0);
     const Vector6d free = HcwTransition(w, t) * rel0;  // y is not controlled
     const Vector6d rel = (Vector6d() << s(0), free(1), s(2), s(1), free(4), s(3)).finished();
-    const auto memory = AvoidanceOf(*model).Replan(*model, nullptr, t, rel);
+    const auto memory = ControllerOf(*model).Replan(*model, nullptr, t, rel);
     ASSERT_TRUE(memory);
     EXPECT_EQ(memory->replans, 1) << t;
     EXPECT_EQ(memory->failures, 0) << t;
@@ -215,8 +216,8 @@ TEST(AvoidanceReplan, KeepsTheSlewLimitedFlightOutOfTheZone) {
     EXPECT_FALSE(c.violated) << type;
     EXPECT_GE(c.min_distance_m, radius - closed->zone_tolerance_m) << type;
     EXPECT_GT(c.replans, 20) << type;
-    const double q_plan = type == std::string("avoid_linear") ? -closed->avoidance->linear->q
-                                                              : closed->avoidance->optimal_free_t->control.cost_s;
+    const double q_plan = type == std::string("avoid_linear") ? -AvoidanceOf(*closed)->linear->q
+                                                              : AvoidanceOf(*closed)->optimal_free_t->control.cost_s;
     EXPECT_LT(c.effort_s, 1.1 * q_plan) << type;
   }
 }
@@ -231,14 +232,14 @@ TEST(AvoidanceReplan, WithInstantSlewsThereIsNothingToCorrect) {
   EXPECT_GT(memory->replans, 20);
   // only the step's held mean differs from the ramp: corrections of order u0·(step/τ)² at most
   EXPECT_LT(memory->max_correction_u, 1e-5);
-  EXPECT_NEAR(recorder.min_distance_m(), model->avoidance->planned_min_distance_m, 1e-4);
+  EXPECT_NEAR(recorder.min_distance_m(), AvoidanceOf(*model)->planned_min_distance_m, 1e-4);
 }
 
 TEST(AvoidanceReplan, TheStateCarriesThePlanSoAStateGivesOneCommand) {
   // two copies of a state part-way through the manoeuvre step alike, re-plans included
   const auto model = RepositoryScene("k1_avoid_replan");
   State a = InitialState(*model);
-  while (model->TimeOf(a.tick) < model->avoidance->start_time_s + 130.0) Step(*model, a);
+  while (model->TimeOf(a.tick) < AvoidanceOf(*model)->start_time_s + 130.0) Step(*model, a);
   ASSERT_NE(a.controller_memory, nullptr);
   State b = a;
   for (int i = 0; i < 200; ++i) {
@@ -251,13 +252,13 @@ TEST(AvoidanceReplan, TheStateCarriesThePlanSoAStateGivesOneCommand) {
 
 TEST(AvoidanceRun, NoEntryNoManoeuvre) {
   const auto model = RepositoryScene("k1_avoid_linear_340km");
-  ASSERT_TRUE(model->avoidance);
-  EXPECT_FALSE(model->avoidance->prediction.entered);
-  EXPECT_FALSE(model->avoidance->flies());
+  ASSERT_TRUE(AvoidanceOf(*model));
+  EXPECT_FALSE(AvoidanceOf(*model)->prediction.entered);
+  EXPECT_FALSE(AvoidanceOf(*model)->flies());
   TelemetryRecorder recorder(*model, nullptr);
   const RunResult run = aeroform::Run(*model, recorder, false);
   EXPECT_EQ(run.final_state.control_effort_s, 0.0);
-  EXPECT_NEAR(recorder.min_distance_m(), model->avoidance->prediction.closest_approach_m, 1e-3);
+  EXPECT_NEAR(recorder.min_distance_m(), AvoidanceOf(*model)->prediction.closest_approach_m, 1e-3);
 }
 
 }  // namespace

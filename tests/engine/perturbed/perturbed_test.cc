@@ -336,8 +336,8 @@ TEST(Perturbed, TheLqrStillSteersTheDeputyOntoTheReferenceUnderJ2AndGost) {
   EXPECT_LT(recorder.truth().linear_difference_max_m, 50.0);
   // the GOST density on this orbit swings about its mean over the day-night side
   EXPECT_LT(recorder.truth().density1_min_kg_m3, 0.8 * recorder.truth().density1_max_kg_m3);
-  EXPECT_GT(recorder.lqr_cost(), 0.0);
-  EXPECT_GT(recorder.lqr_cost_linear(), 0.0);
+  EXPECT_GT(recorder.controller_cost(), 0.0);
+  EXPECT_GT(recorder.controller_cost_linear(), 0.0);
 }
 
 }  // namespace

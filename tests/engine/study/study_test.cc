@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/avoidance/avoidance.h"
+#include "engine/avoidance/feature.h"
 #include "engine/core/zone.h"
 #include "engine/formation/lqr_controller.h"
 #include "engine/scene/scene.h"
@@ -103,7 +103,7 @@ TEST(Study, EachRowIsTheRunOfTheBaseSceneAtThatPoint) {
     const auto parsed = LoadScene(plan.value->base_file, overrides);
     const auto model = CompileScene(*parsed.value);
     ASSERT_TRUE(model.ok());
-    const AvoidanceReport& a = *(*model.value)->avoidance;
+    const AvoidanceReport& a = *AvoidanceOf(**model.value);
     const std::vector<StudyValue>& row = table.value->rows[j];
     ASSERT_EQ(row[0].kind, StudyValue::Kind::kBool);
     EXPECT_EQ(row[0].flag, a.flies()) << j;
@@ -310,7 +310,7 @@ TEST(MonteCarlo, EachSampleIsTheBaseSceneFromItsDrawnState) {
   EXPECT_EQ(StudyCsv(*table.value).rfind("sample,delta_x_m,delta_y_m,delta_z_m,delta_vx_mps,delta_vy_mps,delta_vz_mps,"
                                          "zone_violated,min_distance_m,entered\n0,", 0), 0u);
   // statistics: the rate is the share of true, percentiles those of the column
-  const nlohmann::json results = nlohmann::json::parse(StudyResultsJson(*table.value, *plan.value));
+  const nlohmann::json results = nlohmann::json(StudyResults(*table.value, *plan.value));
   EXPECT_EQ(results["samples"], 12);
   int violated = 0;
   std::vector<double> d;
@@ -358,7 +358,7 @@ TEST(Shards, MergedShardsGiveTheWholeTable) {
   const auto merged = MergeShards(*plan.value, shards);
   ASSERT_TRUE(merged.ok()) << FormatAll(merged.diagnostics);
   EXPECT_EQ(StudyCsv(*merged.value), StudyCsv(*whole.value));
-  EXPECT_EQ(StudyResultsJson(*merged.value, *plan.value), StudyResultsJson(*whole.value, *plan.value));
+  EXPECT_EQ(StudyResults(*merged.value, *plan.value), StudyResults(*whole.value, *plan.value));
 
   // a missing, doubled or foreign shard is refused
   auto message = [&](std::vector<ShardFile> s) { return FormatAll(MergeShards(*plan.value, s).diagnostics); };
