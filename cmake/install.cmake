@@ -1,4 +1,4 @@
-# Install rules, exported targets (aeroform::engine, aeroform::scene, ...) and the Debian package.
+# Install rules, exported targets (aeroform::core, aeroform::scene, ...) and the Debian package.
 #   cmake --install build --prefix P   ->  P/bin/aeroform, P/share/aeroform/{fonts,gost2004,scenes},
 #                                          P/share/doc/aeroform, P/include/aeroform, P/lib/cmake/aeroform
 #   cd build && cpack -G DEB           ->  aeroform_<version>_amd64.deb
@@ -6,7 +6,7 @@ include(CMakePackageConfigHelpers)
 
 # every library, exported without its aeroform_ prefix
 set(aeroform_libraries
-  aeroform_io aeroform_engine aeroform_atmosphere aeroform_avoidance aeroform_formation aeroform_perturbed
+  aeroform_io aeroform_core aeroform_atmosphere aeroform_avoidance aeroform_formation aeroform_perturbed
   aeroform_thrust aeroform_external aeroform_scene aeroform_output aeroform_study
   aeroform_draw aeroform_text aeroform_chart aeroform_glad aeroform_gl aeroform_image aeroform_frames
   aeroform_dashboard aeroform_offscreen)

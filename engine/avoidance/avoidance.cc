@@ -183,7 +183,7 @@ std::vector<std::pair<double, double>> SearchTangencyRoots(const AvoidanceProble
         const double tau_root = Bisect(
             [&](double t) {
               const auto b = branch(t, sign);
-              return b ? b->second : std::numeric_limits<double>::quiet_NaN();
+              return b ? b->second : kNaN;
             },
             tau_prev, tau);
         if (const auto b = branch(tau_root, sign)) roots.emplace_back(b->first, p.t0_s + tau_root);

@@ -73,7 +73,7 @@ void PlanResults(const Model& m, const AvoidanceReport& a, const SummaryInfo& in
 }  // namespace
 
 void AvoidanceFeature::AddToSnapshot(const Model&, Snapshot& snapshot) const {
-  const AvoidanceReport& a = *plan_;
+  const AvoidanceReport& a = *report_;
   if (a.flies()) snapshot.planned_path = a.planned_path_O;
   snapshot.entry_marker = a.entry_point_O;
   if (a.flies()) {
@@ -84,8 +84,8 @@ void AvoidanceFeature::AddToSnapshot(const Model&, Snapshot& snapshot) const {
 
 void AvoidanceFeature::AddResults(const Model& model, const RunResult& run, const SummaryInfo& info,
                                   nlohmann::ordered_json& results) const {
-  PlanResults(model, *plan_, info, results);
-  if (plan_->replan_interval_s > 0.0) ReplanResults(run.final_state, results);
+  PlanResults(model, *report_, info, results);
+  if (report_->replan_interval_s > 0.0) ReplanResults(run.final_state, results);
   // the realised control, slew-limited, beside the plan's Q
   results["Q_simulated"] = 0.0 - run.final_state.control_effort_s;
 }

@@ -9,24 +9,16 @@
 
 namespace aeroform {
 
-class AvoidanceFeature final : public Feature {
+class AvoidanceFeature final : public ReportFeature<AvoidanceReport> {
  public:
-  explicit AvoidanceFeature(std::shared_ptr<const AvoidanceReport> plan) : plan_(std::move(plan)) {}
+  using ReportFeature::ReportFeature;
   std::string_view Name() const override { return "avoidance"; }
   void AddToSnapshot(const Model& model, Snapshot& snapshot) const override;
   void AddResults(const Model& model, const RunResult& run, const SummaryInfo& info,
                   nlohmann::ordered_json& results) const override;
-
-  const AvoidanceReport& plan() const { return *plan_; }
-
- private:
-  std::shared_ptr<const AvoidanceReport> plan_;
 };
 
 /// The model's avoidance plan, or null when it flies another controller.
-inline const AvoidanceReport* AvoidanceOf(const Model& model) {
-  const auto* feature = model.FeatureAs<AvoidanceFeature>();
-  return feature ? &feature->plan() : nullptr;
-}
+inline const AvoidanceReport* AvoidanceOf(const Model& model) { return model.ReportOf<AvoidanceFeature>(); }
 
 }  // namespace aeroform

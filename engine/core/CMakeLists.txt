@@ -1,4 +1,4 @@
-# aeroform_engine: models, controllers and the fixed-step loop (Eigen only)
+# aeroform_core: models, the controller and feature interfaces, the fixed-step loop (Eigen; nlohmann_json for the feature interface)
 set(git_commit_cc ${CMAKE_CURRENT_BINARY_DIR}/git_commit.cc)
 add_custom_target(aeroform_git_commit
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${git_commit_cc}
@@ -6,7 +6,7 @@ add_custom_target(aeroform_git_commit
   BYPRODUCTS ${git_commit_cc}
   COMMENT "Reading the git commit"
   VERBATIM)
-add_library(aeroform_engine STATIC
+add_library(aeroform_core STATIC
   controller.cc
   hcw.cc
   number_text.cc
@@ -16,9 +16,9 @@ add_library(aeroform_engine STATIC
   version.cc
   zone.cc
   ${git_commit_cc})
-add_dependencies(aeroform_engine aeroform_git_commit)
-target_include_directories(aeroform_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+add_dependencies(aeroform_core aeroform_git_commit)
+target_include_directories(aeroform_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/aeroform>)
 # nlohmann_json: the feature interface (feature.h) names its JSON type
-target_link_libraries(aeroform_engine PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json aeroform_io PRIVATE aeroform_flags)
-target_compile_definitions(aeroform_engine PRIVATE AEROFORM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(aeroform_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json aeroform_io PRIVATE aeroform_flags)
+target_compile_definitions(aeroform_core PRIVATE AEROFORM_VERSION="${PROJECT_VERSION}")

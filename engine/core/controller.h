@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/core/plate.h"
+#include "engine/core/units.h"
 
 namespace aeroform {
 
@@ -30,9 +31,9 @@ class ControllerMemory {
 struct ControlCommand {
   std::array<Eigen::Vector3d, 2> n_cmd_O;  // commanded plate normals of satellites 1 and 2
   /// Demanded control before allocation, in the model's u units (NaN: the controller has none).
-  Eigen::Vector3d u_dem = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d u_dem = Eigen::Vector3d::Constant(kNaN);
   /// The same demand in m/s^2 (NaN: none).
-  Eigen::Vector3d du_dem_mps2 = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d du_dem_mps2 = Eigen::Vector3d::Constant(kNaN);
   bool saturated = false;     // demand outside the outer bound of the admissible region
   bool unrealisable = false;  // demand inside its inner gap
   /// An engine's specific force on satellite 2 in frame O, mean over the step (thrust of §8).
@@ -54,6 +55,9 @@ class Controller {
   /// Whether the control u is the command itself (an engine's thrust direction, §8) rather than
   /// the force difference the plates realise.
   virtual bool ControlIsDemand() const { return false; }
+  /// Whether the plates may move on every step (the perturbed model then integrates with
+  /// Runge–Kutta, which restarts cheaply: docs/performance.md).
+  virtual bool MovesPlatesEveryStep() const { return false; }
 };
 
 /// Holds both plates at fixed commanded angles.

@@ -3,6 +3,7 @@
 // model, the loop and the summary writer call it without naming it (docs/development.md, "Adding
 // a controller").
 #include <Eigen/Core>
+#include <memory>
 #include <nlohmann/json_fwd.hpp>
 #include <string_view>
 
@@ -31,6 +32,17 @@ class Feature {
   /// Adds its named results to summary.json's "results" (docs/manual.md, "Outputs").
   virtual void AddResults(const Model&, const RunResult&, const SummaryInfo&,
                           nlohmann::ordered_json& results) const = 0;
+};
+
+/// A feature whose compiled part is one report of type R (a plan, a design, a manoeuvre).
+template <class R>
+class ReportFeature : public Feature {
+ public:
+  explicit ReportFeature(std::shared_ptr<const R> report) : report_(std::move(report)) {}
+  const R& report() const { return *report_; }
+
+ protected:
+  std::shared_ptr<const R> report_;
 };
 
 }  // namespace aeroform

@@ -86,6 +86,12 @@ struct Model {
   const T* FeatureAs() const {
     return dynamic_cast<const T*>(feature.get());
   }
+  /// The report of a ReportFeature `F`, or null when the model has another feature or none.
+  template <class F>
+  const auto* ReportOf() const {
+    const F* f = FeatureAs<F>();
+    return f ? &f->report() : nullptr;
+  }
 };
 
 }  // namespace aeroform

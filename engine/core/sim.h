@@ -20,10 +20,9 @@
 #include "engine/core/hcw.h"
 #include "engine/core/model.h"
 #include "engine/core/slew.h"
+#include "engine/core/units.h"
 
 namespace aeroform {
-
-inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// One satellite's mutable state.
 struct SatelliteState {
@@ -38,13 +37,15 @@ struct State {
   int64_t tick = 0;
   std::array<SatelliteState, 2> sat;
   // control of the last step in the model's units (NaN: none yet, or not produced)
-  Eigen::Vector3d u = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-  Eigen::Vector3d u_cmd = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-  Eigen::Vector3d u_dem = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d u = Eigen::Vector3d::Constant(kNaN);
+  Eigen::Vector3d u_cmd = Eigen::Vector3d::Constant(kNaN);
+  Eigen::Vector3d u_dem = Eigen::Vector3d::Constant(kNaN);
   double control_effort_s = 0.0;  // ∫|u|² dt so far (u in the model's units; the thesis' −Q)
   Eigen::Vector3d thrust_O_mps2 = Eigen::Vector3d::Zero();  // the engine's force of the last step
   std::optional<TruthState> truth;  // under a Dynamics (perturbed model) only
-  std::vector<State> linear_twin;   // the linear twin's state, when the model has one
+  // the linear twin's state when the model has one: at most one element (an optional cannot hold
+  // State, which is incomplete here; a vector can, and copies with it)
+  std::vector<State> linear_twin;
   std::shared_ptr<const ControllerMemory> controller_memory;  // null until a controller keeps one
 };
 

@@ -55,13 +55,13 @@ void DesignResults(const Model& m, const LqrReport& l, const SummaryInfo& info, 
 double LqrFeature::StepCost(const Model& model, double t_s, const Vector6d& rel_O, const Eigen::Vector3d& du_mps2) const {
   // the LQR's own cost (eᵀQe + uᵀRu)·Δt, e against the reference orbit, u the realised f2 − f1
   const Vector6d ref = HcwFreeMotion(model.reference_c_m, model.orbit.omega_rad_s, t_s);
-  const Eigen::Vector3d r(design_->r_x, design_->r_yz, design_->r_yz);
-  return (design_->q * (rel_O - ref).squaredNorm() + du_mps2.cwiseAbs2().dot(r)) * model.step_s;
+  const Eigen::Vector3d r(report_->r_x, report_->r_yz, report_->r_yz);
+  return (report_->q * (rel_O - ref).squaredNorm() + du_mps2.cwiseAbs2().dot(r)) * model.step_s;
 }
 
 void LqrFeature::AddResults(const Model& model, const RunResult&, const SummaryInfo& info,
                             nlohmann::ordered_json& results) const {
-  DesignResults(model, *design_, info, results);
+  DesignResults(model, *report_, info, results);
 }
 
 }  // namespace aeroform

@@ -9,24 +9,16 @@
 
 namespace aeroform {
 
-class LqrFeature final : public Feature {
+class LqrFeature final : public ReportFeature<LqrReport> {
  public:
-  explicit LqrFeature(std::shared_ptr<const LqrReport> design) : design_(std::move(design)) {}
+  using ReportFeature::ReportFeature;
   std::string_view Name() const override { return "lqr"; }
   double StepCost(const Model& model, double t_s, const Vector6d& rel_O, const Eigen::Vector3d& du_mps2) const override;
   void AddResults(const Model& model, const RunResult& run, const SummaryInfo& info,
                   nlohmann::ordered_json& results) const override;
-
-  const LqrReport& design() const { return *design_; }
-
- private:
-  std::shared_ptr<const LqrReport> design_;
 };
 
 /// The model's LQR design, or null when it flies another controller.
-inline const LqrReport* LqrOf(const Model& model) {
-  const auto* feature = model.FeatureAs<LqrFeature>();
-  return feature ? &feature->design() : nullptr;
-}
+inline const LqrReport* LqrOf(const Model& model) { return model.ReportOf<LqrFeature>(); }
 
 }  // namespace aeroform

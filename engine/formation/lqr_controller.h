@@ -48,6 +48,7 @@ class LqrController final : public Controller {
   LqrController(std::shared_ptr<const LqrReport> report, const PlateSurface& surface)
       : report_(std::move(report)), allocator_(surface) {}
   std::string_view Name() const override { return "lqr"; }
+  bool MovesPlatesEveryStep() const override { return true; }
   ControlCommand Command(const Model& model, const State& state) const override;
 
  private:

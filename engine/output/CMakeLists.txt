@@ -4,4 +4,4 @@ add_library(aeroform_output STATIC
   summary.cc
   telemetry.cc)
 # (the features write their own results through engine/core/feature.h, so it names none of them)
-target_link_libraries(aeroform_output PUBLIC aeroform_engine aeroform_atmosphere nlohmann_json::nlohmann_json PRIVATE aeroform_flags)
+target_link_libraries(aeroform_output PUBLIC aeroform_core aeroform_atmosphere nlohmann_json::nlohmann_json PRIVATE aeroform_flags)

@@ -32,8 +32,6 @@ std::string TelemetryRow(const StepRecord& record, const ZoneStatus& zone);
 
 namespace aeroform {
 
-inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
 /// What the perturbed model's run saw (satellite 1's height and density; the linear twin).
 struct TruthStatistics {
   double height1_min_m = kInfinity, height1_max_m = -kInfinity;

@@ -1,12 +1,13 @@
 # aeroform_scene: scene files (toml++) → SceneSpec → const Model
 add_library(aeroform_scene STATIC
   compile.cc
+  controllers.cc
   diagnostic.cc
   format.cc
   reader.cc
   study.cc
   writer.cc)
-target_link_libraries(aeroform_scene PUBLIC aeroform_engine aeroform_atmosphere aeroform_avoidance aeroform_formation aeroform_perturbed aeroform_thrust aeroform_external PRIVATE aeroform_flags)
+target_link_libraries(aeroform_scene PUBLIC aeroform_core aeroform_atmosphere aeroform_avoidance aeroform_formation aeroform_perturbed aeroform_thrust aeroform_external PRIVATE aeroform_flags)
 if(AEROFORM_SANITIZE OR AEROFORM_FUZZ)
   # toml++ header-only, so that the sanitizers and the fuzzer's coverage reach the parser (Debian ships
   # it compiled; the .inl files it also ships make the header-only build)

@@ -3,62 +3,19 @@
 #include <cstdio>
 
 #include "engine/atmosphere/sun.h"
-#include "engine/avoidance/controller.h"
-#include "engine/avoidance/feature.h"
 #include "engine/core/controller.h"
 #include "engine/core/zone.h"
 #include "engine/external/external_controller.h"
 #include "engine/io/assets.h"
 #include "engine/core/units.h"
-#include "engine/formation/feature.h"
 #include "engine/perturbed/perturbed.h"
-#include "engine/thrust/feature.h"
+#include "engine/scene/checker.h"
+#include "engine/scene/controllers.h"
 #include "engine/scene/format.h"
 #include "engine/scene/scene.h"
 
 namespace aeroform {
 namespace {
-
-constexpr int64_t kMaxTicks = 100'000'000;
-
-// Adds diagnostics located at a key (or, if the key was not given, its nearest given section).
-class Checker {
- public:
-  explicit Checker(const ParsedScene& scene) : scene_(scene) {}
-
-  bool Given(const std::string& key) const { return scene_.sources.count(key) > 0; }
-
-  void Error(const std::string& key, std::string message) {
-    diagnostics_.push_back(DiagnosticAt(scene_, key, std::move(message)));
-  }
-  // Valid input on which a solver failed.
-  void SolverFailure(const std::string& key, std::string message) {
-    Error(key, std::move(message));
-    diagnostics_.back().solver = true;
-  }
-
-  // At most one key of each exclusive group may be given.
-  void Exclusive() {
-    for (const auto& group : kExclusiveKeys) {
-      std::string_view first;
-      for (const std::string_view k : group) {
-        if (k.empty() || !Given(std::string(k))) continue;
-        if (first.empty()) {
-          first = k;
-        } else {
-          Error(std::string(k), "conflicts with " + std::string(first) + "; give only one of them");
-        }
-      }
-    }
-  }
-
-  Diagnostics Take() { return std::move(diagnostics_); }
-  bool Empty() const { return diagnostics_.empty(); }
-
- private:
-  const ParsedScene& scene_;
-  Diagnostics diagnostics_;
-};
 
 PlateAngles AnglesDeg(double theta_deg, double phi_deg) {
   return {DegToRad(theta_deg), DegToRad(phi_deg)};
@@ -102,7 +59,7 @@ void CompilePerturbed(const SceneSpec& s, Model& m, Checker& check) {
   t.epoch = ParseEpoch(a.epoch).value_or(Epoch{});
   // Adams loses its history at every restart, and the LQR's plates restart it at every tick
   // (scripted plates hold between keyframes, where Adams is the cheaper: docs/performance.md)
-  const bool plates_move = s.aero.enabled && (s.controller.type == "lqr" || s.controller.type == "external");
+  const bool plates_move = s.aero.enabled && m.controller && m.controller->MovesPlatesEveryStep();
   t.method = p.integrator == "runge_kutta" || (p.integrator == "auto" && plates_move) ? OdeMethod::kRungeKutta
                                                                                        : OdeMethod::kAdams;
   t.rtol = p.rtol;
@@ -203,18 +160,6 @@ void CompileStartAndZone(const SceneSpec& s, Model& m, Checker& check) {
   }
 }
 
-// ceil(seconds / step) ticks, at least one, within the step limit (an error beyond it on `key`).
-int64_t TicksOf(double seconds, double step_s, const std::string& key, const std::string& what, Checker& check) {
-  const double ticks = std::ceil(seconds / step_s - 1e-9);
-  if (ticks > static_cast<double>(kMaxTicks)) {
-    char steps[32];
-    std::snprintf(steps, sizeof steps, "%.0f", ticks);
-    check.Error(key, what + " would take " + std::string(steps) + " steps of " + FormatNumber(step_s) +
-                         " s; at most " + std::to_string(kMaxTicks));
-  }
-  return std::max<int64_t>(1, static_cast<int64_t>(std::min(ticks, double(kMaxTicks))));
-}
-
 // Time (§2): a duration becomes ceil(duration / step) ticks.
 void CompileTime(const SceneSpec& s, Model& m, Checker& check) {
   const OrbitParams& o = m.orbit;
@@ -255,98 +200,6 @@ std::array<std::vector<Keyframe>, 2> CompileKeyframes(const SceneSpec& s, Checke
   return keyframes;
 }
 
-// Collision avoidance (§4): the plan, made once from the state known at t = 0, and its controller.
-void CompileAvoidance(const SceneSpec& s, Model& m, Checker& check) {
-  const std::string& type = s.controller.type;
-  const OrbitParams& o = m.orbit;
-  if (m.force_model != ForceModel::kDragOnly) {
-    check.Error("controller.type", FormatTomlString(type) + " plans with the drag-only model of "
-                                   "§3.1; set aero.force_model = \"drag_only\"");
-  }
-  if (m.zone_radius_m <= 0.0) {
-    check.Error("controller.type", FormatTomlString(type) + " needs a forbidden zone: zone.model = "
-                                   "\"covariance\", or \"fixed\" with zone.radius_m");
-  }
-  if (check.Empty()) {
-    const RootChoice root_choice = s.controller.avoid.root == "smallest" ? RootChoice::kSmallest
-                                   : s.controller.avoid.root == "outside" ? RootChoice::kOutside
-                                                                          : RootChoice::kNewton;
-    AvoidanceReport report = PlanAvoidance(o.omega_rad_s, o.period_s, m.b_x_mps2, m.zone_radius_m,
-                                           m.x0_O[1] - m.x0_O[0],
-                                           {s.controller.avoid.lead_orbits, type == "avoid_optimal", root_choice});
-    report.replan_interval_s = s.controller.avoid.replan_interval_s;
-    const auto plan = std::make_shared<const AvoidanceReport>(std::move(report));
-    m.feature = std::make_shared<const AvoidanceFeature>(plan);
-    const AvoidControllerSpec& a = s.controller.avoid;
-    m.controller = std::make_shared<AvoidanceController>(
-        plan, ReplanSettings{a.replan_interval_s, a.replan_stop_before_s, root_choice});
-  }
-}
-
-// LQR formation control (§5): the design and its controller.
-void CompileLqr(const SceneSpec& s, Model& m, Checker& check) {
-  const OrbitParams& o = m.orbit;
-  if (m.force_model != ForceModel::kPlate) {
-    check.Error("controller.type", "\"lqr\" allocates drag and lift (K-6); set aero.force_model = \"plate\"");
-  }
-  if (!m.has_reference) {
-    check.Error("controller.type", "\"lqr\" tracks a reference relative orbit: give reference.hcw_constants_m");
-  }
-  const LqrControllerSpec& l = s.controller.lqr;
-  const SelectionSettings sel = SelectionSettingsOf(l);
-  const auto report = std::make_shared<const LqrReport>(DesignLqr(
-      o.omega_rad_s, l.r_x, l.r_yz, l.q, m.surface,
-      l.allocation == "nearest" ? AllocationMode::kNearest : AllocationMode::kThesis, m.sat[0].k_mps2, sel));
-  if (!report->solution.ok) {
-    check.SolverFailure("controller.lqr", "the Riccati equation has no stabilising solution to 1e-8 for these weights "
-                                  "(relative residual " + FormatNumber(report->solution.residual) + ")");
-  }
-  m.feature = std::make_shared<const LqrFeature>(report);
-  m.controller = std::make_shared<LqrController>(report, m.surface);
-}
-
-// A time-optimal thrust manoeuvre (§8): both schemes solved once, and its controller.
-void CompileThrust(const SceneSpec& s, Model& m, Checker& check) {
-  const std::string& type = s.controller.type;
-  const OrbitParams& o = m.orbit;
-  // §8: solve both schemes once; the scene's state (or boundary conditions) starts the manoeuvre
-  const ThrustControllerSpec& t = s.controller.thrust;
-  auto report = std::make_shared<ThrustReport>();
-  report->scales = {o.omega_rad_s, t.accel_mps2};
-  report->sequential = type == "thrust_sequential";
-  report->dimensional = t.boundary.empty();
-  if (!t.boundary.empty() && t.boundary.size() != 4) {
-    check.Error("controller.thrust.boundary", "expected [Δr_cp0, ΔL_cp0, l0, l_z0], got " +
-                                                  std::to_string(t.boundary.size()) + " numbers");
-  } else if (!t.boundary.empty() && (s.initial.relative_state || s.initial.relative_hcw_constants_m)) {
-    check.Error("controller.thrust.boundary", "conflicts with the [initial] relative state; give only one of them");
-  }
-  if (s.physics.model != "linear") {
-    check.Error("controller.type", FormatTomlString(type) + " flies the linear model of §8: physics.model = \"linear\"");
-  }
-  if (check.Empty()) {
-    if (t.boundary.size() == 4) {
-      report->x0 = ThrustStateOf(t.boundary[0], t.boundary[1], t.boundary[2], DegToRad(t.phase_deg),
-                                 t.boundary[3], DegToRad(t.phase_z_deg));
-      m.x0_O[1] = m.x0_O[0] + HcwStateOfThrustState(report->x0, report->scales);
-    } else {
-      report->x0 = ThrustStateOfHcwState(m.x0_O[1] - m.x0_O[0], report->scales);
-    }
-    report->solutions = SolveBothSchemes(report->x0);
-    const ThrustSolutions& sol = report->solutions;
-    for (const auto& [name, one] : {std::pair{"joint", &sol.joint}, std::pair{"longitudinal", &sol.longitudinal},
-                                    std::pair{"lateral", &sol.lateral}}) {
-      if (!one->ok) check.SolverFailure("controller.type", std::string("the ") + name + " minimum-time problem: " + one->message);
-    }
-    m.feature = std::make_shared<const ThrustFeature>(report);
-    if (s.run.simulate && !s.time.duration_s && !s.time.duration_orbits) {
-      // the manoeuvre and a tenth of it coasting at the target, within the step limit
-      m.n_ticks = TicksOf(1.1 * report->Duration() / o.omega_rad_s, m.step_s, "time.step_s", "the manoeuvre", check);
-    }
-    m.controller = std::make_shared<ThrustController>(report);
-  }
-}
-
 // The atmosphere keys' checks against the physics model.
 void CheckAtmosphere(const SceneSpec& s, Checker& check) {
   if (!ParseEpoch(s.atmosphere.epoch)) {
@@ -376,6 +229,18 @@ void CheckView(const SceneSpec& s, Checker& check) {
 
 }  // namespace
 
+int64_t TicksOf(double seconds, double step_s, const std::string& key, const std::string& what, Checker& check) {
+  const double ticks = std::ceil(seconds / step_s - 1e-9);
+  if (ticks > static_cast<double>(kMaxTicks)) {
+    char steps[32];
+    std::snprintf(steps, sizeof steps, "%.0f", ticks);
+    check.Error(key, what + " would take " + std::string(steps) + " steps of " + FormatNumber(step_s) +
+                         " s; at most " + std::to_string(kMaxTicks));
+  }
+  return std::max<int64_t>(1, static_cast<int64_t>(std::min(ticks, double(kMaxTicks))));
+}
+
+
 Diagnostic DiagnosticAt(const ParsedScene& scene, const std::string& key, std::string message) {
   std::string at = key;
   while (!at.empty() && !scene.sources.count(at)) {
@@ -390,17 +255,6 @@ Diagnostic DiagnosticAt(const ParsedScene& scene, const std::string& key, std::s
     d.column = p.column;
   }
   return d;
-}
-
-SelectionSettings SelectionSettingsOf(const LqrControllerSpec& l) {
-  SelectionSettings sel;
-  sel.sigma_x_m = l.sigma_x_m;
-  sel.sigma_y_m = l.sigma_y_m;
-  sel.sigma_z_m = l.sigma_z_m;
-  sel.sigma_vy_mps = l.sigma_vy_mps;
-  sel.sigma_vz_mps = l.sigma_vz_mps;
-  sel.sigma_scale = l.sigma_scale;
-  return sel;
 }
 
 Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, const CompileOptions& options) {
@@ -428,10 +282,6 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, cons
                                             AnglesDeg(f.theta2_deg, f.phi2_deg)});
   } else if (type == "scripted") {
     m.controller = std::make_shared<ScriptedController>(keyframes);
-  } else if (type == "avoid_linear" || type == "avoid_optimal") {
-    CompileAvoidance(s, m, check);
-  } else if (type == "lqr") {
-    CompileLqr(s, m, check);
   } else if (type == "external") {
     if (!options.external_law) {
       check.Error("controller.type", "\"external\" flies a controller written in Python "
@@ -439,7 +289,7 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, cons
     }
     m.controller = std::make_shared<ExternalController>();
   }
-  if (type == "thrust_joint" || type == "thrust_sequential") CompileThrust(s, m, check);
+  if (const ControllerFamily* family = FamilyOf(type)) family->compile(s, m, check);
   m.require_no_zone_violation = s.run.require_no_zone_violation;
   m.plate_travel_after_s = s.run.plate_travel_after_s;
 

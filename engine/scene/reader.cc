@@ -7,6 +7,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "engine/scene/controllers.h"
 #include "engine/scene/format.h"
 #include "engine/scene/scene.h"
 
@@ -324,8 +325,93 @@ struct TomlInput {
   int line = 0, column = 0;
 };
 
+// Where a scan of TOML text is: code, a comment, or one of the four kinds of string.
+enum class TomlIn { kCode, kComment, kBasic, kLiteral, kMultiBasic, kMultiLiteral };
+
+// The code point of the UTF-8 sequence at text[i] and its length in bytes; length 0 if not valid.
+std::pair<char32_t, size_t> DecodeUtf8(std::string_view text, size_t i) {
+  const auto byte = static_cast<unsigned char>(text[i]);
+  const int extra = byte >= 0xF8 ? -1 : byte >= 0xF0 ? 3 : byte >= 0xE0 ? 2 : byte >= 0xC0 ? 1 : -1;
+  char32_t cp = extra == 3 ? byte & 0x07u : extra == 2 ? byte & 0x0Fu : byte & 0x1Fu;
+  bool valid = extra > 0 && i + static_cast<size_t>(extra) < text.size();
+  for (int k = 1; valid && k <= extra; ++k) {
+    const auto next = static_cast<unsigned char>(text[i + static_cast<size_t>(k)]);
+    valid = (next & 0xC0) == 0x80;
+    cp = (cp << 6) | (next & 0x3Fu);
+  }
+  if (!valid || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return {cp, 0};
+  return {cp, static_cast<size_t>(extra) + 1};
+}
+
+// A non-ASCII character as toml++ reads it safely: '?' in a comment, an escape in a basic string,
+// itself in a literal string; an error where it cannot be (outside strings, or misread).
+std::string SafeNonAscii(TomlIn in, char32_t cp, std::string_view bytes, std::string& error) {
+  if (in == TomlIn::kComment) return "?";
+  if (in == TomlIn::kBasic || in == TomlIn::kMultiBasic) {
+    char escape[16];
+    std::snprintf(escape, sizeof escape, cp > 0xFFFF ? "\\U%08X" : "\\u%04X", static_cast<unsigned>(cp));
+    return escape;
+  }
+  if (TomlppMisreads(cp)) {
+    char name[16];
+    std::snprintf(name, sizeof name, "U+%04X", static_cast<unsigned>(cp));
+    error = std::string("toml++ 3.3.0 cannot read ") + name + " safely in a 'literal' string; write it in a \"basic\" string";
+    return "";
+  }
+  return std::string(bytes);
+}
+
+// One ASCII character at text[i] (already copied to `out`, not a newline): where the scan goes on;
+// an escape or the rest of a closing triple quote is copied too, and i moved past it.
+TomlIn AfterAscii(TomlIn in, std::string_view text, size_t& i, std::string& out) {
+  const char c = text[i];
+  const auto starts = [&](std::string_view s) { return text.substr(i, s.size()) == s; };
+  // copies the rest of a closing """ or ''' (up to two more quotes are content before it)
+  const auto close = [&](char quote) {
+    out += std::string(2, quote);
+    i += 2;
+    while (i + 1 < text.size() && text[i + 1] == quote) out += text[++i];
+  };
+  switch (in) {
+    case TomlIn::kCode:
+      if (c == '#') return TomlIn::kComment;
+      if (c == '"' || c == '\'') {
+        const bool multi = starts(std::string(3, c));
+        if (multi) {
+          out += std::string(2, c);
+          i += 2;
+        }
+        return c == '"' ? (multi ? TomlIn::kMultiBasic : TomlIn::kBasic) : (multi ? TomlIn::kMultiLiteral : TomlIn::kLiteral);
+      }
+      return in;
+    case TomlIn::kComment:
+      return in;
+    case TomlIn::kBasic:
+    case TomlIn::kMultiBasic:
+      if (c == '\\' && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) < 0x80 && text[i + 1] != '\n') {
+        out += text[++i];  // an escaped character (a backslash before a newline stays)
+        return in;
+      }
+      if (in == TomlIn::kBasic && c == '"') return TomlIn::kCode;
+      if (in == TomlIn::kMultiBasic && starts("\"\"\"")) {
+        close('"');
+        return TomlIn::kCode;
+      }
+      return in;
+    case TomlIn::kLiteral:
+      return c == '\'' ? TomlIn::kCode : in;
+    case TomlIn::kMultiLiteral:
+      if (starts("\'\'\'")) {
+        close('\'');
+        return TomlIn::kCode;
+      }
+      return in;
+  }
+  return in;
+}
+
 TomlInput SafeForToml(std::string_view in_text) {
-  enum class In { kCode, kComment, kBasic, kLiteral, kMultiBasic, kMultiLiteral } in = In::kCode;
+  TomlIn in = TomlIn::kCode;
   TomlInput out;
   out.text.reserve(in_text.size());
   int line = 1;
@@ -337,46 +423,18 @@ TomlInput SafeForToml(std::string_view in_text) {
     out.error = std::move(message);
     return out;
   };
-  const auto starts = [&](size_t i, std::string_view s) { return in_text.substr(i, s.size()) == s; };
-  // copies the rest of a closing """ or ''' (up to two more quotes are content before it)
-  const auto close = [&](size_t& i, char quote) {
-    out.text += std::string(2, quote);
-    i += 2;
-    while (i + 1 < in_text.size() && in_text[i + 1] == quote) out.text += in_text[++i];
-  };
   for (size_t i = 0; i < in_text.size(); ++i) {
     const char c = in_text[i];
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte >= 0x80) {
-      if (in == In::kCode) {
+    if (static_cast<unsigned char>(c) >= 0x80) {
+      if (in == TomlIn::kCode) {
         return fail(i, "a non-ASCII character outside a string or comment; TOML allows them only in quoted strings "
                        "and comments");
       }
-      // one UTF-8 sequence
-      const int extra = byte >= 0xF8 ? -1 : byte >= 0xF0 ? 3 : byte >= 0xE0 ? 2 : byte >= 0xC0 ? 1 : -1;
-      char32_t cp = extra == 3 ? byte & 0x07u : extra == 2 ? byte & 0x0Fu : byte & 0x1Fu;
-      bool valid = extra > 0 && i + static_cast<size_t>(extra) < in_text.size();
-      for (int k = 1; valid && k <= extra; ++k) {
-        const auto next = static_cast<unsigned char>(in_text[i + static_cast<size_t>(k)]);
-        valid = (next & 0xC0) == 0x80;
-        cp = (cp << 6) | (next & 0x3Fu);
-      }
-      if (!valid || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return fail(i, "not valid UTF-8");
-      const size_t length = static_cast<size_t>(extra) + 1;
-      if (in == In::kComment) {
-        out.text += '?';
-      } else if (in == In::kBasic || in == In::kMultiBasic) {
-        char escape[16];
-        std::snprintf(escape, sizeof escape, cp > 0xFFFF ? "\\U%08X" : "\\u%04X", static_cast<unsigned>(cp));
-        out.text += escape;
-      } else if (TomlppMisreads(cp)) {
-        char name[16];
-        std::snprintf(name, sizeof name, "U+%04X", static_cast<unsigned>(cp));
-        return fail(i, std::string("toml++ 3.3.0 cannot read ") + name +
-                           " safely in a 'literal' string; write it in a \"basic\" string");
-      } else {
-        out.text.append(in_text.substr(i, length));
-      }
+      const auto [cp, length] = DecodeUtf8(in_text, i);
+      if (length == 0) return fail(i, "not valid UTF-8");
+      std::string error;
+      out.text += SafeNonAscii(in, cp, in_text.substr(i, length), error);
+      if (!error.empty()) return fail(i, std::move(error));
       i += length - 1;
       continue;
     }
@@ -384,46 +442,10 @@ TomlInput SafeForToml(std::string_view in_text) {
     if (c == '\n') {
       ++line;
       line_start = i + 1;
-      if (in == In::kComment || in == In::kBasic || in == In::kLiteral) in = In::kCode;
+      if (in == TomlIn::kComment || in == TomlIn::kBasic || in == TomlIn::kLiteral) in = TomlIn::kCode;
       continue;
     }
-    switch (in) {
-      case In::kCode:
-        if (c == '#') {
-          in = In::kComment;
-        } else if (c == '"' || c == '\'') {
-          const bool multi = starts(i, std::string(3, c));
-          if (multi) {
-            out.text += std::string(2, c);
-            i += 2;
-          }
-          in = c == '"' ? (multi ? In::kMultiBasic : In::kBasic) : (multi ? In::kMultiLiteral : In::kLiteral);
-        }
-        break;
-      case In::kComment:
-        break;
-      case In::kBasic:
-      case In::kMultiBasic:
-        if (c == '\\' && i + 1 < in_text.size() && static_cast<unsigned char>(in_text[i + 1]) < 0x80 &&
-            in_text[i + 1] != '\n') {
-          out.text += in_text[++i];  // an escaped character (a backslash before a newline stays)
-        } else if (in == In::kBasic && c == '"') {
-          in = In::kCode;
-        } else if (in == In::kMultiBasic && starts(i, "\"\"\"")) {
-          close(i, '"');
-          in = In::kCode;
-        }
-        break;
-      case In::kLiteral:
-        if (c == '\'') in = In::kCode;
-        break;
-      case In::kMultiLiteral:
-        if (starts(i, "'''")) {
-          close(i, '\'');
-          in = In::kCode;
-        }
-        break;
-    }
+    in = AfterAscii(in, in_text, i, out.text);
   }
   return out;
 }
@@ -477,16 +499,9 @@ bool ApplyOverride(toml::table& root, const std::string& text, Context& ctx) {
 
 // The plot strip that suits a scene's controller and truth model (docs/manual.md, "Frames").
 std::vector<std::string> DefaultPlots(const SceneSpec& s) {
-  const std::string& type = s.controller.type;
-  const bool perturbed = s.physics.model == "perturbed";
-  if (type == "thrust_joint" || type == "thrust_sequential") return {"secular", "amplitudes", "thrust_angles", "distance"};
-  if (type == "avoid_linear" || type == "avoid_optimal") return {"control", "angles", "clearance"};
-  if (type == "lqr" && perturbed) {
-    if (s.run.linear_twin) return {"density", "altitude", "linear_difference", "error"};
-    return {"density", "altitude", "error"};
-  }
-  if (type == "lqr") return {"control", "lateral", "hodograph", "error"};
+  if (const ControllerFamily* family = FamilyOf(s.controller.type)) return family->default_plots(s);
   // plates held or scripted
+  const bool perturbed = s.physics.model == "perturbed";
   if (perturbed && !s.aero.enabled) return {"distance", "altitude"};
   if (perturbed) return {"control", "angles", "distance", "altitude"};
   return {"control", "angles", "distance"};

@@ -8,7 +8,6 @@
 
 #include "engine/core/model.h"
 #include "engine/scene/diagnostic.h"
-#include "engine/formation/lqr_controller.h"
 #include "engine/scene/spec.h"
 
 namespace aeroform {
@@ -57,9 +56,6 @@ struct CompileOptions {
 
 /// Validates consistency and derives every constant: the const Model of a run.
 Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, const CompileOptions& options = {});
-
-/// The selection (§5.3) settings of a scene's [controller.lqr]: its σ of the initial error.
-SelectionSettings SelectionSettingsOf(const LqrControllerSpec& lqr);
 
 /// The spec as a TOML document with every default filled in; it parses back to the same spec.
 std::string ResolvedToml(const SceneSpec& spec);

@@ -5,13 +5,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 
 #include <Eigen/Eigenvalues>
 #include <random>
 
 #include "engine/core/number_text.h"
 #include "engine/core/zone.h"
-#include "engine/formation/lqr_controller.h"
+#include "engine/formation/compile.h"
 #include "engine/scene/format.h"
 
 namespace aeroform {
@@ -155,16 +156,12 @@ std::string StudyChainError(const std::string& file, const std::string& base_fil
   return "";
 }
 
-}  // namespace
+// Adds a diagnostic at a key.
+using Error = std::function<void(const std::string& key, const std::string& message)>;
 
-Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
+// A study holds only name, kind, [study] and [view]: the base scene holds the model.
+void CheckOnlyStudyKeys(const ParsedScene& scene, const Error& error) {
   const StudySpec& s = scene.spec.study;
-  Loaded<StudyPlan> out;
-  auto error = [&](const std::string& key, const std::string& message) {
-    out.diagnostics.push_back(DiagnosticAt(scene, key, message));
-  };
-
-  // the base scene holds the model; the study only says what to vary and collect
   for (const auto& [key, pos] : scene.sources) {
     const std::string section = key.substr(0, key.find('.'));
     if (section != "name" && section != "kind" && section != "study" && section != "view" &&
@@ -173,8 +170,11 @@ Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
                      (s.base.empty() ? std::string("study.base") : s.base) + ")");
     }
   }
-  StudyPlan plan;
-  plan.name = scene.spec.name;
+}
+
+// The base scene's file, which must exist and not lead back to this study.
+void CompileBase(const ParsedScene& scene, StudyPlan& plan, const Error& error) {
+  const StudySpec& s = scene.spec.study;
   if (s.base.empty()) {
     error("study.base", "give the base scene file, e.g. base = \"k1_avoid_linear.toml\"");
   } else {
@@ -185,70 +185,79 @@ Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
       error("study.base", chain);
     }
   }
-  const bool monte_carlo = s.type == "monte_carlo";
-  if (monte_carlo) {
-    // the samples are the points; a Monte Carlo study sweeps nothing
-    for (const auto& [key, given] : {std::pair{"parameter", !s.parameter.empty()}, std::pair{"values", !s.values.empty()},
-                                     std::pair{"from", s.from.has_value()}, std::pair{"to", s.to.has_value()},
-                                     std::pair{"count", s.count > 0}, std::pair{"parameter2", !s.parameter2.empty()},
-                                     std::pair{"also", !s.also.empty()}}) {
-      if (given) error(std::string("study.") + key, "a monte_carlo study sweeps nothing; give samples (and seed, covariance)");
-    }
-    if (s.samples < 1) error("study.samples", "give the number of samples, e.g. samples = 200");
-  } else {
-    for (const auto& [key, given] : {std::pair{"samples", s.samples > 0}, std::pair{"sigma", s.sigma.has_value()}}) {
-      if (given) error(std::string("study.") + key, "is for type = \"monte_carlo\"");
-    }
-    if (s.parameter.empty()) error("study.parameter", "give the swept key, e.g. controller.avoid.lead_orbits");
-    plan.parameter = s.parameter;
-    plan.parameter2 = s.parameter2;
-    plan.also = s.also;
-    // one axis: a list, or from, to, count (linear or log), rounded to 12 significant digits so that
-    // 0.01 + 5·0.01 is 0.06 and 10^12.025 prints as it parses
-    auto axis = [&](const std::string& suffix, const std::vector<double>& values, const std::optional<double>& from,
-                    const std::optional<double>& to, int64_t count, const std::string& spacing, bool& log) {
-      std::vector<double> points;
-      const std::string k = "study.";
-      const bool range = from || to || count > 0;
-      log = spacing == "log";
-      if (!values.empty() && range) {
-        error(k + "values" + suffix, "give either values" + suffix + " or from" + suffix + ", to" + suffix +
-                                         " and count" + suffix + ", not both");
-      } else if (range) {
-        if (!from || !to || count < 2) {
-          error(k + (!from ? "from" : !to ? "to" : "count") + suffix,
-                "a range needs from" + suffix + ", to" + suffix + " and a count" + suffix + " of at least 2");
-        } else if (log && !(*from > 0.0 && *to > 0.0)) {
-          error(k + "from" + suffix, "a log range needs from" + suffix + " and to" + suffix + " > 0");
-        } else {
-          for (int64_t j = 0; j < count; ++j) {
-            const double f = static_cast<double>(j) / static_cast<double>(count - 1);
-            const double v = log ? std::pow(10.0, std::log10(*from) + (std::log10(*to) - std::log10(*from)) * f)
-                                 : *from + (*to - *from) * f;
-            char text[32];
-            std::snprintf(text, sizeof text, "%.12g", v);
-            points.push_back(std::strtod(text, nullptr));
-          }
-        }
-      } else if (values.empty()) {
-        error(k + "values" + suffix, "give the points: values" + suffix + " = [...], or from" + suffix + ", to" +
-                                         suffix + " and count" + suffix);
-      } else {
-        points = values;
-      }
-      return points;
-    };
-    plan.axis1 = axis("", s.values, s.from, s.to, s.count, s.spacing, plan.log1);
-    if (!s.parameter2.empty()) {
-      plan.axis2 = axis("2", s.values2, s.from2, s.to2, s.count2, s.spacing2, plan.log2);
-      for (double a : plan.axis1) {
-        for (double b : plan.axis2) plan.values.push_back(a), plan.values2.push_back(b);
-      }
-    } else {
-      if (!s.values2.empty() || s.from2 || s.to2 || s.count2 > 0) error("study.parameter2", "give the second key of the grid");
-      plan.values = plan.axis1;
-    }
+}
+
+// A Monte Carlo study: the samples are the points; it sweeps nothing.
+void CheckMonteCarlo(const StudySpec& s, const Error& error) {
+  for (const auto& [key, given] : {std::pair{"parameter", !s.parameter.empty()}, std::pair{"values", !s.values.empty()},
+                                   std::pair{"from", s.from.has_value()}, std::pair{"to", s.to.has_value()},
+                                   std::pair{"count", s.count > 0}, std::pair{"parameter2", !s.parameter2.empty()},
+                                   std::pair{"also", !s.also.empty()}}) {
+    if (given) error(std::string("study.") + key, "a monte_carlo study sweeps nothing; give samples (and seed, covariance)");
   }
+  if (s.samples < 1) error("study.samples", "give the number of samples, e.g. samples = 200");
+}
+
+// One axis of a sweep: a list, or from, to, count (linear or log), rounded to 12 significant digits
+// so that 0.01 + 5·0.01 is 0.06 and 10^12.025 prints as it parses.
+std::vector<double> AxisOf(const std::string& suffix, const std::vector<double>& values, const std::optional<double>& from,
+                           const std::optional<double>& to, int64_t count, const std::string& spacing, bool& log,
+                           const Error& error) {
+  std::vector<double> points;
+  const std::string k = "study.";
+  const bool range = from || to || count > 0;
+  log = spacing == "log";
+  if (!values.empty() && range) {
+    error(k + "values" + suffix, "give either values" + suffix + " or from" + suffix + ", to" + suffix +
+                                     " and count" + suffix + ", not both");
+  } else if (range) {
+    if (!from || !to || count < 2) {
+      error(k + (!from ? "from" : !to ? "to" : "count") + suffix,
+            "a range needs from" + suffix + ", to" + suffix + " and a count" + suffix + " of at least 2");
+    } else if (log && !(*from > 0.0 && *to > 0.0)) {
+      error(k + "from" + suffix, "a log range needs from" + suffix + " and to" + suffix + " > 0");
+    } else {
+      for (int64_t j = 0; j < count; ++j) {
+        const double f = static_cast<double>(j) / static_cast<double>(count - 1);
+        const double v = log ? std::pow(10.0, std::log10(*from) + (std::log10(*to) - std::log10(*from)) * f)
+                             : *from + (*to - *from) * f;
+        char text[32];
+        std::snprintf(text, sizeof text, "%.12g", v);
+        points.push_back(std::strtod(text, nullptr));
+      }
+    }
+  } else if (values.empty()) {
+    error(k + "values" + suffix, "give the points: values" + suffix + " = [...], or from" + suffix + ", to" +
+                                     suffix + " and count" + suffix);
+  } else {
+    points = values;
+  }
+  return points;
+}
+
+// A sweep: its one or two keys and their points (a grid for two).
+void CompileSweep(const StudySpec& s, StudyPlan& plan, const Error& error) {
+  for (const auto& [key, given] : {std::pair{"samples", s.samples > 0}, std::pair{"sigma", s.sigma.has_value()}}) {
+    if (given) error(std::string("study.") + key, "is for type = \"monte_carlo\"");
+  }
+  if (s.parameter.empty()) error("study.parameter", "give the swept key, e.g. controller.avoid.lead_orbits");
+  plan.parameter = s.parameter;
+  plan.parameter2 = s.parameter2;
+  plan.also = s.also;
+  plan.axis1 = AxisOf("", s.values, s.from, s.to, s.count, s.spacing, plan.log1, error);
+  if (!s.parameter2.empty()) {
+    plan.axis2 = AxisOf("2", s.values2, s.from2, s.to2, s.count2, s.spacing2, plan.log2, error);
+    for (double a : plan.axis1) {
+      for (double b : plan.axis2) plan.values.push_back(a), plan.values2.push_back(b);
+    }
+  } else {
+    if (!s.values2.empty() || s.from2 || s.to2 || s.count2 > 0) error("study.parameter2", "give the second key of the grid");
+    plan.values = plan.axis1;
+  }
+}
+
+// What is collected, charted, held feasible and drawn as limits: keys of study.collect.
+void CompileCollected(const StudySpec& s, StudyPlan& plan, const Error& error) {
   if (s.collect.empty()) error("study.collect", "give the summary.json result keys to collect");
   plan.collect = s.collect;
   for (size_t i = 0; i < s.chart.size(); ++i) {
@@ -277,6 +286,10 @@ Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
     }
   }
   plan.transition_label = s.transition_label;
+}
+
+// The keys every point sets, and the selection of the best point.
+void CompileSetAndSelect(const StudySpec& s, StudyPlan& plan, const Error& error) {
   for (const std::string& text : s.set) {
     const size_t eq = text.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == text.size()) {
@@ -297,6 +310,28 @@ Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
   plan.select_unless = s.select_unless;
   plan.tie_break = s.tie_break;
   plan.tie_tolerance = s.tie_tolerance;
+}
+
+}  // namespace
+
+Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
+  const StudySpec& s = scene.spec.study;
+  Loaded<StudyPlan> out;
+  const Error error = [&](const std::string& key, const std::string& message) {
+    out.diagnostics.push_back(DiagnosticAt(scene, key, message));
+  };
+  CheckOnlyStudyKeys(scene, error);
+  StudyPlan plan;
+  plan.name = scene.spec.name;
+  CompileBase(scene, plan, error);
+  const bool monte_carlo = s.type == "monte_carlo";
+  if (monte_carlo) {
+    CheckMonteCarlo(s, error);
+  } else {
+    CompileSweep(s, plan, error);
+  }
+  CompileCollected(s, plan, error);
+  CompileSetAndSelect(s, plan, error);
   if (monte_carlo && out.diagnostics.empty()) DrawSamples(scene, plan, error, out.diagnostics);
   if (out.diagnostics.empty()) out.value = std::move(plan);
   return out;

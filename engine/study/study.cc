@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "engine/core/number_text.h"
+#include "engine/core/units.h"
 #include "engine/output/summary.h"
 #include "engine/output/telemetry.h"
 
@@ -104,7 +105,7 @@ double StudyValue::AsNumber() const {
   switch (kind) {
     case Kind::kNumber: return number;
     case Kind::kBool: return flag ? 1.0 : 0.0;
-    default: return std::numeric_limits<double>::quiet_NaN();
+    default: return kNaN;
   }
 }
 
@@ -356,7 +357,7 @@ StudySelection SelectBest(const StudyTable& t, const StudyPlan& plan) {
 }
 
 double Quantile(const std::vector<double>& sorted, double q) {
-  if (sorted.empty()) return std::numeric_limits<double>::quiet_NaN();
+  if (sorted.empty()) return kNaN;
   const double at = q * static_cast<double>(sorted.size() - 1);
   const size_t i = static_cast<size_t>(std::floor(at));
   if (i + 1 >= sorted.size()) return sorted.back();

@@ -49,13 +49,13 @@ void ManoeuvreResults(const ThrustReport& r, const RunResult& run, nlohmann::ord
 }  // namespace
 
 void ThrustFeature::AddToSnapshot(const Model&, Snapshot& snapshot) const {
-  snapshot.thrust_scale_m = manoeuvre_->scales.LengthM();
-  snapshot.thrust_accel_mps2 = manoeuvre_->scales.accel_mps2;
+  snapshot.thrust_scale_m = report_->scales.LengthM();
+  snapshot.thrust_accel_mps2 = report_->scales.accel_mps2;
 }
 
 void ThrustFeature::AddResults(const Model&, const RunResult& run, const SummaryInfo&,
                                nlohmann::ordered_json& results) const {
-  ManoeuvreResults(*manoeuvre_, run, results);
+  ManoeuvreResults(*report_, run, results);
 }
 
 }  // namespace aeroform

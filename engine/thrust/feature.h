@@ -9,24 +9,16 @@
 
 namespace aeroform {
 
-class ThrustFeature final : public Feature {
+class ThrustFeature final : public ReportFeature<ThrustReport> {
  public:
-  explicit ThrustFeature(std::shared_ptr<const ThrustReport> manoeuvre) : manoeuvre_(std::move(manoeuvre)) {}
+  using ReportFeature::ReportFeature;
   std::string_view Name() const override { return "thrust"; }
   void AddToSnapshot(const Model& model, Snapshot& snapshot) const override;
   void AddResults(const Model& model, const RunResult& run, const SummaryInfo& info,
                   nlohmann::ordered_json& results) const override;
-
-  const ThrustReport& manoeuvre() const { return *manoeuvre_; }
-
- private:
-  std::shared_ptr<const ThrustReport> manoeuvre_;
 };
 
 /// The model's thrust manoeuvre, or null when it flies another controller.
-inline const ThrustReport* ThrustOf(const Model& model) {
-  const auto* feature = model.FeatureAs<ThrustFeature>();
-  return feature ? &feature->manoeuvre() : nullptr;
-}
+inline const ThrustReport* ThrustOf(const Model& model) { return model.ReportOf<ThrustFeature>(); }
 
 }  // namespace aeroform

@@ -325,26 +325,16 @@ Eigen::Vector3d ThrustControlAt(ThrustStage stage, const ThrustState& psi0, doub
   return StageDirection(ShapeOf(stage), ThrustCostate(psi0, t));
 }
 
-MinTimeSolution SolveMinTime(ThrustStage stage, const ThrustState& x0_full) {
-  // with one part already at the origin the joint problem is the other part's: its costate is
-  // zero there, and a single lateral control must be treated as such (it switches)
-  if (stage == ThrustStage::kJoint && x0_full.head<4>().isZero()) return SolveMinTime(ThrustStage::kLateral, x0_full);
-  if (stage == ThrustStage::kJoint && x0_full.tail<2>().isZero()) return SolveMinTime(ThrustStage::kLongitudinal, x0_full);
-  const Shape sh = ShapeOf(stage);
-  const Eigen::VectorXd x0 = Restrict(sh, x0_full);
-  MinTimeSolution sol;
-  if (x0.norm() == 0.0) {
-    sol.ok = true;  // already there
-    return sol;
-  }
-  // Neustadt's ascent over directions: T(η) ≤ T* everywhere with equality at the optimum, so
-  // a step is taken only where T grows. ∇T = −(x − X0)/|v(T)|; the direction is the Newton one
-  // of the tangent-space system (∂x/∂η + ∂x/∂T ∇Tᵀ) d = σ ∇T, or the gradient where that fails.
+namespace {
+
+// Neustadt's ascent over directions η from the start (η, t): T(η) ≤ T* everywhere with equality at
+// the optimum, so a step is taken only where T grows. ∇T = −(x − X0)/|v(T)|; the direction is the
+// Newton one of the tangent-space system (∂x/∂η + ∂x/∂T ∇Tᵀ) d = σ ∇T, or the gradient where that
+// fails. Stops in Newton's basin, or where no step improves T.
+void Ascend(const Shape& sh, const Eigen::VectorXd& x0, Eigen::VectorXd& eta, double& t, int& iterations) {
   const int n = sh.n();
-  Eigen::VectorXd eta = x0.normalized();
-  double t = TimeOf(sh, eta, x0);
   double gradient_step = 1e-3;
-  for (; sol.ascent_iterations < 200; ++sol.ascent_iterations) {
+  for (; iterations < 200; ++iterations) {
     const Pass p = Integrate(sh, eta, t, Density(x0, t), true);
     const Eigen::MatrixXd j_t = Columns(sh, t);
     const Eigen::VectorXd v_t = j_t.transpose() * eta;
@@ -379,9 +369,12 @@ MinTimeSolution SolveMinTime(ThrustStage stage, const ThrustState& x0_full) {
     }
     if (!improved) break;
   }
+}
 
-  // Newton on x(η, T) = X0, |η| = 1, with a backtracking line search; one step past the
-  // tolerance measures how far t_f still moves
+// Newton on x(η, T) = X0, |η| = 1, with a backtracking line search; one step past the tolerance
+// measures how far t_f still moves (sol.t_f_last_step). Returns the final residual's norm.
+double Shoot(const Shape& sh, const Eigen::VectorXd& x0, Eigen::VectorXd& eta, double& t, MinTimeSolution& sol) {
+  const int n = sh.n();
   double norm = Residual(sh, eta, t, x0).norm();
   bool converged = false;
   for (; sol.newton_iterations < 60; ++sol.newton_iterations) {
@@ -414,20 +407,18 @@ MinTimeSolution SolveMinTime(ThrustStage stage, const ThrustState& x0_full) {
     sol.t_f_last_step = std::abs(t_try - t);
     eta = eta_try, t = t_try, norm = norm_try;
   }
-  if (!(norm < 1e-9 * std::max(1.0, x0.norm()))) {
-    char buf[120];
-    std::snprintf(buf, sizeof buf, "the shooting equations did not converge (residual %.3g)", norm);
-    sol.message = buf;
-    return sol;
-  }
+  return norm;
+}
 
-  // the costate of the maximum principle: ψ0 = −cη, c from H(0) = 0 (u0 = −w(0))
+// The costate of the maximum principle, ψ0 = −cη with c from H(0) = 0 (u0 = −w(0)), and the checks.
+void Conclude(const Shape& sh, ThrustStage stage, const ThrustState& x0_full, const Eigen::VectorXd& eta, double t,
+              MinTimeSolution& sol) {
   const ThrustState eta_full = Embed(sh, eta);
   const Eigen::VectorXd v0 = Columns(sh, 0.0).transpose() * eta;
   const double denom = v0.norm() - eta_full.dot(ThrustSystemMatrix() * x0_full);
   if (!(denom > 0.0)) {
     sol.message = "H(0) = 0 cannot be met with a positive costate scale";
-    return sol;
+    return;
   }
   sol.psi0 = -eta_full / denom;
   sol.t_f = t;
@@ -439,6 +430,33 @@ MinTimeSolution SolveMinTime(ThrustStage stage, const ThrustState& x0_full) {
                   sol.final_residual, sol.max_abs_hamiltonian, sol.t_f_last_step);
     sol.message = buf;
   }
+}
+
+}  // namespace
+
+MinTimeSolution SolveMinTime(ThrustStage stage, const ThrustState& x0_full) {
+  // with one part already at the origin the joint problem is the other part's: its costate is
+  // zero there, and a single lateral control must be treated as such (it switches)
+  if (stage == ThrustStage::kJoint && x0_full.head<4>().isZero()) return SolveMinTime(ThrustStage::kLateral, x0_full);
+  if (stage == ThrustStage::kJoint && x0_full.tail<2>().isZero()) return SolveMinTime(ThrustStage::kLongitudinal, x0_full);
+  const Shape sh = ShapeOf(stage);
+  const Eigen::VectorXd x0 = Restrict(sh, x0_full);
+  MinTimeSolution sol;
+  if (x0.norm() == 0.0) {
+    sol.ok = true;  // already there
+    return sol;
+  }
+  Eigen::VectorXd eta = x0.normalized();
+  double t = TimeOf(sh, eta, x0);
+  Ascend(sh, x0, eta, t, sol.ascent_iterations);
+  const double norm = Shoot(sh, x0, eta, t, sol);
+  if (!(norm < 1e-9 * std::max(1.0, x0.norm()))) {
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "the shooting equations did not converge (residual %.3g)", norm);
+    sol.message = buf;
+    return sol;
+  }
+  Conclude(sh, stage, x0_full, eta, t, sol);
   return sol;
 }
 

@@ -1,6 +1,6 @@
 aeroform_test(engine_core_test LABEL unit
   SOURCES core/hcw_test.cc core/number_text_test.cc core/plate_test.cc core/slew_test.cc core/sim_test.cc core/zone_test.cc
-  LIBS aeroform_engine)
+  LIBS aeroform_core)
 aeroform_test(engine_scene_test LABEL unit
   SOURCES scene/scene_test.cc scene/fuzz_corpus_test.cc
   LIBS aeroform_scene)

@@ -1,0 +1,50 @@
+// LQR formation control's compile step (engine/scene/controllers.h), built into the scene library.
+#include "engine/formation/compile.h"
+#include "engine/formation/feature.h"
+#include "engine/scene/controllers.h"
+#include "engine/scene/format.h"
+
+namespace aeroform {
+
+std::vector<std::string> LqrPlots(const SceneSpec& s) {
+  if (s.physics.model == "perturbed") {
+    if (s.run.linear_twin) return {"density", "altitude", "linear_difference", "error"};
+    return {"density", "altitude", "error"};
+  }
+  return {"control", "lateral", "hodograph", "error"};
+}
+
+SelectionSettings SelectionSettingsOf(const LqrControllerSpec& l) {
+  SelectionSettings sel;
+  sel.sigma_x_m = l.sigma_x_m;
+  sel.sigma_y_m = l.sigma_y_m;
+  sel.sigma_z_m = l.sigma_z_m;
+  sel.sigma_vy_mps = l.sigma_vy_mps;
+  sel.sigma_vz_mps = l.sigma_vz_mps;
+  sel.sigma_scale = l.sigma_scale;
+  return sel;
+}
+
+// LQR formation control (§5): the design and its controller.
+void CompileLqr(const SceneSpec& s, Model& m, Checker& check) {
+  const OrbitParams& o = m.orbit;
+  if (m.force_model != ForceModel::kPlate) {
+    check.Error("controller.type", "\"lqr\" allocates drag and lift (K-6); set aero.force_model = \"plate\"");
+  }
+  if (!m.has_reference) {
+    check.Error("controller.type", "\"lqr\" tracks a reference relative orbit: give reference.hcw_constants_m");
+  }
+  const LqrControllerSpec& l = s.controller.lqr;
+  const SelectionSettings sel = SelectionSettingsOf(l);
+  const auto report = std::make_shared<const LqrReport>(DesignLqr(
+      o.omega_rad_s, l.r_x, l.r_yz, l.q, m.surface,
+      l.allocation == "nearest" ? AllocationMode::kNearest : AllocationMode::kThesis, m.sat[0].k_mps2, sel));
+  if (!report->solution.ok) {
+    check.SolverFailure("controller.lqr", "the Riccati equation has no stabilising solution to 1e-8 for these weights "
+                                  "(relative residual " + FormatNumber(report->solution.residual) + ")");
+  }
+  m.feature = std::make_shared<const LqrFeature>(report);
+  m.controller = std::make_shared<LqrController>(report, m.surface);
+}
+
+}  // namespace aeroform
