@@ -109,13 +109,18 @@ draw::Rect PlotArea(const Chart& c) {
   return {c.area.x + left, c.area.y + top, c.area.w - left - right, c.area.h - top - bottom};
 }
 
-void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
-  const draw::Rect full = list.Full();
-  const draw::Rect plot = PlotArea(c);
-  const float f = c.font_px;
-  list.items.push_back({full, draw::Fill{c.area, kPanel}});
+namespace {
 
-  // y range from the data unless given
+// Data to pixels in a chart's plot area.
+struct Mapping {
+  draw::Rect full, plot;
+  double x_min, x_max, y_lo, y_hi;
+  float X(double x) const { return plot.x + static_cast<float>((x - x_min) / (x_max - x_min)) * plot.w; }
+  float Y(double y) const { return plot.y + plot.h - static_cast<float>((y - y_lo) / (y_hi - y_lo)) * plot.h; }
+};
+
+// The y range: from the data (with a margin) unless given.
+std::pair<double, double> YRange(const Chart& c) {
   double y_lo = c.y_min.value_or(std::numeric_limits<double>::infinity());
   double y_hi = c.y_max.value_or(-std::numeric_limits<double>::infinity());
   if (!c.y_min || !c.y_max) {
@@ -137,19 +142,19 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
     if (!c.y_min) y_lo = lo - pad;
     if (!c.y_max) y_hi = hi + pad;
   }
-  const auto X = [&](double x) {
-    return plot.x + static_cast<float>((x - c.x_min) / (c.x_max - c.x_min)) * plot.w;
-  };
-  const auto Y = [&](double y) {
-    return plot.y + plot.h - static_cast<float>((y - y_lo) / (y_hi - y_lo)) * plot.h;
-  };
+  return {y_lo, y_hi};
+}
 
-  // grid, ticks and labels
+// The grid, the ticks and their labels, the frame, the x label and the title.
+void Axes(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::DrawList& list) {
+  const draw::Rect& plot = m.plot;
+  const draw::Rect& full = m.full;
+  const float f = c.font_px;
   const std::vector<double> xt = NiceTicks(c.x_min, c.x_max, std::max(2, static_cast<int>(plot.w / (6 * f))));
-  const std::vector<double> yt = NiceTicks(y_lo, y_hi, std::max(2, static_cast<int>(plot.h / (2.2f * f))));
+  const std::vector<double> yt = NiceTicks(m.y_lo, m.y_hi, std::max(2, static_cast<int>(plot.h / (2.2f * f))));
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
   for (double t : xt) {
-    const float x = X(t);
+    const float x = m.X(t);
     list.items.push_back({plot, draw::Polyline{{{x, plot.y}, {x, plot.y + plot.h}}, 1.0f, kGrid}, draw::Layer::kBackdrop});
     // a label centred on its tick, but kept inside the chart's panel at either end
     const std::string label = TickText(t, xstep);
@@ -160,7 +165,7 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
                                            draw::Font::kSans, draw::Align::kCenter, draw::Align::kStart}});
   }
   for (double t : yt) {
-    const float y = Y(t);
+    const float y = m.Y(t);
     list.items.push_back({plot, draw::Polyline{{{plot.x, y}, {plot.x + plot.w, y}}, 1.0f, kGrid}, draw::Layer::kBackdrop});
     // (none where it would reach into the title's row)
     if (y - 0.6f * f < c.area.y + 1.7f * f) continue;
@@ -177,18 +182,23 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
   list.items.push_back({full, draw::Text{{c.area.x + 0.6f * f, c.area.y + 0.45f * f}, c.title, f, kText,
                                          draw::Font::kSansBold}});
 
-  // bands, series, markers, cursor
+}
+
+// Bands, reference lines, the series, contours, markers and the cursor.
+void Marks(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::DrawList& list) {
+  const draw::Rect& plot = m.plot;
+  const float f = c.font_px;
   for (const Band& b : c.bands) {
-    const float y0 = std::clamp(Y(b.y1), plot.y, plot.y + plot.h), y1 = std::clamp(Y(b.y0), plot.y, plot.y + plot.h);
+    const float y0 = std::clamp(m.Y(b.y1), plot.y, plot.y + plot.h), y1 = std::clamp(m.Y(b.y0), plot.y, plot.y + plot.h);
     list.items.push_back({plot, draw::RectOf({plot.x, y0, plot.w, y1 - y0}, b.color), draw::Layer::kBackdrop});
   }
   for (const XBand& b : c.x_bands) {
-    const float x0 = std::clamp(X(b.x0), plot.x, plot.x + plot.w), x1 = std::clamp(X(b.x1), plot.x, plot.x + plot.w);
+    const float x0 = std::clamp(m.X(b.x0), plot.x, plot.x + plot.w), x1 = std::clamp(m.X(b.x1), plot.x, plot.x + plot.w);
     list.items.push_back({plot, draw::RectOf({x0, plot.y, x1 - x0, plot.h}, b.color), draw::Layer::kBackdrop});
   }
-  VLines(c.v_lines, plot, f, X, atlas, list);
+  VLines(c.v_lines, plot, f, [&](double x) { return m.X(x); }, atlas, list);
   for (const HLine& l : c.h_lines) {
-    const float y = Y(l.y);
+    const float y = m.Y(l.y);
     draw::Polyline line{{{plot.x, y}, {plot.x + plot.w, y}}, 1.5f, l.color};
     line.dash_on_px = 0.5f * f;
     line.dash_off_px = 0.35f * f;
@@ -211,27 +221,31 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
         flush();
         continue;
       }
-      line.points.push_back({X(p.x()), Y(p.y())});
+      line.points.push_back({m.X(p.x()), m.Y(p.y())});
     }
     flush();
   }
   for (const Contour& k : c.contours) {
     for (const double level : k.levels) {
       for (const auto& [a, b] : ContourSegments(k, level)) {
-        list.items.push_back({plot, draw::Polyline{{{X(a.x()), Y(a.y())}, {X(b.x()), Y(b.y())}}, k.width_px, k.color}, draw::Layer::kPath});
+        list.items.push_back({plot, draw::Polyline{{{m.X(a.x()), m.Y(a.y())}, {m.X(b.x()), m.Y(b.y())}}, k.width_px, k.color}, draw::Layer::kPath});
       }
     }
   }
-  for (const Marker& m : c.markers) {
-    list.items.push_back({plot, draw::Disc{{X(m.at.x()), Y(m.at.y())}, m.radius_px, 0.0f, m.color}});
+  for (const Marker& marker : c.markers) {
+    list.items.push_back({plot, draw::Disc{{m.X(marker.at.x()), m.Y(marker.at.y())}, marker.radius_px, 0.0f, marker.color}});
   }
   if (c.cursor_x) {
-    const float x = X(*c.cursor_x);
+    const float x = m.X(*c.cursor_x);
     list.items.push_back({plot, draw::Polyline{{{x, plot.y}, {x, plot.y + plot.h}}, 1.5f, kText.WithAlpha(0.6f)}, draw::Layer::kPath});
   }
 
-  // legend: right-aligned on the title row, or else in rows inside the plot's top right, as many
-  // as its width needs, on a backing
+}
+
+// The legend: right-aligned on the title row, or else in rows inside the plot's top right, as many
+// as its width needs, on a backing.
+void Legend(const Chart& c, const draw::Rect& full, const draw::Rect& plot, text::GlyphAtlas& atlas, draw::DrawList& list) {
+  const float f = c.font_px;
   const int size = static_cast<int>(std::lround(f));
   std::vector<std::pair<const Series*, float>> entries;  // right to left, with their widths
   float legend_w = 0;
@@ -270,6 +284,17 @@ void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
       lx -= 2.4f * f;
     }
   }
+}
+
+}  // namespace
+
+void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
+  const auto [y_lo, y_hi] = YRange(c);
+  const Mapping m{list.Full(), PlotArea(c), c.x_min, c.x_max, y_lo, y_hi};
+  list.items.push_back({m.full, draw::Fill{c.area, kPanel}});
+  Axes(c, m, atlas, list);
+  Marks(c, m, atlas, list);
+  Legend(c, m.full, m.plot, atlas, list);
 }
 
 }  // namespace aeroform::chart

@@ -54,26 +54,29 @@ int Check(const std::string& scene_path, const std::vector<std::string>& overrid
   return kExitOk;
 }
 
-}  // namespace
-
-int aeroform::cli::Main(int argc, char** argv) {
-  // a file-size limit (ulimit -f) gives a write error to report, not a kill
-  std::signal(SIGXFSZ, SIG_IGN);
-  CLI::App app{"aeroform: formation flying by aerodynamic forces, simulated and drawn"};
-  app.set_version_flag("--version", VersionText());
-  app.require_subcommand(1);
-  app.failure_message(aeroform::cli::FailureMessage);
-
-  std::string scene_path;
+// What the subcommands' options fill.
+struct SceneArgs {
+  std::string path;
   std::vector<std::string> overrides;
-  aeroform::cli::RunOptions run_options;
-  bool no_render = false;
+};
+struct MergeArgs {
+  std::vector<std::string> inputs;
+  std::string out;
+  bool no_render = false, quiet = false;
+};
+struct CompareArgs {
+  std::string a, b, diff;
+  aeroform::image::CompareOptions options;  // the snapshot setting (docs/snapshots.md)
+  bool exact = false;
+};
 
+// `run SCENE`: a scene into an output folder (render/cli/run_command.cc).
+CLI::App* AddRun(CLI::App& app, SceneArgs& scene, aeroform::cli::RunOptions& run_options, bool& no_render) {
   CLI::App* run = app.add_subcommand("run", "run a scene into an output folder");
-  run->add_option("SCENE", scene_path, "scene file (TOML)")->required();
+  run->add_option("SCENE", scene.path, "scene file (TOML)")->required();
   run->add_option("-o,--output", run_options.out_dir,
                   "output folder (default out/<scene file stem>/); - streams the frames as PPM to standard output");
-  run->add_option("--set", overrides, "override a scene key: KEY.PATH=VALUE (repeatable)");
+  run->add_option("--set", scene.overrides, "override a scene key: KEY.PATH=VALUE (repeatable)");
   run->add_flag("--no-render", no_render, "skip frames (telemetry and summary only)");
   run->add_option("--frames", run_options.frames, "render frames A to B-1 only (the run is still whole)");
   run->add_option("--jobs", run_options.jobs, "PNG encoder threads, or a study's parallel points (default: one per core)")
@@ -85,41 +88,40 @@ int aeroform::cli::Main(int argc, char** argv) {
   run->add_flag("--resume", run_options.resume, "continue an interrupted render from its last complete frame");
   run->add_flag("--oem", run_options.oem, "write sat1.oem and sat2.oem, CCSDS OEM 2.0 trajectories (run.write_oem)");
   run->add_flag("-q,--quiet", run_options.quiet, "print nothing but errors");
+  return run;
+}
 
-  std::vector<std::string> merge_inputs;
-  std::string merge_out;
-  bool merge_no_render = false, merge_quiet = false;
+// `merge DIR... -o OUT`: a study's shards into its outputs (render/cli/study_command.cc).
+CLI::App* AddMerge(CLI::App& app, MergeArgs& m) {
   CLI::App* merge = app.add_subcommand("merge", "assemble the shards of a study into its outputs");
-  merge->add_option("DIR", merge_inputs, "shard folders, or folders holding shard-I-of-N/ folders")->required();
-  merge->add_option("-o,--output", merge_out, "output folder of the whole study")->required();
-  merge->add_flag("--no-render", merge_no_render, "skip chart.png");
-  merge->add_flag("-q,--quiet", merge_quiet, "print nothing but errors");
+  merge->add_option("DIR", m.inputs, "shard folders, or folders holding shard-I-of-N/ folders")->required();
+  merge->add_option("-o,--output", m.out, "output folder of the whole study")->required();
+  merge->add_flag("--no-render", m.no_render, "skip chart.png");
+  merge->add_flag("-q,--quiet", m.quiet, "print nothing but errors");
+  return merge;
+}
 
-  CLI::App* check = app.add_subcommand("check", "parse and validate a scene, print it resolved");
-  check->add_option("SCENE", scene_path, "scene file (TOML)")->required();
-  check->add_option("--set", overrides, "override a scene key: KEY.PATH=VALUE (repeatable)");
-
-  CLI::App* schema = app.add_subcommand("schema", "print the scene keys as a Markdown table");
-
-  std::string compare_a, compare_b, compare_diff;
-  aeroform::image::CompareOptions compare_options;  // the snapshot setting (docs/snapshots.md)
-  bool compare_exact = false;
+// `compare A B`: two PNGs or two folders of frames (render/cli/compare_command.cc).
+CLI::App* AddCompare(CLI::App& app, CompareArgs& c) {
   CLI::App* compare = app.add_subcommand("compare", "compare two PNGs or two folders of frames");
-  compare->add_option("A", compare_a, "expected image or folder")->required();
-  compare->add_option("B", compare_b, "actual image or folder")->required();
-  auto* exact = compare->add_flag("--exact", compare_exact, "every byte must match");
-  compare->add_option("--tolerance", compare_options.tolerance, "levels per channel within which a pixel matches (default 2)")
+  compare->add_option("A", c.a, "expected image or folder")->required();
+  compare->add_option("B", c.b, "actual image or folder")->required();
+  auto* exact = compare->add_flag("--exact", c.exact, "every byte must match");
+  compare->add_option("--tolerance", c.options.tolerance, "levels per channel within which a pixel matches (default 2)")
       ->check(WholeNumberAtLeast(0, 255))->excludes(exact);
-  compare->add_option("--max-cluster", compare_options.max_cluster_px,
+  compare->add_option("--max-cluster", c.options.max_cluster_px,
                       "largest group of touching differing pixels allowed (default 4)")
       ->check(WholeNumberAtLeast(0, 7680LL * 4320))->excludes(exact);
-  compare->add_option("--max-fraction", compare_options.max_fraction,
+  compare->add_option("--max-fraction", c.options.max_fraction,
                       "share of differing pixels allowed (0..1, default 0.001)")
       ->check(NumberIn(0.0, 1.0))->excludes(exact);
-  compare->add_option("--diff", compare_diff,
+  compare->add_option("--diff", c.diff,
                       "write diff images (red: counted, amber: edges ignored): a file, or a folder for folders");
+  return compare;
+}
 
-  aeroform::cli::DensityOptions density_options;
+// `density`: the atmosphere model at a point and epoch (render/cli/density_command.cc).
+CLI::App* AddDensity(CLI::App& app, aeroform::cli::DensityOptions& density_options) {
   CLI::App* density = app.add_subcommand("density", "the atmosphere model at a point and epoch, as JSON");
   auto* alt = density->add_option("--altitude-km", density_options.altitude_km,
                                   "geodetic height above WGS-84 (with --lat-deg, --lon-deg)")
@@ -152,6 +154,33 @@ int aeroform::cli::Main(int argc, char** argv) {
   density->add_option("--scale-height-km", density_options.settings.scale_height_km,
                       "exponential model: scale height (default 50)")
       ->check(PositiveNumber());
+  return density;
+}
+
+}  // namespace
+
+int aeroform::cli::Main(int argc, char** argv) {
+  // a file-size limit (ulimit -f) gives a write error to report, not a kill
+  std::signal(SIGXFSZ, SIG_IGN);
+  CLI::App app{"aeroform: formation flying by aerodynamic forces, simulated and drawn"};
+  app.set_version_flag("--version", VersionText());
+  app.require_subcommand(1);
+  app.failure_message(aeroform::cli::FailureMessage);
+
+  SceneArgs scene;
+  aeroform::cli::RunOptions run_options;
+  bool no_render = false;
+  MergeArgs merge_args;
+  CompareArgs compare_args;
+  aeroform::cli::DensityOptions density_options;
+  CLI::App* run = AddRun(app, scene, run_options, no_render);
+  CLI::App* merge = AddMerge(app, merge_args);
+  CLI::App* check = app.add_subcommand("check", "parse and validate a scene, print it resolved");
+  check->add_option("SCENE", scene.path, "scene file (TOML)")->required();
+  check->add_option("--set", scene.overrides, "override a scene key: KEY.PATH=VALUE (repeatable)");
+  CLI::App* schema = app.add_subcommand("schema", "print the scene keys as a Markdown table");
+  CLI::App* compare = AddCompare(app, compare_args);
+  CLI::App* density = AddDensity(app, density_options);
 
   if (const std::string unknown = aeroform::cli::UnknownCommand(app, argc, argv); !unknown.empty()) {
     std::cerr << unknown;
@@ -165,15 +194,15 @@ int aeroform::cli::Main(int argc, char** argv) {
   }
   if (run->parsed()) {
     run_options.render = !no_render;
-    return aeroform::cli::RunScene(scene_path, overrides, run_options);
+    return aeroform::cli::RunScene(scene.path, scene.overrides, run_options);
   }
   if (density->parsed()) return aeroform::cli::Density(density_options);
-  if (merge->parsed()) return aeroform::cli::MergeStudy(merge_inputs, merge_out, !merge_no_render, merge_quiet);
+  if (merge->parsed()) return aeroform::cli::MergeStudy(merge_args.inputs, merge_args.out, !merge_args.no_render, merge_args.quiet);
   if (compare->parsed()) {
-    if (compare_exact) compare_options = aeroform::image::CompareOptions::Exact();
-    return aeroform::cli::Compare(compare_a, compare_b, compare_options, compare_diff);
+    if (compare_args.exact) compare_args.options = aeroform::image::CompareOptions::Exact();
+    return aeroform::cli::Compare(compare_args.a, compare_args.b, compare_args.options, compare_args.diff);
   }
-  if (check->parsed()) return Check(scene_path, overrides);
+  if (check->parsed()) return Check(scene.path, scene.overrides);
   if (schema->parsed()) {
     std::cout << aeroform::SchemaMarkdown();
     return kExitOk;

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -153,6 +154,296 @@ int64_t CompleteFrames(const fs::path& frames_dir, int64_t count) {
   return k;
 }
 
+// The options a run cannot combine (said on stderr), and --realtime's speed: kExitOk or kExitBadInput.
+int CheckRunOptions(const RunOptions& options, bool stream, double& speed) {
+  auto bad = [](const std::string& message) {
+    std::cerr << "aeroform: " << message << "\n";
+    return kExitBadInput;
+  };
+  if (!options.shard.empty()) {
+    return bad("--shard is for studies (kind = \"study\"); split a run's frames with --frames A:B");
+  }
+  std::string option_error;
+  if (!ParseSpeed(options.realtime, speed, option_error)) return bad(option_error);
+  if (!options.video.empty()) {
+    const char* why = !options.render     ? "--video needs the frames; drop --no-render"
+                      : stream            ? "--video encodes the PNG frames; with -o - pipe the stream to ffmpeg instead"
+                      : !options.frames.empty() ? "--video encodes a whole run; encode a --frames range with ffmpeg (docs/manual.md)"
+                                                : nullptr;
+    if (why) return bad(why);
+  }
+  if (stream && !options.render) return bad("-o - streams frames; it cannot be combined with --no-render");
+  if (options.resume && (stream || !options.render || !options.frames.empty())) {
+    return bad(std::string("--resume continues a whole render into a folder; it cannot be combined with ") +
+               (stream ? "-o -" : !options.render ? "--no-render" : "--frames"));
+  }
+  return kExitOk;
+}
+
+// Valid input on which a solver failed: a failed run, and a summary that says so.
+int WriteSolverFailure(const ParsedScene& parsed, const std::string& scene_path, const fs::path& dir,
+                       const Diagnostics& diagnostics) {
+  nlohmann::ordered_json j;
+  j["status"] = "failed";
+  j["message"] = diagnostics.front().message;
+  j["valid_frames"] = 0;
+  j["valid_until_s"] = 0.0;
+  j["scene"] = {{"name", parsed.spec.name}, {"kind", parsed.spec.kind}, {"file", scene_path}};
+  j["versions"] = {{"aeroform", Version()}};
+  try {
+    PrepareOutputDir(dir);
+    WriteFileAtomic(dir / "scene.resolved.toml", ResolvedToml(parsed.spec));
+    WriteFileAtomic(dir / "summary.json", j.dump(2) + "\n");
+  } catch (const IoError& e) {
+    std::cerr << "aeroform: " << e.what() << "\n";
+    return kExitIo;
+  }
+  return kExitRunFailed;
+}
+
+// --resume: the frames complete in `dir`, which must hold this scene's run (the same resolved scene,
+// every key alike); nullopt, said on stderr, when it does not.
+std::optional<int64_t> ResumedFrames(const fs::path& dir, const std::string& resolved, const Model& model) {
+  if (!fs::is_regular_file(dir / "scene.resolved.toml")) {
+    std::cerr << "aeroform: --resume: " << dir.string() << "/ holds no earlier run (no scene.resolved.toml)\n";
+    return std::nullopt;
+  }
+  if (ReadText(dir / "scene.resolved.toml") != resolved) {
+    std::cerr << "aeroform: --resume: " << dir.string()
+              << "/ holds a run of a different scene or settings (scene.resolved.toml differs); run without --resume\n";
+    return std::nullopt;
+  }
+  return CompleteFrames(dir / "frames", model.FrameCount());
+}
+
+// A resumed run's contact sheet takes its earlier frames from their files.
+void AddResumedFramesToSheet(FramePipeline& frames, const Model& model, const fs::path& dir, int64_t resumed_frames) {
+  for (int64_t i = 0; i < resumed_frames; ++i) {
+    if (!frames.SheetWants(i)) continue;
+    const fs::path file = dir / "frames" / frames::FrameFileName(i);
+    try {
+      const double t_s = model.TimeOf(i * model.frame_interval_steps);
+      frames.AddToSheet(i, t_s, t_s / model.orbit.period_s, image::ReadPng(file.string()));
+    } catch (const std::runtime_error& e) {
+      throw IoError("--resume: cannot read '" + file.string() + "': " + e.what());
+    }
+  }
+}
+
+// The summary's status and message for how the run ended, and the exit code it gives.
+int SettleStatus(const Model& model, const RunResult& run, const RunOutputs& outputs, bool resumable,
+                 SummaryInfo& info) {
+  int code = kExitOk;
+  switch (run.status) {
+    case RunResult::Status::kComplete:
+      break;
+    case RunResult::Status::kStopped:
+      info.status = "interrupted";
+      if (outputs.stop_reason() == StopReason::kSignal) {
+        const int signal = g_signal;
+        info.message = std::string("interrupted by ") + (signal == SIGTERM ? "SIGTERM" : "SIGINT") + " after " +
+                       std::to_string(info.valid_frames) + " frames, at t = " + FormatNumber(info.valid_until_s) +
+                       " s" + (resumable ? "; --resume continues" : "");
+        code = 128 + signal;  // as the shell reports a signal
+      } else if (!run.error.empty()) {  // the controller stopped it (Ctrl-C in Python)
+        info.message = run.error + " after " + std::to_string(info.valid_frames) + " frames, at t = " +
+                       FormatNumber(info.valid_until_s) + " s";
+      } else if (outputs.stop_reason() == StopReason::kStreamClosed) {
+        info.message = "the frame stream (standard output) was closed after " + std::to_string(info.valid_frames) +
+                       " frames, at t = " + FormatNumber(info.valid_until_s) + " s";
+        code = kExitIo;
+      }
+      break;
+    case RunResult::Status::kNonFinite:
+    case RunResult::Status::kDynamicsFailed:
+    case RunResult::Status::kControllerFailed:
+      info.status = "failed";
+      info.message = run.status == RunResult::Status::kNonFinite
+                         ? "the state stopped being finite at t = " + FormatNumber(info.valid_until_s) + " s"
+                     : run.status == RunResult::Status::kControllerFailed
+                         ? "the controller failed at t = " + FormatNumber(info.valid_until_s) + " s: " + run.error
+                         : "the truth model failed at t = " + FormatNumber(info.valid_until_s) + " s: " + run.error;
+      // the non-finite state is the step's end; the one before it is the last valid
+      if (run.status == RunResult::Status::kNonFinite) info.valid_until_s = model.TimeOf(std::max<int64_t>(0, run.ticks_done - 1));
+      code = kExitRunFailed;
+      break;
+  }
+  if (code == kExitOk && model.require_no_zone_violation && info.zone_violated) {
+    info.message = "the zone was violated (run.require_no_zone_violation = true)";
+    code = kExitRunFailed;
+  }
+  return code;
+}
+
+// What a run writes, and where.
+struct RunPlan {
+  const ParsedScene& scene;
+  const Model& model;
+  const std::string& scene_path;
+  const RunOptions& options;
+  fs::path dir;
+  bool stream = false;  // -o -: the frames go to standard output, the rest to `dir`
+  double speed = 0.0;   // --realtime
+  FrameRange range;
+  int64_t resumed_frames = 0;
+  std::string resolved;  // the resolved scene
+};
+
+// The frame pipeline of a rendered run, with a resumed run's earlier frames on its contact sheet
+// (null with --no-render; std::runtime_error when no GL context can be made).
+std::unique_ptr<FramePipeline> StartFrames(const RunPlan& p) {
+  if (!p.options.render) return nullptr;
+  if (!p.stream) PrepareOutputDir(p.dir / "frames");
+  // a --frames run writes no contact sheet: it is not the whole run
+  const int64_t sheet = p.options.frames.empty() && !p.stream ? p.model.FrameCount() : 0;
+  auto frames = std::make_unique<FramePipeline>(p.scene.spec.view, p.dir / "frames", JobsOrCores(p.options.jobs), sheet,
+                                                p.stream ? stdout : nullptr);
+  AddResumedFramesToSheet(*frames, p.model, p.dir, p.resumed_frames);
+  return frames;
+}
+
+// The first output that could not be written; the run's outputs stay valid up to it.
+class FirstIoError {
+ public:
+  void Attempt(const std::function<void()>& write) {
+    try {
+      write();
+    } catch (const IoError& e) {
+      if (error_.empty()) error_ = e.what();
+    }
+  }
+  void Set(std::string error) {
+    if (error_.empty()) error_ = std::move(error);
+  }
+  const std::string& error() const { return error_; }
+
+ private:
+  std::string error_;
+};
+
+// What the program knows of a finished run beyond its result: timings, GL, statistics.
+SummaryInfo InfoOf(const RunPlan& p, const FramePipeline* frames, const RunOutputs& outputs, const RunResult& run,
+                   double wall_s) {
+  SummaryInfo info;
+  info.scene_file = p.scene_path;
+  info.kind = p.scene.spec.kind;
+  info.version = Version();
+  if (frames) {
+    info.gl_backend = gl::BackendName(frames->context().backend());
+    info.gl_renderer = frames->context().Describe();
+  }
+  info.rendering_s = frames ? frames->render_seconds() : 0.0;
+  info.encoding_s = frames ? frames->encode_seconds() : 0.0;
+  info.simulation_s = wall_s - info.rendering_s;  // the encoders run beside the loop
+  info.wall_s = wall_s;
+  info.valid_frames = frames ? p.resumed_frames + frames->written() : 0;
+  AddRunStatistics(outputs.telemetry(), info);
+  info.valid_until_s = p.model.TimeOf(run.ticks_done);
+  return info;
+}
+
+// The admissible region of an LQR run's allocation, with the run's demands (thesis Fig. 11-13):
+// admissible_region.csv, and its chart when the run renders.
+void WriteAdmissibleRegion(const RunPlan& p, const LqrReport& lqr, const RunOutputs& outputs, bool png,
+                           FirstIoError& io) {
+  const Allocator allocator(p.model.surface);
+  dashboard::RegionChartInput region{p.model.name + ": admissible region of the control", TabulateRegion(allocator),
+                                     lqr.limit_u1, lqr.limit_lateral, outputs.demanded(), outputs.realised()};
+  io.Attempt([&] { WriteFileAtomic(p.dir / "admissible_region.csv", RegionCsv(region.region)); });
+  if (!png) return;
+  io.Attempt([&] {
+    WriteFileAtomic(p.dir / "admissible_region.png",
+                    offscreen::RenderPng([&](text::GlyphAtlas& atlas) { return dashboard::RegionChart(region, 1280, 720, atlas); },
+                                         1280, 720));
+  });
+}
+
+// The run's outputs after the loop: telemetry, orbit messages, charts, the contact sheet, the
+// summary and the video; returns the exit code.
+int FinishRun(const RunPlan& p, FramePipeline* frames, RunOutputs& outputs, AtomicFile& telemetry,
+              const OemRecorder* oem, const RunResult& run, double wall_s, FirstIoError& io) {
+  const Model& model = p.model;
+  SummaryInfo info = InfoOf(p, frames, outputs, run, wall_s);
+  // every row written is valid, also of a run that stopped early
+  if (outputs.stop_reason() != StopReason::kTelemetry) io.Attempt([&] { telemetry.Commit(); });
+  if (oem) {
+    const Epoch epoch = ParseEpoch(p.scene.spec.atmosphere.epoch).value_or(Epoch{});  // checked by CompileScene
+    const std::string created = OemNow();
+    for (int i = 0; i < 2; ++i) {
+      io.Attempt([&] { WriteFileAtomic(p.dir / ("sat" + std::to_string(i + 1) + ".oem"), oem->Message(i, epoch, created)); });
+    }
+  }
+  int code = SettleStatus(model, run, outputs, frames && !p.stream && p.options.frames.empty(), info);
+  const bool complete = run.status == RunResult::Status::kComplete && io.error().empty();
+  if (const LqrReport* lqr = LqrOf(model); lqr && complete) WriteAdmissibleRegion(p, *lqr, outputs, frames != nullptr, io);
+  const bool whole = frames && p.options.frames.empty() && !p.stream;
+  if (whole) {
+    RemoveStaleFrames(p.dir / "frames", model.FrameCount());
+    if (complete) io.Attempt([&] { frames->WriteContactSheet(p.dir); });
+  }
+  if (!io.error().empty()) {
+    // a fault of the outputs: say how far they are valid (frames in order; the telemetry, if written)
+    info.status = "failed";
+    info.message = io.error();
+    if (frames && whole && info.valid_frames < model.FrameCount()) {
+      info.valid_until_s = std::min(info.valid_until_s,
+                                    info.valid_frames > 0 ? model.TimeOf((info.valid_frames - 1) * model.frame_interval_steps) : 0.0);
+    }
+    code = kExitIo;
+  }
+  WriteFileAtomic(p.dir / "summary.json", SummaryJson(model, run, info));  // if even this fails: exit 3
+  std::string video_error;
+  if (!p.options.video.empty() && code == kExitOk) {
+    video_error = EncodeVideo(p.dir / "frames", p.options.video, p.scene.spec.view.video_fps);
+    if (!video_error.empty()) code = kExitIo;
+  }
+  if (!p.options.quiet) {
+    // with -o -, standard output carries the frames: messages go to stderr
+    std::ostream& say = p.stream ? std::cerr : std::cout;
+    say << "aeroform: " << model.name << ": " << run.ticks_done << " steps (" << model.TimeOf(run.ticks_done)
+        << " s), " << info.valid_frames << " frames in " << wall_s << " s\n"
+        << "results in " << p.dir.string() << "/: " << (frames && !p.stream ? "frames/ " : "")
+        << (whole && complete ? "contact_sheet.png " : "")
+        << "telemetry.csv summary.json scene.resolved.toml" << (oem ? " sat1.oem sat2.oem" : "") << "\n";
+    if (!p.options.video.empty() && video_error.empty()) say << "video: " << p.options.video << "\n";
+  }
+  if (!video_error.empty()) std::cerr << "aeroform: --video: " << video_error << "\n";
+  if (code != kExitOk && !info.message.empty()) std::cerr << "aeroform: " << info.message << "\n";
+  return code;
+}
+
+// The loop, with telemetry streamed into a file that appears only when complete, then its outputs.
+int FlyAndWrite(const RunPlan& p) {
+  PrepareOutputDir(p.dir);
+  WriteFileAtomic(p.dir / "scene.resolved.toml", p.resolved);
+  std::unique_ptr<FramePipeline> frames;
+  try {
+    frames = StartFrames(p);
+  } catch (const IoError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "aeroform: cannot render: " << e.what() << "\n";
+    return kExitRunFailed;
+  }
+  AtomicFile telemetry(p.dir / "telemetry.csv");
+  std::unique_ptr<OemRecorder> oem;
+  if (p.options.oem || p.scene.spec.run.write_oem) oem = std::make_unique<OemRecorder>(p.model);
+  ObserverList also({p.options.tee, oem.get()});
+  RunOutputs outputs(p.model, &telemetry.stream(), frames.get(), p.range, !p.options.quiet && isatty(STDERR_FILENO),
+                     p.speed, &g_stop, &also);
+  const auto start = std::chrono::steady_clock::now();
+  const RunResult run = Run(p.model, outputs, p.options.render);
+  FirstIoError io;
+  if (frames) io.Attempt([&] { frames->Finish(); });
+  if (outputs.stop_reason() == StopReason::kFrameWrite) io.Set(frames->error());
+  if (outputs.stop_reason() == StopReason::kTelemetry) {
+    io.Set("cannot write '" + (p.dir / "telemetry.csv").string() + "'" +
+           (outputs.telemetry_errno() != 0 ? std::string(": ") + std::strerror(outputs.telemetry_errno()) : ""));
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return FinishRun(p, frames.get(), outputs, telemetry, oem.get(), run, wall_s, io);
+}
+
 }  // namespace
 
 int RunScene(const std::string& scene_path, const std::vector<std::string>& overrides, RunOptions options) {
@@ -170,256 +461,33 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
     }
     return RunStudyScene(*parsed, scene_path, {options.out_dir, options.jobs, options.render, options.quiet, options.shard});
   }
-  if (!options.shard.empty()) {
-    std::cerr << "aeroform: --shard is for studies (kind = \"study\"); split a run's frames with --frames A:B\n";
-    return kExitBadInput;
-  }
   double speed = 0.0;
-  std::string option_error;
-  if (!ParseSpeed(options.realtime, speed, option_error)) {
-    std::cerr << "aeroform: " << option_error << "\n";
-    return kExitBadInput;
-  }
-  if (!options.video.empty()) {
-    const char* why = !options.render     ? "--video needs the frames; drop --no-render"
-                      : stream            ? "--video encodes the PNG frames; with -o - pipe the stream to ffmpeg instead"
-                      : !options.frames.empty() ? "--video encodes a whole run; encode a --frames range with ffmpeg (docs/manual.md)"
-                                                : nullptr;
-    if (why) {
-      std::cerr << "aeroform: " << why << "\n";
-      return kExitBadInput;
-    }
-  }
-  if (stream && !options.render) {
-    std::cerr << "aeroform: -o - streams frames; it cannot be combined with --no-render\n";
-    return kExitBadInput;
-  }
-  if (options.resume && (stream || !options.render || !options.frames.empty())) {
-    std::cerr << "aeroform: --resume continues a whole render into a folder; it cannot be combined with "
-              << (stream ? "-o -" : !options.render ? "--no-render" : "--frames") << "\n";
-    return kExitBadInput;
-  }
+  if (const int code = CheckRunOptions(options, stream, speed); code != kExitOk) return code;
   const fs::path dir = options.out_dir.empty() || stream ? DefaultOutputDir(scene_path) : fs::path(options.out_dir);
   auto compiled_or = CompileScene(*parsed, {.external_law = static_cast<bool>(options.external_law)});
   if (!compiled_or.ok()) {
     std::cerr << FormatAll(compiled_or.diagnostics);
     if (!OnlySolverFailures(compiled_or.diagnostics)) return kExitBadInput;
-    // valid input on which a solver failed: a failed run, and a summary that says so
-    nlohmann::ordered_json j;
-    j["status"] = "failed";
-    j["message"] = compiled_or.diagnostics.front().message;
-    j["valid_frames"] = 0;
-    j["valid_until_s"] = 0.0;
-    j["scene"] = {{"name", parsed->spec.name}, {"kind", parsed->spec.kind}, {"file", scene_path}};
-    j["versions"] = {{"aeroform", Version()}};
-    try {
-      PrepareOutputDir(dir);
-      WriteFileAtomic(dir / "scene.resolved.toml", ResolvedToml(parsed->spec));
-      WriteFileAtomic(dir / "summary.json", j.dump(2) + "\n");
-    } catch (const IoError& e) {
-      std::cerr << "aeroform: " << e.what() << "\n";
-      return kExitIo;
-    }
-    return kExitRunFailed;
+    return WriteSolverFailure(*parsed, scene_path, dir, compiled_or.diagnostics);
   }
   const std::shared_ptr<const Model> compiled =
       options.external_law ? BindExternalLaw(**compiled_or.value, options.external_law) : *compiled_or.value;
-  const ParsedScene& scene = *parsed;
-  const Model& model = *compiled;
-  FrameRange range;
+  RunPlan plan{*parsed, *compiled, scene_path, options, dir, stream, speed};
   std::string range_error;
-  if (!ParseFrameRange(options.frames, model.FrameCount(), range, range_error)) {
+  if (!ParseFrameRange(options.frames, compiled->FrameCount(), plan.range, range_error)) {
     std::cerr << "aeroform: " << range_error << "\n";
     return kExitBadInput;
   }
-  // with -o -, standard output carries the frames: the telemetry and messages go to `dir`, stderr
-  std::ostream& say = stream ? std::cerr : std::cout;
-  const int jobs = JobsOrCores(options.jobs);
   if (stream) std::signal(SIGPIPE, SIG_IGN);  // a closed viewer is a failed write, not a kill
-  const std::string resolved = ResolvedToml(scene.spec);
-  int64_t resumed_frames = 0;
+  plan.resolved = ResolvedToml(parsed->spec);
   if (options.resume) {
-    // the frames on disk must be this scene's: the same resolved scene, every key alike
-    if (!fs::is_regular_file(dir / "scene.resolved.toml")) {
-      std::cerr << "aeroform: --resume: " << dir.string() << "/ holds no earlier run (no scene.resolved.toml)\n";
-      return kExitBadInput;
-    }
-    if (ReadText(dir / "scene.resolved.toml") != resolved) {
-      std::cerr << "aeroform: --resume: " << dir.string()
-                << "/ holds a run of a different scene or settings (scene.resolved.toml differs); run without --resume\n";
-      return kExitBadInput;
-    }
-    resumed_frames = CompleteFrames(dir / "frames", model.FrameCount());
-    range.first = resumed_frames;
+    const std::optional<int64_t> resumed = ResumedFrames(dir, plan.resolved, *compiled);
+    if (!resumed) return kExitBadInput;
+    plan.resumed_frames = plan.range.first = *resumed;
   }
   if (options.handle_signals) InstallStopHandlers();
   try {
-    PrepareOutputDir(dir);
-    WriteFileAtomic(dir / "scene.resolved.toml", resolved);
-
-    std::unique_ptr<FramePipeline> frames;
-    if (options.render) {
-      if (!stream) PrepareOutputDir(dir / "frames");
-      try {
-        // a --frames run writes no contact sheet: it is not the whole run
-        const int64_t sheet = options.frames.empty() && !stream ? model.FrameCount() : 0;
-        frames = std::make_unique<FramePipeline>(scene.spec.view, dir / "frames", jobs, sheet,
-                                                 stream ? stdout : nullptr);
-      } catch (const std::runtime_error& e) {
-        std::cerr << "aeroform: cannot render: " << e.what() << "\n";
-        return kExitRunFailed;
-      }
-      // a resumed run's contact sheet takes its earlier frames from their files
-      for (int64_t i = 0; i < resumed_frames; ++i) {
-        if (!frames->SheetWants(i)) continue;
-        const fs::path file = dir / "frames" / frames::FrameFileName(i);
-        try {
-          const double t_s = model.TimeOf(i * model.frame_interval_steps);
-          frames->AddToSheet(i, t_s, t_s / model.orbit.period_s, image::ReadPng(file.string()));
-        } catch (const std::runtime_error& e) {
-          throw IoError("--resume: cannot read '" + file.string() + "': " + e.what());
-        }
-      }
-    }
-
-    // the loop, with telemetry streamed into a file that appears only when complete
-    AtomicFile telemetry(dir / "telemetry.csv");
-    std::unique_ptr<OemRecorder> oem;
-    if (options.oem || scene.spec.run.write_oem) oem = std::make_unique<OemRecorder>(model);
-    ObserverList also({options.tee, oem.get()});
-    RunOutputs outputs(model, &telemetry.stream(), frames.get(), range, !options.quiet && isatty(STDERR_FILENO), speed,
-                       &g_stop, &also);
-    const auto start = std::chrono::steady_clock::now();
-    const RunResult run = Run(model, outputs, options.render);
-    // the first output that could not be written; the run's outputs stay valid up to it
-    std::string io_error;
-    auto attempt = [&](const std::function<void()>& write) {
-      try {
-        write();
-      } catch (const IoError& e) {
-        if (io_error.empty()) io_error = e.what();
-      }
-    };
-    if (frames) attempt([&] { frames->Finish(); });
-    if (outputs.stop_reason() == StopReason::kFrameWrite) io_error = frames->error();
-    if (outputs.stop_reason() == StopReason::kTelemetry) {
-      io_error = "cannot write '" + (dir / "telemetry.csv").string() + "'" +
-                 (outputs.telemetry_errno() != 0 ? std::string(": ") + std::strerror(outputs.telemetry_errno()) : "");
-    }
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-    SummaryInfo info;
-    info.scene_file = scene_path;
-    info.kind = scene.spec.kind;
-    info.version = Version();
-    if (frames) {
-      info.gl_backend = gl::BackendName(frames->context().backend());
-      info.gl_renderer = frames->context().Describe();
-    }
-    info.rendering_s = frames ? frames->render_seconds() : 0.0;
-    info.encoding_s = frames ? frames->encode_seconds() : 0.0;
-    info.simulation_s = wall_s - info.rendering_s;  // the encoders run beside the loop
-    info.wall_s = wall_s;
-    info.valid_frames = frames ? resumed_frames + frames->written() : 0;
-    AddRunStatistics(outputs.telemetry(), info);
-    info.valid_until_s = model.TimeOf(run.ticks_done);
-    // every row written is valid, also of a run that stopped early
-    if (outputs.stop_reason() != StopReason::kTelemetry) attempt([&] { telemetry.Commit(); });
-    if (oem) {
-      const Epoch epoch = ParseEpoch(scene.spec.atmosphere.epoch).value_or(Epoch{});  // checked by CompileScene
-      const std::string created = OemNow();
-      for (int i = 0; i < 2; ++i) {
-        attempt([&] { WriteFileAtomic(dir / ("sat" + std::to_string(i + 1) + ".oem"), oem->Message(i, epoch, created)); });
-      }
-    }
-    int code = kExitOk;
-    switch (run.status) {
-      case RunResult::Status::kComplete:
-        break;
-      case RunResult::Status::kStopped:
-        info.status = "interrupted";
-        if (outputs.stop_reason() == StopReason::kSignal) {
-          const int signal = g_signal;
-          info.message = std::string("interrupted by ") + (signal == SIGTERM ? "SIGTERM" : "SIGINT") + " after " +
-                         std::to_string(info.valid_frames) + " frames, at t = " + FormatNumber(info.valid_until_s) +
-                         " s" + (frames && !stream && options.frames.empty() ? "; --resume continues" : "");
-          code = 128 + signal;  // as the shell reports a signal
-        } else if (!run.error.empty()) {  // the controller stopped it (Ctrl-C in Python)
-          info.message = run.error + " after " + std::to_string(info.valid_frames) + " frames, at t = " +
-                         FormatNumber(info.valid_until_s) + " s";
-        } else if (outputs.stop_reason() == StopReason::kStreamClosed) {
-          info.message = "the frame stream (standard output) was closed after " + std::to_string(info.valid_frames) +
-                         " frames, at t = " + FormatNumber(info.valid_until_s) + " s";
-          code = kExitIo;
-        }
-        break;
-      case RunResult::Status::kNonFinite:
-      case RunResult::Status::kDynamicsFailed:
-      case RunResult::Status::kControllerFailed:
-        info.status = "failed";
-        info.message = run.status == RunResult::Status::kNonFinite
-                           ? "the state stopped being finite at t = " + FormatNumber(info.valid_until_s) + " s"
-                       : run.status == RunResult::Status::kControllerFailed
-                           ? "the controller failed at t = " + FormatNumber(info.valid_until_s) + " s: " + run.error
-                           : "the truth model failed at t = " + FormatNumber(info.valid_until_s) + " s: " + run.error;
-        // the non-finite state is the step's end; the one before it is the last valid
-        if (run.status == RunResult::Status::kNonFinite) info.valid_until_s = model.TimeOf(std::max<int64_t>(0, run.ticks_done - 1));
-        code = kExitRunFailed;
-        break;
-    }
-    if (code == kExitOk && model.require_no_zone_violation && info.zone_violated) {
-      info.message = "the zone was violated (run.require_no_zone_violation = true)";
-      code = kExitRunFailed;
-    }
-    const bool complete = run.status == RunResult::Status::kComplete && io_error.empty();
-    const LqrReport* lqr = LqrOf(model);
-    if (lqr && complete) {
-      // the admissible region of the allocation, with this run's demands (thesis Fig. 11-13)
-      const Allocator allocator(model.surface);
-      dashboard::RegionChartInput region{model.name + ": admissible region of the control", TabulateRegion(allocator),
-                                         lqr->limit_u1, lqr->limit_lateral, outputs.demanded(),
-                                         outputs.realised()};
-      attempt([&] { WriteFileAtomic(dir / "admissible_region.csv", RegionCsv(region.region)); });
-      if (frames) {
-        attempt([&] {
-          WriteFileAtomic(dir / "admissible_region.png",
-                          offscreen::RenderPng([&](text::GlyphAtlas& atlas) { return dashboard::RegionChart(region, 1280, 720, atlas); },
-                                    1280, 720));
-        });
-      }
-    }
-    const bool whole = frames && options.frames.empty() && !stream;
-    if (whole) {
-      RemoveStaleFrames(dir / "frames", model.FrameCount());
-      if (complete) attempt([&] { frames->WriteContactSheet(dir); });
-    }
-    if (!io_error.empty()) {
-      // a fault of the outputs: say how far they are valid (frames in order; the telemetry, if written)
-      info.status = "failed";
-      info.message = io_error;
-      if (frames && whole && info.valid_frames < model.FrameCount()) {
-        info.valid_until_s = std::min(info.valid_until_s,
-                                      info.valid_frames > 0 ? model.TimeOf((info.valid_frames - 1) * model.frame_interval_steps) : 0.0);
-      }
-      code = kExitIo;
-    }
-    WriteFileAtomic(dir / "summary.json", SummaryJson(model, run, info));  // if even this fails: exit 3 below
-    std::string video_error;
-    if (!options.video.empty() && code == kExitOk) {
-      video_error = EncodeVideo(dir / "frames", options.video, scene.spec.view.video_fps);
-      if (!video_error.empty()) code = kExitIo;
-    }
-    if (!options.quiet) {
-      say << "aeroform: " << model.name << ": " << run.ticks_done << " steps (" << model.TimeOf(run.ticks_done)
-          << " s), " << info.valid_frames << " frames in " << wall_s << " s\n"
-          << "results in " << dir.string() << "/: " << (frames && !stream ? "frames/ " : "")
-          << (whole && complete ? "contact_sheet.png " : "")
-          << "telemetry.csv summary.json scene.resolved.toml" << (oem ? " sat1.oem sat2.oem" : "") << "\n";
-      if (!options.video.empty() && video_error.empty()) say << "video: " << options.video << "\n";
-    }
-    if (!video_error.empty()) std::cerr << "aeroform: --video: " << video_error << "\n";
-    if (code != kExitOk && !info.message.empty()) std::cerr << "aeroform: " << info.message << "\n";
-    return code;
+    return FlyAndWrite(plan);
   } catch (const IoError& e) {
     std::cerr << "aeroform: " << e.what() << "\n";
     return kExitIo;

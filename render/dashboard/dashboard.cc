@@ -12,6 +12,7 @@
 #include "engine/core/units.h"
 #include "render/chart/chart.h"
 #include "render/dashboard/labels.h"
+#include "render/dashboard/plots.h"
 #include "render/dashboard/theme.h"
 
 namespace aeroform::dashboard {
@@ -151,7 +152,7 @@ void Dashboard::Observe(const Snapshot& s) {
   k.rate2_deg_s = RadToDeg(s.sat[1].slew_rate_rad_s);
   k.distance_m = s.zone.distance_m;
   k.error_m = s.reference_now ? (s.rel_O.head<3>() - *s.reference_now).norm()
-                              : std::numeric_limits<double>::quiet_NaN();
+                              : kNaN;
   k.zone_radius_m = s.zone.radius_m;
   k.zone_radius_t_m = s.zone.radius_t_m;
   k.n1_O = s.sat[0].n_O;
@@ -159,11 +160,11 @@ void Dashboard::Observe(const Snapshot& s) {
   k.density1_kg_m3 = s.density_kg_m3[0];
   k.height1_m = s.height_m[0];
   k.linear_difference_m = s.linear_rel_O ? (s.rel_O - *s.linear_rel_O).head<3>().norm()
-                                         : std::numeric_limits<double>::quiet_NaN();
+                                         : kNaN;
   {
     // §8: the secular variables in units of K, and the thrust angles of the direction u (x, y, z
     // = transverse, lateral, radial): u_T = cos α cos β, u_S = sin α cos β, u_W = sin β
-    const double nan = std::numeric_limits<double>::quiet_NaN(), K = s.thrust_scale_m;
+    const double nan = kNaN, K = s.thrust_scale_m;
     const Vector6d v = K > 0.0 ? Vector6d(s.secular_m / K) : Vector6d::Constant(nan);
     k.dr_cp = v(0), k.dl_cp = v(1), k.l = std::hypot(v(2), v(3)), k.l_z = std::hypot(v(4), v(5));
     const auto angles = K > 0.0 ? ThrustAnglesRad(s.u) : std::nullopt;
@@ -248,6 +249,121 @@ const std::string& Dashboard::Title(const Snapshot& s, float u) {
   return title_;
 }
 
+namespace {
+
+using RelPx = std::function<Vec2(const Eigen::Vector3d&)>;
+
+// The metric grid through satellite 1 (the Oxz plane, or the x-y plane in 3-D) and the scale bar.
+void MetricGrid(Painter& p, const draw::Rect& view, Vec2 sat1_px, bool camera_3d, double extent_m, double step_m,
+                float step_px, Vec2 bar0, const RelPx& rel_px) {
+  if (!camera_3d) {
+    for (float x = sat1_px.x() - std::floor((sat1_px.x() - view.x) / step_px) * step_px; x <= view.x + view.w;
+         x += step_px) {
+      p.Grid({{x, view.y}, {x, view.y + view.h}});
+    }
+    for (float y = sat1_px.y() - std::floor((sat1_px.y() - view.y) / step_px) * step_px; y <= view.y + view.h;
+         y += step_px) {
+      p.Grid({{view.x, y}, {view.x + view.w, y}});
+    }
+  } else {
+    const int n_lines = static_cast<int>(std::ceil(1.2 * extent_m / step_m));
+    const double half = n_lines * step_m;
+    for (int k = -n_lines; k <= n_lines; ++k) {
+      const double a = k * step_m;
+      p.Grid({rel_px({a, -half, 0}), rel_px({a, half, 0})});
+      p.Grid({rel_px({-half, a, 0}), rel_px({half, a, 0})});
+    }
+  }
+  p.Line({bar0, bar0 + Vec2(step_px, 0)}, 3.0f, kText);
+}
+
+// The oncoming air: streaks moving in −x (none where the air is switched off).
+void FlowStreaks(Painter& p, const draw::Rect& view, const Snapshot& s) {
+  const float u = p.u;
+  const float spacing = 96 * u, phase = std::fmod(static_cast<float>(s.t_s) * 8.0f * u, spacing);
+  int row = 0;
+  for (float y = view.y + 40 * u; s.air && y < view.y + view.h - 36 * u; y += 64 * u, ++row) {
+    for (float x = view.x + view.w + static_cast<float>(row % 2) * 0.5f * spacing - phase; x > view.x; x -= spacing) {
+      p.Line({{std::max(view.x, x - 24 * u), y}, {x, y}}, 1.5f, kFlow.WithAlpha(0.5f), 0, 0, draw::Layer::kBackdrop);
+    }
+  }
+}
+
+// The forbidden zone around satellite 1, red when violated: a circle in Oxz, a sphere in 3-D.
+void ZoneShape(Painter& p, const draw::Rect& view, Vec2 sat1_px, const Snapshot& s, const Camera& cam, bool camera_3d,
+               double px_per_m, double extent_m) {
+  if (s.zone.radius_m <= 0.0) return;
+  const float u = p.u;
+  const float r = static_cast<float>(s.zone.radius_m * px_per_m);
+  const Color c = s.zone.violated ? kViolated : kZone;
+  if (camera_3d) {
+    // the same orthographic camera as a matrix: metres → clip coordinates of the view
+    Eigen::Matrix4f vp = Eigen::Matrix4f::Zero();
+    const float sx = static_cast<float>(px_per_m) / (0.5f * view.w);
+    const float sy = static_cast<float>(px_per_m) / (0.5f * view.h);
+    const float sz = static_cast<float>(1.0 / (4.0 * std::max(extent_m, s.zone.radius_m)));
+    vp.row(0).head<3>() = sx * cam.right.cast<float>().transpose();
+    vp.row(1).head<3>() = sy * cam.up.cast<float>().transpose();
+    vp.row(2).head<3>() = -sz * cam.toward.cast<float>().transpose();
+    vp(3, 3) = 1.0f;
+    p.Add(draw::SphereMesh(Eigen::Vector3f::Zero(), static_cast<float>(s.zone.radius_m), c.WithAlpha(0.3f), vp),
+          draw::Layer::kBackdrop);
+  } else {
+    p.Add(draw::Disc{sat1_px, r, 0.0f, c.WithAlpha(0.14f)}, draw::Layer::kBackdrop);
+  }
+  p.Add(draw::Disc{sat1_px, r, r - 2.0f * u, c.WithAlpha(0.85f)}, draw::Layer::kPath);
+}
+
+// The axes through satellite 1, in the frame's orientation.
+struct AxisArrow {
+  Eigen::Vector3d e;
+  const char* label;
+};
+constexpr int kAxisCount = 3;
+const AxisArrow kAxes[kAxisCount] = {{Eigen::Vector3d::UnitX(), "x along-track"},
+                                     {Eigen::Vector3d::UnitY(), "y normal"},
+                                     {Eigen::Vector3d::UnitZ(), "z radial"}};
+
+void AxisArrows(Painter& p, Vec2 sat1_px, const Camera& cam) {
+  const float u = p.u;
+  for (const auto& a : kAxes) {
+    const Vec2 d = cam.Dir(a.e) * 64.0f * u;
+    if (d.norm() < 8.0f * u) {
+      p.Add(draw::Disc{sat1_px, 4 * u, 2 * u, kAxis});  // pointing at the viewer
+      continue;
+    }
+    p.Arrow(sat1_px, d, 2.0f, kAxis);
+  }
+}
+
+// Both satellites (octagonal body, plate glyph at the actual attitude) and the control at
+// satellite 2: the engine's thrust direction (70 px), or f2 − f1 (60 px for k); returns the
+// control's arrow and label.
+std::optional<std::pair<Vec2, const char*>> Satellites(Painter& p, const Snapshot& s, const Vec2 (&at)[2],
+                                                       float body_r, float plate_half, const Camera& cam) {
+  const float u = p.u;
+  const Color colors[2] = {kSat1, kSat2};
+  for (size_t i = 0; i < 2; ++i) {
+    const std::vector<Vec2> plate = p.Plate(at[i], s.sat[i].n_O, plate_half, cam);
+    p.Add(draw::FanOf(plate, kPlate.WithAlpha(0.3f)));
+    draw::Polyline outline{plate, 2.0f * u, kPlate};
+    outline.closed = true;
+    p.Add(std::move(outline));
+    p.Body(at[i], body_r, colors[i]);
+  }
+  std::optional<std::pair<Vec2, const char*>> control;
+  if (s.thrust_scale_m > 0.0 && ThrustAnglesRad(s.u)) {
+    control = {cam.Dir(s.u.normalized()) * 70.0f * u, "thrust"};
+    p.Arrow(at[1], control->first, 3.0f, kDrag);
+  } else if (s.k_mps2 > 0.0 && s.du_mps2.norm() > 1e-3 * s.k_mps2) {
+    control = {cam.Dir(s.du_mps2 / s.k_mps2) * 60.0f * u, "f₂ − f₁"};
+    p.Arrow(at[1], control->first, 2.5f, kText);
+  }
+  return control;
+}
+
+}  // namespace
+
 void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   const float u = static_cast<float>(view_.height_px) / 720.0f;
   const draw::Rect& view = layout_.formation;
@@ -261,99 +377,17 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   const auto rel_px = [&](const Eigen::Vector3d& rel) {
     return Vec2(sat1_px + cam.Dir(rel) * static_cast<float>(px_per_m));
   };
-
-  // metric grid through satellite 1 (the Oxz plane, or the x-y plane in 3-D), and a scale bar
   const double step_m = chart::NiceStep(55.0 * u / px_per_m);
   const float step_px = static_cast<float>(step_m * px_per_m);
-  if (!view_.camera_3d) {
-    for (float x = sat1_px.x() - std::floor((sat1_px.x() - view.x) / step_px) * step_px; x <= view.x + view.w;
-         x += step_px) {
-      p.Grid({{x, view.y}, {x, view.y + view.h}});
-    }
-    for (float y = sat1_px.y() - std::floor((sat1_px.y() - view.y) / step_px) * step_px; y <= view.y + view.h;
-         y += step_px) {
-      p.Grid({{view.x, y}, {view.x + view.w, y}});
-    }
-  } else {
-    const int n_lines = static_cast<int>(std::ceil(1.2 * extent_m_ / step_m));
-    const double half = n_lines * step_m;
-    for (int k = -n_lines; k <= n_lines; ++k) {
-      const double a = k * step_m;
-      p.Grid({rel_px({a, -half, 0}), rel_px({a, half, 0})});
-      p.Grid({rel_px({-half, a, 0}), rel_px({half, a, 0})});
-    }
-  }
   const Vec2 bar0{view.x + 18 * u, view.y + view.h - 18 * u};
-  p.Line({bar0, bar0 + Vec2(step_px, 0)}, 3.0f, kText);
-
-  // the oncoming air: streaks moving in −x (none where the air is switched off)
-  const float spacing = 96 * u, phase = std::fmod(static_cast<float>(s.t_s) * 8.0f * u, spacing);
-  int row = 0;
-  for (float y = view.y + 40 * u; s.air && y < view.y + view.h - 36 * u; y += 64 * u, ++row) {
-    for (float x = view.x + view.w + static_cast<float>(row % 2) * 0.5f * spacing - phase; x > view.x; x -= spacing) {
-      p.Line({{std::max(view.x, x - 24 * u), y}, {x, y}}, 1.5f, kFlow.WithAlpha(0.5f), 0, 0, draw::Layer::kBackdrop);
-    }
-  }
-
-  // the forbidden zone around satellite 1, red when violated: a circle in Oxz, a sphere in 3-D
-  if (s.zone.radius_m > 0.0) {
-    const float r = static_cast<float>(s.zone.radius_m * px_per_m);
-    const Color c = s.zone.violated ? kViolated : kZone;
-    if (view_.camera_3d) {
-      // the same orthographic camera as a matrix: metres → clip coordinates of the view
-      Eigen::Matrix4f vp = Eigen::Matrix4f::Zero();
-      const float sx = static_cast<float>(px_per_m) / (0.5f * view.w);
-      const float sy = static_cast<float>(px_per_m) / (0.5f * view.h);
-      const float sz = static_cast<float>(1.0 / (4.0 * std::max(extent_m_, s.zone.radius_m)));
-      vp.row(0).head<3>() = sx * cam.right.cast<float>().transpose();
-      vp.row(1).head<3>() = sy * cam.up.cast<float>().transpose();
-      vp.row(2).head<3>() = -sz * cam.toward.cast<float>().transpose();
-      vp(3, 3) = 1.0f;
-      p.Add(draw::SphereMesh(Eigen::Vector3f::Zero(), static_cast<float>(s.zone.radius_m), c.WithAlpha(0.3f), vp),
-            draw::Layer::kBackdrop);
-    } else {
-      p.Add(draw::Disc{sat1_px, r, 0.0f, c.WithAlpha(0.14f)}, draw::Layer::kBackdrop);
-    }
-    p.Add(draw::Disc{sat1_px, r, r - 2.0f * u, c.WithAlpha(0.85f)}, draw::Layer::kPath);
-  }
-
+  MetricGrid(p, view, sat1_px, view_.camera_3d, extent_m_, step_m, step_px, bar0, rel_px);
+  FlowStreaks(p, view, s);
+  ZoneShape(p, view, sat1_px, s, cam, view_.camera_3d, px_per_m, extent_m_);
   DrawPaths(s, list, view, rel_px);
-
-  // axes through satellite 1
-  const struct { Eigen::Vector3d e; const char* label; } axes[3] = {
-      {Eigen::Vector3d::UnitX(), "x along-track"}, {Eigen::Vector3d::UnitY(), "y normal"},
-      {Eigen::Vector3d::UnitZ(), "z radial"}};
-  for (const auto& a : axes) {
-    const Vec2 d = cam.Dir(a.e) * 64.0f * u;
-    if (d.norm() < 8.0f * u) {
-      p.Add(draw::Disc{sat1_px, 4 * u, 2 * u, kAxis});  // pointing at the viewer
-      continue;
-    }
-    p.Arrow(sat1_px, d, 2.0f, kAxis);
-  }
-
-  // both satellites: octagonal body and plate glyph at the actual attitude; the control vector
+  AxisArrows(p, sat1_px, cam);
   const float body_r = 8 * u, plate_half = 24 * u;
   const Vec2 at[2] = {sat1_px, rel_px(s.rel_O.head<3>())};
-  const Color colors[2] = {kSat1, kSat2};
-  for (size_t i = 0; i < 2; ++i) {
-    const std::vector<Vec2> plate = p.Plate(at[i], s.sat[i].n_O, plate_half, cam);
-    p.Add(draw::FanOf(plate, kPlate.WithAlpha(0.3f)));
-    draw::Polyline outline{plate, 2.0f * u, kPlate};
-    outline.closed = true;
-    p.Add(std::move(outline));
-    p.Body(at[i], body_r, colors[i]);
-  }
-  // the control at satellite 2: the engine's thrust direction (70 px), or f2 − f1 (60 px for k)
-  std::optional<std::pair<Vec2, const char*>> control;  // the arrow, and its label
-  if (s.thrust_scale_m > 0.0 && ThrustAnglesRad(s.u)) {
-    control = {cam.Dir(s.u.normalized()) * 70.0f * u, "thrust"};
-    p.Arrow(at[1], control->first, 3.0f, kDrag);
-  } else if (s.k_mps2 > 0.0 && s.du_mps2.norm() > 1e-3 * s.k_mps2) {
-    control = {cam.Dir(s.du_mps2 / s.k_mps2) * 60.0f * u, "f₂ − f₁"};
-    p.Arrow(at[1], control->first, 2.5f, kText);
-  }
-
+  const auto control = Satellites(p, s, at, body_r, plate_half, cam);
   if (s.zone.radius_m > 0.0 && s.zone.radius_m * px_per_m < 0.08 * std::min(view.w, view.h)) {
     ZoneInset(s, view, rel_px, list);
   }
@@ -361,7 +395,7 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   // the labels, last: placed where they hide the least of what is drawn
   Anchors anchors{{at[0], at[1]}, body_r, plate_half, control, {}, {}, 0.0f,
                   bar0 + Vec2(0.5f * step_px, -7 * u), Format("%g m", step_m)};
-  for (const auto& a : axes) {
+  for (const auto& a : kAxes) {
     const Vec2 d = cam.Dir(a.e) * 64.0f * u;
     if (d.norm() >= 8.0f * u) anchors.axes.emplace_back(d, a.label);
   }
@@ -699,166 +733,13 @@ void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
   const draw::Rect& box = layout_.plots;
   const int count = std::max<int>(1, static_cast<int>(view_.plots.size()));
   const float gap = 10 * u, w = (box.w - static_cast<float>(count - 1) * gap) / static_cast<float>(count);
-  const double t_end = std::max(s.duration_s, 1.0);
-  auto make = [&](int slot, std::string title) {
-    chart::Chart c;
-    c.area = {box.x + static_cast<float>(slot) * (w + gap), box.y, w, box.h};
-    c.title = std::move(title);
-    c.x_label = "t [s]";
-    c.x_min = 0.0;
-    c.x_max = t_end;
-    c.cursor_x = s.t_s;
-    c.font_px = 12.0f * u;
-    return c;
-  };
-  // one series of the history up to now
-  auto series = [&](const char* label, Color col, double (*value)(const Sample&), float on = 0, float off = 0) {
-    chart::Series ser{label, col, {}, 1.8f * u, on * u, off * u};
-    for (const Sample& k : history_) {
-      if (k.t_s > s.t_s) break;
-      ser.points.emplace_back(k.t_s, value(k));
-    }
-    return ser;
-  };
-  for (int slot = 0; slot < static_cast<int>(view_.plots.size()); ++slot) {
-    const std::string& name = view_.plots[static_cast<size_t>(slot)];
-    chart::Chart c;
-    if (name == "control") {
-      c = make(slot, "control u1 (along-track)");
-      c.series.push_back(series("commanded", kMuted, [](const Sample& k) { return k.u_cmd.x(); }, 5, 3));
-      c.series.push_back(series("realised", kSat2, [](const Sample& k) { return k.u.x(); }));
-      bool has_demand = false;
-      for (const Sample& k : history_) has_demand = has_demand || std::isfinite(k.u_dem.x());
-      if (has_demand) {
-        c.series.push_back(series("demanded", kText, [](const Sample& k) { return k.u_dem.x(); }, 2, 3));
-      }
-    } else if (name == "angles") {
-      c = make(slot, "plate angle θ [deg]");
-      c.y_min = 0.0;
-      c.y_max = 90.0;
-      c.series.push_back(series("θ1 cmd", kSat1.WithAlpha(0.6f), [](const Sample& k) { return k.theta1_cmd_deg; }, 5, 3));
-      c.series.push_back(series("θ1", kSat1, [](const Sample& k) { return k.theta1_deg; }));
-      c.series.push_back(series("θ2", kSat2, [](const Sample& k) { return k.theta2_deg; }));
-    } else if (name == "phi") {
-      c = make(slot, "plate angle φ [deg]");
-      c.y_min = 0.0;
-      c.y_max = 360.0;
-      c.series.push_back(series("φ1", kSat1, [](const Sample& k) { return k.phi1_deg; }));
-      c.series.push_back(series("φ2", kSat2, [](const Sample& k) { return k.phi2_deg; }));
-    } else if (name == "rates") {
-      // how busy the plates are: chatter shows as a dense band, a settled law as a flat line
-      c = make(slot, "plate slew rate [deg/s]");
-      c.y_min = 0.0;
-      c.series.push_back(series("plate 1", kSat1, [](const Sample& k) { return k.rate1_deg_s; }));
-      c.series.push_back(series("plate 2", kSat2, [](const Sample& k) { return k.rate2_deg_s; }));
-    } else if (name == "clearance") {
-      // distance − R near the zone: the skim is a small fraction of the approach
-      c = make(slot, "clearance to the zone [m]");
-      double lowest = -1.0;
-      for (const Sample& k : history_) lowest = std::min(lowest, k.distance_m - k.zone_radius_m);
-      c.y_min = 1.15 * lowest;
-      c.y_max = std::max(1.0, 3.0 * s.zone.radius_m);
-      c.bands.push_back({*c.y_min, 0.0, kViolated.WithAlpha(0.16f)});
-      c.series.push_back(series("distance − R", kText, [](const Sample& k) { return k.distance_m - k.zone_radius_m; }));
-    } else if (name == "lateral") {
-      c = make(slot, "lateral control ũ2, ũ3");
-      c.series.push_back(series("ũ2 dem", kSat1.WithAlpha(0.7f), [](const Sample& k) { return k.u_dem.y(); }, 5, 3));
-      c.series.push_back(series("ũ2", kSat1, [](const Sample& k) { return k.u.y(); }));
-      c.series.push_back(series("ũ3 dem", kSat2.WithAlpha(0.7f), [](const Sample& k) { return k.u_dem.z(); }, 5, 3));
-      c.series.push_back(series("ũ3", kSat2, [](const Sample& k) { return k.u.z(); }));
-    } else if (name == "hodograph") {
-      // the tips of both plate normals seen along the flow, over the last orbit: (n_y, n_z) is
-      // cos θ (cos φ, sin φ), so the radius is how edge-on a plate is and the angle its φ
-      c = make(slot, "normal hodograph (n_y, n_z), 1 orbit");
-      c.x_label = "n_y";
-      c.x_min = -1.15;
-      c.x_max = 1.15;
-      c.y_min = -1.1;
-      c.y_max = 1.1;
-      c.cursor_x.reset();
-      chart::Series circle{"", kGrid.WithAlpha(1.0f), {}, 1.2f * u};
-      for (int i = 0; i <= 96; ++i) circle.points.emplace_back(std::cos(2 * kPi * i / 96), std::sin(2 * kPi * i / 96));
-      c.series.push_back(std::move(circle));
-      const double since = s.t_s - s.period_s;
-      for (const auto& [label, color, pick] :
-           {std::tuple{"n1", kSat1, &Sample::n1_O}, std::tuple{"n2", kSat2, &Sample::n2_O}}) {
-        chart::Series tip{label, color, {}, 1.6f * u};
-        for (const Sample& k : history_) {
-          if (k.t_s > s.t_s) break;
-          if (k.t_s >= since) tip.points.emplace_back((k.*pick).y(), (k.*pick).z());
-        }
-        if (!tip.points.empty()) c.markers.push_back({tip.points.back(), color, 4.0f * u});
-        c.series.push_back(std::move(tip));
-      }
-    } else if (name == "error") {
-      c = make(slot, "error |r − r_ref| [m]");
-      c.y_min = 0.0;
-      c.series.push_back(series("error", kText, [](const Sample& k) { return k.error_m; }));
-    } else if (name == "density") {
-      // the truth's density at satellite 1 against the constant the controller assumes
-      c = make(slot, "density at satellite 1 [1e-12 kg/m³]");
-      c.y_min = 0.0;
-      c.series.push_back(series("truth", kText, [](const Sample& k) { return 1e12 * k.density1_kg_m3; }));
-      const double assumed = 1e12 * s.assumed_density_kg_m3;
-      double highest = assumed;  // and headroom above it for the legend
-      for (const Sample& k : history_) highest = std::max(highest, 1e12 * k.density1_kg_m3);
-      c.y_max = 1.45 * highest;
-      c.series.push_back({"assumed", kZone, {{0.0, assumed}, {t_end, assumed}}, 1.8f * u, 6 * u, 4 * u});
-    } else if (name == "altitude") {
-      c = make(slot, "geodetic height of satellite 1 [km]");
-      c.series.push_back(series("", kText, [](const Sample& k) { return 1e-3 * k.height1_m; }));
-    } else if (name == "linear_difference") {
-      c = make(slot, "|r − r_linear| [m]");
-      c.y_min = 0.0;
-      c.series.push_back(series("", kText, [](const Sample& k) { return k.linear_difference_m; }));
-    } else if (name == "secular") {
-      // the mean offsets: where the oscillations are centred, drifting to the target (0, 0)
-      c = make(slot, "secular motion Δr_cp against ΔL_cp [K]");
-      c.x_label = "ΔL_cp [K]";
-      double lo = 0.0, hi = 0.0;
-      for (const Sample& k : history_) {
-        if (std::isfinite(k.dl_cp)) lo = std::min(lo, k.dl_cp), hi = std::max(hi, k.dl_cp);
-      }
-      c.x_min = lo - 0.05 * (hi - lo + 1.0);
-      c.x_max = hi + 0.05 * (hi - lo + 1.0);
-      c.cursor_x.reset();
-      chart::Series path{"", kSat2, {}, 1.8f * u};
-      for (const Sample& k : history_) {
-        if (k.t_s > s.t_s) break;
-        path.points.emplace_back(k.dl_cp, k.dr_cp);
-      }
-      if (!path.points.empty()) c.markers.push_back({path.points.back(), kSat2, 4.0f * u});
-      c.markers.push_back({{0.0, 0.0}, kText, 3.0f * u});
-      c.series.push_back(std::move(path));
-      c.series.push_back({"", kText, {{0.0, 0.0}}, 1.0f * u});  // the target stays in the y range
-    } else if (name == "amplitudes") {
-      c = make(slot, "amplitudes l, l_z [K]");
-      c.y_min = 0.0;
-      c.series.push_back(series("l", kSat1, [](const Sample& k) { return k.l; }));
-      c.series.push_back(series("l_z", kSat2, [](const Sample& k) { return k.l_z; }));
-    } else if (name == "thrust_angles") {
-      c = make(slot, "thrust angles α, β [deg]");
-      c.y_min = -180.0;
-      c.y_max = 180.0;
-      c.series.push_back(series("α", kSat1, [](const Sample& k) { return k.alpha_deg; }));
-      c.series.push_back(series("β", kSat2, [](const Sample& k) { return k.beta_deg; }));
-    } else if (name == "zone") {
-      c = make(slot, "zone radius [m]");
-      c.y_min = 0.0;
-      c.series.push_back(series("R(t)", kZone, [](const Sample& k) { return k.zone_radius_t_m; }));
-      c.series.push_back(series("R used", kText, [](const Sample& k) { return k.zone_radius_m; }, 6, 4));
-    } else if (name == "distance") {
-      c = make(slot, s.zone.radius_m > 0.0 ? "distance in Oxz and zone [m]" : "distance |r| [m]");
-      c.y_min = 0.0;
-      c.series.push_back(series("distance", kText, [](const Sample& k) { return k.distance_m; }));
-      if (s.zone.radius_m > 0.0) {
-        c.series.push_back(series("zone R", kZone, [](const Sample& k) { return k.zone_radius_m; }, 6, 4));
-      }
-    } else {
-      // the scene reader accepts only the names of kPlots (engine/scene/spec.h)
-      throw std::invalid_argument("the dashboard has no plot named \"" + name + "\"");
-    }
-    chart::Draw(c, atlas_, list);
+  for (size_t slot = 0; slot < view_.plots.size(); ++slot) {
+    const std::string& name = view_.plots[slot];
+    const PlotFunction plot = FindPlot(name);
+    // the scene reader accepts only the names of kPlots (engine/scene/spec.h)
+    if (!plot) throw std::invalid_argument("the dashboard has no plot named \"" + name + "\"");
+    const PlotInput in{s, history_, {box.x + static_cast<float>(slot) * (w + gap), box.y, w, box.h}, u};
+    chart::Draw(plot(in), atlas_, list);
   }
 }
 

@@ -9,19 +9,20 @@
 
 #include "engine/core/sim.h"
 #include "engine/scene/spec.h"
+#include "render/dashboard/plots.h"
 #include "render/draw/draw_list.h"
 #include "render/text/text.h"
 
 namespace aeroform::dashboard {
 
-/// Frame size and look.
+/// Frame size and look; the defaults are [view]'s (engine/scene/spec.h).
 struct ViewOptions {
-  int width_px = 1280;
-  int height_px = 720;
-  bool camera_3d = false;           // false: the Oxz plane, x right and z up
-  double camera_azimuth_deg = 35.0;  // 3-D: turned about z from the +y side
-  double camera_elevation_deg = 25.0;
-  std::vector<std::string> plots = {"control", "angles", "distance"};  // the strip, left to right
+  int width_px = static_cast<int>(ViewSpec{}.width_px);
+  int height_px = static_cast<int>(ViewSpec{}.height_px);
+  bool camera_3d = ViewSpec{}.camera == "3d";  // false: the Oxz plane, x right and z up
+  double camera_azimuth_deg = ViewSpec{}.camera_azimuth_deg;  // 3-D: turned about z from the +y side
+  double camera_elevation_deg = ViewSpec{}.camera_elevation_deg;
+  std::vector<std::string> plots = ViewSpec{}.plots;  // the strip, left to right
 };
 
 /// The frame options of a scene's [view].
@@ -48,17 +49,6 @@ class Dashboard {
   double FormationScale() const;
 
  private:
-  struct Sample {
-    double t_s;
-    Eigen::Vector3d rel_O_m;
-    Eigen::Vector3d u, u_cmd, u_dem;
-    double theta1_deg, theta2_deg, theta1_cmd_deg, theta2_cmd_deg, phi1_deg, phi2_deg;
-    double rate1_deg_s, rate2_deg_s;  // the plates' slew rates
-    double distance_m, zone_radius_m, zone_radius_t_m, error_m;
-    Eigen::Vector3d n1_O, n2_O;  // plate normals
-    double density1_kg_m3, height1_m, linear_difference_m;  // the perturbed model (NaN otherwise)
-    double dr_cp, dl_cp, l, l_z, alpha_deg, beta_deg;       // §8 in units of K (NaN without thrust)
-  };
   // the scene name elided to the header's room, measured once per name
   const std::string& Title(const Snapshot& s, float u);
   void FormationView(const Snapshot& s, draw::DrawList& list);

@@ -374,6 +374,88 @@ bool Renderer::Init(std::string* error) {
   return true;
 }
 
+namespace {
+
+// GL's scissor box of a rectangle, widened to whole pixels (rows are flipped: GL's y is the image's y).
+void Scissor(const draw::Rect& r) {
+  const int x0 = static_cast<int>(std::floor(r.x)), y0 = static_cast<int>(std::floor(r.y));
+  const int x1 = static_cast<int>(std::ceil(r.x + r.w)), y1 = static_cast<int>(std::ceil(r.y + r.h));
+  glScissor(x0, y0, x1 - x0, y1 - y0);
+}
+
+// A fill as a scissored clear: far cheaper in llvmpipe than shading the same pixels.
+void ClearRect(const draw::Fill& fill, const draw::Rect& c) {
+  const draw::Rect& r = fill.rect;
+  const float x0 = std::max(c.x, r.x), y0 = std::max(c.y, r.y);
+  const float x1 = std::min(c.x + c.w, r.x + r.w), y1 = std::min(c.y + c.h, r.y + r.h);
+  if (x1 > x0 && y1 > y0) {
+    Scissor({x0, y0, x1 - x0, y1 - y0});
+    glClearColor(fill.color.r, fill.color.g, fill.color.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+}
+
+bool SameRect(const draw::Rect& a, const draw::Rect& b) { return a.x == b.x && a.y == b.y && a.w == b.w && a.h == b.h; }
+
+}  // namespace
+
+void Renderer::Flush2d(const draw::Rect& clip) {
+  Gl& g = *gl_;
+  if (g.vertices.empty()) return;
+  if (atlas_.TakeDirty()) {
+    glBindTexture(GL_TEXTURE_2D, g.atlas_texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, atlas_.size_px(), atlas_.size_px(), GL_RED,
+                    GL_UNSIGNED_BYTE, atlas_.pixels().data());
+  }
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glUseProgram(g.program2d);
+  glUniform2f(g.u_size, static_cast<float>(width_), static_cast<float>(height_));
+  glUniform1i(g.u_aa, aa_.analytic ? 1 : 0);
+  glUniform1i(g.u_atlas, 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, g.atlas_texture);
+  glBindVertexArray(g.vao2d);
+  glBindBuffer(GL_ARRAY_BUFFER, g.vbo2d);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.vertices.size() * sizeof(Vertex2d)),
+               g.vertices.data(), GL_STREAM_DRAW);
+  Scissor(clip);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(g.vertices.size()));
+  g.vertices.clear();
+}
+
+void Renderer::DrawMesh(const draw::Mesh& mesh, const draw::Rect& r) {
+  Gl& g = *gl_;
+  std::vector<float> data;
+  data.reserve(mesh.positions.size() * 6);
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    data.insert(data.end(), {mesh.positions[i].x(), mesh.positions[i].y(), mesh.positions[i].z(),
+                             mesh.normals[i].x(), mesh.normals[i].y(), mesh.normals[i].z()});
+  }
+  glViewport(static_cast<GLint>(r.x), static_cast<GLint>(r.y), static_cast<GLsizei>(r.w),
+             static_cast<GLsizei>(r.h));
+  Scissor(r);
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(mesh.color.a < 1.0f ? GL_FALSE : GL_TRUE);  // translucent: test, don't occlude
+  if (mesh.cull_back_faces) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
+  glFrontFace(GL_CW);  // the flip mirrors the winding
+  glUseProgram(g.program3d);
+  glUniformMatrix4fv(g.u_vp, 1, GL_FALSE, mesh.view_projection.data());
+  glUniform4f(g.u_color, mesh.color.r, mesh.color.g, mesh.color.b, mesh.color.a);
+  glBindVertexArray(g.vao3d);
+  glBindBuffer(GL_ARRAY_BUFFER, g.vbo3d);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+               GL_STREAM_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo3d);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(uint32_t)),
+               mesh.indices.data(), GL_STREAM_DRAW);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT, nullptr);
+  glDepthMask(GL_TRUE);
+  glViewport(0, 0, width_, height_);
+}
+
 void Renderer::Draw(const draw::DrawList& list) {
   Gl& g = *gl_;
   glBindFramebuffer(GL_FRAMEBUFFER, g.draw_fbo);
@@ -386,98 +468,26 @@ void Renderer::Draw(const draw::DrawList& list) {
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glEnable(GL_SCISSOR_TEST);
 
-  auto scissor = [&](const draw::Rect& r) {
-    const int x0 = static_cast<int>(std::floor(r.x)), y0 = static_cast<int>(std::floor(r.y));
-    const int x1 = static_cast<int>(std::ceil(r.x + r.w)), y1 = static_cast<int>(std::ceil(r.y + r.h));
-    glScissor(x0, y0, x1 - x0, y1 - y0);  // rows are flipped: GL's y is the image's y
-  };
-
-  // 2-D shapes are batched until the clip changes or a mesh comes
+  // 2-D shapes are batched until the clip changes or a mesh or fill comes
   draw::Rect batch_clip{};
   Tessellator tess(atlas_, g.vertices, aa_.analytic);
   g.vertices.clear();
-  auto flush = [&] {
-    if (g.vertices.empty()) return;
-    if (atlas_.TakeDirty()) {
-      glBindTexture(GL_TEXTURE_2D, g.atlas_texture);
-      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, atlas_.size_px(), atlas_.size_px(), GL_RED,
-                      GL_UNSIGNED_BYTE, atlas_.pixels().data());
-    }
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glUseProgram(g.program2d);
-    glUniform2f(g.u_size, static_cast<float>(width_), static_cast<float>(height_));
-    glUniform1i(g.u_aa, aa_.analytic ? 1 : 0);
-    glUniform1i(g.u_atlas, 0);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, g.atlas_texture);
-    glBindVertexArray(g.vao2d);
-    glBindBuffer(GL_ARRAY_BUFFER, g.vbo2d);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.vertices.size() * sizeof(Vertex2d)),
-                 g.vertices.data(), GL_STREAM_DRAW);
-    scissor(batch_clip);
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(g.vertices.size()));
-    g.vertices.clear();
-  };
-
   for (const draw::Item& item : list.items) {
-    const auto same_clip = [&](const draw::Rect& r) {
-      return r.x == batch_clip.x && r.y == batch_clip.y && r.w == batch_clip.w && r.h == batch_clip.h;
-    };
     if (const auto* mesh = std::get_if<draw::Mesh>(&item.shape)) {
-      flush();
-      std::vector<float> data;
-      data.reserve(mesh->positions.size() * 6);
-      for (size_t i = 0; i < mesh->positions.size(); ++i) {
-        data.insert(data.end(), {mesh->positions[i].x(), mesh->positions[i].y(), mesh->positions[i].z(),
-                                 mesh->normals[i].x(), mesh->normals[i].y(), mesh->normals[i].z()});
+      Flush2d(batch_clip);
+      DrawMesh(*mesh, item.clip);
+    } else if (const auto* fill = std::get_if<draw::Fill>(&item.shape)) {
+      Flush2d(batch_clip);
+      ClearRect(*fill, item.clip);
+    } else {
+      if (!SameRect(item.clip, batch_clip)) {
+        Flush2d(batch_clip);
+        batch_clip = item.clip;
       }
-      const draw::Rect& r = item.clip;
-      glViewport(static_cast<GLint>(r.x), static_cast<GLint>(r.y), static_cast<GLsizei>(r.w),
-                 static_cast<GLsizei>(r.h));
-      scissor(r);
-      glEnable(GL_DEPTH_TEST);
-      glDepthMask(mesh->color.a < 1.0f ? GL_FALSE : GL_TRUE);  // translucent: test, don't occlude
-      if (mesh->cull_back_faces) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
-      glFrontFace(GL_CW);  // the flip mirrors the winding
-      glUseProgram(g.program3d);
-      glUniformMatrix4fv(g.u_vp, 1, GL_FALSE, mesh->view_projection.data());
-      glUniform4f(g.u_color, mesh->color.r, mesh->color.g, mesh->color.b, mesh->color.a);
-      glBindVertexArray(g.vao3d);
-      glBindBuffer(GL_ARRAY_BUFFER, g.vbo3d);
-      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
-                   GL_STREAM_DRAW);
-      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo3d);
-      glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                   static_cast<GLsizeiptr>(mesh->indices.size() * sizeof(uint32_t)),
-                   mesh->indices.data(), GL_STREAM_DRAW);
-      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh->indices.size()), GL_UNSIGNED_INT, nullptr);
-      glDepthMask(GL_TRUE);
-      glViewport(0, 0, width_, height_);
-      continue;
+      std::visit(tess, item.shape);
     }
-    if (const auto* fill = std::get_if<draw::Fill>(&item.shape)) {
-      // a scissored clear: far cheaper in llvmpipe than shading the same pixels
-      flush();
-      const draw::Rect& c = item.clip;
-      const draw::Rect& r = fill->rect;
-      const float x0 = std::max(c.x, r.x), y0 = std::max(c.y, r.y);
-      const float x1 = std::min(c.x + c.w, r.x + r.w), y1 = std::min(c.y + c.h, r.y + r.h);
-      if (x1 > x0 && y1 > y0) {
-        scissor({x0, y0, x1 - x0, y1 - y0});
-        glClearColor(fill->color.r, fill->color.g, fill->color.b, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-      }
-      continue;
-    }
-    if (!same_clip(item.clip)) {
-      flush();
-      batch_clip = item.clip;
-    }
-    std::visit(tess, item.shape);
   }
-  flush();
+  Flush2d(batch_clip);
   glBindVertexArray(0);
 }
 

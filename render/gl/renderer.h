@@ -35,6 +35,10 @@ class Renderer {
  private:
   Renderer(int width_px, int height_px, Antialiasing aa, text::GlyphAtlas& atlas);
   bool Init(std::string* error);
+  // the batched 2-D vertices, drawn clipped to `clip`
+  void Flush2d(const draw::Rect& clip);
+  // a 3-D mesh in its clip's viewport, depth-tested
+  void DrawMesh(const draw::Mesh& mesh, const draw::Rect& clip);
   struct Gl;
   std::unique_ptr<Gl> gl_;
   int width_, height_;

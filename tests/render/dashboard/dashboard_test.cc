@@ -262,6 +262,16 @@ TEST_F(DashboardTest, EveryPlotTheSceneAcceptsDrawsItsOwnTitleAndNoOtherNameDraw
   EXPECT_THROW(d.Compose(s), std::invalid_argument);
 }
 
+TEST(PlotTable, HoldsTheNamesTheSceneAcceptsInTheirOrderAndNoOther) {
+  std::vector<std::string_view> names;
+  for (const auto& [name, plot] : PlotTable()) {
+    names.push_back(name);
+    EXPECT_EQ(FindPlot(name), plot) << name;
+  }
+  EXPECT_EQ(names, std::vector<std::string_view>(std::begin(kPlots), std::end(kPlots)));
+  EXPECT_EQ(FindPlot("wind"), nullptr);
+}
+
 TEST_F(DashboardTest, AThrustManoeuvreShowsItsEngineInsteadOfThePlates) {
   // §8's engine at 1e-4 m/s², burning for the 1000 s so far along α = 30°, β = 10°
   Snapshot s = Synthetic(0.0, false);
