@@ -48,3 +48,6 @@ endif()
 # every citation of docs/models.md (and every X.md) in the project resolves inside it
 add_test(NAME docs.EveryCitationResolves COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/citations.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.EveryCitationResolves PROPERTIES LABELS unit)
+# no function in engine/ or render/ over about 80 lines (90 with the signature and the brace)
+add_test(NAME docs.NoFunctionOverAbout80Lines COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/function_length.py ${PROJECT_SOURCE_DIR} 90)
+set_tests_properties(docs.NoFunctionOverAbout80Lines PROPERTIES LABELS unit)
