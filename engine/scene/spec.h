@@ -12,24 +12,13 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/avoidance/spec.h"
+#include "engine/formation/spec.h"
+#include "engine/scene/field_meta.h"
+#include "engine/thrust/spec.h"
+
 namespace aeroform {
 
-/// What a field means and which values are valid.
-struct FieldMeta {
-  std::string_view unit;  // e.g. "kg", "deg"; empty for dimensionless
-  std::string_view doc;   // one line for the schema
-  double min = -std::numeric_limits<double>::infinity();
-  double max = std::numeric_limits<double>::infinity();
-  bool min_open = false;  // min itself is excluded
-  bool max_open = false;
-  std::span<const std::string_view> choices = {};  // for string fields: the allowed values
-};
-
-using Vec6 = std::array<double, 6>;
-/// One row of a scripted attitude list: [t_s, theta_deg, phi_deg].
-using KeyframeRow = std::array<double, 3>;
-
-inline constexpr double kInf = std::numeric_limits<double>::infinity();
 inline constexpr std::string_view kKinds[] = {"run", "study"};
 inline constexpr std::string_view kStudyTypes[] = {"sweep", "monte_carlo"};
 inline constexpr std::string_view kStudyCovariances[] = {"zone", "lqr", "diagonal"};
@@ -40,7 +29,6 @@ inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
 inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted", "avoid_linear",
                                                         "avoid_optimal", "lqr", "thrust_joint", "thrust_sequential",
                                                         "external"};
-inline constexpr std::string_view kAllocationModes[] = {"thesis", "nearest"};
 inline constexpr std::string_view kZoneModels[] = {"fixed", "covariance"};
 inline constexpr std::string_view kCameras[] = {"oxz", "3d"};
 inline constexpr std::string_view kPlots[] = {"control", "angles", "phi", "rates", "distance", "clearance", "zone",
@@ -324,91 +312,6 @@ struct ScriptedControllerSpec {
             {.unit = "s, deg, deg", .doc = "satellite 1: [[t, θ, φ], ...], t increasing"});
     v.Field("sat2", sat2,
             {.unit = "s, deg, deg", .doc = "satellite 2: [[t, θ, φ], ...], t increasing"});
-  }
-};
-
-/// [controller.avoid]: collision avoidance by differential drag (models.md §4.2–4.4).
-inline constexpr std::string_view kRootChoices[] = {"newton", "smallest", "outside"};
-
-struct AvoidControllerSpec {
-  double lead_orbits = 0.3;
-  std::string root = "outside";
-  double replan_interval_s = 60.0;
-  double replan_stop_before_s = 60.0;
-
-  template <class V>
-  void Visit(V& v) {
-    v.Field("lead_orbits", lead_orbits,
-            {.unit = "T_orb", .doc = "start the manoeuvre this long before the predicted entry", .min = 0,
-             .max = 1, .min_open = true});
-    v.Field("root", root,
-            {.doc = "outside: of the admissible roots whose coast after the tangency stays out of the zone "
-                    "for an orbit, the least |u0|; newton: Newton's root from (0, T0) if admissible (the "
-                    "thesis); smallest: the admissible root with the least |u0|",
-             .choices = kRootChoices});
-    v.Field("replan_interval_s", replan_interval_s,
-            {.unit = "s", .doc = "re-plan from the state reached this often once the manoeuvre has begun, so that "
-                                 "what the slew-limited plate lost is made up; 0: fly the plan made at t = 0 (the thesis)",
-             .min = 0});
-    v.Field("replan_stop_before_s", replan_stop_before_s,
-            {.unit = "s", .doc = "no re-plan closer than this to the planned end of the manoeuvre", .min = 0});
-  }
-};
-
-/// [controller.lqr]: LQR formation control with drag and lift (models.md §5).
-struct LqrControllerSpec {
-  // the defaults fly without chatter (docs/methods.md, "Plate motion"); the thesis' example is
-  // r_yz = 4e14 with allocation = "thesis" (scenes/k2_lqr_reconfiguration.toml)
-  double r_x = 4.5e13;
-  double r_yz = 1e13;
-  double q = 1.0;
-  std::string allocation = "nearest";
-  double sigma_x_m = 100.0;
-  double sigma_y_m = 10.0;
-  double sigma_z_m = 100.0;
-  double sigma_vy_mps = 0.01;
-  double sigma_vz_mps = 0.01;
-  double sigma_scale = 1.0;
-
-  template <class V>
-  void Visit(V& v) {
-    v.Field("r_x", r_x, {.unit = "s^4/m^2", .doc = "R weight of the along-track control u1 (m/s²)", .min = 0,
-                         .min_open = true});
-    v.Field("r_yz", r_yz, {.unit = "s^4/m^2", .doc = "R weight of the lateral controls u2, u3", .min = 0,
-                           .min_open = true});
-    v.Field("q", q, {.doc = "Q = q·I on the error state", .min = 0, .min_open = true});
-    v.Field("allocation", allocation,
-            {.doc = "inside the gap of the admissible region: nearest (the achievable force nearest the "
-                    "demand) or thesis (largest lateral force, K-47)",
-             .choices = kAllocationModes});
-    constexpr FieldMeta sigma_m{.unit = "m", .doc = "selection (§5.3): initial error σ", .min = 0};
-    constexpr FieldMeta sigma_mps{.unit = "m/s", .doc = "selection (§5.3): initial error σ", .min = 0};
-    v.Field("sigma_x_m", sigma_x_m, sigma_m);
-    v.Field("sigma_y_m", sigma_y_m, sigma_m);
-    v.Field("sigma_z_m", sigma_z_m, {.unit = "m", .doc = "selection (§5.3): initial error σ; σ_x'0 = −2ω σ_z0, correlated", .min = 0});
-    v.Field("sigma_vy_mps", sigma_vy_mps, sigma_mps);
-    v.Field("sigma_vz_mps", sigma_vz_mps, sigma_mps);
-    v.Field("sigma_scale", sigma_scale,
-            {.doc = "selection (§5.3): σ multiple of the control ellipsoid checked against the limits", .min = 0,
-             .min_open = true});
-  }
-};
-
-/// [controller.thrust]: the time-optimal manoeuvre of [C] with a finite-thrust engine (models.md §8).
-struct ThrustControllerSpec {
-  double accel_mps2 = 1e-4;
-  std::vector<double> boundary;
-  double phase_deg = 0.0;
-  double phase_z_deg = 0.0;
-
-  template <class V>
-  void Visit(V& v) {
-    v.Field("accel_mps2", accel_mps2, {.unit = "m/s^2", .doc = "thrust acceleration a (K = 2a/λ² is the unit of length)",
-                                       .min = 0, .min_open = true});
-    v.Field("boundary", boundary,
-            {.doc = "[Δr_cp0, ΔL_cp0, l0, l_z0] in units of K (dimensionless scene); empty: the [initial] state in metres"});
-    v.Field("phase_deg", phase_deg, {.unit = "deg", .doc = "initial phase φ0 of l (with boundary)", .min = -360, .max = 360});
-    v.Field("phase_z_deg", phase_z_deg, {.unit = "deg", .doc = "initial phase φ_z0 of l_z (with boundary)", .min = -360, .max = 360});
   }
 };
 
