@@ -6,5 +6,8 @@ add_subdirectory(gl)
 add_subdirectory(image)
 add_subdirectory(frames)
 add_subdirectory(dashboard)
+# after the dashboard, to which they add their parts
+add_subdirectory(formation)
+add_subdirectory(thrust)
 add_subdirectory(offscreen)
 add_subdirectory(cli)

@@ -12,7 +12,7 @@ namespace aeroform {
 
 void AvoidanceMemory::AddToSnapshot(const Model&, double t_s, Snapshot& snapshot) const {
   if (path_O) snapshot.planned_path = *path_O;
-  if (tangency_point_O) snapshot.tangency_marker = tangency_point_O;
+  if (tangency_point_O) snapshot.SetMarker("tangency", *tangency_point_O);
   for (const Earlier& e : earlier) snapshot.earlier_plans.push_back({*e.path_O, t_s - e.replaced_at_s});
 }
 

@@ -75,11 +75,10 @@ void PlanResults(const Model& m, const AvoidanceReport& a, const SummaryInfo& in
 void AvoidanceFeature::AddToSnapshot(const Model&, Snapshot& snapshot) const {
   const AvoidanceReport& a = *report_;
   if (a.flies()) snapshot.planned_path = a.planned_path_O;
-  snapshot.entry_marker = a.entry_point_O;
-  if (a.flies()) {
-    snapshot.start_marker = a.start_point_O;
-    snapshot.tangency_marker = a.tangency_point_O;
-  }
+  if (a.entry_point_O) snapshot.SetMarker("entry", *a.entry_point_O);
+  if (!a.flies()) return;
+  if (a.start_point_O) snapshot.SetMarker("start", *a.start_point_O);
+  if (a.tangency_point_O) snapshot.SetMarker("tangency", *a.tangency_point_O);
 }
 
 void AvoidanceFeature::AddResults(const Model& model, const RunResult& run, const SummaryInfo& info,

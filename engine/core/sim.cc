@@ -152,6 +152,16 @@ StepRecord Step(const Model& model, State& state) {
   return rec;
 }
 
+void Snapshot::SetMarker(const char* label, const Eigen::Vector3d& r_O_m) {
+  for (Marker& m : markers) {
+    if (std::string_view(m.label) == label) {
+      m.r_O_m = r_O_m;
+      return;
+    }
+  }
+  markers.push_back({r_O_m, label});
+}
+
 Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
   Snapshot snap;
   snap.frame = frame;
@@ -184,7 +194,6 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
   snap.period_s = model.orbit.period_s;
   snap.zone = ZoneOf(model, snap.rel_O, snap.t_s);
   snap.assumed_density_kg_m3 = model.density_kg_m3;
-  snap.secular_m = SecularVariables(snap.rel_O, model.orbit.omega_rad_s);
   if (state.truth) {
     snap.density_kg_m3 = state.truth->density_kg_m3;
     snap.height_m = state.truth->height_m;
@@ -193,7 +202,10 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
     const State& twin = state.linear_twin.front();
     snap.linear_rel_O = twin.sat[1].x_O - twin.sat[0].x_O;
   }
-  if (model.feature) model.feature->AddToSnapshot(model, snap);
+  if (model.feature) {
+    snap.family = model.feature->Name();
+    model.feature->AddToSnapshot(model, snap);
+  }
   if (state.controller_memory) state.controller_memory->AddToSnapshot(model, snap.t_s, snap);
   // one orbit of free motion from now, and the reference orbit, sampled for drawing
   constexpr int kSamples = 160;

@@ -5,6 +5,7 @@
 // the actual attitudes → both satellites propagated about O by the exact HCW discretisation with
 // the force held over the step.
 #include <Eigen/Core>
+#include <any>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -131,22 +132,28 @@ struct Snapshot {
   std::array<double, 2> height_m{kNaN, kNaN};
   double assumed_density_kg_m3 = 0.0;  // what the controller's linear model takes
   std::optional<Vector6d> linear_rel_O;  // the linear twin's relative state now
-  Vector6d secular_m = Vector6d::Zero();  // (Δr_cp, ΔL_cp, l_x, l_y, x_z, y_z) of rel_O (§8), m
-  double thrust_scale_m = 0.0;            // K = 2a/λ² of a thrust manoeuvre (0: none)
-  double thrust_accel_mps2 = 0.0;         // its engine's acceleration a (0: none)
+  // the controller family that adds its own parts to the frame (Feature::Name(); empty: none), and
+  // what they draw from, of a type its folder declares (e.g. engine/thrust/feature.h's ThrustShown)
+  std::string_view family;
+  std::any family_state;
   // paths in frame O relative to satellite 1, [m]; empty when the scene has none
   std::vector<Eigen::Vector3d> predicted_free_path;  // one orbit of free motion from now
   std::vector<Eigen::Vector3d> reference_path;       // the whole reference orbit
-  std::vector<Eigen::Vector3d> planned_path;         // a controller's plan (avoidance)
+  std::vector<Eigen::Vector3d> planned_path;         // a controller's plan
   struct EarlierPlan {
     std::vector<Eigen::Vector3d> path;
     double age_s = 0.0;  // since it was replaced
   };
   std::vector<EarlierPlan> earlier_plans;            // plans a re-planning controller replaced, newest first
   std::optional<Eigen::Vector3d> reference_now;      // where the reference is now
-  std::optional<Eigen::Vector3d> entry_marker;       // first entry into the zone (avoidance)
-  std::optional<Eigen::Vector3d> start_marker;       // where the manoeuvre starts (avoidance)
-  std::optional<Eigen::Vector3d> tangency_marker;    // planned tangency point (avoidance)
+  struct Marker {
+    Eigen::Vector3d r_O_m;  // relative to satellite 1
+    const char* label;      // a literal
+  };
+  std::vector<Marker> markers;  // named points of a plan, in drawing order
+
+  /// Puts the marker `label` at r_O_m: in its place when there is one, else last.
+  void SetMarker(const char* label, const Eigen::Vector3d& r_O_m);
 };
 
 /// The snapshot of `state` as frame `frame`.

@@ -48,9 +48,9 @@ void ManoeuvreResults(const ThrustReport& r, const RunResult& run, nlohmann::ord
 
 }  // namespace
 
-void ThrustFeature::AddToSnapshot(const Model&, Snapshot& snapshot) const {
-  snapshot.thrust_scale_m = report_->scales.LengthM();
-  snapshot.thrust_accel_mps2 = report_->scales.accel_mps2;
+void ThrustFeature::AddToSnapshot(const Model& model, Snapshot& snapshot) const {
+  snapshot.family_state = ThrustShown{report_->scales.LengthM(), report_->scales.accel_mps2,
+                                      SecularVariables(snapshot.rel_O, model.orbit.omega_rad_s)};
 }
 
 void ThrustFeature::AddResults(const Model&, const RunResult& run, const SummaryInfo&,

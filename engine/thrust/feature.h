@@ -9,6 +9,13 @@
 
 namespace aeroform {
 
+/// What a frame of a thrust manoeuvre shows of it (Snapshot::family_state).
+struct ThrustShown {
+  double scale_m = 0.0;     // K = 2a/λ²
+  double accel_mps2 = 0.0;  // the engine's acceleration a
+  Vector6d secular_m = Vector6d::Zero();  // (Δr_cp, ΔL_cp, l_x, l_y, x_z, y_z) of rel_O (§8)
+};
+
 class ThrustFeature final : public ReportFeature<ThrustReport> {
  public:
   using ReportFeature::ReportFeature;

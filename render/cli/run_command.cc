@@ -19,7 +19,7 @@
 #include "engine/core/version.h"
 #include "engine/core/number_text.h"
 #include "engine/core/sim.h"
-#include "engine/formation/feature.h"
+#include "engine/core/feature.h"
 #include "engine/io/files.h"
 #include "engine/output/oem.h"
 #include "engine/output/summary.h"
@@ -27,7 +27,7 @@
 #include "render/cli/common.h"
 #include "render/cli/pipeline.h"
 #include "render/cli/study_command.h"
-#include "render/dashboard/region_chart.h"
+#include "render/dashboard/family_view.h"
 #include "render/frames/frame_sink.h"
 #include "render/image/image.h"
 
@@ -342,20 +342,17 @@ SummaryInfo InfoOf(const RunPlan& p, const FramePipeline* frames, const RunOutpu
   return info;
 }
 
-// The admissible region of an LQR run's allocation, with the run's demands (thesis Fig. 11-13):
-// admissible_region.csv, and its chart when the run renders.
-void WriteAdmissibleRegion(const RunPlan& p, const LqrReport& lqr, const RunOutputs& outputs, bool png,
-                           FirstIoError& io) {
-  const Allocator allocator(p.model.surface);
-  dashboard::RegionChartInput region{p.model.name + ": admissible region of the control", TabulateRegion(allocator),
-                                     lqr.limit_u1, lqr.limit_lateral, outputs.demanded(), outputs.realised()};
-  io.Attempt([&] { WriteFileAtomic(p.dir / "admissible_region.csv", RegionCsv(region.region)); });
+// What the run's controller family adds to the folder of a completed run (render/dashboard/family_view.h);
+// its charts only when the run renders.
+void WriteFamilyExtras(const RunPlan& p, const RunOutputs& outputs, bool png, FirstIoError& io) {
+  const dashboard::FamilyView* family = dashboard::FamilyViewOf(p.model.feature ? p.model.feature->Name() : "");
+  if (!family || !family->run_extras) return;
+  const dashboard::RunExtras extras = family->run_extras(p.model, {outputs.demanded(), outputs.realised()});
+  for (const auto& [file, text] : extras.files) io.Attempt([&] { WriteFileAtomic(p.dir / file, text); });
   if (!png) return;
-  io.Attempt([&] {
-    WriteFileAtomic(p.dir / "admissible_region.png",
-                    offscreen::RenderPng([&](text::GlyphAtlas& atlas) { return dashboard::RegionChart(region, 1280, 720, atlas); },
-                                         1280, 720));
-  });
+  for (const dashboard::RunChart& chart : extras.charts) {
+    io.Attempt([&] { WriteFileAtomic(p.dir / chart.file, offscreen::RenderPng(chart.draw, chart.width_px, chart.height_px)); });
+  }
 }
 
 // The run's outputs after the loop: telemetry, orbit messages, charts, the contact sheet, the
@@ -375,7 +372,7 @@ int FinishRun(const RunPlan& p, FramePipeline* frames, RunOutputs& outputs, Atom
   }
   int code = SettleStatus(model, run, outputs, frames && !p.stream && p.options.frames.empty(), info);
   const bool complete = run.status == RunResult::Status::kComplete && io.error().empty();
-  if (const LqrReport* lqr = LqrOf(model); lqr && complete) WriteAdmissibleRegion(p, *lqr, outputs, frames != nullptr, io);
+  if (complete) WriteFamilyExtras(p, outputs, frames != nullptr, io);
   const bool whole = frames && p.options.frames.empty() && !p.stream;
   if (whole) {
     RemoveStaleFrames(p.dir / "frames", model.FrameCount());

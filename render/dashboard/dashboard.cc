@@ -11,7 +11,9 @@
 
 #include "engine/core/units.h"
 #include "render/chart/chart.h"
+#include "render/dashboard/family_view.h"
 #include "render/dashboard/labels.h"
+#include "render/dashboard/painter.h"
 #include "render/dashboard/plots.h"
 #include "render/dashboard/theme.h"
 
@@ -23,93 +25,6 @@ using draw::Color;
 using draw::Vec2;
 
 using namespace theme;  // NOLINT: the palette
-
-std::string Format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
-
-// §8: the angles of a thrust direction u (x, y, z = transverse, lateral, radial), u_T = cos α cos β,
-// u_S = sin α cos β, u_W = sin β; none while the engine is off (u zero or NaN)
-std::optional<std::pair<double, double>> ThrustAnglesRad(const Eigen::Vector3d& u) {
-  if (!std::isfinite(u.x()) || u.norm() <= 1e-9) return std::nullopt;
-  return std::pair{std::atan2(u.z(), u.x()), std::asin(std::clamp(u.y() / u.norm(), -1.0, 1.0))};
-}
-
-Vec2 OxzOf(const Eigen::Vector3d& v) { return {static_cast<float>(v.x()), static_cast<float>(-v.z())}; }
-
-// An orthographic camera on frame O: screen right and up, and the direction toward the camera.
-// The Oxz preset is the camera on +y (right = x, up = z); the 3-D preset turns it.
-struct Camera {
-  Eigen::Vector3d right, up, toward;
-  static Camera Of(const ViewOptions& v) {
-    const double az = v.camera_3d ? DegToRad(v.camera_azimuth_deg) : 0.0;
-    const double el = v.camera_3d ? DegToRad(v.camera_elevation_deg) : 0.0;
-    Camera c;
-    c.toward = {-std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el)};
-    c.right = c.toward.cross(Eigen::Vector3d::UnitZ()).normalized();
-    c.up = c.right.cross(c.toward);
-    return c;
-  }
-  // screen offset (px per metre 1, y down) of a vector
-  Vec2 Dir(const Eigen::Vector3d& v) const {
-    return {static_cast<float>(v.dot(right)), static_cast<float>(-v.dot(up))};
-  }
-};
-
-// Items of one region of the frame.
-struct Painter {
-  draw::DrawList& list;
-  draw::Rect clip;
-  float u;  // layout unit: 1 px at 720p
-
-  template <class Shape>
-  void Add(Shape shape, draw::Layer layer = draw::Layer::kSolid) {
-    list.items.push_back({clip, std::move(shape), layer});
-  }
-  void Line(std::vector<Vec2> pts, float w, Color c, float dash_on = 0, float dash_off = 0,
-            draw::Layer layer = draw::Layer::kSolid) {
-    draw::Polyline l{std::move(pts), w * u, c};
-    l.dash_on_px = dash_on * u;
-    l.dash_off_px = dash_off * u;
-    Add(std::move(l), layer);
-  }
-  void Grid(std::vector<Vec2> pts) { Line(std::move(pts), 1.0f, kGrid, 0, 0, draw::Layer::kBackdrop); }
-  void Label(Vec2 at, std::string s, float size, Color c, Align h = Align::kStart, Align v = Align::kStart,
-             draw::Font f = draw::Font::kSans) {
-    Add(draw::Text{at, std::move(s), size * u, c, f, h, v});
-  }
-  // an arrow from `from` along `d` (pixels) with a head
-  void Arrow(Vec2 from, Vec2 d, float w, Color c) {
-    const float len = d.norm();
-    if (len < 1.0f) return;
-    const Vec2 e = d / len, n(-e.y(), e.x());
-    const float head = std::min(len * 0.45f, 9.0f * u);
-    Line({from, from + d - e * head * 0.6f}, w, c);
-    Add(draw::FanOf({from + d, from + d - e * head + n * head * 0.5f, from + d - e * head - n * head * 0.5f}, c));
-  }
-  // the plate as a square of half size h (px) with normal n, seen in the Oxz plane
-  std::vector<Vec2> Plate(Vec2 at, const Eigen::Vector3d& n, float h, const Camera& cam) const {
-    Eigen::Vector3d e1 = n.cross(Eigen::Vector3d::UnitY());
-    if (e1.norm() < 1e-9) e1 = n.cross(Eigen::Vector3d::UnitX());
-    e1.normalize();
-    const Eigen::Vector3d e2 = n.cross(e1);
-    std::vector<Vec2> corners;
-    for (const auto& [a, b] : {std::pair{1, 1}, std::pair{1, -1}, std::pair{-1, -1}, std::pair{-1, 1}}) {
-      corners.push_back(at + cam.Dir(a * e1 + b * e2) * h);
-    }
-    return corners;
-  }
-  void Body(Vec2 at, float r, Color c) {
-    std::vector<Vec2> octagon;
-    for (int k = 0; k < 8; ++k) {
-      const float a = static_cast<float>(kPi / 8 + k * kPi / 4);
-      octagon.push_back(at + r * Vec2(std::cos(a), std::sin(a)));
-    }
-    Add(draw::FanOf(octagon, c));
-  }
-};
 
 }  // namespace
 
@@ -161,16 +76,8 @@ void Dashboard::Observe(const Snapshot& s) {
   k.height1_m = s.height_m[0];
   k.linear_difference_m = s.linear_rel_O ? (s.rel_O - *s.linear_rel_O).head<3>().norm()
                                          : kNaN;
-  {
-    // §8: the secular variables in units of K, and the thrust angles of the direction u (x, y, z
-    // = transverse, lateral, radial): u_T = cos α cos β, u_S = sin α cos β, u_W = sin β
-    const double nan = kNaN, K = s.thrust_scale_m;
-    const Vector6d v = K > 0.0 ? Vector6d(s.secular_m / K) : Vector6d::Constant(nan);
-    k.dr_cp = v(0), k.dl_cp = v(1), k.l = std::hypot(v(2), v(3)), k.l_z = std::hypot(v(4), v(5));
-    const auto angles = K > 0.0 ? ThrustAnglesRad(s.u) : std::nullopt;
-    k.alpha_deg = angles ? RadToDeg(angles->first) : nan;
-    k.beta_deg = angles ? RadToDeg(angles->second) : nan;
-  }
+  k.family.fill(kNaN);
+  if (const FamilyView* family = FamilyViewOf(s.family); family && family->sample) family->sample(s, k.family);
   // bounded: at kMaxHistory samples the older three quarters keep every other sample, so that the
   // memory and the cost of a frame stay flat over long runs while the recent quarter (over an orbit
   // of frames, for the trail and the hodograph) stays whole; it depends on the snapshots alone
@@ -337,8 +244,8 @@ void AxisArrows(Painter& p, Vec2 sat1_px, const Camera& cam) {
 }
 
 // Both satellites (octagonal body, plate glyph at the actual attitude) and the control at
-// satellite 2: the engine's thrust direction (70 px), or f2 − f1 (60 px for k); returns the
-// control's arrow and label.
+// satellite 2: the family's arrow (family_view.h), or f2 − f1 (60 px for k); returns the control's
+// arrow and label.
 std::optional<std::pair<Vec2, const char*>> Satellites(Painter& p, const Snapshot& s, const Vec2 (&at)[2],
                                                        float body_r, float plate_half, const Camera& cam) {
   const float u = p.u;
@@ -352,9 +259,10 @@ std::optional<std::pair<Vec2, const char*>> Satellites(Painter& p, const Snapsho
     p.Body(at[i], body_r, colors[i]);
   }
   std::optional<std::pair<Vec2, const char*>> control;
-  if (s.thrust_scale_m > 0.0 && ThrustAnglesRad(s.u)) {
-    control = {cam.Dir(s.u.normalized()) * 70.0f * u, "thrust"};
-    p.Arrow(at[1], control->first, 3.0f, kDrag);
+  const FamilyView* family = FamilyViewOf(s.family);
+  if (const auto arrow = family && family->control_arrow ? family->control_arrow(s) : std::nullopt) {
+    control = {cam.Dir(arrow->dir_O) * arrow->length_px * u, arrow->label};
+    p.Arrow(at[1], control->first, arrow->width_px, arrow->color);
   } else if (s.k_mps2 > 0.0 && s.du_mps2.norm() > 1e-3 * s.k_mps2) {
     control = {cam.Dir(s.du_mps2 / s.k_mps2) * 60.0f * u, "f₂ − f₁"};
     p.Arrow(at[1], control->first, 2.5f, kText);
@@ -399,10 +307,7 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
     const Vec2 d = cam.Dir(a.e) * 64.0f * u;
     if (d.norm() >= 8.0f * u) anchors.axes.emplace_back(d, a.label);
   }
-  for (const auto& [marker, label] : {std::pair{&s.entry_marker, "entry"}, std::pair{&s.start_marker, "start"},
-                                      std::pair{&s.tangency_marker, "tangency"}}) {
-    if (*marker) anchors.markers.emplace_back(rel_px(**marker), label);
-  }
+  for (const Snapshot::Marker& m : s.markers) anchors.markers.emplace_back(rel_px(m.r_O_m), m.label);
   anchors.zone_radius_px = static_cast<float>(s.zone.radius_m * px_per_m);
   FormationLabels(s, anchors, first_item, list);
 }
@@ -530,9 +435,7 @@ void Dashboard::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::R
   if (s.reference_now) {
     p.Add(draw::Disc{rel_px(*s.reference_now), 4.5f * u, 2.5f * u, kReference});
   }
-  for (const auto* marker : {&s.entry_marker, &s.start_marker, &s.tangency_marker}) {
-    if (*marker) p.Add(draw::Disc{rel_px(**marker), 5 * u, 0, kPlanned});
-  }
+  for (const Snapshot::Marker& m : s.markers) p.Add(draw::Disc{rel_px(m.r_O_m), 5 * u, 0, kPlanned});
 }
 
 void Dashboard::ZoneInset(const Snapshot& s, const draw::Rect& view,
@@ -589,50 +492,14 @@ void Dashboard::ZoneInset(const Snapshot& s, const draw::Rect& view,
           Align::kEnd);
 }
 
-void Dashboard::ThrustCloseUp(const Snapshot& s, draw::DrawList& list) {
-  // §8: the thrust direction u = (cos α cos β, sin α cos β, sin β) in (transverse, radial, lateral):
-  // α turns it in the orbit plane (Oxz, as the formation view), β lifts it out of the plane
-  const float u = static_cast<float>(view_.height_px) / 720.0f;
-  const draw::Rect& box = layout_.close_up;
-  Painter p{list, box, u};
-  Painter{list, list.Full(), u}.Add(draw::Fill{box, kPanel});
-  const auto angles = ThrustAnglesRad(s.u);
-  const bool on = angles.has_value();
-  p.Label({box.x + 12 * u, box.y + 10 * u}, "thrust direction", 13, kMuted);
-  p.Label({box.x + box.w - 12 * u, box.y + 10 * u},
-          std::string(on ? "engine on" : "engine off") + Format(", a = %.2e m/s²", s.thrust_accel_mps2), 13,
-          on ? kDrag : kMuted, Align::kEnd);
-  const double alpha = on ? angles->first : 0.0, beta = on ? angles->second : 0.0;
-  const float radius = std::min(0.17f * box.w, 0.27f * box.h);
-  const struct Dial {
-    float x;
-    const char *right, *up, *name;
-    double angle;
-  } dials[2] = {{0.27f, "x", "z", "α (in the orbit plane)", alpha}, {0.73f, "x-z", "y", "β (out of the plane)", beta}};
-  for (const Dial& d : dials) {
-    const Vec2 c{box.x + d.x * box.w, box.y + 0.5f * box.h};
-    p.Add(draw::Disc{c, radius, radius - 1.5f * u, kAxis}, draw::Layer::kBackdrop);
-    p.Line({c - Vec2(radius, 0), c + Vec2(radius, 0)}, 1.0f, kGrid, 0, 0, draw::Layer::kBackdrop);
-    p.Line({c - Vec2(0, radius), c + Vec2(0, radius)}, 1.0f, kGrid, 0, 0, draw::Layer::kBackdrop);
-    p.Label(c + Vec2(radius + 4 * u, 0), d.right, 12, kMuted, Align::kStart, Align::kCenter);
-    p.Label(c - Vec2(0, radius + 4 * u), d.up, 12, kMuted, Align::kCenter, Align::kEnd);
-    if (on) {
-      const Vec2 dir(static_cast<float>(std::cos(d.angle)), static_cast<float>(-std::sin(d.angle)));
-      p.Arrow(c, dir * radius, 3.0f, kDrag);
-    }
-    p.Body(c, 5 * u, kSat2);
-    p.Label({c.x(), box.y + box.h - 12 * u},
-            std::string(d.name) + (on ? Format(" = %+.1f°", RadToDeg(d.angle)) : ""), 12, kText, Align::kCenter,
-            Align::kEnd);
-  }
-}
-
 void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {
-  if (s.thrust_scale_m > 0.0) return ThrustCloseUp(s, list);
   const float u = static_cast<float>(view_.height_px) / 720.0f;
   const draw::Rect& box = layout_.close_up;
   Painter p{list, box, u};
   Painter{list, list.Full(), u}.Add(draw::Fill{box, kPanel});
+  if (const FamilyView* family = FamilyViewOf(s.family); family && family->close_up) {
+    return family->close_up(s, box, u, list);
+  }
   p.Label({box.x + 12 * u, box.y + 10 * u}, "attitude close-up (Oxz)", 13, kMuted);
   p.Label({box.x + box.w - 12 * u, box.y + 10 * u}, s.air ? "← air" : "air off: no plate forces", 13,
           s.air ? kFlow.WithAlpha(1.0f) : kMuted, Align::kEnd);
@@ -704,17 +571,7 @@ void Dashboard::Numbers(const Snapshot& s, draw::DrawList& list) {
     p.Label({box.x + box.w - 14 * u, y}, value, 14, c, Align::kEnd, Align::kStart, draw::Font::kMono);
     y += 22 * u;
   };
-  if (s.thrust_scale_m > 0.0) {
-    // §8: |u| is 1 while the engine burns, so ∫|u|² dt is the burn time
-    line("thrust-on time", Format("%.0f s", s.control_effort_s), kText);
-    line("Δv used", Format("%.3f m/s", s.thrust_accel_mps2 * s.control_effort_s), kText);
-    line("to the target |X|", Format("%.3f K", (s.secular_m / s.thrust_scale_m).norm()), kText);
-    line("K = 2a/λ²", Format("%.1f m", s.thrust_scale_m), kMuted);
-    line("distance |r|", Format("%.2f m", s.rel_O.head<3>().norm()), kText);
-    line("r (x, y, z)", Format("%.0f, ", s.rel_O.x()) + Format("%.0f, ", s.rel_O.y()) + Format("%.0f m", s.rel_O.z()),
-         kText);
-    return;
-  }
+  if (const FamilyView* family = FamilyViewOf(s.family); family && family->numbers) return family->numbers(s, line);
   const double dalpha = RadToDeg(s.sat[0].angles.theta_rad - s.sat[1].angles.theta_rad);
   line("Δα = θ1 − θ2", Format("%+.1f°", dalpha), kText);
   line("distance |r|", Format("%.2f m", s.rel_O.head<3>().norm()), kText);

@@ -75,8 +75,6 @@ class Dashboard {
   // the key to the paths drawn, bottom right; returns the number of items it added
   size_t Legend(const Snapshot& s, const draw::Rect& view, draw::DrawList& list);
   void CloseUp(const Snapshot& s, draw::DrawList& list);
-  // the close-up of a thrust manoeuvre: the engine's direction instead of the plates
-  void ThrustCloseUp(const Snapshot& s, draw::DrawList& list);
   void Numbers(const Snapshot& s, draw::DrawList& list);
   void Plots(const Snapshot& s, draw::DrawList& list);
 

@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "engine/core/units.h"
+#include "render/dashboard/family_view.h"
 #include "render/dashboard/theme.h"
 
 namespace aeroform::dashboard {
@@ -151,47 +152,7 @@ chart::Chart LinearDifferencePlot(const PlotInput& in) {
   return c;
 }
 
-chart::Chart SecularPlot(const PlotInput& in) {
-  // the mean offsets: where the oscillations are centred, drifting to the target (0, 0)
-  chart::Chart c = in.Make("secular motion Δr_cp against ΔL_cp [K]");
-  c.x_label = "ΔL_cp [K]";
-  double lo = 0.0, hi = 0.0;
-  for (const Sample& k : in.history) {
-    if (std::isfinite(k.dl_cp)) lo = std::min(lo, k.dl_cp), hi = std::max(hi, k.dl_cp);
-  }
-  c.x_min = lo - 0.05 * (hi - lo + 1.0);
-  c.x_max = hi + 0.05 * (hi - lo + 1.0);
-  c.cursor_x.reset();
-  chart::Series path{"", kSat2, {}, 1.8f * in.u};
-  for (const Sample& k : in.history) {
-    if (k.t_s > in.s.t_s) break;
-    path.points.emplace_back(k.dl_cp, k.dr_cp);
-  }
-  if (!path.points.empty()) c.markers.push_back({path.points.back(), kSat2, 4.0f * in.u});
-  c.markers.push_back({{0.0, 0.0}, kText, 3.0f * in.u});
-  c.series.push_back(std::move(path));
-  c.series.push_back({"", kText, {{0.0, 0.0}}, 1.0f * in.u});  // the target stays in the y range
-  return c;
-}
-
-chart::Chart AmplitudesPlot(const PlotInput& in) {
-  chart::Chart c = in.Make("amplitudes l, l_z [K]");
-  c.y_min = 0.0;
-  c.series.push_back(in.SeriesOf("l", kSat1, [](const Sample& k) { return k.l; }));
-  c.series.push_back(in.SeriesOf("l_z", kSat2, [](const Sample& k) { return k.l_z; }));
-  return c;
-}
-
-chart::Chart ThrustAnglesPlot(const PlotInput& in) {
-  chart::Chart c = in.Make("thrust angles α, β [deg]");
-  c.y_min = -180.0;
-  c.y_max = 180.0;
-  c.series.push_back(in.SeriesOf("α", kSat1, [](const Sample& k) { return k.alpha_deg; }));
-  c.series.push_back(in.SeriesOf("β", kSat2, [](const Sample& k) { return k.beta_deg; }));
-  return c;
-}
-
-constexpr std::pair<std::string_view, PlotFunction> kTable[] = {
+constexpr NamedPlot kTable[] = {
     {"control", ControlPlot},
     {"angles", AnglesPlot},
     {"phi", PhiPlot},
@@ -205,9 +166,6 @@ constexpr std::pair<std::string_view, PlotFunction> kTable[] = {
     {"density", DensityPlot},
     {"altitude", AltitudePlot},
     {"linear_difference", LinearDifferencePlot},
-    {"secular", SecularPlot},
-    {"amplitudes", AmplitudesPlot},
-    {"thrust_angles", ThrustAnglesPlot},
 };
 
 }  // namespace
@@ -234,11 +192,17 @@ chart::Series PlotInput::SeriesOf(const char* label, draw::Color color, double (
   return ser;
 }
 
-std::span<const std::pair<std::string_view, PlotFunction>> PlotTable() { return kTable; }
+std::span<const NamedPlot> PlotTable() { return kTable; }
 
 PlotFunction FindPlot(std::string_view name) {
   for (const auto& [n, f] : kTable) {
     if (n == name) return f;
+  }
+  // a family's chart draws (empty) in any scene that asks for it, as the common ones do
+  for (const FamilyView* view : FamilyViews()) {
+    for (const auto& [n, f] : view->plots) {
+      if (n == name) return f;
+    }
   }
   return nullptr;
 }

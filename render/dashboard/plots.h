@@ -2,6 +2,7 @@
 // The plot strip's charts, by the names view.plots takes (kPlots of engine/scene/spec.h): one
 // function per chart in a table, so that a name without a chart cannot draw another's.
 #include <Eigen/Core>
+#include <array>
 #include <span>
 #include <string_view>
 #include <utility>
@@ -22,7 +23,8 @@ struct Sample {
   double distance_m, zone_radius_m, zone_radius_t_m, error_m;
   Eigen::Vector3d n1_O, n2_O;  // plate normals
   double density1_kg_m3, height1_m, linear_difference_m;  // the perturbed model (NaN otherwise)
-  double dr_cp, dl_cp, l, l_z, alpha_deg, beta_deg;       // §8 in units of K (NaN without thrust)
+  using FamilyValues = std::array<double, 6>;
+  FamilyValues family;  // what the controller family's plots draw (render/dashboard/family_view.h)
 };
 
 /// What a chart of the strip draws from: the frame's snapshot, the history up to it, and its slot.
@@ -42,11 +44,12 @@ struct PlotInput {
 };
 
 using PlotFunction = chart::Chart (*)(const PlotInput&);
+using NamedPlot = std::pair<std::string_view, PlotFunction>;
 
-/// Every chart of the strip, by name, in kPlots order.
-std::span<const std::pair<std::string_view, PlotFunction>> PlotTable();
+/// The common charts of the strip, by name, in kPlots order.
+std::span<const NamedPlot> PlotTable();
 
-/// The chart called `name`, or null.
+/// The chart called `name`, common or a family's (family_view.h), or null.
 PlotFunction FindPlot(std::string_view name);
 
 }  // namespace aeroform::dashboard

@@ -5,9 +5,9 @@ aeroform_test(render_image_test LABEL unit SOURCES image/image_test.cc image/com
 aeroform_test(render_frames_test LABEL unit SOURCES frames/frame_sink_test.cc LIBS aeroform_frames aeroform_text)
 aeroform_test(render_golden_test LABEL golden SOURCES golden/golden_test.cc LIBS)
 add_dependencies(render_golden_test aeroform)
-aeroform_test(render_dashboard_test LABEL unit SOURCES dashboard/dashboard_test.cc dashboard/region_chart_test.cc
+aeroform_test(render_dashboard_test LABEL unit SOURCES dashboard/dashboard_test.cc formation/region_chart_test.cc
               dashboard/study_chart_test.cc dashboard/labels_test.cc
-              LIBS aeroform_dashboard)
+              LIBS aeroform_dashboard aeroform_scene)
 aeroform_test(render_draw_test LABEL unit SOURCES draw/draw_list_test.cc draw/overlap_test.cc LIBS aeroform_draw)
 aeroform_test(render_chart_test LABEL unit SOURCES chart/chart_test.cc LIBS aeroform_chart)
 aeroform_test(render_bad_input_test LABEL cli SOURCES cli/bad_input_test.cc LIBS)

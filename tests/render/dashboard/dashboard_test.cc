@@ -7,13 +7,17 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "engine/core/units.h"
+#include "engine/scene/controllers.h"
+#include "engine/thrust/feature.h"
 #include "engine/scene/spec.h"
+#include "render/dashboard/family_view.h"
 #include "render/dashboard/theme.h"
 
 namespace aeroform::dashboard {
@@ -156,8 +160,9 @@ TEST_F(DashboardTest, OptionalElementsAppearWhenTheSnapshotHasThem) {
   EXPECT_EQ(count(s, "planned"), 0);
   EXPECT_EQ(count(s, "tangency"), 0);
   s.planned_path = {{-60, 0, 80}, {-40, 0, 60}, {-30, 0, 40}};
-  s.tangency_marker = Eigen::Vector3d(-30, 0, 40);
-  s.entry_marker = Eigen::Vector3d(-10, 0, 20);
+  s.SetMarker("tangency", {-30, 0, 40});
+  s.SetMarker("entry", {-10, 0, 20});
+  s.SetMarker("tangency", {-30, 0, 40});  // moves it, adds none
   s.reference_path = {{0, 0, 100}, {100, 0, 0}, {0, 0, -100}};
   EXPECT_EQ(count(s, "planned"), 1);  // its legend entry
   EXPECT_EQ(count(s, "tangency"), 1);
@@ -263,24 +268,41 @@ TEST_F(DashboardTest, EveryPlotTheSceneAcceptsDrawsItsOwnTitleAndNoOtherNameDraw
 }
 
 TEST(PlotTable, HoldsTheNamesTheSceneAcceptsInTheirOrderAndNoOther) {
+  // the common charts, then each family's
   std::vector<std::string_view> names;
-  for (const auto& [name, plot] : PlotTable()) {
-    names.push_back(name);
-    EXPECT_EQ(FindPlot(name), plot) << name;
-  }
+  const auto add = [&](std::span<const NamedPlot> table) {
+    for (const auto& [name, plot] : table) {
+      names.push_back(name);
+      EXPECT_EQ(FindPlot(name), plot) << name;
+    }
+  };
+  add(PlotTable());
+  for (const FamilyView* view : FamilyViews()) add(view->plots);
   EXPECT_EQ(names, std::vector<std::string_view>(std::begin(kPlots), std::end(kPlots)));
   EXPECT_EQ(FindPlot("wind"), nullptr);
+}
+
+TEST(FamilyViews, EachIsOfAFamilyTheSceneCompilesAndFoundByItsName) {
+  std::set<std::string_view> engine_families;
+  for (const ControllerFamily& family : ControllerFamilies()) engine_families.insert(family.name);
+  for (const FamilyView* view : FamilyViews()) {
+    EXPECT_EQ(engine_families.count(view->family), 1u) << view->family;
+    EXPECT_EQ(FamilyViewOf(view->family), view);
+  }
+  EXPECT_EQ(FamilyViewOf(""), nullptr);
+  EXPECT_EQ(FamilyViewOf("avoidance"), nullptr);  // draws with the common parts only
 }
 
 TEST_F(DashboardTest, AThrustManoeuvreShowsItsEngineInsteadOfThePlates) {
   // §8's engine at 1e-4 m/s², burning for the 1000 s so far along α = 30°, β = 10°
   Snapshot s = Synthetic(0.0, false);
-  s.thrust_scale_m = 151.7;
-  s.thrust_accel_mps2 = 1e-4;
+  ThrustShown shown{151.7, 1e-4};
+  shown.secular_m << 3 * 151.7, 0, 0, 4 * 151.7, 0, 0;  // |X| = 5 K
+  s.family = "thrust";
+  s.family_state = shown;
   s.control_effort_s = 1000.0;
   const double a = DegToRad(30.0), b = DegToRad(10.0);
   s.u = s.u_cmd = s.u_dem = Eigen::Vector3d(std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b));
-  s.secular_m << 3 * 151.7, 0, 0, 4 * 151.7, 0, 0;  // |X| = 5 K
   Dashboard d({1280, 720}, atlas);
   d.Observe(s);
   std::map<std::string, std::string> numbers;  // label → the value right of it on its row

@@ -1,4 +1,4 @@
-#include "render/dashboard/region_chart.h"
+#include "render/formation/region_chart.h"
 
 #include <cmath>
 

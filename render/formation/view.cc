@@ -1,0 +1,31 @@
+#include "render/formation/view.h"
+
+#include <utility>
+
+#include "engine/formation/allocation.h"
+#include "engine/formation/feature.h"
+#include "render/formation/region_chart.h"
+
+namespace aeroform::dashboard {
+namespace {
+
+// admissible_region.csv, and its chart when the run renders (models.md §5.1)
+RunExtras AdmissibleRegion(const Model& model, const RunRecordings& recorded) {
+  const LqrReport* lqr = LqrOf(model);
+  if (!lqr) return {};
+  const Allocator allocator(model.surface);
+  RegionChartInput region{model.name + ": admissible region of the control", TabulateRegion(allocator),
+                          lqr->limit_u1, lqr->limit_lateral, recorded.demanded, recorded.realised};
+  RunExtras extras;
+  extras.files.emplace_back("admissible_region.csv", RegionCsv(region.region));
+  extras.charts.push_back({"admissible_region.png", 1280, 720, [region = std::move(region)](text::GlyphAtlas& atlas) {
+                             return RegionChart(region, 1280, 720, atlas);
+                           }});
+  return extras;
+}
+
+}  // namespace
+
+const FamilyView kLqrView{.family = "lqr", .run_extras = AdmissibleRegion};
+
+}  // namespace aeroform::dashboard
