@@ -25,6 +25,10 @@ SelectionSettings SelectionSettingsOf(const LqrControllerSpec& l) {
   return sel;
 }
 
+Matrix6d LqrStudyCovariance(const SceneSpec& s, const Model& m) {
+  return SelectionCovariance(m.orbit.omega_rad_s, SelectionSettingsOf(s.controller.lqr));
+}
+
 // LQR formation control (§5): the design and its controller.
 void CompileLqr(const SceneSpec& s, Model& m, Checker& check) {
   const OrbitParams& o = m.orbit;

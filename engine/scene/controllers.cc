@@ -10,7 +10,7 @@ constexpr std::string_view kThrustTypes[] = {"thrust_joint", "thrust_sequential"
 // one line per family
 constexpr ControllerFamily kFamilies[] = {
     {"avoidance", kAvoidanceTypes, CompileAvoidance, AvoidancePlots},  // engine/avoidance
-    {"lqr", kLqrTypes, CompileLqr, LqrPlots},                          // engine/formation
+    {"lqr", kLqrTypes, CompileLqr, LqrPlots, LqrStudyCovariance},      // engine/formation
     {"thrust", kThrustTypes, CompileThrust, ThrustPlots},              // engine/thrust
 };
 
@@ -21,6 +21,13 @@ std::span<const ControllerFamily> ControllerFamilies() { return kFamilies; }
 const ControllerFamily* FamilyOf(std::string_view type) {
   for (const ControllerFamily& family : kFamilies) {
     if (family.Flies(type)) return &family;
+  }
+  return nullptr;
+}
+
+const ControllerFamily* FamilyNamed(std::string_view name) {
+  for (const ControllerFamily& family : kFamilies) {
+    if (family.name == name) return &family;
   }
   return nullptr;
 }

@@ -12,7 +12,7 @@
 
 #include "engine/core/number_text.h"
 #include "engine/core/zone.h"
-#include "engine/formation/compile.h"
+#include "engine/scene/controllers.h"
 #include "engine/scene/format.h"
 
 namespace aeroform {
@@ -55,8 +55,8 @@ void DrawSamples(const ParsedScene& scene, StudyPlan& plan, const Error& error, 
   Matrix6d p = Matrix6d::Zero();
   if (s.covariance == "zone") {
     p = InitialErrorCovariance(b.zone.sigma_position_m, b.zone.sigma_velocity_mps);
-  } else if (s.covariance == "lqr") {
-    p = SelectionCovariance(model.orbit.omega_rad_s, SelectionSettingsOf(b.controller.lqr));
+  } else if (const ControllerFamily* family = FamilyNamed(s.covariance); family && family->study_covariance) {
+    p = family->study_covariance(b, model);
   } else if (!s.sigma) {
     error("study.sigma", "covariance = \"diagonal\" needs sigma = [σx, σy, σz, σx', σy', σz'] in m and m/s");
     return;
