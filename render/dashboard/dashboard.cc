@@ -263,9 +263,14 @@ std::optional<std::pair<Vec2, const char*>> Satellites(Painter& p, const Snapsho
   if (const auto arrow = family && family->control_arrow ? family->control_arrow(s) : std::nullopt) {
     control = {cam.Dir(arrow->dir_O) * arrow->length_px * u, arrow->label};
     p.Arrow(at[1], control->first, arrow->width_px, arrow->color);
-  } else if (s.k_mps2 > 0.0 && s.du_mps2.norm() > 1e-3 * s.k_mps2) {
-    control = {cam.Dir(s.du_mps2 / s.k_mps2) * 60.0f * u, "f₂ − f₁"};
-    p.Arrow(at[1], control->first, 2.5f, kText);
+  } else if (s.k_mps2 > 0.0) {
+    // drawn and named only where it reaches out of the body: a label beside an arrow hidden under
+    // it names nothing (the Numbers panel gives |f2 − f1| still)
+    const Vec2 d = cam.Dir(s.du_mps2 / s.k_mps2) * 60.0f * u;
+    if (d.norm() >= body_r + 4.0f * u) {
+      control = {d, "f₂ − f₁"};
+      p.Arrow(at[1], d, 2.5f, kText);
+    }
   }
   return control;
 }
