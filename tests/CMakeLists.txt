@@ -51,3 +51,6 @@ set_tests_properties(docs.EveryCitationResolves PROPERTIES LABELS unit)
 # no function in engine/ or render/ over about 80 lines (90 with the signature and the brace)
 add_test(NAME docs.NoFunctionOverAbout80Lines COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/function_length.py ${PROJECT_SOURCE_DIR} 90)
 set_tests_properties(docs.NoFunctionOverAbout80Lines PROPERTIES LABELS unit)
+add_test(NAME docs.TheReadmePictureIsTheDemosFrame300
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_image.sh $<TARGET_FILE:aeroform> ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.TheReadmePictureIsTheDemosFrame300 PROPERTIES LABELS golden)
