@@ -9,6 +9,9 @@
 
 namespace aeroform {
 
+/// The controller.type values the family flies (engine/scene/controllers.cc).
+inline constexpr std::string_view kAvoidanceTypes[] = {"avoid_linear", "avoid_optimal"};
+
 /// [controller.avoid]: collision avoidance by differential drag (models.md §4.2–4.4).
 inline constexpr std::string_view kRootChoices[] = {"newton", "smallest", "outside"};
 

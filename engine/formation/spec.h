@@ -9,6 +9,9 @@
 
 namespace aeroform {
 
+/// The controller.type values the family flies (engine/scene/controllers.cc).
+inline constexpr std::string_view kLqrTypes[] = {"lqr"};
+
 inline constexpr std::string_view kAllocationModes[] = {"thesis", "nearest"};
 
 /// [controller.lqr]: LQR formation control with drag and lift (models.md §5).

@@ -3,11 +3,7 @@
 namespace aeroform {
 namespace {
 
-constexpr std::string_view kAvoidanceTypes[] = {"avoid_linear", "avoid_optimal"};
-constexpr std::string_view kLqrTypes[] = {"lqr"};
-constexpr std::string_view kThrustTypes[] = {"thrust_joint", "thrust_sequential"};
-
-// one line per family
+// one line per family (its types are in its spec.h)
 constexpr ControllerFamily kFamilies[] = {
     {"avoidance", kAvoidanceTypes, CompileAvoidance, AvoidancePlots},  // engine/avoidance
     {"lqr", kLqrTypes, CompileLqr, LqrPlots, LqrStudyCovariance},      // engine/formation

@@ -3,6 +3,7 @@
 //
 // Each struct's `Visit` is its one field list: it drives parsing, defaults (the member
 // initialisers), the resolved scene and the schema table of docs/scenes.md.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -26,9 +27,21 @@ inline constexpr std::string_view kSpacings[] = {"linear", "log"};
 inline constexpr std::string_view kPhysicsModels[] = {"linear", "perturbed"};
 inline constexpr std::string_view kIntegrators[] = {"auto", "adams", "runge_kutta"};
 inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
-inline constexpr std::string_view kControllerTypes[] = {"none", "fixed", "scripted", "avoid_linear",
-                                                        "avoid_optimal", "lqr", "thrust_joint", "thrust_sequential",
-                                                        "external"};
+inline constexpr std::string_view kPlainControllerTypes[] = {"none", "fixed", "scripted"};
+inline constexpr std::string_view kExternalControllerTypes[] = {"external"};
+
+/// The names of several lists, in order, as one.
+template <size_t... N>
+constexpr std::array<std::string_view, (N + ...)> JoinNames(const std::string_view (&... lists)[N]) {
+  std::array<std::string_view, (N + ...)> all{};
+  size_t at = 0;
+  ((std::copy(std::begin(lists), std::end(lists), all.begin() + at), at += N), ...);
+  return all;
+}
+
+/// controller.type: the plain controllers, each family's (its spec.h), and one written in Python.
+inline constexpr auto kControllerTypes =
+    JoinNames(kPlainControllerTypes, kAvoidanceTypes, kLqrTypes, kThrustTypes, kExternalControllerTypes);
 inline constexpr std::string_view kZoneModels[] = {"fixed", "covariance"};
 inline constexpr std::string_view kCameras[] = {"oxz", "3d"};
 inline constexpr std::string_view kPlots[] = {"control", "angles", "phi", "rates", "distance", "clearance", "zone",

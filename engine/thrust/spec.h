@@ -9,6 +9,9 @@
 
 namespace aeroform {
 
+/// The controller.type values the family flies (engine/scene/controllers.cc).
+inline constexpr std::string_view kThrustTypes[] = {"thrust_joint", "thrust_sequential"};
+
 /// [controller.thrust]: the time-optimal manoeuvre of [C] with a finite-thrust engine (models.md §8).
 struct ThrustControllerSpec {
   double accel_mps2 = 1e-4;
