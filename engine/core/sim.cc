@@ -51,7 +51,7 @@ State InitialState(const Model& model) {
   }
   if (model.dynamics) model.dynamics->Initialise(model, state);
   for (size_t i = 0; i < 2; ++i) state.sat[i].f_O = ForceAt(model, state, i, state.sat[i].plate.n_O);
-  if (model.linear_twin) state.linear_twin.push_back(InitialState(*model.linear_twin));
+  if (model.linear_twin) state.linear_twin.emplace(InitialState(*model.linear_twin));
   return state;
 }
 
@@ -80,8 +80,8 @@ StepRecord Step(const Model& model, State& state) {
 
   // the linear twin flies the same step on its own; a twin that fails fails the step
   StepStatus twin_status = StepStatus::kOk;
-  if (!state.linear_twin.empty()) {
-    const StepRecord twin = Step(*model.linear_twin, state.linear_twin.front());
+  if (state.linear_twin) {
+    const StepRecord twin = Step(*model.linear_twin, *state.linear_twin);
     rec.linear_rel_O = twin.x_O[1] - twin.x_O[0];
     rec.linear_du_mps2 = twin.du_mps2;
     twin_status = twin.status;
@@ -198,8 +198,8 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
     snap.density_kg_m3 = state.truth->density_kg_m3;
     snap.height_m = state.truth->height_m;
   }
-  if (!state.linear_twin.empty()) {
-    const State& twin = state.linear_twin.front();
+  if (state.linear_twin) {
+    const State& twin = *state.linear_twin;
     snap.linear_rel_O = twin.sat[1].x_O - twin.sat[0].x_O;
   }
   if (model.feature) {

@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/core/boxed.h"
 #include "engine/core/controller.h"
 #include "engine/core/dynamics.h"
 #include "engine/core/hcw.h"
@@ -44,9 +45,7 @@ struct State {
   double control_effort_s = 0.0;  // ∫|u|² dt so far (u in the model's units; the thesis' −Q)
   Eigen::Vector3d thrust_O_mps2 = Eigen::Vector3d::Zero();  // the engine's force of the last step
   std::optional<TruthState> truth;  // under a Dynamics (perturbed model) only
-  // the linear twin's state when the model has one: at most one element (an optional cannot hold
-  // State, which is incomplete here; a vector can, and copies with it)
-  std::vector<State> linear_twin;
+  OptionalBox<State> linear_twin;  // the linear twin's state, when the model has one
   std::shared_ptr<const ControllerMemory> controller_memory;  // null until a controller keeps one
 };
 

@@ -159,8 +159,8 @@ bool TelemetryRecorder::OnStep(const StepRecord& record) {
 
 void TelemetryRecorder::OnEnd(const State& state) {
   SampleOrbitError(model_.TimeOf(state.tick), state.sat[1].x_O - state.sat[0].x_O);
-  if (!state.linear_twin.empty()) {
-    const State& twin = state.linear_twin.front();
+  if (state.linear_twin) {
+    const State& twin = *state.linear_twin;
     truth_.linear_difference_final_m =
         (state.sat[1].x_O - state.sat[0].x_O - (twin.sat[1].x_O - twin.sat[0].x_O)).head<3>().norm();
   }

@@ -188,5 +188,25 @@ TEST(Sim, RunsAreDeterministicAndFramesFallOnIntegerTicks) {
   EXPECT_EQ(ra.ticks_done, m.n_ticks);
 }
 
+TEST(Sim, AStateCopiesItsLinearTwinDeepAndMovesItWhole) {
+  State state;
+  EXPECT_FALSE(state.linear_twin);
+  State twin;
+  twin.control_effort_s = 7.0;
+  state.linear_twin.emplace(twin);
+  ASSERT_TRUE(state.linear_twin);
+  State copy = state;
+  copy.linear_twin->control_effort_s = 9.0;  // the copy's twin is its own
+  EXPECT_EQ(state.linear_twin->control_effort_s, 7.0);
+  EXPECT_EQ(copy.linear_twin->control_effort_s, 9.0);
+  copy = state;  // assigned over a twin
+  EXPECT_EQ(copy.linear_twin->control_effort_s, 7.0);
+  copy = State{};  // and over none
+  EXPECT_FALSE(copy.linear_twin);
+  const State moved = std::move(state);
+  ASSERT_TRUE(moved.linear_twin);
+  EXPECT_EQ(moved.linear_twin->control_effort_s, 7.0);
+}
+
 }  // namespace
 }  // namespace aeroform
