@@ -9,6 +9,8 @@
 namespace aeroform::dashboard {
 namespace {
 
+constexpr int kChartWidthPx = 1280, kChartHeightPx = 720;
+
 // admissible_region.csv, and its chart when the run renders (models.md §5.1)
 RunExtras AdmissibleRegion(const Model& model, const RunRecordings& recorded) {
   const LqrReport* lqr = LqrOf(model);
@@ -18,8 +20,9 @@ RunExtras AdmissibleRegion(const Model& model, const RunRecordings& recorded) {
                           lqr->limit_u1, lqr->limit_lateral, recorded.demanded, recorded.realised};
   RunExtras extras;
   extras.files.emplace_back("admissible_region.csv", RegionCsv(region.region));
-  extras.charts.push_back({"admissible_region.png", 1280, 720, [region = std::move(region)](text::GlyphAtlas& atlas) {
-                             return RegionChart(region, 1280, 720, atlas);
+  extras.charts.push_back({"admissible_region.png", kChartWidthPx, kChartHeightPx,
+                           [region = std::move(region)](text::GlyphAtlas& atlas) {
+                             return RegionChart(region, kChartWidthPx, kChartHeightPx, atlas);
                            }});
   return extras;
 }
