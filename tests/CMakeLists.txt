@@ -1,6 +1,11 @@
 # tests/ mirrors the source tree; labels: unit (anywhere), cli (runs the program)
 function(aeroform_test name)
-  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  # COST: ctest starts the costliest first; a clean build has no timings of its own, and a
+  # minutes-long test started last runs alone on one core
+  cmake_parse_arguments(T "" "LABEL;COST" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_COST)
+    set(T_COST 0)
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main aeroform_flags)
   target_compile_definitions(${name} PRIVATE AEROFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -14,7 +19,7 @@ function(aeroform_test name)
     # (a common flag, so LSAN_OPTIONS carries it: gtest_discover_tests keeps one ENVIRONMENT entry)
     set(env "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0:intercept_tls_get_addr=0")
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} ENVIRONMENT "${env}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} ENVIRONMENT "${env}" COST ${T_COST} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(engine)
@@ -32,6 +37,8 @@ if(NOT AEROFORM_SANITIZE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION})
   set_tests_properties(install.RunsWithTheSourceHiddenAndLinksAConsumer package.DebInstallsOnAFreshDebianAndRendersTheDemo
                        PROPERTIES LABELS install SKIP_RETURN_CODE 77 TIMEOUT 900)
+  set_tests_properties(package.DebInstallsOnAFreshDebianAndRendersTheDemo PROPERTIES COST 1000)
+  set_tests_properties(install.RunsWithTheSourceHiddenAndLinksAConsumer PROPERTIES COST 200)
 endif()
 
 # the Python module, with the interpreter it was built for (docs/python.md); one ctest entry per file

@@ -1,9 +1,9 @@
-aeroform_test(render_cli_test LABEL cli SOURCES cli/cli_test.cc LIBS aeroform_image nlohmann_json::nlohmann_json)
+aeroform_test(render_cli_test LABEL cli COST 20 SOURCES cli/cli_test.cc LIBS aeroform_image nlohmann_json::nlohmann_json)
 add_dependencies(render_cli_test aeroform)
 aeroform_test(render_gl_test LABEL gl SOURCES gl/renderer_test.cc LIBS aeroform_gl)
 aeroform_test(render_image_test LABEL unit SOURCES image/image_test.cc image/compare_test.cc LIBS aeroform_image)
 aeroform_test(render_frames_test LABEL unit SOURCES frames/frame_sink_test.cc LIBS aeroform_frames aeroform_text)
-aeroform_test(render_golden_test LABEL golden SOURCES golden/golden_test.cc LIBS)
+aeroform_test(render_golden_test LABEL golden COST 20 SOURCES golden/golden_test.cc LIBS)
 add_dependencies(render_golden_test aeroform)
 aeroform_test(render_dashboard_test LABEL unit SOURCES dashboard/dashboard_test.cc formation/region_chart_test.cc
               dashboard/study_chart_test.cc dashboard/labels_test.cc
@@ -15,5 +15,5 @@ add_dependencies(render_bad_input_test aeroform)
 aeroform_test(render_text_test LABEL unit SOURCES text/text_test.cc LIBS aeroform_text)
 aeroform_test(render_mutation_test LABEL golden SOURCES golden/mutation_test.cc
               LIBS aeroform_scene aeroform_dashboard aeroform_gl aeroform_image)
-aeroform_test(render_scene_overlap_test LABEL golden SOURCES dashboard/scene_overlap_test.cc
+aeroform_test(render_scene_overlap_test LABEL golden COST 300 SOURCES dashboard/scene_overlap_test.cc
               LIBS aeroform_scene aeroform_dashboard)
