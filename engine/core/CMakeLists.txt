@@ -9,6 +9,7 @@ add_custom_target(aeroform_git_commit
 add_library(aeroform_core STATIC
   controller.cc
   hcw.cc
+  relative_model.cc
   number_text.cc
   plate.cc
   sim.cc

@@ -10,6 +10,7 @@
 #include "engine/core/feature.h"
 #include "engine/core/hcw.h"
 #include "engine/core/plate.h"
+#include "engine/core/relative_model.h"
 #include "engine/core/slew.h"
 
 namespace aeroform {
@@ -67,6 +68,9 @@ struct Model {
   Matrix6d zone_p0 = Matrix6d::Zero();
   bool has_reference = false;            // a reference relative orbit to draw
   Vector6d reference_c_m = Vector6d::Zero();  // its HCW constants
+  // the dynamics the reference is a free motion of, where it is not HCW at the orbit's rate
+  // (controller.lqr.design_model = "j2_mean": docs/methods.md, "A design model with J2")
+  std::optional<RelativeModel> reference_model;
   std::shared_ptr<const Controller> controller;
   // the truth model (models.md §6); null: the linear HCW model of §2 about O
   std::shared_ptr<const Dynamics> dynamics;
@@ -77,6 +81,11 @@ struct Model {
   bool require_no_zone_violation = false;  // run.require_no_zone_violation
   double plate_travel_after_s = 0.0;       // run.plate_travel_after_s: also report the plates' motion after it
 
+  /// The reference relative orbit's state at t_s.
+  Vector6d ReferenceAt(double t_s) const {
+    return reference_model ? reference_model->FreeMotion(reference_c_m, t_s)
+                           : HcwFreeMotion(reference_c_m, orbit.omega_rad_s, t_s);
+  }
   /// Time of tick `tick` in s.
   double TimeOf(int64_t tick) const { return static_cast<double>(tick) * step_s; }
   /// Number of frames a full run renders (frame i at tick i·frame_interval_steps).

@@ -214,11 +214,12 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
   for (int i = 0; i <= kSamples; ++i) {
     const double t = model.orbit.period_s * i / kSamples;
     snap.predicted_free_path.push_back(HcwFreeMotion(c_now, w, t).head<3>());
+    // a reference of its own dynamics does not close after an orbit: the stretch ahead of it
     if (model.has_reference) {
-      snap.reference_path.push_back(HcwFreeMotion(model.reference_c_m, w, t).head<3>());
+      snap.reference_path.push_back(model.ReferenceAt(model.reference_model ? snap.t_s + t : t).head<3>());
     }
   }
-  if (model.has_reference) snap.reference_now = HcwFreeMotion(model.reference_c_m, w, snap.t_s).head<3>();
+  if (model.has_reference) snap.reference_now = model.ReferenceAt(snap.t_s).head<3>();
   return snap;
 }
 

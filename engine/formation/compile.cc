@@ -1,8 +1,10 @@
 // LQR formation control's compile step (engine/scene/controllers.h), built into the scene library.
 #include "engine/formation/compile.h"
 #include "engine/formation/feature.h"
+#include "engine/perturbed/mean_model.h"
 #include "engine/scene/controllers.h"
 #include "engine/scene/format.h"
+#include "engine/scene/truth.h"
 
 namespace aeroform {
 
@@ -29,6 +31,28 @@ Matrix6d LqrStudyCovariance(const SceneSpec& s, const Model& m) {
   return SelectionCovariance(m.orbit.omega_rad_s, SelectionSettingsOf(s.controller.lqr));
 }
 
+// The design model (docs/methods.md, "A design model with J2"): HCW, or its shape fitted to the
+// truth's gravity along the reference orbit, which then becomes a free motion of that model.
+RelativeModel DesignPlant(const SceneSpec& s, Model& m, Checker& check) {
+  const std::string& choice = s.controller.lqr.design_model;
+  const bool perturbed = s.physics.model == "perturbed";
+  const RelativeModel hcw = RelativeModel::Hcw(m.orbit.omega_rad_s);
+  if (choice == "j2_mean" && !perturbed) {
+    check.Error("controller.lqr.design_model", "\"j2_mean\" fits the perturbed model's gravity; the linear model "
+                                               "has no J2 (set physics.model = \"perturbed\", or use \"hcw\")");
+  }
+  if (choice == "hcw" || !perturbed || (choice == "auto" && s.physics.j2 == 0.0) || !m.has_reference) return hcw;
+  const MeanModelFit fit =
+      FitMeanRelativeModel(TruthGravityOf(s), Satellite1Start_I(s, m), StateFromHcwConstants(m.reference_c_m, m.orbit.omega_rad_s),
+                           m.orbit.omega_rad_s, m.orbit.period_s, m.step_s);
+  if (!fit.ok) {
+    check.SolverFailure("controller.lqr.design_model", "cannot fit the J2 design model: " + fit.error);
+    return hcw;
+  }
+  m.reference_model = fit.model;
+  return fit.model;
+}
+
 // LQR formation control (§5): the design and its controller.
 void CompileLqr(const SceneSpec& s, Model& m, Checker& check) {
   const OrbitParams& o = m.orbit;
@@ -40,8 +64,9 @@ void CompileLqr(const SceneSpec& s, Model& m, Checker& check) {
   }
   const LqrControllerSpec& l = s.controller.lqr;
   const SelectionSettings sel = SelectionSettingsOf(l);
+  const RelativeModel plant = DesignPlant(s, m, check);
   const auto report = std::make_shared<const LqrReport>(DesignLqr(
-      o.omega_rad_s, l.r_x, l.r_yz, l.q, m.surface,
+      plant, o.omega_rad_s, l.r_x, l.r_yz, l.q, m.surface,
       l.allocation == "nearest" ? AllocationMode::kNearest : AllocationMode::kThesis, m.sat[0].k_mps2, sel));
   if (!report->solution.ok) {
     check.SolverFailure("controller.lqr", "the Riccati equation has no stabilising solution to 1e-8 for these weights "

@@ -19,6 +19,13 @@ void DesignResults(const Model& m, const LqrReport& l, const SummaryInfo& info, 
   nlohmann::ordered_json eig = nlohmann::ordered_json::array();
   for (const auto& e : l.solution.closed_loop_eigenvalues) eig.push_back({e.real(), e.imag()});
   out["closed_loop_eigenvalues"] = eig;
+  // the design model: HCW at the orbit's rate, or fitted to the truth's J2 gravity
+  out["design_model"] = m.reference_model ? "j2_mean" : "hcw";
+  if (m.reference_model) {
+    out["design_model_a_rad_s"] = l.plant.a_rad_s;
+    out["design_model_b_1_s2"] = l.plant.b_1_s2;
+    out["design_model_in_plane_rate_rad_s"] = l.plant.InPlaneRate_rad_s();
+  }
   out["stability_degree"] = l.solution.stability_degree;
   out["riccati_relative_residual"] = l.solution.residual;
   out["stability_degree_inplane"] = l.saturation.stability_degree_inplane;
@@ -54,7 +61,7 @@ void DesignResults(const Model& m, const LqrReport& l, const SummaryInfo& info, 
 
 double LqrFeature::StepCost(const Model& model, double t_s, const Vector6d& rel_O, const Eigen::Vector3d& du_mps2) const {
   // the LQR's own cost (eᵀQe + uᵀRu)·Δt, e against the reference orbit, u the realised f2 − f1
-  const Vector6d ref = HcwFreeMotion(model.reference_c_m, model.orbit.omega_rad_s, t_s);
+  const Vector6d ref = model.ReferenceAt(t_s);
   const Eigen::Vector3d r(report_->r_x, report_->r_yz, report_->r_yz);
   return (report_->q * (rel_O - ref).squaredNorm() + du_mps2.cwiseAbs2().dot(r)) * model.step_s;
 }

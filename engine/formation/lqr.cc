@@ -63,7 +63,10 @@ Matrix6d SolveLyapunov(const Matrix6d& f, const Matrix6d& m) {
 }
 
 LqrSolution SolveLqr(double omega, const Vector6d& q_diag, const Eigen::Vector3d& r_diag) {
-  const Matrix6d a = HcwSystemMatrix(omega);
+  return SolveLqr(HcwSystemMatrix(omega), q_diag, r_diag);
+}
+
+LqrSolution SolveLqr(const Matrix6d& a, const Vector6d& q_diag, const Eigen::Vector3d& r_diag) {
   const Matrix63d b = LqrInputMatrix();
   const Matrix6d q = q_diag.asDiagonal();
   const Matrix6d g = b * r_diag.cwiseInverse().asDiagonal() * b.transpose();

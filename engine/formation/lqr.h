@@ -29,6 +29,9 @@ Matrix63d LqrInputMatrix();
 /// polished by Newton–Kleinman steps.
 LqrSolution SolveLqr(double omega_rad_s, const Vector6d& q_diag, const Eigen::Vector3d& r_diag);
 
+/// The same for the plant e' = A e + B u of any A (engine/core/relative_model.h).
+LqrSolution SolveLqr(const Matrix6d& a, const Vector6d& q_diag, const Eigen::Vector3d& r_diag);
+
 /// Newton–Kleinman iteration from a stabilising gain K0 (a second, independent method).
 LqrSolution SolveLqrKleinman(double omega_rad_s, const Vector6d& q_diag, const Eigen::Vector3d& r_diag,
                              const Matrix36d& k0, int iterations = 60);

@@ -29,10 +29,10 @@ double MaxRealPart(const Eigen::MatrixXd& m) {
   return Eigen::EigenSolver<Eigen::MatrixXd>(m).eigenvalues().real().maxCoeff();
 }
 
-SaturationCheck CheckSaturation(double w, const LqrSolution& lqr, double k_mps2, double limit_u1,
+SaturationCheck CheckSaturation(const Matrix6d& plant, double w, const LqrSolution& lqr, double k_mps2, double limit_u1,
                                 double limit_lateral, const SelectionSettings& sel) {
   SaturationCheck c;
-  const Matrix6d f = HcwSystemMatrix(w) - LqrInputMatrix() * lqr.k;
+  const Matrix6d f = plant - LqrInputMatrix() * lqr.k;
   // the closed loop decouples: x, z, x', z' and y, y'
   const int in[4] = {0, 2, 3, 5}, out[2] = {1, 4};
   Eigen::MatrixXd f_in(4, 4), f_out(2, 2);
@@ -57,19 +57,20 @@ SaturationCheck CheckSaturation(double w, const LqrSolution& lqr, double k_mps2,
 
 }  // namespace
 
-LqrReport DesignLqr(double omega, double r_x, double r_yz, double q, const PlateSurface& surface,
+LqrReport DesignLqr(const RelativeModel& plant, double omega, double r_x, double r_yz, double q, const PlateSurface& surface,
                     AllocationMode mode, double k_mps2, const SelectionSettings& selection) {
   LqrReport r;
   r.r_x = r_x;
   r.r_yz = r_yz;
   r.q = q;
-  r.solution = SolveLqr(omega, Vector6d::Constant(q), {r_x, r_yz, r_yz});
+  r.plant = plant;
+  r.solution = SolveLqr(plant.SystemMatrix(), Vector6d::Constant(q), {r_x, r_yz, r_yz});
   const AllocationLimits limits = LimitsOf(surface);
   r.limit_u1 = limits.u1;
   r.limit_lateral = limits.lateral;
   r.mode = mode;
   if (r.solution.ok) {
-    r.saturation = CheckSaturation(omega, r.solution, k_mps2, r.limit_u1, r.limit_lateral, selection);
+    r.saturation = CheckSaturation(plant.SystemMatrix(), omega, r.solution, k_mps2, r.limit_u1, r.limit_lateral, selection);
   }
   return r;
 }
@@ -77,7 +78,7 @@ LqrReport DesignLqr(double omega, double r_x, double r_yz, double q, const Plate
 ControlCommand LqrController::Command(const Model& model, const State& state) const {
   const double t_s = model.TimeOf(state.tick);
   const Vector6d rel = state.sat[1].x_O - state.sat[0].x_O;
-  const Vector6d error = rel - HcwFreeMotion(model.reference_c_m, model.orbit.omega_rad_s, t_s);
+  const Vector6d error = rel - model.ReferenceAt(t_s);
   const Eigen::Vector3d u_mps2 = -report_->solution.k * error;
   const Eigen::Vector3d u_tilde = u_mps2 / model.sat[0].k_mps2;
   const Allocation a = allocator_.Allocate(u_tilde, report_->mode);

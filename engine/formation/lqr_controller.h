@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "engine/core/controller.h"
+#include "engine/core/relative_model.h"
 #include "engine/formation/allocation.h"
 #include "engine/formation/lqr.h"
 
@@ -32,6 +33,7 @@ Matrix6d SelectionCovariance(double omega_rad_s, const SelectionSettings& s);
 /// What the LQR design is, for the controller, the summary and the frames.
 struct LqrReport {
   double r_x = 0.0, r_yz = 0.0, q = 1.0;
+  RelativeModel plant;  // the design model
   LqrSolution solution;
   double limit_u1 = 0.0;       // max|p|, in ũ
   double limit_lateral = 0.0;  // max|g1 + g2|, in ũ
@@ -39,8 +41,9 @@ struct LqrReport {
   SaturationCheck saturation;
 };
 
-/// Designs the LQR for the orbit and weights.
-LqrReport DesignLqr(double omega_rad_s, double r_x, double r_yz, double q, const PlateSurface& surface,
+/// Designs the LQR for the plant `plant` (HCW at the orbit's rate ω, or a model with J2) and the
+/// weights; the selection's covariance is HCW's at ω.
+LqrReport DesignLqr(const RelativeModel& plant, double omega_rad_s, double r_x, double r_yz, double q, const PlateSurface& surface,
                     AllocationMode mode, double k_mps2, const SelectionSettings& selection = {});
 
 class LqrController final : public Controller {

@@ -14,6 +14,8 @@ inline constexpr std::string_view kLqrTypes[] = {"lqr"};
 
 inline constexpr std::string_view kAllocationModes[] = {"thesis", "nearest"};
 
+inline constexpr std::string_view kDesignModels[] = {"auto", "hcw", "j2_mean"};
+
 /// [controller.lqr]: LQR formation control with drag and lift (models.md §5).
 struct LqrControllerSpec {
   // the defaults fly without chatter (docs/methods.md, "Plate motion"); the thesis' example is
@@ -22,6 +24,7 @@ struct LqrControllerSpec {
   double r_yz = 1e13;
   double q = 1.0;
   std::string allocation = "nearest";
+  std::string design_model = "auto";
   double sigma_x_m = 100.0;
   double sigma_y_m = 10.0;
   double sigma_z_m = 100.0;
@@ -40,6 +43,11 @@ struct LqrControllerSpec {
             {.doc = "inside the gap of the admissible region: nearest (the achievable force nearest the "
                     "demand) or thesis (largest lateral force, K-47)",
              .choices = kAllocationModes});
+    v.Field("design_model", design_model,
+            {.doc = "the plant of the design and the reference's dynamics: hcw (the thesis), j2_mean (HCW's shape "
+                    "with in-plane rates fitted to the truth's J2 gravity), auto (j2_mean under the perturbed "
+                    "model with J2, hcw otherwise)",
+             .choices = kDesignModels});
     constexpr FieldMeta sigma_m{.unit = "m", .doc = "selection (§5.3): initial error σ", .min = 0};
     constexpr FieldMeta sigma_mps{.unit = "m/s", .doc = "selection (§5.3): initial error σ", .min = 0};
     v.Field("sigma_x_m", sigma_x_m, sigma_m);

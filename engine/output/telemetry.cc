@@ -173,7 +173,7 @@ void TelemetryRecorder::SampleOrbitError(double t_s, const Vector6d& rel) {
   // the error is itself a free HCW motion (both are); its constants, referred back to t = 0 of
   // the error's own clock, give the amplitudes c2, c3 (in-plane), c5, c6 and the drift c1
   const double w = model_.orbit.omega_rad_s;
-  const Vector6d error = rel - HcwFreeMotion(model_.reference_c_m, w, t_s);
+  const Vector6d error = rel - model_.ReferenceAt(t_s);
   orbit_error_constants_.push_back(HcwConstantsFromState(error, w));
 }
 

@@ -13,8 +13,20 @@
 #include "engine/scene/controllers.h"
 #include "engine/scene/format.h"
 #include "engine/scene/scene.h"
+#include "engine/scene/truth.h"
 
 namespace aeroform {
+
+GravityParams TruthGravityOf(const SceneSpec& s) {
+  return {s.physics.mu_m3_s2, s.physics.j2, s.physics.earth_radius_j2_km * kMPerKm};
+}
+
+Vector6d Satellite1Start_I(const SceneSpec& s, const Model& m) {
+  const PhysicsSpec& p = s.physics;
+  return CircularOrbitState_I(m.orbit.r0_m, m.orbit.mu_m3_s2, DegToRad(p.inclination_deg), DegToRad(p.raan_deg),
+                              DegToRad(p.argument_of_latitude_deg));
+}
+
 namespace {
 
 PlateAngles AnglesDeg(double theta_deg, double phi_deg) {
@@ -38,7 +50,7 @@ void CompilePerturbed(const SceneSpec& s, Model& m, Checker& check) {
     check.Error("physics.flow_speed_mps", "the perturbed model takes the orbit's altitude_km or orbit_radius_km");
   }
   PerturbedSettings t;
-  t.gravity = {p.mu_m3_s2, p.j2, p.earth_radius_j2_km * kMPerKm};
+  t.gravity = TruthGravityOf(s);
   t.aerodynamics = s.aero.enabled;
   t.corotating_atmosphere = s.atmosphere.corotating;
   const AtmosphereSpec& a = s.atmosphere;
@@ -65,8 +77,7 @@ void CompilePerturbed(const SceneSpec& s, Model& m, Checker& check) {
   t.rtol = p.rtol;
   t.atol_m = p.atol_m;
   t.atol_mps = p.atol_mps;
-  t.x0_I[0] = CircularOrbitState_I(m.orbit.r0_m, m.orbit.mu_m3_s2, DegToRad(p.inclination_deg),
-                                   DegToRad(p.raan_deg), DegToRad(p.argument_of_latitude_deg));
+  t.x0_I[0] = Satellite1Start_I(s, m);
   t.x0_I[1] = InertialOfRelative(t.x0_I[0], m.x0_O[1] - m.x0_O[0]);
   if (!check.Empty()) return;
   if (s.run.linear_twin) m.linear_twin = std::make_shared<const Model>(m);

@@ -1,5 +1,5 @@
 aeroform_test(engine_core_test LABEL unit
-  SOURCES core/hcw_test.cc core/number_text_test.cc core/plate_test.cc core/slew_test.cc core/sim_test.cc core/zone_test.cc
+  SOURCES core/hcw_test.cc core/relative_model_test.cc core/number_text_test.cc core/plate_test.cc core/slew_test.cc core/sim_test.cc core/zone_test.cc
   LIBS aeroform_core)
 aeroform_test(engine_scene_test LABEL unit
   SOURCES scene/scene_test.cc scene/fuzz_corpus_test.cc
@@ -13,7 +13,7 @@ aeroform_test(engine_atmosphere_test LABEL unit
 aeroform_test(engine_avoidance_test LABEL unit
   SOURCES avoidance/avoidance_test.cc
   LIBS aeroform_avoidance)
-aeroform_test(engine_study_test LABEL unit
+aeroform_test(engine_study_test LABEL unit COST 100
   SOURCES study/study_test.cc
   LIBS aeroform_study aeroform_avoidance nlohmann_json::nlohmann_json)
 aeroform_test(engine_formation_test LABEL unit
@@ -23,7 +23,7 @@ aeroform_test(engine_formation_loop_test LABEL unit
   SOURCES formation/closed_loop_test.cc
   LIBS aeroform_scene aeroform_output aeroform_formation)
 aeroform_test(engine_perturbed_test LABEL unit
-  SOURCES perturbed/perturbed_test.cc
+  SOURCES perturbed/perturbed_test.cc perturbed/mean_model_test.cc
   LIBS aeroform_scene aeroform_perturbed aeroform_output)
 aeroform_test(engine_thrust_test LABEL unit
   SOURCES thrust/thrust_test.cc

@@ -88,8 +88,11 @@ def test_under_j2_and_gost_the_smooth_lqr_lowers_the_floor_of_the_thesis_setting
     scenes = os.path.join(SOURCE, "scenes")
     thesis = aeroform.run(aeroform.load_scene(os.path.join(scenes, "k2_perturbed_reconfiguration.toml"),
                                               {"run.linear_twin": False})).summary["results"]
+    # the allocation's part alone: with the HCW design both (the J2 design model lowers it further,
+    # tests/engine/perturbed/perturbed_test.cc)
     smooth = aeroform.run(aeroform.load_scene(os.path.join(scenes, "k2_perturbed_smooth.toml"),
-                                              {"run.linear_twin": False})).summary["results"]
+                                              {"run.linear_twin": False,
+                                               "controller.lqr.design_model": "hcw"})).summary["results"]
     # docs/methods.md: 1.19 m and 0.56 m against 0.33 m and 0.067 m after orbit 8
     assert smooth["final_error_amplitude_inplane_m"] * 3 < thesis["final_error_amplitude_inplane_m"]
     assert smooth["final_error_amplitude_outofplane_m"] * 5 < thesis["final_error_amplitude_outofplane_m"]

@@ -340,5 +340,26 @@ TEST(Perturbed, TheLqrStillSteersTheDeputyOntoTheReferenceUnderJ2AndGost) {
   EXPECT_GT(recorder.controller_cost_linear(), 0.0);
 }
 
+TEST(Perturbed, TheJ2DesignModelLowersTheInPlaneFloorUnderJ2AndGost) {
+  // k2_perturbed_smooth over its 8 orbits: the error against the reference after the last orbit,
+  // designed on HCW and on the fitted J2 model (docs/methods.md, "A design model with J2")
+  auto final_amplitudes = [](const std::string& design) {
+    const std::vector<std::string> overrides = {"run.linear_twin=false", "controller.lqr.design_model=\"" + design + "\""};
+    const auto parsed = LoadScene(AEROFORM_SOURCE_DIR "/scenes/k2_perturbed_smooth.toml", overrides);
+    EXPECT_TRUE(parsed.ok()) << FormatAll(parsed.diagnostics);
+    const auto compiled = CompileScene(*parsed.value);
+    EXPECT_TRUE(compiled.ok()) << FormatAll(compiled.diagnostics);
+    EXPECT_EQ((*compiled.value)->reference_model.has_value(), design == "j2_mean");
+    TelemetryRecorder recorder(**compiled.value, nullptr);
+    EXPECT_EQ(aeroform::Run(**compiled.value, recorder, false).status, RunResult::Status::kComplete);
+    const Vector6d c = recorder.orbit_error_constants().back();
+    return Eigen::Vector2d(std::hypot(c(1), c(2)), std::hypot(c(4), c(5)));
+  };
+  const Eigen::Vector2d hcw = final_amplitudes("hcw"), j2 = final_amplitudes("j2_mean");
+  EXPECT_LT(j2(0), 0.3);             // the target, m
+  EXPECT_LT(j2(0), 0.6 * hcw(0));    // 0.16 m against 0.33 m when measured
+  EXPECT_LT(j2(1), 1.2 * hcw(1));    // the out-of-plane floor stays where it was (0.07 m)
+}
+
 }  // namespace
 }  // namespace aeroform

@@ -60,6 +60,12 @@ const std::vector<Case>& Cases() {
     {"run_negative_mass", {{"s.toml", "[satellites.sat2]\nmass_kg = -26\n"}},
      "run s.toml", 2,
      "s.toml:2:11: satellites.sat2.mass_kg: must be > 0, got -26\n"},
+    {"run_j2_design_on_the_linear_model",
+     {{"s.toml", "[controller]\ntype = \"lqr\"\n[controller.lqr]\ndesign_model = \"j2_mean\"\n[reference]\n"
+                 "hcw_constants_m = [0.0, 0.0, 100.0, 0.0, 10.0, 0.0]\n"}},
+     "run s.toml", 2,
+     "s.toml:4:16: controller.lqr.design_model: \"j2_mean\" fits the perturbed model's gravity; the linear model "
+     "has no J2 (set physics.model = \"perturbed\", or use \"hcw\")\n"},
     {"run_unknown_key", {{"s.toml", "[satellites.sat1]\nmas_kg = 26\n"}},
      "run s.toml", 2,
      "s.toml:2:1: satellites.sat1.mas_kg: unknown key; did you mean 'mass_kg'?\n"},
