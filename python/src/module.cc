@@ -329,8 +329,8 @@ py::tuple RunInMemory(const Scene& scene, const py::object& controller) {
 // code and the telemetry table.
 py::tuple RunToFolder(const Scene& scene, const std::string& out, bool render, const py::object& controller) {
   const auto raised = std::make_shared<std::optional<py::error_already_set>>();
-  // the same checks and errors as the other calls; the table's zone needs the model
-  const std::shared_ptr<const Model> model = CompileOrRaise(scene, controller);
+  // compiled once, here: the same checks and errors as the other calls, and the run flies it
+  const std::shared_ptr<const Model> model = CompileOrRaise(scene, controller, raised);
   TelemetryTable table(*model);
   SignalCheck signals(raised);
   ObserverList also({&table, &signals});
@@ -340,10 +340,7 @@ py::tuple RunToFolder(const Scene& scene, const std::string& out, bool render, c
   options.quiet = true;
   options.handle_signals = false;  // Python keeps its own SIGINT handler
   options.tee = &also;
-  if (!controller.is_none()) {
-    options.external_law = LawOf(controller, scene.parsed.spec.physics.model == "perturbed", raised);
-  }
-  const int code = cli::RunScene(scene.path, scene.overrides, options);
+  const int code = cli::RunCompiledScene(scene.parsed, *model, scene.path, options);
   RaiseKept(raised);  // after the outputs: what was written stays valid
   return py::make_tuple(code, table.Array());
 }

@@ -443,6 +443,39 @@ int FlyAndWrite(const RunPlan& p) {
 
 }  // namespace
 
+namespace {
+
+// A compiled run scene into `dir`, after its options were checked.
+int FlyCompiled(const ParsedScene& parsed, const Model& compiled, const std::string& scene_path,
+                const RunOptions& options, const fs::path& dir, bool stream, double speed) {
+  RunPlan plan{parsed, compiled, scene_path, options, dir, stream, speed};
+  std::string range_error;
+  if (!ParseFrameRange(options.frames, compiled.FrameCount(), plan.range, range_error)) {
+    std::cerr << "aeroform: " << range_error << "\n";
+    return kExitBadInput;
+  }
+  if (stream) std::signal(SIGPIPE, SIG_IGN);  // a closed viewer is a failed write, not a kill
+  plan.resolved = ResolvedToml(parsed.spec);
+  if (options.resume) {
+    const std::optional<int64_t> resumed = ResumedFrames(dir, plan.resolved, compiled);
+    if (!resumed) return kExitBadInput;
+    plan.resumed_frames = plan.range.first = *resumed;
+  }
+  if (options.handle_signals) InstallStopHandlers();
+  try {
+    return FlyAndWrite(plan);
+  } catch (const IoError& e) {
+    std::cerr << "aeroform: " << e.what() << "\n";
+    return kExitIo;
+  }
+}
+
+fs::path OutputDir(const std::string& scene_path, const RunOptions& options, bool stream) {
+  return options.out_dir.empty() || stream ? DefaultOutputDir(scene_path) : fs::path(options.out_dir);
+}
+
+}  // namespace
+
 int RunScene(const std::string& scene_path, const std::vector<std::string>& overrides, RunOptions options) {
   const auto parsed = Parse(scene_path, overrides);
   if (!parsed) return kExitBadInput;
@@ -460,7 +493,7 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
   }
   double speed = 0.0;
   if (const int code = CheckRunOptions(options, stream, speed); code != kExitOk) return code;
-  const fs::path dir = options.out_dir.empty() || stream ? DefaultOutputDir(scene_path) : fs::path(options.out_dir);
+  const fs::path dir = OutputDir(scene_path, options, stream);
   auto compiled_or = CompileScene(*parsed, {.external_law = static_cast<bool>(options.external_law)});
   if (!compiled_or.ok()) {
     std::cerr << FormatAll(compiled_or.diagnostics);
@@ -469,26 +502,15 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
   }
   const std::shared_ptr<const Model> compiled =
       options.external_law ? BindExternalLaw(**compiled_or.value, options.external_law) : *compiled_or.value;
-  RunPlan plan{*parsed, *compiled, scene_path, options, dir, stream, speed};
-  std::string range_error;
-  if (!ParseFrameRange(options.frames, compiled->FrameCount(), plan.range, range_error)) {
-    std::cerr << "aeroform: " << range_error << "\n";
-    return kExitBadInput;
-  }
-  if (stream) std::signal(SIGPIPE, SIG_IGN);  // a closed viewer is a failed write, not a kill
-  plan.resolved = ResolvedToml(parsed->spec);
-  if (options.resume) {
-    const std::optional<int64_t> resumed = ResumedFrames(dir, plan.resolved, *compiled);
-    if (!resumed) return kExitBadInput;
-    plan.resumed_frames = plan.range.first = *resumed;
-  }
-  if (options.handle_signals) InstallStopHandlers();
-  try {
-    return FlyAndWrite(plan);
-  } catch (const IoError& e) {
-    std::cerr << "aeroform: " << e.what() << "\n";
-    return kExitIo;
-  }
+  return FlyCompiled(*parsed, *compiled, scene_path, options, dir, stream, speed);
+}
+
+int RunCompiledScene(const ParsedScene& parsed, const Model& compiled, const std::string& scene_path,
+                     const RunOptions& options) {
+  const bool stream = options.out_dir == "-";
+  double speed = 0.0;
+  if (const int code = CheckRunOptions(options, stream, speed); code != kExitOk) return code;
+  return FlyCompiled(parsed, compiled, scene_path, options, OutputDir(scene_path, options, stream), stream, speed);
 }
 
 }  // namespace aeroform::cli

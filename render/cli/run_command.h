@@ -6,6 +6,7 @@
 
 #include "engine/core/sim.h"
 #include "engine/external/external_controller.h"
+#include "engine/scene/scene.h"
 
 namespace aeroform::cli {
 
@@ -29,5 +30,10 @@ struct RunOptions {
 
 /// Runs a scene file (a run or a study) with `--set` overrides; returns the exit code.
 int RunScene(const std::string& scene_path, const std::vector<std::string>& overrides, RunOptions options);
+
+/// The same for a run scene already parsed and compiled (the Python module's, which compiled it
+/// to check it): its external law, if any, is bound in `compiled`, not in options.
+int RunCompiledScene(const ParsedScene& parsed, const Model& compiled, const std::string& scene_path,
+                     const RunOptions& options);
 
 }  // namespace aeroform::cli
