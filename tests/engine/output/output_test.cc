@@ -12,6 +12,7 @@
 #include "engine/io/files.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
+#include "tests/support/scratch.h"
 
 #include <unistd.h>  // getpid: concurrent test runs on one machine use their own folders
 
@@ -20,12 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("aeroform_output_test_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return test_support::ScratchDir("aeroform_output_test_", name); }
 
 // The telemetry.csv text of a scene run.
 // The telemetry of a scene; "" and a failure (not a crash) when the scene does not compile.

@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 
 #include "render/image/image.h"
+#include "tests/support/scratch.h"
 
 #include <unistd.h>  // getpid: concurrent test runs on one machine use their own folders
 
@@ -33,12 +34,7 @@ std::string Slurp(const fs::path& p) {
   return s.str();
 }
 
-fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("aeroform_cli_test_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path Scratch(const std::string& name) { return aeroform::test_support::ScratchDir("aeroform_cli_test_", name); }
 
 // Runs `aeroform ARGS` in `cwd`, capturing both streams.
 Result Aeroform(const std::string& args, const fs::path& cwd = fs::temp_directory_path()) {

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "engine/io/files.h"
+#include "tests/support/scratch.h"
 
 #include <unistd.h>  // getpid: concurrent test runs on one machine use their own folders
 
@@ -35,9 +36,7 @@ std::string Bytes(const fs::path& p) {
 TEST(FrameSink, WritesEveryFrameAndTheSameBytesForAnyThreadCount) {
   std::vector<std::string> reference;
   for (int threads : {1, 2, 4}) {
-    const fs::path dir = fs::temp_directory_path() / ("aeroform_sink_" + std::to_string(threads) + "_" + std::to_string(getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = test_support::ScratchDir("aeroform_sink_", std::to_string(threads));
     {
       FrameSink sink(dir, threads, {});
       for (int k = 5; k < 25; ++k) sink.Submit(k, Frame(k));
@@ -118,9 +117,7 @@ TEST(FrameSink, AnUnwritableFolderIsAnIoErrorAndStopsTheRun) {
 }
 
 TEST(FrameSink, AFrameThatCannotBeEncodedStopsTheSequenceBeforeIt) {
-  const fs::path dir = fs::temp_directory_path() / ("aeroform_sink_bad_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test_support::ScratchDir("aeroform_sink_", "bad");
   FrameSink sink(dir, 2, {});
   std::string message;
   try {
