@@ -79,6 +79,7 @@ std::shared_ptr<const AvoidanceMemory> AvoidanceController::Replan(const Model& 
   next->tangency_point_O = Eigen::Vector3d(s_end(0), y_m(law.end_s - t_s), s_end(2));
   next->max_correction_u = std::max(next->max_correction_u, std::abs(law.U(w, b_x, t_s) - old.U(w, b_x, t_s)));
   ++next->replans;
+  next->replan_times_s.push_back(t_s);
   next->law = std::move(law);
   return next;
 }

@@ -37,6 +37,7 @@ class AvoidanceMemory final : public ControllerMemory {
   int replans = 0;               // re-plans that changed the law
   int failures = 0;              // re-plans that found no admissible law (the law was kept)
   double max_correction_u = 0.0; // the largest |u_new − u_old| at a re-plan's time
+  std::vector<double> replan_times_s;  // when each of the `replans` was made
 
   void AddToSnapshot(const Model& model, double t_s, Snapshot& snapshot) const override;
 };

@@ -17,6 +17,7 @@ void ReplanResults(const State& final_state, nlohmann::ordered_json& out) {
   out["replans"] = memory ? memory->replans : 0;
   out["replan_failures"] = memory ? memory->failures : 0;
   out["replan_max_correction_u"] = memory ? memory->max_correction_u : 0.0;
+  out["replan_times_s"] = memory ? memory->replan_times_s : std::vector<double>{};
   out["replanned_end_time_s"] = memory ? nlohmann::ordered_json(memory->law.end_s) : nlohmann::ordered_json();
 }
 

@@ -36,6 +36,12 @@ def test_replanning_in_flight_keeps_out_of_the_zone_and_reports_itself():
     assert closed["min_distance_m"] >= closed["zone_radius_m"] - 1e-3
     assert closed["replans"] > 20 and closed["replan_failures"] == 0
     assert 0 < closed["replan_max_correction_u"] < 0.1
+    # one time per re-plan, on the re-planning interval's ticks, after the start and before the end
+    times = closed["replan_times_s"]
+    assert len(times) == closed["replans"]
+    assert times[0] > closed["start_time_s"] and times[-1] < closed["replanned_end_time_s"]
+    interval = aeroform.load_scene(REPLAN).to_dict()["controller"]["avoid"]["replan_interval_s"]
+    assert all(b - a == interval for a, b in zip(times, times[1:]))
     # within 10 % of the plan's effort (issue 23), and the law ends near the planned tangency
     assert -closed["Q_simulated"] <= 1.1 * -closed["Q_linear"]
     assert abs(closed["replanned_end_time_s"] - closed["tangency_time_s"]) < 60.0
