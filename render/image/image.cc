@@ -84,4 +84,15 @@ Rgb8 ReadPng(const std::string& path) {
   return img;
 }
 
+std::pair<int, int> ReadPngSize(const std::string& path) {
+  png_image reader{};
+  reader.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&reader, path.c_str())) {
+    throw std::runtime_error("cannot read the PNG '" + path + "': " + reader.message);
+  }
+  const std::pair<int, int> size{static_cast<int>(reader.width), static_cast<int>(reader.height)};
+  png_image_free(&reader);
+  return size;
+}
+
 }  // namespace aeroform::image

@@ -2,6 +2,7 @@
 // 8-bit RGB images and their PNG encoding and decoding (libpng); comparison is in compare.h.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace aeroform::image {
@@ -25,5 +26,8 @@ std::vector<uint8_t> EncodePng(const Rgb8& image, const PngOptions& options = {}
 /// Reads a PNG file (any bit depth and colour type, converted to RGB8); throws std::runtime_error
 /// naming the file when it cannot be read or is not a PNG.
 Rgb8 ReadPng(const std::string& path);
+
+/// A PNG file's width and height from its header alone; throws std::runtime_error as ReadPng.
+std::pair<int, int> ReadPngSize(const std::string& path);
 
 }  // namespace aeroform::image
