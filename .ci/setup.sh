@@ -15,7 +15,11 @@ AEROFORM_PACKAGES=(
   python3-dev pybind11-dev python3-numpy     # the Python module
   python3-pytest python3-pil                 # its tests (PIL reads the PNG frames they compare)
   python3-matplotlib                         # and its examples' plots
+  chromium                                   # the review pages' browser tests (tests/review/)
 )
+# node and npm for those tests (puppeteer-core from npm): Debian's, unless the machine has its own
+command -v node >/dev/null || AEROFORM_PACKAGES+=(nodejs)
+command -v npm >/dev/null || AEROFORM_PACKAGES+=(npm)
 
 # Installs the Debian packages that are not installed yet (as root, or with sudo).
 aeroform_install_missing() {

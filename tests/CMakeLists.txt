@@ -39,6 +39,8 @@ if(NOT AEROFORM_SANITIZE)
                        PROPERTIES LABELS install SKIP_RETURN_CODE 77 TIMEOUT 900)
   set_tests_properties(package.DebInstallsOnAFreshDebianAndRendersTheDemo PROPERTIES COST 1000)
   set_tests_properties(install.RunsWithTheSourceHiddenAndLinksAConsumer PROPERTIES COST 200)
+  # the review pages' script in Chromium (the page's C++ side is tested in both trees)
+  add_subdirectory(review)
 endif()
 
 # the Python module, with the interpreter it was built for (docs/python.md); one ctest entry per file

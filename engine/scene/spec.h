@@ -397,6 +397,7 @@ struct RunSpec {
   bool simulate = true;
   bool linear_twin = true;
   bool write_oem = false;
+  bool review_page = true;
   double plate_travel_after_s = 0.0;
 
   template <class V>
@@ -410,6 +411,9 @@ struct RunSpec {
     v.Field("plate_travel_after_s", plate_travel_after_s,
             {.unit = "s", .doc = "> 0: summary.json also gives the plates' travel and rate reversals after this "
                                  "time (e.g. once the error has converged)", .min = 0});
+    v.Field("review_page", review_page,
+            {.doc = "write review.html beside the frames of a rendered run: frames and telemetry on one cursor "
+                    "(also aeroform review)"});
     v.Field("write_oem", write_oem,
             {.doc = "write sat1.oem and sat2.oem, CCSDS OEM 2.0 (KVN): inertial (TOD) under the perturbed "
                     "model, about O in RTN axes under the linear one (also --oem)"});

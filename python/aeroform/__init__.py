@@ -31,7 +31,7 @@ __version__: str = _aeroform.__version__
 # <prefix>/share/aeroform (in the build tree the native module knows the source's assets/)
 _aeroform.set_installed_assets_dir(
     os.path.normpath(os.path.join(os.path.dirname(__file__), *[os.pardir] * 4, "share", "aeroform")))
-__all__ = ["Diagnostic", "Result", "Scene", "SceneError", "Simulation", "StudyResult", "compare", "density",
+__all__ = ["Diagnostic", "Result", "Scene", "SceneError", "Simulation", "StudyResult", "compare", "density", "review",
            "load_scene", "run", "run_study", "telemetry_columns", "__version__"]
 
 #: f(t_s, state) -> the plates' commands; see Simulation.
@@ -294,6 +294,20 @@ def density(*, altitude_km: Optional[float] = None, lat_deg: Optional[float] = N
         if key in given:
             given[key] = [float(x) for x in given[key]]
     return json.loads(_aeroform.density_json(**given))
+
+
+def review(*runs: str | os.PathLike, out: Optional[str | os.PathLike] = None) -> str:
+    """Writes the review page of run folders, as `aeroform review` does (docs/manual.md, "Review
+    pages"): one folder's page is DIR/review.html unless `out` names it; several folders, side by
+    side on one cursor, need `out`. Returns the page's path. Raises ValueError, with nothing
+    written, for a folder that is not one run's."""
+    if not runs:
+        raise ValueError("review needs at least one run folder")
+    if len(runs) > 1 and out is None:
+        raise ValueError(f"review of {len(runs)} folders needs out= (the page's file name)")
+    page = os.fspath(out) if out is not None else os.path.join(os.fspath(runs[0]), "review.html")
+    _aeroform.write_review([os.fspath(r) for r in runs], page)
+    return page
 
 
 def compare(expected, actual, **options) -> dict:

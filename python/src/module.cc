@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -19,6 +20,7 @@
 #include "engine/core/version.h"
 #include "engine/external/external_controller.h"
 #include "engine/io/assets.h"
+#include "engine/io/files.h"
 #include "engine/output/summary.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
@@ -27,6 +29,7 @@
 #include "render/cli/run_command.h"
 #include "render/image/compare.h"
 #include "render/offscreen/offscreen.h"
+#include "render/review/page.h"
 
 namespace py = pybind11;
 
@@ -434,6 +437,20 @@ int RunStudyToFolder(const Scene& scene, const std::string& out, int jobs, bool 
   return cli::RunScene(scene.path, scene.overrides, options);
 }
 
+// `aeroform review`: the page of run folders, written to `page`; ValueError for a folder that is
+// not one run's (nothing written), OSError when the page cannot be written.
+void WriteReviewPy(const std::vector<std::string>& dirs, const std::string& page) {
+  const std::vector<std::filesystem::path> folders(dirs.begin(), dirs.end());
+  try {
+    review::WriteReviewPage(folders, page);
+  } catch (const review::ReviewError& e) {
+    throw py::value_error(e.what());
+  } catch (const IoError& e) {
+    PyErr_SetString(PyExc_OSError, e.what());
+    throw py::error_already_set();
+  }
+}
+
 }  // namespace
 }  // namespace aeroform::python
 
@@ -476,6 +493,7 @@ PYBIND11_MODULE(_aeroform, m) {
   m.def("compare", &CompareImagesPy, py::arg("expected"), py::arg("actual"), py::arg("tolerance") = d.tolerance,
         py::arg("edge_slack") = d.edge_slack, py::arg("edge_contrast") = d.edge_contrast,
         py::arg("max_cluster_px") = d.max_cluster_px, py::arg("max_fraction") = d.max_fraction);
+  m.def("write_review", &WriteReviewPy, py::arg("dirs"), py::arg("page"));
   m.def("run_study_to_folder", &RunStudyToFolder, py::arg("scene"), py::arg("out"), py::arg("jobs"), py::arg("render"));
   m.def("run_to_folder", &RunToFolder, py::arg("scene"), py::arg("out"), py::arg("render"), py::arg("controller"));
 }

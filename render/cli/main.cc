@@ -12,6 +12,7 @@
 #include "engine/scene/study.h"
 #include "render/cli/common.h"
 #include "render/cli/compare_command.h"
+#include "render/cli/review_command.h"
 #include "render/cli/density_command.h"
 #include "render/cli/options.h"
 #include "render/cli/run_command.h"
@@ -64,6 +65,11 @@ struct MergeArgs {
   std::string out;
   bool no_render = false, quiet = false;
 };
+struct ReviewArgs {
+  std::vector<std::string> dirs;
+  std::string out;
+  bool quiet = false;
+};
 struct CompareArgs {
   std::string a, b, diff;
   aeroform::image::CompareOptions options;  // the snapshot setting (docs/snapshots.md)
@@ -99,6 +105,15 @@ CLI::App* AddMerge(CLI::App& app, MergeArgs& m) {
   merge->add_flag("--no-render", m.no_render, "skip chart.png");
   merge->add_flag("-q,--quiet", m.quiet, "print nothing but errors");
   return merge;
+}
+
+// `review DIR...`: a review page of run folders (render/cli/review_command.cc).
+CLI::App* AddReview(CLI::App& app, ReviewArgs& r) {
+  CLI::App* review = app.add_subcommand("review", "an HTML page of run folders: frames and telemetry on one cursor");
+  review->add_option("DIR", r.dirs, "run folders (several: side by side, on one time cursor)")->required();
+  review->add_option("-o,--output", r.out, "the page (default DIR/review.html; needed for several folders)");
+  review->add_flag("-q,--quiet", r.quiet, "print nothing but errors");
+  return review;
 }
 
 // `compare A B`: two PNGs or two folders of frames (render/cli/compare_command.cc).
@@ -172,6 +187,7 @@ int aeroform::cli::Main(int argc, char** argv) {
   bool no_render = false;
   MergeArgs merge_args;
   CompareArgs compare_args;
+  ReviewArgs review_args;
   aeroform::cli::DensityOptions density_options;
   CLI::App* run = AddRun(app, scene, run_options, no_render);
   CLI::App* merge = AddMerge(app, merge_args);
@@ -181,6 +197,7 @@ int aeroform::cli::Main(int argc, char** argv) {
   CLI::App* schema = app.add_subcommand("schema", "print the scene keys as a Markdown table");
   CLI::App* compare = AddCompare(app, compare_args);
   CLI::App* density = AddDensity(app, density_options);
+  CLI::App* review = AddReview(app, review_args);
 
   if (const std::string unknown = aeroform::cli::UnknownCommand(app, argc, argv); !unknown.empty()) {
     std::cerr << unknown;
@@ -202,6 +219,7 @@ int aeroform::cli::Main(int argc, char** argv) {
     if (compare_args.exact) compare_args.options = aeroform::image::CompareOptions::Exact();
     return aeroform::cli::Compare(compare_args.a, compare_args.b, compare_args.options, compare_args.diff);
   }
+  if (review->parsed()) return aeroform::cli::Review(review_args.dirs, review_args.out, review_args.quiet);
   if (check->parsed()) return Check(scene.path, scene.overrides);
   if (schema->parsed()) {
     std::cout << aeroform::SchemaMarkdown();

@@ -26,6 +26,7 @@
 #include "engine/scene/study.h"
 #include "render/cli/common.h"
 #include "render/cli/pipeline.h"
+#include "render/cli/review_command.h"
 #include "render/cli/study_command.h"
 #include "render/dashboard/family_view.h"
 #include "render/frames/frame_sink.h"
@@ -389,6 +390,17 @@ int FinishRun(const RunPlan& p, FramePipeline* frames, RunOutputs& outputs, Atom
     code = kExitIo;
   }
   WriteFileAtomic(p.dir / "summary.json", SummaryJson(model, run, info));  // if even this fails: exit 3
+  bool review = whole && p.scene.spec.run.review_page && code != kExitIo;
+  if (review) {
+    // from the files just written, as `aeroform review DIR` would (render/review/page.h); a run
+    // that failed gets one where its outputs allow, and keeps its own exit code and message
+    const std::string error = WriteRunReviewPage(p.dir);
+    review = error.empty();
+    if (!review && code == kExitOk) {
+      std::cerr << "aeroform: review page: " << error << "\n";
+      code = kExitIo;
+    }
+  }
   std::string video_error;
   if (!p.options.video.empty() && code == kExitOk) {
     video_error = EncodeVideo(p.dir / "frames", p.options.video, p.scene.spec.view.video_fps);
@@ -400,7 +412,7 @@ int FinishRun(const RunPlan& p, FramePipeline* frames, RunOutputs& outputs, Atom
     say << "aeroform: " << model.name << ": " << run.ticks_done << " steps (" << model.TimeOf(run.ticks_done)
         << " s), " << info.valid_frames << " frames in " << wall_s << " s\n"
         << "results in " << p.dir.string() << "/: " << (frames && !p.stream ? "frames/ " : "")
-        << (whole && complete ? "contact_sheet.png " : "")
+        << (whole && complete ? "contact_sheet.png " : "") << (review ? "review.html " : "")
         << "telemetry.csv summary.json scene.resolved.toml" << (oem ? " sat1.oem sat2.oem" : "") << "\n";
     if (!p.options.video.empty() && video_error.empty()) say << "video: " << p.options.video << "\n";
   }

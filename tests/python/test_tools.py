@@ -66,3 +66,22 @@ def test_a_study_point_is_the_run_of_that_point(tmp_path):
         assert results["zone_violated"] == c["zone_violated"][i]
     with pytest.raises(ValueError, match="run"):
         aeroform.run_study(aeroform.load_scene(os.path.join(SOURCE, "scenes", "demo.toml")))
+
+
+def test_review_writes_the_page_of_a_run_and_refuses_a_folder_of_another(tmp_path):
+    scene = aeroform.load_scene(os.path.join(SOURCE, "scenes", "k1_avoid_linear.toml"),
+                                {"view.width_px": 256, "view.height_px": 144, "time.frame_interval_steps": 500})
+    a = tmp_path / "a"
+    aeroform.run(scene, out=a, render=True)
+    os.remove(a / "review.html")  # the run writes one; write it again from Python
+    page = aeroform.review(a)
+    assert page == os.path.join(str(a), "review.html")
+    html = open(page, encoding="utf-8").read()
+    assert '"name":"k1_avoid_linear"' in html and "uPlot" in html
+    both = aeroform.review(a, a, out=tmp_path / "both.html")
+    assert '"dir":"a"' in open(both, encoding="utf-8").read()
+    with pytest.raises(ValueError, match="needs out="):
+        aeroform.review(a, a)
+    os.remove(a / "telemetry.csv")
+    with pytest.raises(ValueError, match="no telemetry.csv"):
+        aeroform.review(a)

@@ -17,3 +17,5 @@ aeroform_test(render_mutation_test LABEL golden SOURCES golden/mutation_test.cc
               LIBS aeroform_scene aeroform_dashboard aeroform_gl aeroform_image)
 aeroform_test(render_scene_overlap_test LABEL golden COST 300 SOURCES dashboard/scene_overlap_test.cc
               LIBS aeroform_scene aeroform_dashboard)
+aeroform_test(render_review_test LABEL cli COST 10 SOURCES review/review_test.cc LIBS aeroform_review)
+add_dependencies(render_review_test aeroform)

@@ -43,6 +43,17 @@ std::vector<std::pair<std::string, std::string>> StudyChain(int n) {
   return files;
 }
 
+// A run folder for `review` with this telemetry: a scene, and a summary of 100 one-second steps
+// without frames.
+std::vector<std::pair<std::string, std::string>> ReviewFolder(const std::string& telemetry,
+                                                              std::vector<std::pair<std::string, std::string>> more = {}) {
+  more.emplace_back("r/scene.resolved.toml", "name = \"r\"\n");
+  more.emplace_back("r/summary.json", R"({"valid_frames": 0, "settings": {"step_s": 1, "frame_interval_steps": 10},
+                                          "results": {"final_time_s": 100}})");
+  more.emplace_back("r/telemetry.csv", telemetry);
+  return more;
+}
+
 const std::vector<Case>& Cases() {
   static const std::vector<Case> cases = {
     {"check_studies_nested_too_deep", StudyChain(10),
@@ -201,6 +212,38 @@ const std::vector<Case>& Cases() {
     {"merge_no_shards", {{"d/x", ""}},
      "merge d -o out", 2,
      "aeroform merge: d: neither a shard folder (shard.json) nor a folder of shard-I-of-N/ folders\n"},
+    {"review_without_folder", {},
+     "review", 2,
+     "aeroform review: DIR is required\nRun with --help for more information.\n"},
+    {"review_not_a_folder", {},
+     "review nosuch", 2,
+     "aeroform review: nosuch: not a folder\n"},
+    {"review_no_telemetry", {{"r/summary.json", "{}"}},
+     "review r", 2,
+     "aeroform review: r: no telemetry.csv; a review page reads a run's folder (aeroform run SCENE -o DIR)\n"},
+    {"review_several_without_output", {{"a/x", ""}, {"b/x", ""}},
+     "review a b", 2,
+     "aeroform review: -o FILE.html is needed for 2 folders\n"},
+    {"review_output_is_a_folder", {{"r/x", ""}},
+     "review r -o r", 2,
+     "aeroform review: -o r: a folder; give the page's file name, e.g. r/review.html\n"},
+    {"review_a_study", {{"r/scene.resolved.toml", Study("x.toml")}, {"r/summary.json", "{}"}, {"r/telemetry.csv", "t_s\n"}},
+     "review r", 2,
+     "aeroform review: r: a study's folder; a review page shows runs\n"},
+    {"review_telemetry_of_another_run", ReviewFolder("t_s,u1\n0,0\n1,0\n"),
+     "review r", 2,
+     "aeroform review: r/telemetry.csv: ends at t = 1 s, but summary.json at 100 s: the telemetry and the summary are "
+     "not of one run\n"},
+    {"review_telemetry_not_a_number", ReviewFolder("t_s,u1\n0,0\n1,abc\n"),
+     "review r", 2,
+     "aeroform review: r/telemetry.csv:3: u1: not a number: 'abc'\n"},
+    {"review_telemetry_short_row", ReviewFolder("t_s,u1\n0,0\n1\n"),
+     "review r", 2,
+     "aeroform review: r/telemetry.csv:3: 1 fields, expected 2\n"},
+    {"review_frame_beyond_the_run", ReviewFolder("t_s,u1\n98,0\n99,0\n", {{"r/frames/frame_000000.png", "x"}}),
+     "review r", 2,
+     "aeroform review: r/frames/frame_000000.png: beyond the run's 0 frames (summary.json valid_frames): the frames and "
+     "the summary are not of one run\n"},
     {"compare_one_argument", {},
      "compare a.png", 2,
      "aeroform compare: B is required\nRun with --help for more information.\n"},
@@ -321,7 +364,7 @@ const std::vector<Case>& Cases() {
      "aeroform: A subcommand is required\nRun with --help for more information.\n"},
     {"unknown_subcommand", {},
      "fly s.toml", 2,
-     "aeroform: unknown command 'fly'; the commands are run, merge, check, schema, compare, density\n"},
+     "aeroform: unknown command 'fly'; the commands are run, merge, check, schema, compare, density, review\n"},
   };
   return cases;
 }
