@@ -157,17 +157,15 @@
   slider.max = String(stops.length - 1);
   const marks = document.getElementById("marks");
   const pct = (t) => (endT > 0 ? (100 * t / endT) : 0) + "%";
-  for (const [k, run] of runs.entries()) {
-    if (k > 0) break;  // the first run's spans on the slider; every run's in its plots
-    for (const [kind, spans] of Object.entries(run.spans)) {
-      for (const [a, b] of spans) {
-        const s = document.createElement("div");
-        s.className = "span span-" + kind;
-        s.style.left = pct(a);
-        s.style.width = "max(1px, calc(" + pct(b) + " - " + pct(a) + "))";
-        s.title = kind.replace("_", " ") + " " + fmt(a, 6) + "–" + fmt(b, 6) + " s";
-        marks.appendChild(s);
-      }
+  // the first run's spans on the slider; every run's in the plots
+  for (const [kind, spans] of Object.entries(first.spans)) {
+    for (const [a, b] of spans) {
+      const s = document.createElement("div");
+      s.className = "span span-" + kind;
+      s.style.left = pct(a);
+      s.style.width = "max(1px, calc(" + pct(b) + " - " + pct(a) + "))";
+      s.title = kind.replace("_", " ") + " " + fmt(a, 6) + "–" + fmt(b, 6) + " s";
+      marks.appendChild(s);
     }
   }
   runs.forEach((run, k) => {

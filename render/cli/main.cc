@@ -87,6 +87,9 @@ CLI::App* AddRun(CLI::App& app, SceneArgs& scene, aeroform::cli::RunOptions& run
   run->add_option("--frames", run_options.frames, "render frames A to B-1 only (the run is still whole)");
   run->add_option("--jobs", run_options.jobs, "PNG encoder threads, or a study's parallel points (default: one per core)")
       ->check(WholeNumberAtLeast(1, 4096));
+  run->add_option("--point", run_options.point,
+                  "a study's point J (a Monte Carlo sample: study.csv's row J) flown alone as a run, with frames")
+      ->check(WholeNumberAtLeast(0, 1LL << 40));
   run->add_option("--shard", run_options.shard, "a study's points j with j mod N = I, into DIR/shard-I-of-N/ (I/N)");
   run->add_flag("--realtime{1}", run_options.realtime,
                 "pace simulated time to the wall clock, SPEED times faster (--realtime=SPEED, default 1)");

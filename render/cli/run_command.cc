@@ -23,6 +23,7 @@
 #include "engine/io/files.h"
 #include "engine/output/oem.h"
 #include "engine/output/summary.h"
+#include "engine/scene/format.h"
 #include "engine/scene/study.h"
 #include "render/cli/common.h"
 #include "render/cli/pipeline.h"
@@ -482,6 +483,34 @@ int FlyCompiled(const ParsedScene& parsed, const Model& compiled, const std::str
   }
 }
 
+// `run STUDY --point J`: the study's point J (a Monte Carlo sample) flown alone as a run of its base
+// with the point's settings, frames and all, so that it can be reviewed (docs/manual.md, "Review pages").
+int RunStudyPoint(const ParsedScene& study, const std::string& study_path, RunOptions options) {
+  const auto plan = CompileStudy(study);
+  if (!plan.ok()) {
+    std::cerr << FormatAll(plan.diagnostics);
+    return kExitBadInput;
+  }
+  const StudyPlan& p = *plan.value;
+  const int64_t points = static_cast<int64_t>(p.values.size());
+  if (options.point >= points) {
+    std::cerr << "aeroform run: --point: " << study_path << " has " << points << " points (0 to " << points - 1
+              << "), got " << options.point << "\n";
+    return kExitBadInput;
+  }
+  if (const auto base = LoadScene(p.base_file, p.set); base.ok() && base.value->spec.kind == "study") {
+    std::cerr << "aeroform run: --point: the points of " << study_path << " are studies (its base " << p.base_file
+              << " is one); run that study with the point's settings (" << p.PointText(options.point) << ")\n";
+    return kExitBadInput;
+  }
+  const std::string point = "point_" + std::to_string(options.point);
+  if (options.out_dir.empty()) options.out_dir = (DefaultOutputDir(study_path) / point).string();
+  std::vector<std::string> overrides = p.OverridesOf(options.point);
+  overrides.push_back("name=" + FormatTomlString(study.spec.name + "_" + point));
+  options.point = -1;
+  return RunScene(p.base_file, overrides, options);
+}
+
 fs::path OutputDir(const std::string& scene_path, const RunOptions& options, bool stream) {
   return options.out_dir.empty() || stream ? DefaultOutputDir(scene_path) : fs::path(options.out_dir);
 }
@@ -492,6 +521,11 @@ int RunScene(const std::string& scene_path, const std::vector<std::string>& over
   const auto parsed = Parse(scene_path, overrides);
   if (!parsed) return kExitBadInput;
   const bool stream = options.out_dir == "-";
+  if (parsed->spec.kind == "study" && options.point >= 0) return RunStudyPoint(*parsed, scene_path, options);
+  if (options.point >= 0) {
+    std::cerr << "aeroform run: --point is for studies; " << scene_path << " is a run\n";
+    return kExitBadInput;
+  }
   if (parsed->spec.kind == "study") {
     for (const auto& [given, what] : {std::pair{!options.frames.empty(), "--frames"}, std::pair{stream, "-o -"},
                                       std::pair{!options.realtime.empty(), "--realtime"},

@@ -21,6 +21,7 @@ struct RunOptions {
   std::string video;        // a video file to encode the frames into with ffmpeg, or empty
   bool resume = false;      // continue an interrupted render from its last complete frame
   bool oem = false;         // write sat1.oem and sat2.oem (also run.write_oem)
+  int64_t point = -1;       // a study's point (Monte Carlo sample) to run alone, or -1
   // from the Python module: the law of controller.type = "external", and an observer that sees
   // every step and frame beside the outputs (runs only)
   ExternalLaw external_law;

@@ -43,6 +43,9 @@ constexpr PlotOf kPlots[] = {
     {"density", "density [kg/m³]", {"rho1_kg_m3", "rho2_kg_m3"}},
     {"altitude", "geodetic height [m]", {"height1_m", "height2_m"}},
     {"linear_difference", "position and its linear twin [m]", {"rel_x_m", "linear_rel_x_m", "rel_z_m", "linear_rel_z_m"}},
+    // article [C]: the thrust's acceleration stands for its angles (the secular drift and the
+    // amplitudes are functions of the state, not columns)
+    {"thrust_angles", "thrust acceleration [m/s²]", {"du_x_mps2", "du_y_mps2", "du_z_mps2"}},
 };
 
 template <class T>

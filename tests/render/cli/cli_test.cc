@@ -578,6 +578,43 @@ TEST(Cli, AvoidanceSceneReportsItsNamedResults) {
   EXPECT_TRUE(fs::exists(dir / "strict" / "summary.json"));
 }
 
+TEST(Cli, AStudysPointFliesAloneWithTheStudysResultsAndItsFrames) {
+  // sample 3 of the Monte Carlo avoidance, alone: the same results as the study's row 3
+  const fs::path dir = Scratch("point");
+  const std::string study = "run '" AEROFORM_SOURCE_DIR "/scenes/k1_avoid_monte_carlo.toml' -q --set study.samples=5 ";
+  ASSERT_EQ(Aeroform(study + "--no-render -o '" + (dir / "study").string() + "'").code, 0);
+  // (--set applies to the study, as without --point; the base's view draws the frames)
+  const Result r = Aeroform(study + "--point 3 --frames 0:2 -o '" + (dir / "p3").string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<std::string> lines, names, cells;
+  std::istringstream csv(Slurp(dir / "study" / "study.csv"));
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 6u);
+  std::string cell;
+  for (std::istringstream h(lines[0]); std::getline(h, cell, ',');) names.push_back(cell);
+  for (std::istringstream c(lines[4]); std::getline(c, cell, ',');) cells.push_back(cell);
+  ASSERT_EQ(cells.size(), names.size());
+  EXPECT_EQ(cells[0], "3");
+  const nlohmann::json summary = nlohmann::json::parse(Slurp(dir / "p3" / "summary.json"));
+  const nlohmann::json& results = summary["results"];
+  int compared = 0;
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (!results.contains(names[i])) continue;
+    const nlohmann::json& v = results[names[i]];
+    if (v.is_boolean()) {
+      EXPECT_EQ(cells[i], v.get<bool>() ? "true" : "false") << names[i];
+    } else if (v.is_number()) {
+      EXPECT_EQ(std::stod(cells[i]), v.get<double>()) << names[i];
+    }
+    ++compared;
+  }
+  EXPECT_EQ(compared, 6);  // the study's collected keys
+  EXPECT_EQ(summary["scene"]["name"], "k1_avoid_monte_carlo_point_3");
+  EXPECT_TRUE(fs::exists(dir / "p3" / "frames" / "frame_000001.png"));
+  EXPECT_EQ(Aeroform("review -q '" + (dir / "p3").string() + "'").code, 0);
+  EXPECT_TRUE(fs::exists(dir / "p3" / "review.html"));
+}
+
 TEST(Cli, StudyWritesItsTableAndChart) {
   const fs::path dir = Scratch("study");
   const Result r = Aeroform("run '" AEROFORM_SOURCE_DIR "/scenes/k1_start_time_study.toml' -q --jobs 2 -o '" +
