@@ -102,7 +102,11 @@ void LabelPlacer::MarkItem(const draw::Item& item) {
         break;
       }
       const Vec2 a = l->points[i], b = l->points[(i + 1) % n];
-      const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.5f * cell_))));
+      // a non-finite state draws non-finite points (a failed run's last frame): nothing to cover, and
+      // their count would be a NaN cast to int; a finite but huge segment is bounded the same way
+      const float half_cells = (b - a).norm() / (0.5f * cell_);
+      if (!std::isfinite(half_cells)) continue;
+      const int steps = std::max(1, static_cast<int>(std::min(std::ceil(half_cells), 1e6f)));
       for (int k = 0; k < steps; ++k) {
         const Vec2 p = a + (b - a) * (static_cast<float>(k) / static_cast<float>(steps));
         mark_clipped({p.x() - pad, p.y() - pad, 2 * pad, 2 * pad}, mark);
