@@ -350,7 +350,7 @@ void WriteFamilyExtras(const RunPlan& p, const RunOutputs& outputs, bool png, Fi
   const dashboard::FamilyView* family = dashboard::FamilyViewOf(p.model.feature ? p.model.feature->Name() : "");
   if (!family || !family->run_extras) return;
   const dashboard::RunExtras extras = family->run_extras(p.model, {outputs.demanded(), outputs.realised()});
-  for (const auto& [file, text] : extras.files) io.Attempt([&] { WriteFileAtomic(p.dir / file, text); });
+  for (const auto& file : extras.files) io.Attempt([&] { WriteFileAtomic(p.dir / file.first, file.second); });
   if (!png) return;
   for (const dashboard::RunChart& chart : extras.charts) {
     io.Attempt([&] { WriteFileAtomic(p.dir / chart.file, offscreen::RenderPng(chart.draw, chart.width_px, chart.height_px)); });
