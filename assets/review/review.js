@@ -215,6 +215,13 @@
     ctx.restore();
   }
 
+  // y ticks: uPlot's fixed decimals print the thrust's 1e-4 m/s² as 0; such values in exponent form
+  function tickLabels(u, splits) {
+    const largest = Math.max(...splits.map((v) => Math.abs(v)));
+    if (largest !== 0 && (largest < 1e-2 || largest >= 1e6)) return splits.map((v) => (v === 0 ? "0" : v.toExponential(1)));
+    return splits.map((v) => String(Number(v.toPrecision(12))));
+  }
+
   // as the dashboard draws them: commands dashed, demands dotted
   function dashOf(column) {
     return /_cmd(_|$)/.test(column) ? [6, 3] : /_dem(_|$)/.test(column) ? [2, 3] : [];
@@ -271,7 +278,7 @@
       series,
       axes: [
         { stroke: "#9aa3b5", grid: { stroke: "#252b38" }, ticks: { stroke: "#252b38" } },
-        { stroke: "#9aa3b5", grid: { stroke: "#252b38" }, ticks: { stroke: "#252b38" }, size: 64 },
+        { stroke: "#9aa3b5", grid: { stroke: "#252b38" }, ticks: { stroke: "#252b38" }, size: 64, values: tickLabels },
       ],
       cursor: { sync: { key: "aeroform" }, drag: { x: true, y: false } },
       legend: { live: true },
