@@ -196,7 +196,9 @@ Json Plots(const RunFolder& run, const std::vector<size_t>& kept) {
       for (const char* c : p.columns) {
         if (c && has(c)) columns.push_back(c);
       }
-      if (!columns.empty()) plots.push_back({{"title", p.title}, {"columns", columns}});
+      // without a zone the distance is drawn alone, as the dashboard titles it then
+      const bool alone = name == "distance" && columns.size() == 1;
+      if (!columns.empty()) plots.push_back({{"title", alone ? "distance [m]" : p.title}, {"columns", columns}});
     }
   }
   if (plots.empty() && has("distance_m")) plots.push_back({{"title", "distance [m]"}, {"columns", {"distance_m"}}});
