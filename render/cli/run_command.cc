@@ -68,17 +68,10 @@ bool ParseFrameRange(const std::string& text, int64_t count, FrameRange& range, 
 // temporaries went when the folder was prepared).
 void RemoveStaleFrames(const fs::path& frames_dir, int64_t count) {
   std::error_code ec;
-  const std::string last = std::to_string(count);
   for (const auto& entry : fs::directory_iterator(frames_dir, ec)) {
-    const std::string file = entry.path().filename().string();
-    // frame_NNNNNN.png, six or more digits, compared as text: any number of digits is a frame
-    const std::string digits = file.size() > 10 ? file.substr(6, file.size() - 10) : "";
-    const bool is_frame = file.rfind("frame_", 0) == 0 && file.size() >= 16 &&
-                          file.compare(file.size() - 4, 4, ".png") == 0 &&
-                          digits.find_first_not_of("0123456789") == std::string::npos;
-    if (!is_frame) continue;
-    const std::string index = digits.substr(std::min(digits.find_first_not_of('0'), digits.size() - 1));
-    if (index.size() > last.size() || (index.size() == last.size() && index >= last)) fs::remove(entry.path(), ec);
+    // any number of digits is a frame (frames::FrameIndexOf saturates)
+    const std::optional<int64_t> index = frames::FrameIndexOf(entry.path().filename().string());
+    if (index && *index >= count) fs::remove(entry.path(), ec);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "render/frames/frame_sink.h"
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 
@@ -12,6 +13,21 @@ std::string FrameFileName(int64_t index) {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(index));
   return name;
+}
+
+std::optional<int64_t> FrameIndexOf(std::string_view file_name) {
+  constexpr std::string_view head = "frame_", tail = ".png";
+  if (file_name.size() < head.size() + 6 + tail.size() || !file_name.starts_with(head) || !file_name.ends_with(tail)) {
+    return std::nullopt;
+  }
+  const std::string_view digits = file_name.substr(head.size(), file_name.size() - head.size() - tail.size());
+  int64_t index = 0;
+  for (const char c : digits) {
+    if (c < '0' || c > '9') return std::nullopt;
+    const int d = c - '0';
+    index = index > (INT64_MAX - d) / 10 ? INT64_MAX : index * 10 + d;
+  }
+  return index;
 }
 
 FrameSink::FrameSink(std::filesystem::path dir, int threads, image::PngOptions png)

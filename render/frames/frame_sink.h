@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -17,6 +19,10 @@ namespace aeroform::frames {
 
 /// The file name of frame `index`: frame_000000.png.
 std::string FrameFileName(int64_t index);
+
+/// The index of a frame file's name (frame_ + six or more digits + .png, saturating at INT64_MAX
+/// for more digits than fit), or nothing for any other name.
+std::optional<int64_t> FrameIndexOf(std::string_view file_name);
 
 /// Encodes and writes frames into a folder.
 class FrameSink {

@@ -2,12 +2,13 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "engine/scene/scene.h"
+#include "render/frames/frame_sink.h"
 #include "render/image/image.h"
 
 namespace aeroform::review {
@@ -36,14 +37,13 @@ void FindFrames(RunFolder& r) {
   if (!fs::is_directory(frames)) return;
   for (const fs::directory_entry& e : fs::directory_iterator(frames)) {
     const std::string name = e.path().filename().string();
-    long long i = -1;
-    char tail = 0;
-    if (std::sscanf(name.c_str(), "frame_%lld.pn%c", &i, &tail) != 2 || tail != 'g' || name.size() != 16) continue;
-    if (i >= r.frame_count) {
+    const std::optional<int64_t> i = frames::FrameIndexOf(name);
+    if (!i) continue;
+    if (*i >= r.frame_count) {
       throw ReviewError((frames / name).string() + ": beyond the run's " + std::to_string(r.frame_count) +
                         " frames (summary.json valid_frames): the frames and the summary are not of one run");
     }
-    r.frame_present[i] = true;
+    r.frame_present[*i] = true;
   }
 }
 
@@ -161,11 +161,7 @@ Telemetry ParseTelemetry(std::string_view text, const std::string& file) {
   return t;
 }
 
-std::string RunFolder::FrameFile(int64_t i) {
-  char name[40];
-  std::snprintf(name, sizeof name, "frames/frame_%06lld.png", static_cast<long long>(i));
-  return name;
-}
+std::string RunFolder::FrameFile(int64_t i) { return "frames/" + frames::FrameFileName(i); }
 
 RunFolder LoadRunFolder(const fs::path& dir) {
   RunFolder r;

@@ -33,6 +33,16 @@ std::string Bytes(const fs::path& p) {
   return s.str();
 }
 
+TEST(FrameName, TheIndexOfAFrameFileRoundTripsAndOtherNamesHaveNone) {
+  for (const int64_t i : {int64_t{0}, int64_t{7}, int64_t{999999}, int64_t{1234567}}) EXPECT_EQ(FrameIndexOf(FrameFileName(i)), i);
+  EXPECT_EQ(FrameIndexOf("frame_00000000000000000000042.png"), 42);  // more leading zeros
+  EXPECT_EQ(FrameIndexOf("frame_99999999999999999999999.png"), INT64_MAX);  // saturates
+  for (const char* other : {"frame_12345.png", "frame_00000a.png", "frame_000001.png.1234.tmp", "contact_sheet.png",
+                            "frame_000001.jpg", "xframe_000001.png"}) {
+    EXPECT_FALSE(FrameIndexOf(other).has_value()) << other;
+  }
+}
+
 TEST(FrameSink, WritesEveryFrameAndTheSameBytesForAnyThreadCount) {
   std::vector<std::string> reference;
   for (int threads : {1, 2, 4}) {
