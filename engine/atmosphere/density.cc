@@ -7,6 +7,11 @@ namespace aeroform {
 
 DensityAnswer EvaluateDensity(const DensitySettings& s, const Gost2004Tables* tables,
                               const DensityPoint& point, const Epoch& epoch) {
+  return EvaluateDensity(s, tables, point, InstantAnglesOf(epoch));
+}
+
+DensityAnswer EvaluateDensity(const DensitySettings& s, const Gost2004Tables* tables,
+                              const DensityPoint& point, const InstantAngles& at) {
   DensityAnswer a;
   Eigen::Vector3d r_E;
   switch (point.kind) {
@@ -19,7 +24,7 @@ DensityAnswer EvaluateDensity(const DensitySettings& s, const Gost2004Tables* ta
       a.geodetic = GeodeticOfEcef(r_E);
       break;
     case DensityPoint::Kind::kEci:
-      r_E = EcefOfEci(point.r_m, GmstRad(epoch.JulianDate()));
+      r_E = EcefOfEci(point.r_m, at.cos_gmst, at.sin_gmst);
       a.geodetic = GeodeticOfEcef(r_E);
       break;
   }
@@ -30,7 +35,7 @@ DensityAnswer EvaluateDensity(const DensitySettings& s, const Gost2004Tables* ta
     a.error = buf;
     return a;
   }
-  const SunDirection sun = SunPosition(epoch.JulianDate());
+  const SunDirection& sun = at.sun;
   DensityResult r;
   r.height_km = h_km;
   r.sun_ra_rad = sun.ra_rad;
@@ -50,7 +55,7 @@ DensityAnswer EvaluateDensity(const DensitySettings& s, const Gost2004Tables* ta
         a.error = buf;
         return a;
       }
-      r = Gost2004Density(*tables, s.weather, h_km, r_E, epoch);
+      r = Gost2004Density(*tables, s.weather, h_km, r_E, at);
       break;
   }
   a.result = r;

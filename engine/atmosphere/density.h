@@ -38,5 +38,8 @@ struct DensityAnswer {
 /// Evaluates the model (tables needed only for kGost2004).
 DensityAnswer EvaluateDensity(const DensitySettings& settings, const Gost2004Tables* tables,
                               const DensityPoint& point, const Epoch& epoch);
+/// The same with the instant's angles computed once by the caller, for several points at one time.
+DensityAnswer EvaluateDensity(const DensitySettings& settings, const Gost2004Tables* tables,
+                              const DensityPoint& point, const InstantAngles& at);
 
 }  // namespace aeroform

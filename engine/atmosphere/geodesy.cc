@@ -43,7 +43,10 @@ Eigen::Vector3d EcefOfGeodetic(const Geodetic& g) {
 }
 
 Eigen::Vector3d EcefOfEci(const Eigen::Vector3d& r, double gmst) {
-  const double c = std::cos(gmst), s = std::sin(gmst);
+  return EcefOfEci(r, std::cos(gmst), std::sin(gmst));
+}
+
+Eigen::Vector3d EcefOfEci(const Eigen::Vector3d& r, double c, double s) {
   return {c * r.x() + s * r.y(), -s * r.x() + c * r.y(), r.z()};
 }
 

@@ -24,5 +24,7 @@ Eigen::Vector3d EcefOfGeodetic(const Geodetic& g);
 
 /// Earth-fixed components of an inertial position, the Earth turned by the sidereal angle.
 Eigen::Vector3d EcefOfEci(const Eigen::Vector3d& r_I_m, double gmst_rad);
+/// The same with the angle's cosine and sine, for several positions at one instant.
+Eigen::Vector3d EcefOfEci(const Eigen::Vector3d& r_I_m, double cos_gmst, double sin_gmst);
 
 }  // namespace aeroform

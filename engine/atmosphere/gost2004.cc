@@ -155,9 +155,15 @@ double Gost2004K4Second(const Gost2004Tables& t, int f0, double h, double kp, bo
 
 DensityResult Gost2004Density(const Gost2004Tables& t, const SpaceWeather& w, double h,
                               const Eigen::Vector3d& r_E, const Epoch& epoch) {
+  return Gost2004Density(t, w, h, r_E, InstantAnglesOf(epoch));
+}
+
+DensityResult Gost2004Density(const Gost2004Tables& t, const SpaceWeather& w, double h,
+                              const Eigen::Vector3d& r_E, const InstantAngles& at) {
   DensityResult out;
   out.height_km = h;
-  const SunDirection sun = SunPosition(epoch.JulianDate());
+  const Epoch& epoch = at.epoch;
+  const SunDirection& sun = at.sun;
   out.sun_ra_rad = sun.ra_rad;
   out.sun_dec_rad = sun.dec_rad;
   const int f0 = Gost2004F0Index(w.f81);
@@ -184,10 +190,9 @@ DensityResult Gost2004Density(const Gost2004Tables& t, const SpaceWeather& w, do
   const auto f = static_cast<size_t>(f0);
   const double phi1 = c_band[kPhi1][f];
   const double n = c_band[kN][f] + c_band[kN + 1][f] * h + c_band[kN + 2][f] * h * h;
-  const double sidereal_0h = GmstRad(epoch.jd0);
-  const double beta = sun.ra_rad - sidereal_0h - kEarthRate_rad_s * epoch.ut_s + phi1;
-  const double cos_phi = (r_E.z() * std::sin(sun.dec_rad) +
-                          std::cos(sun.dec_rad) * (r_E.x() * std::cos(beta) + r_E.y() * std::sin(beta))) /
+  const double beta = sun.ra_rad - at.gmst_0h_rad - kEarthRate_rad_s * epoch.ut_s + phi1;
+  const double cos_phi = (r_E.z() * at.sin_dec +
+                          at.cos_dec * (r_E.x() * std::cos(beta) + r_E.y() * std::sin(beta))) /
                          r_E.norm();
   const double cos_half = std::sqrt(std::max(0.0, 0.5 * (1.0 + cos_phi)));
   out.k1 = p.k1_prime * std::pow(cos_half, n);

@@ -67,6 +67,9 @@ int Gost2004F0Index(double f81);
 /// position r_E_m (for the diurnal bulge) and `epoch`.
 DensityResult Gost2004Density(const Gost2004Tables& t, const SpaceWeather& w, double h_km,
                               const Eigen::Vector3d& r_E_m, const Epoch& epoch);
+/// The same with the instant's angles computed once by the caller.
+DensityResult Gost2004Density(const Gost2004Tables& t, const SpaceWeather& w, double h_km,
+                              const Eigen::Vector3d& r_E_m, const InstantAngles& at);
 
 /// Highest height the standard covers.
 inline constexpr double kGost2004MaxHeightKm = 1500.0;

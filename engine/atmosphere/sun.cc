@@ -80,4 +80,15 @@ double GmstRad(double jd) {
   return Wrap2Pi(DegToRad(280.46061837 + 360.98564736629 * d + 0.000387933 * t * t));
 }
 
+InstantAngles InstantAnglesOf(const Epoch& epoch) {
+  InstantAngles a;
+  a.epoch = epoch;
+  a.sun = SunPosition(epoch.JulianDate());
+  a.gmst_rad = GmstRad(epoch.JulianDate());
+  a.gmst_0h_rad = GmstRad(epoch.jd0);
+  a.cos_gmst = std::cos(a.gmst_rad), a.sin_gmst = std::sin(a.gmst_rad);
+  a.cos_dec = std::cos(a.sun.dec_rad), a.sin_dec = std::sin(a.sun.dec_rad);
+  return a;
+}
+
 }  // namespace aeroform

@@ -33,4 +33,15 @@ SunDirection SunPosition(double julian_date);
 /// Greenwich mean sidereal time in radians at the Julian date, in [0, 2π).
 double GmstRad(double julian_date);
 
+/// What the density needs of an instant, the same for every point at it: both satellites of a
+/// right-hand-side evaluation share one.
+struct InstantAngles {
+  Epoch epoch;
+  SunDirection sun;
+  double gmst_rad = 0.0;     // at the instant
+  double gmst_0h_rad = 0.0;  // at 0 h UT of its day
+  double cos_gmst = 1.0, sin_gmst = 0.0, cos_dec = 1.0, sin_dec = 0.0;
+};
+InstantAngles InstantAnglesOf(const Epoch& epoch);
+
 }  // namespace aeroform

@@ -50,13 +50,16 @@ Eigen::Vector3d PerturbedDynamics::AirVelocity_I(const Vector6d& x) const {
   return x.tail<3>() - Eigen::Vector3d(0.0, 0.0, kEarthRate_rad_s).cross(x.head<3>());
 }
 
-bool PerturbedDynamics::Atmosphere(const Eigen::Vector3d& r_I, double t_s, double& rho, double& height_m,
-                                   std::string& error) const {
+InstantAngles PerturbedDynamics::AnglesAt(double t_s) const {
+  return InstantAnglesOf(EpochAfter(settings_.epoch, t_s));
+}
+
+bool PerturbedDynamics::Atmosphere(const Eigen::Vector3d& r_I, const InstantAngles& at, double& rho,
+                                   double& height_m, std::string& error) const {
   DensityPoint point;
   point.kind = DensityPoint::Kind::kEci;
   point.r_m = r_I;
-  const DensityAnswer a =
-      EvaluateDensity(settings_.density, settings_.tables.get(), point, EpochAfter(settings_.epoch, t_s));
+  const DensityAnswer a = EvaluateDensity(settings_.density, settings_.tables.get(), point, at);
   height_m = a.geodetic.height_m;
   if (!a.result) {
     error = "the density model cannot be evaluated: " + a.error;
@@ -71,12 +74,13 @@ bool PerturbedDynamics::Derivative(const Model& model, double t_s, const double*
                                    std::string& error) const {
   const Eigen::Map<const Vector12d> x(y);
   const OrbitalFrame frame = OrbitalFrameOf(x.head<6>());
+  const InstantAngles at = settings_.aerodynamics ? AnglesAt(t_s) : InstantAngles{};
   for (int i = 0; i < 2; ++i) {
     const Vector6d xi = x.segment<6>(6 * i);
     Eigen::Vector3d a = GravityAccel_I(settings_.gravity, xi.head<3>());
     if (settings_.aerodynamics) {
       double rho = 0.0, height_m = 0.0;
-      if (!Atmosphere(xi.head<3>(), t_s, rho, height_m, error)) {
+      if (!Atmosphere(xi.head<3>(), at, rho, height_m, error)) {
         error = "satellite " + std::to_string(i + 1) + ": " + error;
         return false;
       }
@@ -92,9 +96,10 @@ bool PerturbedDynamics::Derivative(const Model& model, double t_s, const double*
 void PerturbedDynamics::Initialise(const Model& /*model*/, State& state) const {
   TruthState truth;
   truth.x_I = settings_.x0_I;
+  const InstantAngles at = AnglesAt(0.0);
   for (size_t i = 0; i < 2; ++i) {
     std::string ignored;  // a start outside the density model fails at the first step, with its reason
-    if (!Atmosphere(truth.x_I[i].head<3>(), 0.0, truth.density_kg_m3[i], truth.height_m[i], ignored)) {
+    if (!Atmosphere(truth.x_I[i].head<3>(), at, truth.density_kg_m3[i], truth.height_m[i], ignored)) {
       truth.density_kg_m3[i] = kNaN;
     }
   }
@@ -151,8 +156,9 @@ bool PerturbedDynamics::Advance(const Model& model, State& state, std::string& e
   }
   work.y_end = work.integrator->y();
   truth.x_I = {work.y_end.head<6>(), work.y_end.tail<6>()};
+  const InstantAngles at = AnglesAt(t1);
   for (size_t i = 0; i < 2; ++i) {
-    if (!Atmosphere(truth.x_I[i].head<3>(), t1, truth.density_kg_m3[i], truth.height_m[i], error)) {
+    if (!Atmosphere(truth.x_I[i].head<3>(), at, truth.density_kg_m3[i], truth.height_m[i], error)) {
       if (settings_.aerodynamics) {
         error = "satellite " + std::to_string(i + 1) + ": " + error;
         return false;

@@ -52,10 +52,12 @@ class PerturbedDynamics final : public Dynamics {
 
   /// Velocity of satellite state x_I relative to the air.
   Eigen::Vector3d AirVelocity_I(const Vector6d& x_I) const;
-  /// Density at and geodetic height of r_I at time t_s after the epoch; false (with `error`)
-  /// where the model does not reach.
-  bool Atmosphere(const Eigen::Vector3d& r_I_m, double t_s, double& rho_kg_m3, double& height_m,
-                  std::string& error) const;
+  /// The density's angles at time t_s after the epoch, shared by both satellites.
+  InstantAngles AnglesAt(double t_s) const;
+  /// Density at and geodetic height of r_I at the instant `at`; false (with `error`) where the
+  /// model does not reach.
+  bool Atmosphere(const Eigen::Vector3d& r_I_m, const InstantAngles& at, double& rho_kg_m3,
+                  double& height_m, std::string& error) const;
   /// y' of both satellites' 12-D state with the plate normals n_O held in satellite 1's frame.
   bool Derivative(const Model& model, double t_s, const double* y, const std::array<Eigen::Vector3d, 2>& n_O,
                   double* ydot, std::string& error) const;
