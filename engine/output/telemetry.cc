@@ -85,15 +85,21 @@ void AppendTelemetryValues(const StepRecord& r, const ZoneStatus& z, std::vector
 
 std::string TelemetryRow(const StepRecord& r, const ZoneStatus& z) {
   std::vector<double> values;
-  values.reserve(TelemetryColumns().size());
-  AppendTelemetryValues(r, z, values);
   std::string row;
+  AppendTelemetryRow(r, z, values, row);
+  return row;
+}
+
+void AppendTelemetryRow(const StepRecord& r, const ZoneStatus& z, std::vector<double>& values,
+                        std::string& row) {
+  values.clear();
+  AppendTelemetryValues(r, z, values);
   for (size_t i = 0; i < values.size(); ++i) {
     if (i > 0) row += ',';
     if (TelemetryColumnIsFlag(i)) row += values[i] != 0.0 ? '1' : '0';
-    else if (!std::isnan(values[i])) row += FormatNumber(values[i]);
+    else if (!std::isnan(values[i])) AppendNumber(row, values[i]);
   }
-  return row + "\n";
+  row += '\n';
 }
 
 }  // namespace aeroform
@@ -153,7 +159,9 @@ bool TelemetryRecorder::OnStep(const StepRecord& record) {
   }
   ++rows_;
   if (out_ == nullptr) return true;
-  *out_ << TelemetryRow(record, z);
+  row_text_.clear();
+  AppendTelemetryRow(record, z, row_values_, row_text_);
+  out_->write(row_text_.data(), static_cast<std::streamsize>(row_text_.size()));
   return static_cast<bool>(*out_);
 }
 

@@ -27,6 +27,10 @@ void AppendTelemetryValues(const StepRecord& record, const ZoneStatus& zone, std
 
 /// One row (with newline) of the same values; NaN values are written as empty cells.
 std::string TelemetryRow(const StepRecord& record, const ZoneStatus& zone);
+/// The same row appended to `row`; `values` is scratch space, so that a recorder allocates nothing
+/// per row.
+void AppendTelemetryRow(const StepRecord& record, const ZoneStatus& zone, std::vector<double>& values,
+                        std::string& row);
 
 }  // namespace aeroform
 
@@ -80,6 +84,8 @@ class TelemetryRecorder final : public RunObserver {
   double min_distance_m_;
   double min_distance_time_s_ = 0.0;
   int64_t rows_ = 0;
+  std::vector<double> row_values_;  // scratch for the rows' text
+  std::string row_text_;
   bool zone_violated_ = false;
   int64_t unrealised_ = 0;
   double j_mps2_ = 0.0;
