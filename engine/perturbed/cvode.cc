@@ -142,6 +142,10 @@ RungeKutta::RungeKutta(CvodeRhs rhs, double t0, const Eigen::VectorXd& y0, const
   c.Check(ERKStepSetTableNum(erk_, ARKODE_VERNER_8_5_6), "ERKStepSetTableNum");
   c.Check(ERKStepSVtolerances(erk_, s.rtol, c.atol), "ERKStepSVtolerances");
   c.Check(ERKStepSetMaxNumSteps(erk_, s.max_steps), "ERKStepSetMaxNumSteps");
+  // Each tick ends on its stop time, where ARKODE still evaluates its interpolant. The default
+  // (Hermite, degree 5) needs the derivative at the step's end: 12 evaluations a tick instead of 8.
+  // Degree 1 needs none, and at the step's end it is the step's solution (telemetry byte-identical).
+  c.Check(ERKStepSetInterpolantDegree(erk_, 1), "ERKStepSetInterpolantDegree");
 }
 
 RungeKutta::~RungeKutta() {

@@ -124,6 +124,26 @@ TEST(Integrators, AFailingRightHandSideIsAnErrorWithItsReason) {
   }
 }
 
+TEST(Integrators, TheRungeKuttaPairTakesOneStepOfEightEvaluationsATick) {
+  // an oscillator at the orbital rate, ticks of 1 s: one Verner step per tick, its 8 stages and
+  // nothing more (the default interpolant at the stop time would add 4 evaluations a tick)
+  const double w = 1.15e-3;
+  Eigen::VectorXd y0(2), atol(2);
+  y0 << 1.0, 0.0;
+  atol << 1e-20, 1e-20;
+  const CvodeRhs rhs = [w](double /*t*/, const double* y, double* ydot, std::string& /*error*/) {
+    ydot[0] = y[1];
+    ydot[1] = -w * w * y[0];
+    return 0;
+  };
+  RungeKutta ode(rhs, 0.0, y0, CvodeSettings{1e-14, atol, 100000});
+  const int ticks = 1000;
+  for (int k = 1; k <= ticks; ++k) ASSERT_TRUE(ode.Advance(k));
+  EXPECT_EQ(ode.rhs_evaluations(), 8 * ticks);
+  EXPECT_NEAR(ode.y()(0), std::cos(w * ticks), 1e-13);
+  EXPECT_NEAR(ode.y()(1), -w * std::sin(w * ticks), 1e-16);
+}
+
 TEST(Perturbed, KeplerOrbitKeepsEnergyMomentumAndPositionOverAnOrbit) {
   // at each tolerance the invariants hold to what ~350 Adams steps of that tolerance allow
   // (2000 × rtol), and at the default the position after an orbit is good to a millimetre
