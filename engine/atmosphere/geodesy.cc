@@ -15,23 +15,28 @@ Geodetic GeodeticOfEcef(const Eigen::Vector3d& r) {
   Geodetic g;
   g.lon_rad = std::atan2(r.y(), r.x());
   const double p = std::hypot(r.x(), r.y());
-  // fixed-point iteration on the latitude; converges to 1e-15 rad in a few steps at LEO heights
-  double lat = std::atan2(r.z(), p * (1.0 - kE2));
-  // the height in a form that stays well conditioned at every latitude
-  auto height_at = [&](double phi) {
-    const double s = std::sin(phi);
-    return p * std::cos(phi) + r.z() * s - kA * std::sqrt(1.0 - kE2 * s * s);
+  // The fixed-point iteration tan φ' = z / (p (1 − e² N/(N + h))) on the latitude's sine and
+  // cosine, so that a step costs square roots and no trigonometry (the density's hottest call in a
+  // perturbed run). It converges to 1e-15 rad in a few steps at LEO heights.
+  double s = 0.0, c = 0.0;
+  auto point_along = [&](double z, double x) {
+    const double d = std::sqrt(z * z + x * x);  // no overflow: |r| is below 1e150 m
+    s = z / d, c = x / d;
   };
+  // the height in a form that stays well conditioned at every latitude
+  auto height = [&] { return p * c + r.z() * s - kA * std::sqrt(1.0 - kE2 * s * s); };
+  point_along(r.z(), p * (1.0 - kE2));
   for (int i = 0; i < 10; ++i) {
-    const double s = std::sin(lat);
-    const double n = kA / std::sqrt(1.0 - kE2 * s * s);
-    const double next = std::atan2(r.z(), p * (1.0 - kE2 * n / (n + height_at(lat))));
-    const bool done = std::abs(next - lat) < 1e-15;
-    lat = next;
-    if (done) break;
+    const double n = kA / std::sqrt(1.0 - kE2 * s * s), n_plus_h = n + height();
+    // within ~40 km of the centre the step would turn the latitude past ±90°: keep the estimate
+    // (such a point is only ever reported as being below the ellipsoid)
+    if (!(n_plus_h > kE2 * n)) break;
+    const double s0 = s, c0 = c;
+    point_along(r.z(), p * (1.0 - kE2 * n / n_plus_h));
+    if (std::abs(s * c0 - c * s0) < 1e-15) break;  // the sine of the step
   }
-  g.lat_rad = lat;
-  g.height_m = height_at(lat);
+  g.lat_rad = std::atan2(s, c);
+  g.height_m = height();
   return g;
 }
 

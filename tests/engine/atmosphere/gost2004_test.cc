@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -257,6 +258,22 @@ TEST(Geodesy, RoundTripsAndKnowsThePoles) {
   }
   EXPECT_NEAR(GeodeticOfEcef({0, 0, 6356752.314245 + 1000}).height_m, 1000, 1e-6);  // the pole
   EXPECT_NEAR(GeodeticOfEcef({6378137.0 + 340e3, 0, 0}).height_m, 340e3, 1e-6);
+}
+
+TEST(Geodesy, TheInverseIsExactToRoundingOnADenseGrid) {
+  // against the forward map, which is closed-form: from the ground to the GOST model's top, at
+  // every latitude (the poles and the equator included), to a few ulps of the 7e6 m coordinates
+  double worst_lat = 0.0, worst_h = 0.0;
+  for (int i = 0; i <= 360; ++i) {
+    for (const double h_m : {-10e3, 0.0, 120e3, 340e3, 1500e3}) {
+      const Geodetic g{DegToRad(-90.0 + 0.5 * i), DegToRad(-179.0 + 0.99 * i), h_m};
+      const Geodetic back = GeodeticOfEcef(EcefOfGeodetic(g));
+      worst_lat = std::max(worst_lat, std::abs(back.lat_rad - g.lat_rad));
+      worst_h = std::max(worst_h, std::abs(back.height_m - h_m));
+    }
+  }
+  EXPECT_LT(worst_lat, 4e-16);
+  EXPECT_LT(worst_h, 1e-8);
 }
 
 }  // namespace
