@@ -85,3 +85,20 @@ def test_review_writes_the_page_of_a_run_and_refuses_a_folder_of_another(tmp_pat
     os.remove(a / "telemetry.csv")
     with pytest.raises(ValueError, match="no telemetry.csv"):
         aeroform.review(a)
+
+
+def test_the_perturbed_monte_carlo_flies_the_perturbed_lqr_from_spread_initial_errors():
+    # three samples over 1.25 orbits (the error amplitudes need an orbit) instead of the scene's
+    # 1000 over 4, which take about 5 minutes on two cores (docs/performance.md)
+    scene = aeroform.load_scene(os.path.join(SOURCE, "scenes", "k2_perturbed_monte_carlo.toml"),
+                                {"study.samples": 3, "study.set": ["time.duration_orbits=1.25", "run.linear_twin=false"]})
+    c = aeroform.run_study(scene).columns
+    assert len(c["sample"]) == 3
+    # J2 from a circular start at 339.86 km over the equator: the chief dips about 12 km (the linear
+    # model has no height at all)
+    assert np.all((c["sat1_height_min_m"] > 320e3) & (c["sat1_height_min_m"] < 335e3))
+    # the initial errors are drawn (σ = 100 m in-plane), so the samples end apart
+    amplitudes = c["final_error_amplitude_inplane_m"]
+    assert np.std(c["delta_x_m"]) > 10.0
+    assert np.all(np.isfinite(amplitudes) & (amplitudes > 0.0)) and len(set(amplitudes)) == 3
+    assert np.all((c["unrealised_fraction"] >= 0.0) & (c["unrealised_fraction"] <= 1.0))
