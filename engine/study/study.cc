@@ -1,5 +1,6 @@
 #include "engine/study/study.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -142,12 +143,19 @@ Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<s
   // threads the points leave idle go to the points' own studies (a study as the base)
   const int threads_used = std::min<int>(std::max(1, jobs), static_cast<int>(std::max<size_t>(n, 1)));
   const int inner_jobs = std::max(1, std::max(1, jobs) / threads_used);
+  // The collected keys are checked against the first point's results as soon as it is done, so
+  // that a misspelt key stops the study there rather than after all its points.
+  auto lacks_a_key = [&](const nlohmann::json& results) {
+    return std::any_of(plan.collect.begin(), plan.collect.end(), [&](const std::string& k) { return !results.contains(k); });
+  };
   std::atomic<size_t> next{0};
+  std::atomic<bool> stop{false};
   auto work = [&] {
-    for (size_t i = next++; i < n; i = next++) {
+    for (size_t i = next++; i < n && !stop; i = next++) {
       std::vector<std::string> overrides = base_overrides;
       for (const std::string& o : plan.OverridesOf(points[i])) overrides.push_back(o);
       outcomes[i] = inner ? RunInnerStudy(*inner, overrides, inner_jobs) : RunPoint(base_text, plan, overrides);
+      if (i == 0 && outcomes[0].diagnostics.empty() && lacks_a_key(outcomes[0].results)) stop = true;
     }
   };
   std::vector<std::thread> threads;

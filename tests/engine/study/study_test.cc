@@ -131,6 +131,26 @@ TEST(Study, AnUnknownResultKeyIsBadInput) {
       << FormatAll(table.diagnostics);
 }
 
+TEST(Study, AnUnknownResultKeyStopsTheStudyAfterItsFirstPoint) {
+  // the later points would fail on their own (a negative lead): on one thread none of them runs
+  std::string text = kStudy;
+  text.replace(text.find("\"solver\""), 8, "\"Qlin\"");
+  const std::string range = "from = 0.2\nto = 0.5\ncount = 7";
+  text.replace(text.find(range), range.size(), "values = [0.3, -1.0, -1.0]");
+  const auto plan = PlanOf(text);
+  ASSERT_TRUE(plan.ok()) << FormatAll(plan.diagnostics);
+  const auto table = RunStudy(*plan.value, 1);
+  ASSERT_FALSE(table.ok());
+  const std::string said = FormatAll(table.diagnostics);
+  EXPECT_NE(said.find("\"Qlin\" is not a result of the base scene"), std::string::npos) << said;
+  EXPECT_EQ(said.find("study point"), std::string::npos) << said;
+  // and with the key right, those points do fail
+  std::string right = text;
+  right.replace(right.find("\"Qlin\""), 6, "\"solver\"");
+  const std::string failing = FormatAll(RunStudy(*PlanOf(right).value, 1).diagnostics);
+  EXPECT_NE(failing.find("study point 1"), std::string::npos) << failing;
+}
+
 }  // namespace
 }  // namespace aeroform
 
