@@ -90,6 +90,47 @@ BENCHMARK(BM_Frame)
     ->Args({1920, 1080, 2, 0})
     ->Unit(benchmark::kMillisecond);
 
+// A 1280×720 frame's compose and draw after a history of 1, 10 and 50 orbits of the demo (every
+// frame observed): issue 21 asks for a cost that does not grow with the history.
+void BM_FrameAtHistory(benchmark::State& st) {
+  Fixture& fx = Shared();
+  const std::vector<std::string> overrides = {"time.duration_orbits=" + std::to_string(st.range(0))};
+  auto parsed = LoadScene(AEROFORM_SOURCE_DIR "/scenes/demo.toml", overrides);
+  const std::shared_ptr<const Model> model = *CompileScene(*parsed.value).value;
+  dashboard::Dashboard dash(dashboard::ViewOptionsOf(parsed.value->spec.view), *fx.atlas);
+  State s = InitialState(*model);
+  Snapshot last;
+  for (int64_t f = 0; f < model->FrameCount(); ++f) {
+    last = MakeSnapshot(*model, s, f);
+    dash.Observe(last);
+    for (int k = 0; k < model->frame_interval_steps && s.tick < model->n_ticks; ++k) Step(*model, s);
+  }
+  std::string error;
+  auto renderer = gl::Renderer::Create(1280, 720, {true, 0}, *fx.atlas, &error);
+  double compose_s = 0, draw_s = 0;
+  using clock = std::chrono::steady_clock;
+  for (auto _ : st) {
+    const auto t0 = clock::now();
+    const draw::DrawList list = dash.Compose(last);
+    const auto t1 = clock::now();
+    renderer->Draw(list);
+    glFinish();
+    const auto t2 = clock::now();
+    compose_s += std::chrono::duration<double>(t1 - t0).count();
+    draw_s += std::chrono::duration<double>(t2 - t1).count();
+  }
+  const double n = static_cast<double>(st.iterations());
+  st.counters["compose_ms"] = 1e3 * compose_s / n;
+  st.counters["draw_ms"] = 1e3 * draw_s / n;
+  st.counters["frames_observed"] = static_cast<double>(model->FrameCount());
+  size_t points = 0;
+  for (const draw::Item& item : dash.Compose(last).items) {
+    if (const auto* line = std::get_if<draw::Polyline>(&item.shape)) points += line->points.size();
+  }
+  st.counters["polyline_points"] = static_cast<double>(points);
+}
+BENCHMARK(BM_FrameAtHistory)->ArgName("orbits")->Arg(1)->Arg(10)->Arg(50)->Unit(benchmark::kMillisecond);
+
 // A frame outside a process's --frames range: its steps, its snapshot and the dashboard's history,
 // but no drawing. A split render into N ranges repeats this for the other ranges' frames.
 void BM_SkippedFrame(benchmark::State& st) {
