@@ -493,8 +493,12 @@ void Dashboard::ZoneInset(const Snapshot& s, const draw::Rect& view,
   border.closed = true;
   p.Add(std::move(border), draw::Layer::kBackdrop);
   p.Label({box.x + 8 * u, box.y + 6 * u}, "zone close-up", 12, kMuted);
-  p.Label({box.x + box.w - 8 * u, box.y + 6 * u}, Format("clearance %+.2f m", s.zone.clearance_m), 12, c,
-          Align::kEnd);
+  // kilometres past 10 km, so that the header still holds its title once the deputy is far away
+  const double clearance_m = s.zone.clearance_m;
+  p.Label({box.x + box.w - 8 * u, box.y + 6 * u},
+          std::abs(clearance_m) < 1e4 ? Format("clearance %+.2f m", clearance_m)
+                                      : Format("clearance %+.2f km", clearance_m / 1000.0),
+          12, c, Align::kEnd);
 }
 
 void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {

@@ -99,6 +99,24 @@ TEST(SceneOverlap, NoTextInAnyShippedSceneCoversOtherTextOrShapes) {
   }
 }
 
+TEST(SceneOverlap, AFarDeputyLeavesTheZoneCloseUpsHeaderLegible) {
+  // 480 km away (the demo drifts 250 km in 50 orbits): the clearance in metres ran over the title
+  text::GlyphAtlas atlas{text::AssetsDir()};
+  Loaded<ParsedScene> scene = LoadScene(
+      AEROFORM_SOURCE_DIR "/scenes/demo.toml",
+      std::vector<std::string>{"view.width_px=1280", "view.height_px=720", "time.duration_orbits=0.05",
+                               "initial.relative_hcw_constants_m=[0, -250000, 100, 0, 10, 0]"});
+  ASSERT_TRUE(scene.ok());
+  Loaded<std::shared_ptr<const Model>> model = CompileScene(*scene.value);
+  ASSERT_TRUE(model.ok());
+  Collect collect(ViewOptionsOf(scene.value->spec.view), (*model.value)->FrameCount(), 4, atlas);
+  aeroform::Run(**model.value, collect, true);
+  EXPECT_GE(collect.composed, 4);
+  std::string first;
+  for (size_t i = 0; i < std::min<size_t>(collect.reports.size(), 12); ++i) first += "\n  " + collect.reports[i];
+  EXPECT_TRUE(collect.reports.empty()) << collect.reports.size() << " collisions:" << first;
+}
+
 // Two dashboards see every snapshot; one composes every frame, the other only some. Where labels
 // went must not depend on which frames were drawn before (--frames ranges, --resume).
 class EveryOrSome : public RunObserver {
