@@ -222,7 +222,10 @@ LateralBounds Allocator::Bounds(double u1_signed) const {
   return BoundsOf(CurveOf(std::min(std::abs(u1_signed), limits_.u1)), nullptr, nullptr);
 }
 
-Allocation Allocator::Allocate(const Eigen::Vector3d& u, AllocationMode mode) const {
+Allocation Allocator::Allocate(const Eigen::Vector3d& u_demand, AllocationMode mode) const {
+  // cross-track: a lateral force along ±y changes sign by tilting the plates through edge-on (2θ)
+  // rather than by turning them half round (docs/methods.md, "Plate motion")
+  const Eigen::Vector3d u = mode == AllocationMode::kCrossTrack ? Eigen::Vector3d(u_demand(0), u_demand(1), 0.0) : u_demand;
   Allocation out;
   const double lateral = std::hypot(u(1), u(2));
   double phi2 = lateral > 0.0 ? std::atan2(-u(2), -u(1)) : kPi / 2.0;

@@ -19,6 +19,7 @@ namespace aeroform {
 enum class AllocationMode {
   kThesis,   // [K]: the largest L on the ũ1 curve, direction kept (K-47)
   kNearest,  // the achievable L nearest to the demand (L_min)
+  kCrossTrack,  // kNearest with the radial demand ũ3 dropped: the lift along ±y, flipped through edge-on
 };
 
 /// One allocation: the angles, and how the demand was met.

@@ -53,6 +53,16 @@ RelativeModel DesignPlant(const SceneSpec& s, Model& m, Checker& check) {
   return fit.model;
 }
 
+namespace {
+
+AllocationMode AllocationModeOf(const std::string& name) {
+  if (name == "nearest") return AllocationMode::kNearest;
+  if (name == "cross_track") return AllocationMode::kCrossTrack;
+  return AllocationMode::kThesis;
+}
+
+}  // namespace
+
 // LQR formation control (§5): the design and its controller.
 void CompileLqr(const SceneSpec& s, Model& m, Checker& check) {
   const OrbitParams& o = m.orbit;
@@ -66,8 +76,8 @@ void CompileLqr(const SceneSpec& s, Model& m, Checker& check) {
   const SelectionSettings sel = SelectionSettingsOf(l);
   const RelativeModel plant = DesignPlant(s, m, check);
   const auto report = std::make_shared<const LqrReport>(DesignLqr(
-      plant, o.omega_rad_s, l.r_x, l.r_yz, l.q, m.surface,
-      l.allocation == "nearest" ? AllocationMode::kNearest : AllocationMode::kThesis, m.sat[0].k_mps2, sel));
+      plant, o.omega_rad_s, {l.r_x, l.r_yz, l.r_z.value_or(l.r_yz)}, l.q, m.surface, AllocationModeOf(l.allocation),
+      m.sat[0].k_mps2, sel));
   if (!report->solution.ok) {
     check.SolverFailure("controller.lqr", "the Riccati equation has no stabilising solution to 1e-8 for these weights "
                                   "(relative residual " + FormatNumber(report->solution.residual) + ")");

@@ -62,7 +62,7 @@ void DesignResults(const Model& m, const LqrReport& l, const SummaryInfo& info, 
 double LqrFeature::StepCost(const Model& model, double t_s, const Vector6d& rel_O, const Eigen::Vector3d& du_mps2) const {
   // the LQR's own cost (eᵀQe + uᵀRu)·Δt, e against the reference orbit, u the realised f2 − f1
   const Vector6d ref = model.ReferenceAt(t_s);
-  const Eigen::Vector3d r(report_->r_x, report_->r_yz, report_->r_yz);
+  const Eigen::Vector3d r(report_->r_x, report_->r_yz, report_->r_z);
   return (report_->q * (rel_O - ref).squaredNorm() + du_mps2.cwiseAbs2().dot(r)) * model.step_s;
 }
 

@@ -32,7 +32,7 @@ Matrix6d SelectionCovariance(double omega_rad_s, const SelectionSettings& s);
 
 /// What the LQR design is, for the controller, the summary and the frames.
 struct LqrReport {
-  double r_x = 0.0, r_yz = 0.0, q = 1.0;
+  double r_x = 0.0, r_yz = 0.0, r_z = 0.0, q = 1.0;  // R = diag(r_x, r_yz, r_z)
   RelativeModel plant;  // the design model
   LqrSolution solution;
   double limit_u1 = 0.0;       // max|p|, in ũ
@@ -43,7 +43,7 @@ struct LqrReport {
 
 /// Designs the LQR for the plant `plant` (HCW at the orbit's rate ω, or a model with J2) and the
 /// weights; the selection's covariance is HCW's at ω.
-LqrReport DesignLqr(const RelativeModel& plant, double omega_rad_s, double r_x, double r_yz, double q, const PlateSurface& surface,
+LqrReport DesignLqr(const RelativeModel& plant, double omega_rad_s, const Eigen::Vector3d& r, double q, const PlateSurface& surface,
                     AllocationMode mode, double k_mps2, const SelectionSettings& selection = {});
 
 class LqrController final : public Controller {

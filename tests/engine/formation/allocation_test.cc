@@ -128,6 +128,27 @@ TEST(Allocation, SaturationRules) {
   EXPECT_NEAR(gap_nearest.u_tilde(0), 0.4, 1e-9);
 }
 
+TEST(Allocation, CrossTrackIsTheNearestRuleWithoutTheRadialDemand) {
+  const Allocator a(kSurface);
+  for (const double u1 : {-1.2, -0.4, 0.0, 0.3, 0.9}) {
+    for (const double u2 : {-0.3, -1e-3, 0.0, 2e-3, 0.05, 0.4}) {
+      for (const double u3 : {-0.2, 0.0, 0.01, 0.3}) {
+        const Allocation cross = a.Allocate({u1, u2, u3}, AllocationMode::kCrossTrack);
+        const Allocation nearest = a.Allocate({u1, u2, 0.0}, AllocationMode::kNearest);
+        EXPECT_EQ(cross.sat1.theta_rad, nearest.sat1.theta_rad) << u1 << " " << u2 << " " << u3;
+        EXPECT_EQ(cross.sat2.theta_rad, nearest.sat2.theta_rad);
+        EXPECT_EQ(cross.sat2.phi_rad, nearest.sat2.phi_rad);
+        EXPECT_EQ(cross.saturated, nearest.saturated);
+        EXPECT_EQ(cross.unrealisable, nearest.unrealisable);
+        // the lift stays across the track (no radial force) whenever there is a lateral demand
+        if (u2 != 0.0) {
+          EXPECT_LT(std::abs(cross.u_tilde(2)), 1e-15 * (1.0 + std::abs(cross.u_tilde(1))));
+        }
+      }
+    }
+  }
+}
+
 // An independent reference for one ũ1 ≥ 0 curve: θ1 of θ2 by bisection in θ, the tops found by a
 // dense scan and settled where a central difference of L changes sign.
 struct ReferenceCurve {
