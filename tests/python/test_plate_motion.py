@@ -72,6 +72,26 @@ def test_k2_lqr_smooth_converges_better_than_the_thesis_scene_with_far_less_plat
         assert smooth["plate_rate_reversals"][i] * 10 < thesis["plate_rate_reversals"][i]
 
 
+def test_k2_lqr_cross_track_meets_issue_23s_targets_against_the_thesis_scene():
+    # errors after 8 orbits no worse than the thesis rule's (the issue's 0.020 m and 0.092 m, and
+    # the thesis scene's own), with at least 10 times less plate travel
+    scenes = os.path.join(SOURCE, "scenes")
+    thesis = aeroform.run(aeroform.load_scene(os.path.join(scenes, "k2_lqr_reconfiguration.toml"))).summary["results"]
+    scene = aeroform.load_scene(os.path.join(scenes, "k2_lqr_cross_track.toml"))
+    cross = aeroform.run(scene).summary["results"]
+    assert cross["final_error_amplitude_inplane_m"] <= min(0.020, thesis["final_error_amplitude_inplane_m"])
+    assert cross["final_error_amplitude_outofplane_m"] <= min(0.092, thesis["final_error_amplitude_outofplane_m"])
+    for i in (0, 1):
+        assert cross["plate_travel_deg"][i] * 10 <= thesis["plate_travel_deg"][i]
+    # the lift stays across the track: no radial force is ever commanded
+    t = aeroform.run(scene).telemetry
+    assert np.max(np.abs(t["u3_cmd"])) < 1e-12 and np.max(np.abs(t["u2_cmd"])) > 0.01
+    # and the radial control is what the weight r_z takes away: with r_z = r_yz the in-plane error stays
+    alike = aeroform.run(aeroform.load_scene(os.path.join(scenes, "k2_lqr_cross_track.toml"),
+                                             {"controller.lqr.r_z": 1e13})).summary["results"]
+    assert alike["final_error_amplitude_inplane_m"] > 10 * cross["final_error_amplitude_inplane_m"]
+
+
 def test_a_new_lqr_scene_gets_the_smooth_allocation_and_the_reproduction_scenes_the_thesis(tmp_path):
     scenes = os.path.join(SOURCE, "scenes")
     lqr = lambda path: aeroform.load_scene(path).to_dict()["controller"]["lqr"]
