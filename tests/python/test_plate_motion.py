@@ -78,13 +78,14 @@ def test_k2_lqr_cross_track_meets_issue_23s_targets_against_the_thesis_scene():
     scenes = os.path.join(SOURCE, "scenes")
     thesis = aeroform.run(aeroform.load_scene(os.path.join(scenes, "k2_lqr_reconfiguration.toml"))).summary["results"]
     scene = aeroform.load_scene(os.path.join(scenes, "k2_lqr_cross_track.toml"))
-    cross = aeroform.run(scene).summary["results"]
+    flown = aeroform.run(scene)
+    cross = flown.summary["results"]
     assert cross["final_error_amplitude_inplane_m"] <= min(0.020, thesis["final_error_amplitude_inplane_m"])
     assert cross["final_error_amplitude_outofplane_m"] <= min(0.092, thesis["final_error_amplitude_outofplane_m"])
     for i in (0, 1):
         assert cross["plate_travel_deg"][i] * 10 <= thesis["plate_travel_deg"][i]
     # the lift stays across the track: no radial force is ever commanded
-    t = aeroform.run(scene).telemetry
+    t = flown.telemetry
     assert np.max(np.abs(t["u3_cmd"])) < 1e-12 and np.max(np.abs(t["u2_cmd"])) > 0.01
     # and the radial control is what the weight r_z takes away: with r_z = r_yz the in-plane error stays
     alike = aeroform.run(aeroform.load_scene(os.path.join(scenes, "k2_lqr_cross_track.toml"),
