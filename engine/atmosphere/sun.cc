@@ -84,9 +84,9 @@ InstantAngles InstantAnglesOf(const Epoch& epoch) {
   InstantAngles a;
   a.epoch = epoch;
   a.sun = SunPosition(epoch.JulianDate());
-  a.gmst_rad = GmstRad(epoch.JulianDate());
+  const double gmst_rad = GmstRad(epoch.JulianDate());
   a.gmst_0h_rad = GmstRad(epoch.jd0);
-  a.cos_gmst = std::cos(a.gmst_rad), a.sin_gmst = std::sin(a.gmst_rad);
+  a.cos_gmst = std::cos(gmst_rad), a.sin_gmst = std::sin(gmst_rad);
   a.cos_dec = std::cos(a.sun.dec_rad), a.sin_dec = std::sin(a.sun.dec_rad);
   return a;
 }

@@ -38,9 +38,9 @@ double GmstRad(double julian_date);
 struct InstantAngles {
   Epoch epoch;
   SunDirection sun;
-  double gmst_rad = 0.0;     // at the instant
-  double gmst_0h_rad = 0.0;  // at 0 h UT of its day
-  double cos_gmst = 1.0, sin_gmst = 0.0, cos_dec = 1.0, sin_dec = 0.0;
+  double gmst_0h_rad = 0.0;            // at 0 h UT of its day
+  double cos_gmst = 1.0, sin_gmst = 0.0;  // of the sidereal angle at the instant
+  double cos_dec = 1.0, sin_dec = 0.0;    // of the Sun's declination
 };
 InstantAngles InstantAnglesOf(const Epoch& epoch);
 

@@ -57,15 +57,15 @@ SaturationCheck CheckSaturation(const Matrix6d& plant, double w, const LqrSoluti
 
 }  // namespace
 
-LqrReport DesignLqr(const RelativeModel& plant, double omega, const Eigen::Vector3d& weights, double q, const PlateSurface& surface,
+LqrReport DesignLqr(const RelativeModel& plant, double omega, const Eigen::Vector3d& r_diag, double q, const PlateSurface& surface,
                     AllocationMode mode, double k_mps2, const SelectionSettings& selection) {
   LqrReport r;
-  r.r_x = weights(0);
-  r.r_yz = weights(1);
-  r.r_z = weights(2);
+  r.r_x = r_diag(0);
+  r.r_yz = r_diag(1);
+  r.r_z = r_diag(2);
   r.q = q;
   r.plant = plant;
-  r.solution = SolveLqr(plant.SystemMatrix(), Vector6d::Constant(q), weights);
+  r.solution = SolveLqr(plant.SystemMatrix(), Vector6d::Constant(q), r_diag);
   const AllocationLimits limits = LimitsOf(surface);
   r.limit_u1 = limits.u1;
   r.limit_lateral = limits.lateral;

@@ -42,8 +42,8 @@ struct LqrReport {
 };
 
 /// Designs the LQR for the plant `plant` (HCW at the orbit's rate ω, or a model with J2) and the
-/// weights; the selection's covariance is HCW's at ω.
-LqrReport DesignLqr(const RelativeModel& plant, double omega_rad_s, const Eigen::Vector3d& r, double q, const PlateSurface& surface,
+/// weights R = diag(r_diag), Q = q·I; the selection's covariance is HCW's at ω.
+LqrReport DesignLqr(const RelativeModel& plant, double omega_rad_s, const Eigen::Vector3d& r_diag, double q, const PlateSurface& surface,
                     AllocationMode mode, double k_mps2, const SelectionSettings& selection = {});
 
 class LqrController final : public Controller {
