@@ -222,7 +222,7 @@ LateralBounds Allocator::Bounds(double u1_signed) const {
   return BoundsOf(CurveOf(std::min(std::abs(u1_signed), limits_.u1)), nullptr, nullptr);
 }
 
-Allocation Allocator::Allocate(const Eigen::Vector3d& u_demand, AllocationMode mode) const {
+Allocation Allocator::Allocate(const Eigen::Vector3d& u_demand, AllocationMode mode, double last_u2) const {
   // cross-track: a lateral force along ±y changes sign by tilting the plates through edge-on (2θ)
   // rather than by turning them half round (docs/methods.md, "Plate motion")
   const Eigen::Vector3d u = mode == AllocationMode::kCrossTrack ? Eigen::Vector3d(u_demand(0), u_demand(1), 0.0) : u_demand;
@@ -248,6 +248,9 @@ Allocation Allocator::Allocate(const Eigen::Vector3d& u_demand, AllocationMode m
     } else if (lateral < b.lo) {
       out.unrealisable = true;
       theta2 = mode == AllocationMode::kThesis ? highest.theta2 : lowest.theta2;
+      // a small demand of either sign gets ±L_min: following its sign flips the lift every step
+      // the demand crosses zero, faster than the slew limit lets the plates follow
+      if (mode == AllocationMode::kCrossTrack && (last_u2 > 0.0 || last_u2 < 0.0)) phi2 = last_u2 > 0.0 ? kPi : 0.0;
       theta1 = Theta1Of(c, theta2);
     } else {
       // every θ2 on the curve with L(θ2) = lateral; of those the smallest θ1 + θ2

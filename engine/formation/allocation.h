@@ -19,7 +19,8 @@ namespace aeroform {
 enum class AllocationMode {
   kThesis,   // [K]: the largest L on the ũ1 curve, direction kept (K-47)
   kNearest,  // the achievable L nearest to the demand (L_min)
-  kCrossTrack,  // kNearest with the radial demand ũ3 dropped: the lift along ±y, flipped through edge-on
+  kCrossTrack,  // kNearest with the radial demand ũ3 dropped: the lift along ±y, flipped through edge-on;
+                // inside the gap the lift keeps the side it was last commanded to
 };
 
 /// One allocation: the angles, and how the demand was met.
@@ -57,8 +58,9 @@ class Allocator {
   /// [L_min, L_max] of the lateral magnitude for ũ1 (|ũ1| ≤ LimitU1()), exact to ~1e-14.
   LateralBounds Bounds(double u1) const;
 
-  /// Angles for the demand ũ under the saturation rules.
-  Allocation Allocate(const Eigen::Vector3d& u_tilde, AllocationMode mode) const;
+  /// Angles for the demand ũ under the saturation rules. `last_u2` is the cross-track ũ2 of the
+  /// last command (0 or NaN: none), which kCrossTrack keeps the side of inside the gap.
+  Allocation Allocate(const Eigen::Vector3d& u_tilde, AllocationMode mode, double last_u2 = 0.0) const;
 
   /// The θ with p(θ) = value, for value in [p(π/2), 0].
   double InverseP(double value) const;

@@ -82,7 +82,7 @@ ControlCommand LqrController::Command(const Model& model, const State& state) co
   const Vector6d error = rel - model.ReferenceAt(t_s);
   const Eigen::Vector3d u_mps2 = -report_->solution.k * error;
   const Eigen::Vector3d u_tilde = u_mps2 / model.sat[0].k_mps2;
-  const Allocation a = allocator_.Allocate(u_tilde, report_->mode);
+  const Allocation a = allocator_.Allocate(u_tilde, report_->mode, state.u_cmd(1));
   ControlCommand c;
   c.n_cmd_O = {PlateNormal(a.sat1), PlateNormal(a.sat2)};
   c.u_dem = u_tilde;

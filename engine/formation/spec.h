@@ -46,7 +46,8 @@ struct LqrControllerSpec {
     v.Field("allocation", allocation,
             {.doc = "inside the gap of the admissible region: nearest (the achievable force nearest the "
                     "demand) or thesis (largest lateral force, K-47); cross_track: nearest with the radial "
-                    "demand u3 dropped, so that the lift stays along ±y and flips through edge-on",
+                    "demand u3 dropped, so that the lift stays along ±y and flips through edge-on (inside the gap "
+                    "it keeps its last side)",
              .choices = kAllocationModes});
     v.Field("design_model", design_model,
             {.doc = "the plant of the design and the reference's dynamics: hcw (the thesis), j2_mean (HCW's shape "

@@ -93,6 +93,24 @@ def test_k2_lqr_cross_track_meets_issue_23s_targets_against_the_thesis_scene():
     assert alike["final_error_amplitude_inplane_m"] > 10 * cross["final_error_amplitude_inplane_m"]
 
 
+def test_k2_lqr_cross_track_keeps_the_lifts_side_inside_the_gap():
+    # sample 95 of k2_lqr_smooth_monte_carlo with the cross-track base: its demand sits in the gap
+    # with a lateral part that changes sign from step to step; following the sign turned the plates
+    # 18,028 deg with 7,085 reversals and left 0.030 m in-plane (docs/methods.md, "Plate motion")
+    start = [42.0498380647673, -0.7820124719992076, 146.80636359279183, -0.3371808542305849,
+             0.010334243813323835, 0.005858703944650354]
+    flown = aeroform.run(aeroform.load_scene(os.path.join(SOURCE, "scenes", "k2_lqr_cross_track.toml"),
+                                             {"initial.relative_state": start}))
+    r = flown.summary["results"]
+    assert r["plate_travel_max_deg"] < 1000 and r["plate_rate_reversals_max"] < 100
+    assert r["final_error_amplitude_inplane_m"] < 0.01 and r["final_error_amplitude_outofplane_m"] < 0.05
+    # inside the gap the lift does not flip: the commanded ũ2 keeps its sign between steps there
+    t = flown.telemetry
+    gap = t["unrealisable"][1:].astype(bool)
+    flips = np.sign(t["u2_cmd"][1:]) != np.sign(t["u2_cmd"][:-1])
+    assert gap.sum() > 1000 and not np.any(flips & gap)
+
+
 def test_a_new_lqr_scene_gets_the_smooth_allocation_and_the_reproduction_scenes_the_thesis(tmp_path):
     scenes = os.path.join(SOURCE, "scenes")
     lqr = lambda path: aeroform.load_scene(path).to_dict()["controller"]["lqr"]

@@ -149,6 +149,36 @@ TEST(Allocation, CrossTrackIsTheNearestRuleWithoutTheRadialDemand) {
   }
 }
 
+TEST(Allocation, CrossTrackKeepsTheLastLiftsSideInsideTheGapOnly) {
+  const Allocator a(kSurface);
+  const double u1 = 0.4, l_min = a.Bounds(u1).lo;
+  ASSERT_GT(l_min, 1e-3);
+  for (const double last : {-0.05, 0.02}) {
+    const double side = last > 0.0 ? 1.0 : -1.0;
+    for (const double u2 : {-0.5 * l_min, -1e-6, 0.0, 1e-6, 0.5 * l_min, 0.99 * l_min}) {
+      // inside the gap: ±L_min on the side of the last command, whatever the demand's sign
+      const Allocation gap = a.Allocate({u1, u2, 0.01}, AllocationMode::kCrossTrack, last);
+      EXPECT_TRUE(gap.unrealisable);
+      EXPECT_NEAR(gap.u_tilde(1), side * l_min, 1e-9) << last << " " << u2;
+      EXPECT_NEAR(gap.u_tilde(0), u1, 1e-9);
+      EXPECT_LT(std::abs(gap.u_tilde(2)), 1e-15);
+    }
+    // outside it the demand is met, on its own side
+    for (const double u2 : {-1.5 * l_min, 1.5 * l_min}) {
+      const Allocation met = a.Allocate({u1, u2, 0.0}, AllocationMode::kCrossTrack, last);
+      EXPECT_FALSE(met.unrealisable);
+      EXPECT_NEAR(met.u_tilde(1), u2, 1e-9);
+    }
+  }
+  // no last command (none yet, or a NaN): the demand's own sign, as the nearest rule
+  for (const double none : {0.0, std::nan("")}) {
+    EXPECT_NEAR(a.Allocate({u1, -1e-6, 0.0}, AllocationMode::kCrossTrack, none).u_tilde(1), -l_min, 1e-9);
+    EXPECT_NEAR(a.Allocate({u1, 1e-6, 0.0}, AllocationMode::kCrossTrack, none).u_tilde(1), l_min, 1e-9);
+  }
+  // the other rules ignore it
+  EXPECT_NEAR(a.Allocate({u1, -1e-6, 0.0}, AllocationMode::kNearest, 0.05).u_tilde(1), -l_min, 1e-9);
+}
+
 // An independent reference for one ũ1 ≥ 0 curve: θ1 of θ2 by bisection in θ, the tops found by a
 // dense scan and settled where a central difference of L changes sign.
 struct ReferenceCurve {
