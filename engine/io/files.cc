@@ -38,6 +38,10 @@ void AtomicFile::Commit() {
   out_.close();
   if (error == 0 && out_.fail()) error = errno;
   if (out_.fail() || error != 0) {
+    // the partial file goes now, not with this object: on a full disk its space is what the
+    // files written after it (the summary) need
+    std::error_code ignored;
+    std::filesystem::remove(temp_, ignored);
     throw IoError("cannot write '" + path_.string() + "': " + (error != 0 ? std::strerror(error) : "unknown error"));
   }
   std::error_code ec;

@@ -94,7 +94,11 @@ void AppendTelemetryRow(const StepRecord& r, const ZoneStatus& z, std::vector<do
                         std::string& row) {
   values.clear();
   AppendTelemetryValues(r, z, values);
-  for (size_t i = 0; i < values.size(); ++i) {
+  AppendTelemetryText(values.data(), values.size(), row);
+}
+
+void AppendTelemetryText(const double* values, size_t count, std::string& row) {
+  for (size_t i = 0; i < count; ++i) {
     if (i > 0) row += ',';
     if (TelemetryColumnIsFlag(i)) row += values[i] != 0.0 ? '1' : '0';
     else if (!std::isnan(values[i])) AppendNumber(row, values[i]);
@@ -107,8 +111,10 @@ void AppendTelemetryRow(const StepRecord& r, const ZoneStatus& z, std::vector<do
 namespace aeroform {
 
 TelemetryRecorder::TelemetryRecorder(const Model& model, std::ostream* out)
-    : model_(model), out_(out), min_distance_m_(std::numeric_limits<double>::infinity()) {
-  if (out_ != nullptr) *out_ << TelemetryHeader();
+    : model_(model), min_distance_m_(std::numeric_limits<double>::infinity()) {
+  if (out == nullptr) return;
+  *out << TelemetryHeader();  // before the writer's thread owns the stream
+  writer_ = std::make_unique<RowWriter>(*out, TelemetryColumns().size());
 }
 
 bool TelemetryRecorder::OnStep(const StepRecord& record) {
@@ -158,14 +164,15 @@ bool TelemetryRecorder::OnStep(const StepRecord& record) {
     last_n_O_[i] = record.n_O[i];
   }
   ++rows_;
-  if (out_ == nullptr) return true;
-  row_text_.clear();
-  AppendTelemetryRow(record, z, row_values_, row_text_);
-  out_->write(row_text_.data(), static_cast<std::streamsize>(row_text_.size()));
-  return static_cast<bool>(*out_);
+  if (!writer_) return true;
+  row_values_.clear();
+  AppendTelemetryValues(record, z, row_values_);
+  write_failed_ = !writer_->Add(row_values_);
+  return !write_failed_;
 }
 
 void TelemetryRecorder::OnEnd(const State& state) {
+  if (writer_) write_failed_ = !writer_->Finish();
   SampleOrbitError(model_.TimeOf(state.tick), state.sat[1].x_O - state.sat[0].x_O);
   if (state.linear_twin) {
     const State& twin = *state.linear_twin;

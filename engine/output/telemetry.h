@@ -2,12 +2,14 @@
 // telemetry.csv: one row per control step, column names carry their units (docs/manual.md, "Commands").
 #include <array>
 #include <limits>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "engine/core/model.h"
 #include "engine/core/sim.h"
+#include "engine/output/row_writer.h"
 
 namespace aeroform {
 
@@ -31,6 +33,8 @@ std::string TelemetryRow(const StepRecord& record, const ZoneStatus& zone);
 /// per row.
 void AppendTelemetryRow(const StepRecord& record, const ZoneStatus& zone, std::vector<double>& values,
                         std::string& row);
+/// The text of one row of `count` values (AppendTelemetryValues' order), appended to `row`.
+void AppendTelemetryText(const double* values, size_t count, std::string& row);
 
 }  // namespace aeroform
 
@@ -56,7 +60,8 @@ struct PlateMotion {
 /// Streams telemetry rows into an open stream and keeps simple run statistics.
 class TelemetryRecorder final : public RunObserver {
  public:
-  /// `out` may be null (statistics only).
+  /// `out` may be null (statistics only). The rows' text is written from a thread of its own
+  /// (RowWriter); `out` is complete once OnEnd returns.
   TelemetryRecorder(const Model& model, std::ostream* out);
   bool OnStep(const StepRecord& record) override;
   void OnEnd(const State& state) override;
@@ -75,17 +80,20 @@ class TelemetryRecorder final : public RunObserver {
   double controller_cost_linear() const { return controller_cost_linear_; }
   const TruthStatistics& truth() const { return truth_; }
   const PlateMotion& plate_motion() const { return plates_; }
+  /// Whether a write to `out` failed, and its errno (0: not known).
+  bool write_failed() const { return write_failed_; }
+  int write_errno() const { return writer_ ? writer_->error_number() : 0; }
   /// HCW constants of the error r − r_ref after each whole orbit (with a reference orbit).
   const std::vector<Vector6d>& orbit_error_constants() const { return orbit_error_constants_; }
 
  private:
   const Model& model_;
-  std::ostream* out_;
+  std::unique_ptr<RowWriter> writer_;  // null without a stream
+  bool write_failed_ = false;
   double min_distance_m_;
   double min_distance_time_s_ = 0.0;
   int64_t rows_ = 0;
-  std::vector<double> row_values_;  // scratch for the rows' text
-  std::string row_text_;
+  std::vector<double> row_values_;  // scratch for a row's values
   bool zone_violated_ = false;
   int64_t unrealised_ = 0;
   double j_mps2_ = 0.0;

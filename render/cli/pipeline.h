@@ -78,7 +78,11 @@ class RunOutputs final : public RunObserver {
              RunObserver* tee = nullptr);
   bool OnStep(const StepRecord& record) override;
   void OnEnd(const State& state) override {
-    telemetry_.OnEnd(state);
+    telemetry_.OnEnd(state);  // the last rows are written here
+    if (telemetry_.write_failed() && stop_ == StopReason::kNone) {
+      stop_ = StopReason::kTelemetry;
+      telemetry_errno_ = telemetry_.write_errno();
+    }
     if (tee_) tee_->OnEnd(state);
   }
   bool OnFrame(const Snapshot& snapshot) override;

@@ -1,6 +1,7 @@
 // Output files: atomic writes, unwritable folders, telemetry columns.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -88,6 +89,67 @@ TEST(Telemetry, CoreColumnsArePresentAndRowsMatchTheHeader) {
     ++count;
   }
   EXPECT_EQ(count, 1 + 3);  // header and one row per step
+}
+
+// Collects the rows as text, one by one, on the run's own thread: what the recorder's writer
+// thread must reproduce.
+struct RowByRow final : RunObserver {
+  const Model& model;
+  std::string text = TelemetryHeader();
+  explicit RowByRow(const Model& m) : model(m) {}
+  bool OnStep(const StepRecord& r) override {
+    text += TelemetryRow(r, ZoneOf(model, r.x_O[1] - r.x_O[0], r.t_s));
+    return true;
+  }
+};
+
+TEST(Telemetry, TheWriterThreadWritesEveryRowInOrder) {
+  // 5000 steps: several of the writer's blocks and a part-filled last one
+  ASSERT_LT(4 * RowWriter::kRowsPerBlock, 5000u);
+  const auto parsed = ParseScene("[time]\nduration_s = 5000\n", "t.toml");
+  ASSERT_TRUE(parsed.ok());
+  const auto model = CompileScene(*parsed.value);
+  ASSERT_TRUE(model.ok());
+  std::ostringstream out;
+  TelemetryRecorder recorder(**model.value, &out);
+  RowByRow direct(**model.value);
+  ObserverList both({&recorder, &direct});
+  aeroform::Run(**model.value, both, false);
+  EXPECT_FALSE(recorder.write_failed());
+  EXPECT_EQ(std::count(direct.text.begin(), direct.text.end(), '\n'), 5001);
+  EXPECT_TRUE(out.str() == direct.text) << out.str().size() << " against " << direct.text.size() << " bytes";
+}
+
+// A stream that takes `room` bytes and then fails, as a full disk does.
+struct FullAfter final : std::streambuf {
+  std::streamsize room;
+  explicit FullAfter(std::streamsize bytes) : room(bytes) {}
+  std::streamsize xsputn(const char*, std::streamsize n) override {
+    if (n > room) return room = 0;
+    room -= n;
+    return n;
+  }
+  int overflow(int c) override { return xsputn(nullptr, 1) == 1 ? c : traits_type::eof(); }
+};
+
+TEST(Telemetry, AFailedWriteStopsTheRunWithinThreeBlocks) {
+  const auto parsed = ParseScene("[time]\nduration_s = 50000\n", "t.toml");
+  ASSERT_TRUE(parsed.ok());
+  const auto model = CompileScene(*parsed.value);
+  ASSERT_TRUE(model.ok());
+  FullAfter full(100000);  // the header and a few hundred rows
+  std::ostream out(&full);
+  TelemetryRecorder recorder(**model.value, &out);
+  const RunResult r = aeroform::Run(**model.value, recorder, false);
+  EXPECT_TRUE(recorder.write_failed());
+  EXPECT_EQ(r.status, RunResult::Status::kStopped);
+  // the thread writes a block while the next two fill (one handed over, one filling): the run
+  // stops by the end of the third block at the latest
+  EXPECT_LE(r.ticks_done, static_cast<int64_t>(3 * RowWriter::kRowsPerBlock));
+  // and without the failure the recorder lets it run to its end
+  std::ostringstream fine;
+  TelemetryRecorder whole(**model.value, &fine);
+  EXPECT_EQ(aeroform::Run(**model.value, whole, false).ticks_done, 50000);
 }
 
 TEST(Telemetry, ZoneColumnsMeasureTheOxzDistanceAgainstTheRadius) {
