@@ -17,7 +17,7 @@ RowWriter::~RowWriter() { Finish(); }
 bool RowWriter::Add(const std::vector<double>& values) {
   filling_.insert(filling_.end(), values.begin(), values.end());
   if (filling_.size() >= kRowsPerBlock * columns_) HandOff();
-  return !failed_.load(std::memory_order_acquire);
+  return !failed();
 }
 
 void RowWriter::HandOff() {
@@ -39,10 +39,8 @@ bool RowWriter::Finish() {
     changed_.notify_all();
     thread_.join();
   }
-  return !failed_.load(std::memory_order_acquire);
+  return !failed();
 }
-
-int RowWriter::error_number() const { return failed_.load(std::memory_order_acquire) ? errno_ : 0; }
 
 void RowWriter::Loop() {
   std::vector<double> block;

@@ -23,8 +23,9 @@ class RowWriter {
   bool Add(const std::vector<double>& values);
   /// Writes what is queued and waits for it: false if any write failed.
   bool Finish();
-  /// errno of the first failed write (0: none, or not known).
-  int error_number() const;
+  /// Whether a write failed, and its errno (0: none, or not known).
+  bool failed() const { return failed_.load(std::memory_order_acquire); }
+  int error_number() const { return failed() ? errno_ : 0; }
 
   /// Rows handed to the thread at a time: a failed write stops the run within three blocks.
   static constexpr size_t kRowsPerBlock = 1024;

@@ -85,16 +85,10 @@ void AppendTelemetryValues(const StepRecord& r, const ZoneStatus& z, std::vector
 
 std::string TelemetryRow(const StepRecord& r, const ZoneStatus& z) {
   std::vector<double> values;
-  std::string row;
-  AppendTelemetryRow(r, z, values, row);
-  return row;
-}
-
-void AppendTelemetryRow(const StepRecord& r, const ZoneStatus& z, std::vector<double>& values,
-                        std::string& row) {
-  values.clear();
   AppendTelemetryValues(r, z, values);
+  std::string row;
   AppendTelemetryText(values.data(), values.size(), row);
+  return row;
 }
 
 void AppendTelemetryText(const double* values, size_t count, std::string& row) {
@@ -167,12 +161,11 @@ bool TelemetryRecorder::OnStep(const StepRecord& record) {
   if (!writer_) return true;
   row_values_.clear();
   AppendTelemetryValues(record, z, row_values_);
-  write_failed_ = !writer_->Add(row_values_);
-  return !write_failed_;
+  return writer_->Add(row_values_);
 }
 
 void TelemetryRecorder::OnEnd(const State& state) {
-  if (writer_) write_failed_ = !writer_->Finish();
+  if (writer_) writer_->Finish();
   SampleOrbitError(model_.TimeOf(state.tick), state.sat[1].x_O - state.sat[0].x_O);
   if (state.linear_twin) {
     const State& twin = *state.linear_twin;

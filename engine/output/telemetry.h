@@ -29,10 +29,6 @@ void AppendTelemetryValues(const StepRecord& record, const ZoneStatus& zone, std
 
 /// One row (with newline) of the same values; NaN values are written as empty cells.
 std::string TelemetryRow(const StepRecord& record, const ZoneStatus& zone);
-/// The same row appended to `row`; `values` is scratch space, so that a recorder allocates nothing
-/// per row.
-void AppendTelemetryRow(const StepRecord& record, const ZoneStatus& zone, std::vector<double>& values,
-                        std::string& row);
 /// The text of one row of `count` values (AppendTelemetryValues' order), appended to `row`.
 void AppendTelemetryText(const double* values, size_t count, std::string& row);
 
@@ -81,7 +77,7 @@ class TelemetryRecorder final : public RunObserver {
   const TruthStatistics& truth() const { return truth_; }
   const PlateMotion& plate_motion() const { return plates_; }
   /// Whether a write to `out` failed, and its errno (0: not known).
-  bool write_failed() const { return write_failed_; }
+  bool write_failed() const { return writer_ && writer_->failed(); }
   int write_errno() const { return writer_ ? writer_->error_number() : 0; }
   /// HCW constants of the error r − r_ref after each whole orbit (with a reference orbit).
   const std::vector<Vector6d>& orbit_error_constants() const { return orbit_error_constants_; }
@@ -89,7 +85,6 @@ class TelemetryRecorder final : public RunObserver {
  private:
   const Model& model_;
   std::unique_ptr<RowWriter> writer_;  // null without a stream
-  bool write_failed_ = false;
   double min_distance_m_;
   double min_distance_time_s_ = 0.0;
   int64_t rows_ = 0;

@@ -66,7 +66,6 @@ bool RunOutputs::OnStep(const StepRecord& record) {
   }
   if (!telemetry_.OnStep(record)) {
     stop_ = StopReason::kTelemetry;
-    telemetry_errno_ = telemetry_.write_errno();  // the failed write's reason (a full disk, a file-size limit)
     return false;
   }
   if (tee_ && !tee_->OnStep(record)) return false;

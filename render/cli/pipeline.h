@@ -79,10 +79,7 @@ class RunOutputs final : public RunObserver {
   bool OnStep(const StepRecord& record) override;
   void OnEnd(const State& state) override {
     telemetry_.OnEnd(state);  // the last rows are written here
-    if (telemetry_.write_failed() && stop_ == StopReason::kNone) {
-      stop_ = StopReason::kTelemetry;
-      telemetry_errno_ = telemetry_.write_errno();
-    }
+    if (telemetry_.write_failed() && stop_ == StopReason::kNone) stop_ = StopReason::kTelemetry;
     if (tee_) tee_->OnEnd(state);
   }
   bool OnFrame(const Snapshot& snapshot) override;
@@ -93,7 +90,7 @@ class RunOutputs final : public RunObserver {
   const std::vector<Eigen::Vector3d>& realised() const { return realised_; }
   StopReason stop_reason() const { return stop_; }
   /// errno of the telemetry write that failed (StopReason::kTelemetry).
-  int telemetry_errno() const { return telemetry_errno_; }
+  int telemetry_errno() const { return telemetry_.write_errno(); }
 
  private:
   TelemetryRecorder telemetry_;
@@ -107,7 +104,6 @@ class RunOutputs final : public RunObserver {
   const std::atomic<bool>* stop_requested_;
   RunObserver* tee_;  // sees what the outputs see (the Python module), or null
   StopReason stop_ = StopReason::kNone;
-  int telemetry_errno_ = 0;
   std::chrono::steady_clock::time_point start_, last_print_;
 };
 
