@@ -23,6 +23,16 @@ enum class AllocationMode {
                 // inside the gap the lift keeps the side it was last commanded to
 };
 
+/// The scene's name of a mode (controller.lqr.allocation).
+inline const char* AllocationModeName(AllocationMode mode) {
+  switch (mode) {
+    case AllocationMode::kNearest: return "nearest";
+    case AllocationMode::kCrossTrack: return "cross_track";
+    case AllocationMode::kThesis: break;
+  }
+  return "thesis";
+}
+
 /// One allocation: the angles, and how the demand was met.
 struct Allocation {
   PlateAngles sat1, sat2;

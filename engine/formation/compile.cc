@@ -55,10 +55,26 @@ RelativeModel DesignPlant(const SceneSpec& s, Model& m, Checker& check) {
 
 namespace {
 
-AllocationMode AllocationModeOf(const std::string& name) {
+// allocation = "auto" (docs/methods.md, "Plate motion"): the lift across the track turns the plates
+// 30 times less than the thesis rule, but under J2 the radial lift that nearest keeps holds the
+// in-plane floor at half of cross_track's, so auto takes nearest there.
+AllocationMode AllocationModeOf(const SceneSpec& s) {
+  const std::string& name = s.controller.lqr.allocation;
+  if (name == "auto") {
+    const bool j2 = s.physics.model == "perturbed" && s.physics.j2 != 0.0;
+    return j2 ? AllocationMode::kNearest : AllocationMode::kCrossTrack;
+  }
   if (name == "nearest") return AllocationMode::kNearest;
   if (name == "cross_track") return AllocationMode::kCrossTrack;
   return AllocationMode::kThesis;
+}
+
+// r_z unset: r_yz, except where the allocation drops ũ3; there the design is told that ũ3 is
+// dear (100 r_yz, the knee of the r_z sweep in docs/methods.md), so that ũ1 alone takes the
+// in-plane error.
+double RadialWeight(const LqrControllerSpec& l, AllocationMode mode) {
+  if (l.r_z) return *l.r_z;
+  return mode == AllocationMode::kCrossTrack ? 100.0 * l.r_yz : l.r_yz;
 }
 
 }  // namespace
@@ -75,9 +91,9 @@ void CompileLqr(const SceneSpec& s, Model& m, Checker& check) {
   const LqrControllerSpec& l = s.controller.lqr;
   const SelectionSettings sel = SelectionSettingsOf(l);
   const RelativeModel plant = DesignPlant(s, m, check);
+  const AllocationMode mode = AllocationModeOf(s);
   const auto report = std::make_shared<const LqrReport>(DesignLqr(
-      plant, o.omega_rad_s, {l.r_x, l.r_yz, l.r_z.value_or(l.r_yz)}, l.q, m.surface, AllocationModeOf(l.allocation),
-      m.sat[0].k_mps2, sel));
+      plant, o.omega_rad_s, {l.r_x, l.r_yz, RadialWeight(l, mode)}, l.q, m.surface, mode, m.sat[0].k_mps2, sel));
   if (!report->solution.ok) {
     check.SolverFailure("controller.lqr", "the Riccati equation has no stabilising solution to 1e-8 for these weights "
                                   "(relative residual " + FormatNumber(report->solution.residual) + ")");

@@ -13,7 +13,7 @@ namespace aeroform {
 /// The controller.type values the family flies (engine/scene/controllers.cc).
 inline constexpr std::string_view kLqrTypes[] = {"lqr"};
 
-inline constexpr std::string_view kAllocationModes[] = {"thesis", "nearest", "cross_track"};
+inline constexpr std::string_view kAllocationModes[] = {"auto", "thesis", "nearest", "cross_track"};
 
 inline constexpr std::string_view kDesignModels[] = {"auto", "hcw", "j2_mean"};
 
@@ -23,9 +23,9 @@ struct LqrControllerSpec {
   // r_yz = 4e14 with allocation = "thesis" (scenes/k2_lqr_reconfiguration.toml)
   double r_x = 4.5e13;
   double r_yz = 1e13;
-  std::optional<double> r_z;  // unset: r_yz
+  std::optional<double> r_z;  // unset: r_yz, or 100 r_yz under cross_track (RadialWeight, compile.cc)
   double q = 1.0;
-  std::string allocation = "nearest";
+  std::string allocation = "auto";
   std::string design_model = "auto";
   double sigma_x_m = 100.0;
   double sigma_y_m = 10.0;
@@ -40,14 +40,15 @@ struct LqrControllerSpec {
                          .min_open = true});
     v.Field("r_yz", r_yz, {.unit = "s^4/m^2", .doc = "R weight of the lateral controls u2, u3", .min = 0,
                            .min_open = true});
-    v.Field("r_z", r_z, {.unit = "s^4/m^2", .doc = "R weight of the radial control u3 alone (none: r_yz); large with "
-                                                   "allocation = \"cross_track\"", .min = 0, .min_open = true});
+    v.Field("r_z", r_z, {.unit = "s^4/m^2", .doc = "R weight of the radial control u3 alone (none: r_yz, or 100 r_yz "
+                                                   "where the allocation resolves to cross_track)", .min = 0,
+                                           .min_open = true});
     v.Field("q", q, {.doc = "Q = q·I on the error state", .min = 0, .min_open = true});
     v.Field("allocation", allocation,
             {.doc = "inside the gap of the admissible region: nearest (the achievable force nearest the "
                     "demand) or thesis (largest lateral force, K-47); cross_track: nearest with the radial "
                     "demand u3 dropped, so that the lift stays along ±y and flips through edge-on (inside the gap "
-                    "it keeps its last side)",
+                    "it keeps its last side); auto: cross_track, or nearest where the truth has J2",
              .choices = kAllocationModes});
     v.Field("design_model", design_model,
             {.doc = "the plant of the design and the reference's dynamics: hcw (the thesis), j2_mean (HCW's shape "

@@ -111,16 +111,48 @@ def test_k2_lqr_cross_track_keeps_the_lifts_side_inside_the_gap():
     assert gap.sum() > 1000 and not np.any(flips & gap)
 
 
-def test_a_new_lqr_scene_gets_the_smooth_allocation_and_the_reproduction_scenes_the_thesis(tmp_path):
+def test_a_new_lqr_scene_gets_the_cross_track_allocation_and_the_reproduction_scenes_the_thesis(tmp_path):
     scenes = os.path.join(SOURCE, "scenes")
     lqr = lambda path: aeroform.load_scene(path).to_dict()["controller"]["lqr"]
     new = tmp_path / "new_lqr.toml"
     new.write_text('[aero]\nforce_model = "plate"\n[reference]\nhcw_constants_m = [0, 0, 100, 0, 10, 0]\n'
                    '[controller]\ntype = "lqr"\n')
-    smooth = lqr(os.path.join(scenes, "k2_lqr_smooth.toml"))
-    assert (lqr(new)["allocation"], lqr(new)["r_yz"]) == (smooth["allocation"], smooth["r_yz"]) == ("nearest", 1e13)
+    assert (lqr(new)["allocation"], lqr(new)["r_yz"]) == ("auto", 1e13)
     for name in ("k2_lqr_reconfiguration.toml", "k2_perturbed_reconfiguration.toml", "k2_admissible_region.toml"):
         assert (lqr(os.path.join(scenes, name))["allocation"], lqr(os.path.join(scenes, name))["r_yz"]) == ("thesis", 4e14), name
+
+
+def without_lines(path, lines, out):
+    """The scene at path with the given lines removed (the keys left to their defaults)."""
+    text = open(path).read()
+    for line in lines:
+        assert line + "\n" in text, line
+        text = text.replace(line + "\n", "")
+    out.write_text(text)
+    return str(out)
+
+
+def test_auto_allocation_is_cross_track_on_the_linear_model_and_nearest_under_j2(tmp_path):
+    # the defaults fly k2_lqr_cross_track (r_z = 100 r_yz) and, under J2, k2_perturbed_smooth, step for step
+    scenes = os.path.join(SOURCE, "scenes")
+    cases = [("k2_lqr_cross_track.toml", ['r_z = 1e15', 'allocation = "cross_track"'], {"time.duration_orbits": 2},
+              ("cross_track", 1e15)),
+             ("k2_perturbed_smooth.toml", ['allocation = "nearest"'],
+              {"time.duration_orbits": 0.5, "run.linear_twin": False}, ("nearest", 1e13))]
+    for name, lines, overrides, resolved in cases:
+        explicit = aeroform.run(aeroform.load_scene(os.path.join(scenes, name), overrides))
+        default = aeroform.run(aeroform.load_scene(without_lines(os.path.join(scenes, name), lines, tmp_path / name),
+                                                   overrides))
+        r = default.summary["results"]
+        assert (r["allocation"], r["r_z"]) == resolved, name
+        assert explicit.summary["results"]["allocation"] == resolved[0]
+        for column in ("theta1_deg", "theta2_deg", "phi2_deg", "rel_x_m", "rel_z_m", "u2_cmd"):
+            assert np.array_equal(default.telemetry[column], explicit.telemetry[column]), (name, column)
+    # without J2 the perturbed model keeps the cross-track lift
+    r = aeroform.run(aeroform.load_scene(without_lines(os.path.join(scenes, "k2_perturbed_smooth.toml"), cases[1][1],
+                                                       tmp_path / "no_j2.toml"),
+                                         {"time.duration_s": 10, "run.linear_twin": False, "physics.j2": 0})).summary
+    assert (r["results"]["allocation"], r["results"]["r_z"]) == ("cross_track", 1e15)
 
 
 def test_under_j2_and_gost_the_smooth_lqr_lowers_the_floor_of_the_thesis_settings():
