@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -15,10 +16,12 @@
 
 namespace aeroform::dashboard {
 
-/// printf of one number, for labels.
+/// printf of one number, for labels. A negative number that shows as zero is shown as 0, not -0.0.
 inline std::string Format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
+  char buf[64], zero[64];
+  std::snprintf(buf, sizeof buf, fmt, std::abs(v));
+  std::snprintf(zero, sizeof zero, fmt, 0.0);
+  if (std::string_view(buf) != std::string_view(zero)) std::snprintf(buf, sizeof buf, fmt, v);
   return buf;
 }
 

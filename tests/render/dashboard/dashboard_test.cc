@@ -18,6 +18,7 @@
 #include "engine/thrust/feature.h"
 #include "engine/scene/spec.h"
 #include "render/dashboard/family_view.h"
+#include "render/dashboard/painter.h"
 #include "render/dashboard/theme.h"
 
 namespace aeroform::dashboard {
@@ -74,6 +75,28 @@ TEST_F(DashboardTest, TheZoneCircleHasTheSceneScale) {
   // the auto-fit keeps satellite 2 (x = −60 m, z = 80 m from satellite 1) inside the view
   EXPECT_LT(80.0 * d.FormationScale(), 0.5 * layout.formation.h);
   EXPECT_LT(60.0 * d.FormationScale(), 0.5 * layout.formation.w);
+}
+
+// A converged plate's φ a hair below zero reads "φ 0.0°", never "-0.0°"; a real negative keeps its sign.
+TEST_F(DashboardTest, ANumberThatShowsAsZeroHasNoMinusSign) {
+  Dashboard d({1280, 720}, atlas);
+  Snapshot s = Synthetic(40.0, false);
+  s.sat[1].angles.phi_rad = -1e-6;
+  s.sat[0].angles.phi_rad = DegToRad(-12.34);
+  d.Observe(s);
+  std::vector<std::string> texts;
+  for (const draw::Item& item : d.Compose(s).items) {
+    if (const auto* t = std::get_if<draw::Text>(&item.shape)) texts.push_back(t->utf8);
+  }
+  auto shown = [&](const std::string& part) {
+    return std::any_of(texts.begin(), texts.end(), [&](const std::string& t) { return t.find(part) != std::string::npos; });
+  };
+  EXPECT_TRUE(shown("φ 0.0°"));
+  EXPECT_TRUE(shown("φ -12.3°"));
+  EXPECT_FALSE(shown("-0.0"));
+  EXPECT_EQ(Format("%.1f", -0.04), "0.0");
+  EXPECT_EQ(Format("%.1f", -0.05001), "-0.1");
+  EXPECT_EQ(Format("%.2f m", -1e-9), "0.00 m");
 }
 
 // The header's first text is the scene name: whole when it fits, elided with "…" to the room the
