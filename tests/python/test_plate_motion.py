@@ -93,6 +93,17 @@ def test_k2_lqr_cross_track_meets_issue_23s_targets_against_the_thesis_scene():
     assert alike["final_error_amplitude_inplane_m"] > 10 * cross["final_error_amplitude_inplane_m"]
 
 
+def test_cross_track_commands_no_radial_lift_in_a_manoeuvre_without_out_of_plane_motion():
+    # the demand's ũ2 is then exactly 0 wherever the LQR asks for no lateral force; the lift must
+    # still go along ±y (it went radial, up to 0.094, before the rule took the last side there)
+    flown = aeroform.run(aeroform.load_scene(os.path.join(SOURCE, "scenes", "k2_lqr_cross_track.toml"),
+                                             {"initial.relative_hcw_constants_m": [0, 0, 200, 0, 0, 0],
+                                              "reference.hcw_constants_m": [0, 0, 100, 0, 0, 0]}))
+    t = flown.telemetry
+    assert np.max(np.abs(t["u3_cmd"])) < 1e-12 and np.max(np.abs(t["u2_cmd"])) > 0.01
+    assert flown.summary["results"]["final_error_amplitude_inplane_m"] < 0.01
+
+
 def test_k2_lqr_cross_track_keeps_the_lifts_side_inside_the_gap():
     # sample 95 of k2_lqr_smooth_monte_carlo with the cross-track base: its demand sits in the gap
     # with a lateral part that changes sign from step to step; following the sign turned the plates

@@ -137,13 +137,14 @@ TEST(Allocation, CrossTrackIsTheNearestRuleWithoutTheRadialDemand) {
         const Allocation nearest = a.Allocate({u1, u2, 0.0}, AllocationMode::kNearest);
         EXPECT_EQ(cross.sat1.theta_rad, nearest.sat1.theta_rad) << u1 << " " << u2 << " " << u3;
         EXPECT_EQ(cross.sat2.theta_rad, nearest.sat2.theta_rad);
-        EXPECT_EQ(cross.sat2.phi_rad, nearest.sat2.phi_rad);
+        // with no lateral demand nearest's φ2 is arbitrary (π/2, a radial lift); cross_track's is ±y
+        if (u2 != 0.0) {
+          EXPECT_EQ(cross.sat2.phi_rad, nearest.sat2.phi_rad);
+        }
         EXPECT_EQ(cross.saturated, nearest.saturated);
         EXPECT_EQ(cross.unrealisable, nearest.unrealisable);
-        // the lift stays across the track (no radial force) whenever there is a lateral demand
-        if (u2 != 0.0) {
-          EXPECT_LT(std::abs(cross.u_tilde(2)), 1e-15 * (1.0 + std::abs(cross.u_tilde(1))));
-        }
+        // the lift stays across the track: no radial force, with or without a lateral demand
+        EXPECT_LT(std::abs(cross.u_tilde(2)), 1e-15 * (1.0 + std::abs(cross.u_tilde(1))));
       }
     }
   }
@@ -174,6 +175,13 @@ TEST(Allocation, CrossTrackKeepsTheLastLiftsSideInsideTheGapOnly) {
   for (const double none : {0.0, std::nan("")}) {
     EXPECT_NEAR(a.Allocate({u1, -1e-6, 0.0}, AllocationMode::kCrossTrack, none).u_tilde(1), -l_min, 1e-9);
     EXPECT_NEAR(a.Allocate({u1, 1e-6, 0.0}, AllocationMode::kCrossTrack, none).u_tilde(1), l_min, 1e-9);
+  }
+  // no lateral demand at all: still along ±y, on the last side (none: +ũ2), never radial
+  for (const double last : {0.0, std::nan(""), 0.03, -0.03}) {
+    const Allocation none = a.Allocate({u1, 0.0, 0.0}, AllocationMode::kCrossTrack, last);
+    EXPECT_TRUE(none.unrealisable);
+    EXPECT_NEAR(none.u_tilde(1), last < 0.0 ? -l_min : l_min, 1e-9) << last;
+    EXPECT_LT(std::abs(none.u_tilde(2)), 1e-15) << last;
   }
   // the other rules ignore it
   EXPECT_NEAR(a.Allocate({u1, -1e-6, 0.0}, AllocationMode::kNearest, 0.05).u_tilde(1), -l_min, 1e-9);
