@@ -228,11 +228,12 @@ Allocation Allocator::Allocate(const Eigen::Vector3d& u_demand, AllocationMode m
   const Eigen::Vector3d u = mode == AllocationMode::kCrossTrack ? Eigen::Vector3d(u_demand(0), u_demand(1), 0.0) : u_demand;
   Allocation out;
   const double lateral = std::hypot(u(1), u(2));
-  double phi2 = lateral > 0.0 ? std::atan2(-u(2), -u(1)) : kPi / 2.0;
+  // with no lateral demand at all (an in-plane manoeuvre) φ2 is free: π/2 (a radial lift), but
+  // cross_track keeps the lift along ±y on the last side (none: +ũ2), the force its design expects
+  double phi2 = lateral > 0.0                          ? std::atan2(-u(2), -u(1))
+                : mode == AllocationMode::kCrossTrack ? (last_u2 < 0.0 ? 0.0 : kPi)
+                                                      : kPi / 2.0;
   if (phi2 < 0.0) phi2 += 2.0 * kPi;
-  // no lateral demand at all (an in-plane manoeuvre): the lift still along ±y, on the last side
-  // (none: +ũ2), since π/2 would be the radial force the design was told to go without
-  if (mode == AllocationMode::kCrossTrack && lateral == 0.0) phi2 = last_u2 < 0.0 ? 0.0 : kPi;
   const double u1 = std::abs(u(0));
   double theta1 = 0.0, theta2 = 0.0;  // for ũ1 ≥ 0; swapped below for ũ1 < 0
   if (u1 > limits_.u1) {

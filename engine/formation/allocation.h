@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "engine/core/plate.h"
@@ -23,14 +25,16 @@ enum class AllocationMode {
                 // inside the gap the lift keeps the side it was last commanded to
 };
 
-/// The scene's name of a mode (controller.lqr.allocation).
-inline const char* AllocationModeName(AllocationMode mode) {
-  switch (mode) {
-    case AllocationMode::kNearest: return "nearest";
-    case AllocationMode::kCrossTrack: return "cross_track";
-    case AllocationMode::kThesis: break;
+/// The scene's names of the modes (controller.lqr.allocation, whose "auto" resolves to one of them).
+inline constexpr std::pair<std::string_view, AllocationMode> kAllocationModeNames[] = {
+    {"thesis", AllocationMode::kThesis}, {"nearest", AllocationMode::kNearest},
+    {"cross_track", AllocationMode::kCrossTrack}};
+
+inline std::string_view AllocationModeName(AllocationMode mode) {
+  for (const auto& [name, m] : kAllocationModeNames) {
+    if (m == mode) return name;
   }
-  return "thesis";
+  return {};
 }
 
 /// One allocation: the angles, and how the demand was met.

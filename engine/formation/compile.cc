@@ -31,6 +31,13 @@ Matrix6d LqrStudyCovariance(const SceneSpec& s, const Model& m) {
   return SelectionCovariance(m.orbit.omega_rad_s, SelectionSettingsOf(s.controller.lqr));
 }
 
+namespace {
+
+// What "auto" keys on, for the design model and the allocation alike.
+bool TruthHasJ2(const SceneSpec& s) { return s.physics.model == "perturbed" && s.physics.j2 != 0.0; }
+
+}  // namespace
+
 // The design model (docs/methods.md, "A design model with J2"): HCW, or its shape fitted to the
 // truth's gravity along the reference orbit, which then becomes a free motion of that model.
 RelativeModel DesignPlant(const SceneSpec& s, Model& m, Checker& check) {
@@ -41,7 +48,7 @@ RelativeModel DesignPlant(const SceneSpec& s, Model& m, Checker& check) {
     check.Error("controller.lqr.design_model", "\"j2_mean\" fits the perturbed model's gravity; the linear model "
                                                "has no J2 (set physics.model = \"perturbed\", or use \"hcw\")");
   }
-  if (choice == "hcw" || !perturbed || (choice == "auto" && s.physics.j2 == 0.0) || !m.has_reference) return hcw;
+  if (choice == "hcw" || !perturbed || (choice == "auto" && !TruthHasJ2(s)) || !m.has_reference) return hcw;
   const MeanModelFit fit =
       FitMeanRelativeModel(TruthGravityOf(s), Satellite1Start_I(s, m), StateFromHcwConstants(m.reference_c_m, m.orbit.omega_rad_s),
                            m.orbit.omega_rad_s, m.orbit.period_s, m.step_s);
@@ -60,13 +67,11 @@ namespace {
 // in-plane floor at half of cross_track's, so auto takes nearest there.
 AllocationMode AllocationModeOf(const SceneSpec& s) {
   const std::string& name = s.controller.lqr.allocation;
-  if (name == "auto") {
-    const bool j2 = s.physics.model == "perturbed" && s.physics.j2 != 0.0;
-    return j2 ? AllocationMode::kNearest : AllocationMode::kCrossTrack;
+  if (name == "auto") return TruthHasJ2(s) ? AllocationMode::kNearest : AllocationMode::kCrossTrack;
+  for (const auto& [known, mode] : kAllocationModeNames) {
+    if (name == known) return mode;
   }
-  if (name == "nearest") return AllocationMode::kNearest;
-  if (name == "cross_track") return AllocationMode::kCrossTrack;
-  return AllocationMode::kThesis;
+  return AllocationMode::kThesis;  // the scene's check admits only kAllocationModes
 }
 
 // r_z unset: r_yz, except where the allocation drops ũ3; there the design is told that ũ3 is

@@ -21,7 +21,7 @@ void DesignResults(const Model& m, const LqrReport& l, const SummaryInfo& info, 
   out["closed_loop_eigenvalues"] = eig;
   // the design model: HCW at the orbit's rate, or fitted to the truth's J2 gravity
   out["design_model"] = m.reference_model ? "j2_mean" : "hcw";
-  out["allocation"] = AllocationModeName(l.mode);  // what "auto" resolved to
+  out["allocation"] = std::string(AllocationModeName(l.mode));  // what "auto" resolved to
   out["r_z"] = l.r_z;
   if (m.reference_model) {
     out["design_model_a_rad_s"] = l.plant.a_rad_s;
