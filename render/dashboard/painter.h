@@ -18,10 +18,14 @@ namespace aeroform::dashboard {
 
 /// printf of one number, for labels. A negative number that shows as zero is shown as 0, not -0.0.
 inline std::string Format(const char* fmt, double v) {
-  char buf[64], zero[64];
-  std::snprintf(buf, sizeof buf, fmt, std::abs(v));
-  std::snprintf(zero, sizeof zero, fmt, 0.0);
-  if (std::string_view(buf) != std::string_view(zero)) std::snprintf(buf, sizeof buf, fmt, v);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  if (std::signbit(v)) {  // only a negative can show as "-0"
+    char zero[64], magnitude[64];
+    std::snprintf(zero, sizeof zero, fmt, 0.0);
+    std::snprintf(magnitude, sizeof magnitude, fmt, -v);
+    if (std::string_view(magnitude) == std::string_view(zero)) return zero;
+  }
   return buf;
 }
 
