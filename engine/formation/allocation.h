@@ -43,6 +43,7 @@ struct Allocation {
   Eigen::Vector3d u_tilde = Eigen::Vector3d::Zero();  // what these angles give, (f2 − f1)/k
   bool saturated = false;     // demand outside the outer bound (|ũ1| > max|p| or L > L_max)
   bool unrealisable = false;  // demand inside the gap (L < L_min)
+  bool settled_exactly = false;  // the tables could not place the demand: the exact method's answer
 };
 
 /// The admissible lateral range for one ũ1.
@@ -59,9 +60,12 @@ AllocationLimits LimitsOf(const PlateSurface& surface);
 
 /// The allocation for one plate surface (both satellites alike).
 ///
-/// Construction tabulates the ũ1 curves once (about a millisecond), so that each Allocate
-/// locates the extrema and the roots on interpolated samples and then settles them with a few
-/// exact evaluations: the tables choose where to look, never the answer.
+/// Construction tabulates the ũ1 curves once (a few milliseconds): sampled L along each curve,
+/// and each curve's shape (its ends and extrema, exact). Allocate places the demand against the
+/// shape interpolated between two tabulated curves, and settles the one angle it needs by Newton's
+/// method with analytic derivatives (docs/performance.md, "The LQR allocation"). A demand the
+/// tables cannot place for certain (near a bound, or where the shape changes between two curves)
+/// goes to AllocateExact: the tables choose where to look, never the answer.
 class Allocator {
  public:
   explicit Allocator(const PlateSurface& surface);
@@ -76,26 +80,50 @@ class Allocator {
   /// last command (0 or NaN: none), which kCrossTrack keeps the side of inside the gap.
   Allocation Allocate(const Eigen::Vector3d& u_tilde, AllocationMode mode, double last_u2 = 0.0) const;
 
+  /// The same by the exact method alone: every extremum and crossing of the sampled curve settled
+  /// by bracketing root finders (the reference the fast path is tested against).
+  Allocation AllocateExact(const Eigen::Vector3d& u_tilde, AllocationMode mode, double last_u2 = 0.0) const;
+
   /// The θ with p(θ) = value, for value in [p(π/2), 0].
   double InverseP(double value) const;
 
  private:
   struct Tables;
   struct Curve;
+  struct SampledCurve;
+  struct Shape;
   struct Extremum {
     double theta2 = 0.0, lateral = 0.0;
   };
+  struct OnCurve {  // an allocation on the ũ1 ≥ 0 curve, before the satellites swap for ũ1 < 0
+    double theta1 = 0.0, theta2 = 0.0;
+    bool saturated = false, unrealisable = false, found = false;
+  };
+  struct Derivatives {  // L and its first two derivatives in θ2 along a curve
+    double lateral, slope, curvature;
+  };
   double InverseS(double p_value) const;  // sin θ of InverseP, without the asin
   double Theta2Max(double u1) const;
-  Curve CurveOf(double u1) const;
+  SampledCurve CurveOf(double u1) const;
+  Shape ShapeOf(double u1) const;
+  double MarginOf(int row) const;
+  OnCurve Place(double u1, double lateral, AllocationMode mode) const;  // the fast path
+  OnCurve PlaceExactly(double u1, double lateral, AllocationMode mode) const;
+  Allocation Solve(const Eigen::Vector3d& u_demand, AllocationMode mode, double last_u2, bool fast) const;
+  std::pair<int, double> RowAt(double vartheta) const;  // the tabulated curves around ϑ, and the weight
+  double GuessIn(int row, double w, const Curve& c, double t0, double l0, double t1, double l1, double lateral) const;
+  double RowU1(double row) const;                  // ũ1 of a (fractional) row
+  Derivatives DerivativesAt(const Curve& c, double theta2) const;
+  double Stationary(const Curve& c, double guess, double sign) const;
+  double Crossing(const Curve& c, double guess, double lo, double hi, double direction, double lateral) const;
   struct CurvePoint {
     double s1, c1, s2, c2;  // sin and cos of θ1 and θ2
   };
   CurvePoint PointOf(const Curve& c, double theta2) const;  // θ1 of θ2 on the curve
   double Lateral(const Curve& c, double theta2) const;
   double LateralSlope(const Curve& c, double theta2) const;  // dL/dθ2 along the curve
-  Extremum Refine(const Curve& c, int sample, double sign) const;
-  LateralBounds BoundsOf(const Curve& c, Extremum* lowest, Extremum* highest) const;
+  Extremum Refine(const SampledCurve& c, int sample, double sign) const;
+  LateralBounds BoundsOf(const SampledCurve& c, Extremum* lowest, Extremum* highest) const;
   double Theta1Of(const Curve& c, double theta2) const;
 
   PlateSurface s_;

@@ -55,3 +55,15 @@ def test_the_imshow_script_shows_the_frame_at_the_closest_approach(tmp_path):
     assert "closest approach at t = " in out
     figure = np.asarray(Image.open(tmp_path / "closest.png").convert("RGB"))
     assert figure.shape[0] == 440 and figure.std() > 10
+
+
+def test_the_spread_script_shows_the_thesis_scene_is_chaotic_and_the_cross_track_scene_is_not(tmp_path):
+    # a nanometre apart, the thesis scene's final out-of-plane error varies by more than 2x; the
+    # cross-track scene's by less than 1e-6 of itself
+    out = run_example("chaotic_spread.py", "--starts", "4", cwd=tmp_path)
+    row = next(line.split() for line in out.splitlines() if line.startswith("final_error_amplitude_outofplane_m"))
+    assert float(row[3]) > 2 * float(row[2])
+    cross = os.path.join(SOURCE, "scenes", "k2_lqr_cross_track.toml")
+    row = next(line.split() for line in run_example("chaotic_spread.py", cross, "--starts", "4", cwd=tmp_path).splitlines()
+               if line.startswith("final_error_amplitude_outofplane_m"))
+    assert float(row[3]) - float(row[2]) < 1e-6 * float(row[1])

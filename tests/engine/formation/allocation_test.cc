@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <iostream>
 #include <random>
 
 #include "engine/core/units.h"
@@ -291,6 +292,76 @@ TEST(Allocation, EveryDemandOfADenseGridInsideTheRegionIsMetExactly) {
             << s.epsilon << " " << s.eta << " " << u1 << " " << j;
       }
     }
+  }
+}
+
+// Issue 21's check of the fast path: a dense grid of demands, inside the region, beyond it and in
+// the gap, near its edges (a bound ± 1e-12 to ± 1e-3 of the largest lateral), in several directions,
+// under every rule. The fast path must give the exact method's flags, and its angles to 1e-9 rad;
+TEST(Allocation, TheInverseOfPIsExactToTheLastBits) {
+  // against bisection in s = sin θ to the last bit, over the whole range, for surfaces where p is
+  // steep, flat at face-on (ε = 1 at s = 0) and in between
+  for (const PlateSurface& s : {kSurfaces[0], kSurfaces[1], kSurfaces[2], PlateSurface{1.0, 0.0}, PlateSurface{0.999, 0.0}}) {
+    const Allocator a(s);
+    const double p_end = PlateP(kPi / 2, s);
+    double worst = 0.0;
+    for (int i = 0; i <= 20000; ++i) {
+      const double value = p_end * i / 20000;
+      double lo = 0.0, hi = 1.0;
+      for (int k = 0; k < 80; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        const double p = ((-2 * s.epsilon * mid + s.eta * (s.epsilon - 1)) * mid + (s.epsilon - 1)) * mid;
+        (p > value ? lo : hi) = mid;
+      }
+      worst = std::max(worst, std::abs(std::sin(a.InverseP(value)) - 0.5 * (lo + hi)));
+    }
+    EXPECT_LT(worst, 4e-16) << s.epsilon << " " << s.eta;
+  }
+}
+
+// and it must decide most demands itself, or it is not a fast path.
+TEST(Allocation, TheFastPathGivesTheExactMethodsAnglesOnADenseGrid) {
+  for (const PlateSurface& s : kSurfaces) {
+    const Allocator a(s);
+    double worst = 0.0;
+    long demands = 0, exact = 0;
+    for (int i = 0; i <= 400; ++i) {
+      const double u1 = a.LimitU1() * (-1.02 + 2.04 * i / 400);
+      const LateralBounds b = a.Bounds(std::min(std::abs(u1), a.LimitU1()));
+      std::vector<double> laterals;
+      for (int j = 0; j <= 60; ++j) laterals.push_back(1.1 * a.LimitLateral() * j / 60);
+      for (const double bound : {b.lo, b.hi}) {
+        for (const double d : {1e-12, 1e-9, 1e-6, 1e-3}) {
+          laterals.push_back(bound + d * a.LimitLateral());
+          laterals.push_back(std::max(0.0, bound - d * a.LimitLateral()));
+        }
+      }
+      for (size_t j = 0; j < laterals.size(); ++j) {
+        const double dir = 0.37 * static_cast<double>(i + 3 * j);
+        const Eigen::Vector3d demand(u1, laterals[j] * std::cos(dir), laterals[j] * std::sin(dir));
+        for (const auto mode : {AllocationMode::kThesis, AllocationMode::kNearest, AllocationMode::kCrossTrack}) {
+          const double last = j % 3 == 0 ? 0.0 : j % 3 == 1 ? 0.02 : -0.02;
+          const Allocation fast = a.Allocate(demand, mode, last);
+          const Allocation ref = a.AllocateExact(demand, mode, last);
+          if (j <= 60) {  // the share over the even part of the grid (near a bound it must be exact)
+            ++demands;
+            exact += fast.settled_exactly ? 1 : 0;
+          }
+          ASSERT_FALSE(ref.settled_exactly);
+          ASSERT_EQ(fast.saturated, ref.saturated) << s.epsilon << " " << s.eta << " " << u1 << " " << laterals[j];
+          ASSERT_EQ(fast.unrealisable, ref.unrealisable) << s.epsilon << " " << s.eta << " " << u1 << " " << laterals[j];
+          for (const auto& [x, y] : {std::pair{fast.sat1.theta_rad, ref.sat1.theta_rad}, {fast.sat2.theta_rad, ref.sat2.theta_rad},
+                                     {fast.sat1.phi_rad, ref.sat1.phi_rad}, {fast.sat2.phi_rad, ref.sat2.phi_rad}}) {
+            worst = std::max(worst, std::abs(x - y));
+            ASSERT_LE(std::abs(x - y), 1e-9) << s.epsilon << " " << s.eta << " " << u1 << " " << laterals[j];
+          }
+        }
+      }
+    }
+    const double share = static_cast<double>(exact) / static_cast<double>(demands);
+    std::cout << "(ε, η) = (" << s.epsilon << ", " << s.eta << "): largest angle change " << worst
+              << " rad; of the " << demands << " evenly spread demands, " << 100 * share << " % settled by the exact method\n";
+    EXPECT_LT(share, 0.1);
   }
 }
 
