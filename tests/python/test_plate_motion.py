@@ -196,7 +196,7 @@ def test_under_j2_and_gost_the_smooth_lqr_lowers_the_floor_of_the_thesis_setting
     smooth = aeroform.run(aeroform.load_scene(os.path.join(scenes, "k2_perturbed_smooth.toml"),
                                               {"run.linear_twin": False,
                                                "controller.lqr.design_model": "hcw"})).summary["results"]
-    # docs/methods.md: 1.19 m and 0.56 m against 0.33 m and 0.067 m after orbit 8
+    # docs/methods.md: 1.16 m and 0.55 m against 0.33 m and 0.067 m after orbit 8
     assert smooth["final_error_amplitude_inplane_m"] * 3 < thesis["final_error_amplitude_inplane_m"]
     assert smooth["final_error_amplitude_outofplane_m"] * 5 < thesis["final_error_amplitude_outofplane_m"]
     assert smooth["plate_travel_max_deg"] * 10 < thesis["plate_travel_max_deg"]
