@@ -365,7 +365,9 @@ Allocator::OnCurve Allocator::Place(double u1, double lateral, AllocationMode mo
   // interpolated between the two tabulated curves around it, within the interval's margin
   const Surface f(s_);
   const double s1 = InverseS(-u1), vartheta = std::asin(s1);
-  const auto [r, w] = RowAt(vartheta);
+  const std::pair<int, double> row = RowAt(vartheta);  // (not a structured binding: the lambdas below take w)
+  const int r = row.first;
+  const double w = row.second;
   const double margin = tables_->margins[static_cast<size_t>(r)];
   if (!(margin < kInf)) return {};
   const Shape& a = tables_->shapes[static_cast<size_t>(r)];
