@@ -5,7 +5,9 @@
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <limits>
+#include <mutex>
 #include <vector>
 
 #include "engine/core/number_text.h"
@@ -88,6 +90,24 @@ AllocationLimits LimitsOf(const PlateSurface& surface) {
 }
 
 Allocator::Allocator(const PlateSurface& surface) : s_(surface), limits_(LimitsOf(surface)) {
+  // the tables depend on the surface alone and are read-only once built; a study builds a
+  // controller for every point, so the process keeps the last few surfaces' tables
+  static std::mutex mutex;
+  static std::deque<std::pair<std::pair<double, double>, std::shared_ptr<const Tables>>> recent;
+  const std::pair<double, double> key{s_.epsilon, s_.eta};
+  const std::lock_guard<std::mutex> lock(mutex);
+  for (const auto& entry : recent) {
+    if (entry.first == key) {
+      tables_ = entry.second;
+      return;
+    }
+  }
+  BuildTables();
+  recent.emplace_back(key, tables_);
+  if (recent.size() > 16) recent.pop_front();
+}
+
+void Allocator::BuildTables() {
   auto tables = std::make_shared<Tables>();
   const Surface f(s_);
   tables->p_end = f.P(1.0);

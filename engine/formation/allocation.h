@@ -60,7 +60,8 @@ AllocationLimits LimitsOf(const PlateSurface& surface);
 
 /// The allocation for one plate surface (both satellites alike).
 ///
-/// Construction tabulates the ũ1 curves once (a few milliseconds): sampled L along each curve,
+/// Construction tabulates the ũ1 curves (a few milliseconds, once per surface in a process):
+/// sampled L along each curve,
 /// and each curve's shape (its ends and extrema, exact). Allocate places the demand against the
 /// shape interpolated between two tabulated curves, and settles the one angle it needs by Newton's
 /// method with analytic derivatives (docs/performance.md, "The LQR allocation"). A demand the
@@ -102,6 +103,7 @@ class Allocator {
   struct Derivatives {  // L and its first two derivatives in θ2 along a curve
     double lateral, slope, curvature;
   };
+  void BuildTables();
   double InverseS(double p_value) const;  // sin θ of InverseP, without the asin
   double Theta2Max(double u1) const;
   SampledCurve CurveOf(double u1) const;

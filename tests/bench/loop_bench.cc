@@ -90,13 +90,24 @@ void BM_Allocate(benchmark::State& st) {
 }
 BENCHMARK(BM_Allocate)->Unit(benchmark::kMicrosecond);
 
+// (a new surface every time: the process keeps the tables of the last few it built)
 void BM_AllocatorTables(benchmark::State& st) {
+  double eta = 0.1;
+  for (auto _ : st) {
+    const aeroform::Allocator a(aeroform::PlateSurface{0.1, eta += 1e-9});
+    benchmark::DoNotOptimize(a.LimitU1());
+  }
+}
+BENCHMARK(BM_AllocatorTables)->Unit(benchmark::kMillisecond);
+
+// Another controller of a surface already built: what a study pays per point.
+void BM_AllocatorOfAKnownSurface(benchmark::State& st) {
   for (auto _ : st) {
     const aeroform::Allocator a(aeroform::PlateSurface{});
     benchmark::DoNotOptimize(a.LimitU1());
   }
 }
-BENCHMARK(BM_AllocatorTables)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AllocatorOfAKnownSurface)->Unit(benchmark::kMicrosecond);
 
 // Simulated orbits per CPU second of the perturbed truth (CVODE, J2, GOST) with the LQR, no frames:
 // with and without the linear twin beside it, and the propagation alone (gravity, 10 s steps).

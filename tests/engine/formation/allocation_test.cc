@@ -5,10 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include "engine/core/units.h"
 
@@ -297,7 +300,39 @@ TEST(Allocation, EveryDemandOfADenseGridInsideTheRegionIsMetExactly) {
 
 // Issue 21's check of the fast path: a dense grid of demands, inside the region, beyond it and in
 // the gap, near its edges (a bound ± 1e-12 to ± 1e-3 of the largest lateral), in several directions,
-// under every rule. The fast path must give the exact method's flags, and its angles to 1e-9 rad;
+TEST(Allocation, AllocatorsBuiltOnManyThreadsForManySurfacesAllocateAlike) {
+  // the tables are shared between allocators of one surface, and the process keeps only a few
+  // surfaces': 24 surfaces (pairs of them sharing ε), built again and again on four threads, must
+  // each place demands around their own bounds as the exact method does (wrong tables would not)
+  std::vector<PlateSurface> surfaces;
+  for (int i = 0; i < 24; ++i) surfaces.push_back({0.05 + 0.07 * (i / 2), 0.1 + 0.5 * (i % 2)});
+  std::atomic<int> mismatches{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      for (int k = 0; k < 12; ++k) {
+        const Allocator a(surfaces[static_cast<size_t>((k * 7 + t * 5) % 24)]);
+        for (int i = 1; i < 10; ++i) {
+          const double u1 = a.LimitU1() * i / 10;
+          const LateralBounds b = a.Bounds(u1);
+          for (const double l : {0.5 * b.lo, 0.999 * b.lo, 1.001 * b.lo, 0.5 * (b.lo + b.hi), 0.999 * b.hi, 1.001 * b.hi}) {
+            const Eigen::Vector3d demand(u1, 0.6 * l, -0.8 * l);
+            const Allocation fast = a.Allocate(demand, AllocationMode::kNearest);
+            const Allocation exact = a.AllocateExact(demand, AllocationMode::kNearest);
+            if (fast.saturated != exact.saturated || fast.unrealisable != exact.unrealisable ||
+                std::abs(fast.sat1.theta_rad - exact.sat1.theta_rad) > 1e-9 ||
+                std::abs(fast.sat2.theta_rad - exact.sat2.theta_rad) > 1e-9) {
+              ++mismatches;
+            }
+          }
+        }
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(mismatches.load(), 0);
+}
+
 TEST(Allocation, TheInverseOfPIsExactToTheLastBits) {
   // against bisection in s = sin θ to the last bit, over the whole range, for surfaces where p is
   // steep, flat at face-on (ε = 1 at s = 0) and in between
