@@ -188,16 +188,6 @@ double Allocator::Lateral(const Curve& c, double theta2) const {
   return -(f.G(q.s1, q.c1) + f.G(q.s2, q.c2));
 }
 
-double Allocator::LateralSlope(const Curve& c, double theta2) const {
-  // p(θ1) = p(θ2) − ũ1 gives dθ1/dθ2 = p'(θ2)/p'(θ1), with p'(θ) = cos θ · dp/ds
-  const Surface f(s_);
-  const auto [s1, c1, s2, c2] = PointOf(c, theta2);
-  const double dp1 = c1 * f.DpDs(s1), dp2 = c2 * f.DpDs(s2);
-  // at the curve's end θ1 = π/2 and the slope is unbounded: L falls steeply into the end
-  const double dtheta1 = std::abs(dp1) > 1e-150 ? dp2 / dp1 : 1e150;
-  return std::clamp(-(f.DgDtheta(s1, c1) * dtheta1 + f.DgDtheta(s2, c2)), -1e150, 1e150);
-}
-
 double Allocator::RowU1(double row) const {
   return row >= kRows - 1 ? limits_.u1 : -Surface(s_).P(std::sin(kPi / 2.0 * row / (kRows - 1)));
 }
@@ -224,7 +214,7 @@ Allocator::SampledCurve Allocator::CurveOf(double u1) const {
 Allocator::Extremum Allocator::Refine(const SampledCurve& c, int j, double sign) const {
   // climb sign·L from sample j with exact slopes until the slope changes sign in a window of two
   // sample intervals, then settle the stationary point
-  auto slope = [&](double t) { return sign * LateralSlope(c, t); };
+  auto slope = [&](double t) { return sign * DerivativesAt(c, t).slope; };
   int lo = std::max(0, j - 1), hi = std::min(kSamples, j + 1);
   double g_lo = slope(c.At(lo)), g_hi = slope(c.At(hi));
   for (int step = 0; step <= kSamples; ++step) {
@@ -307,7 +297,7 @@ Allocator::Shape Allocator::ShapeOf(double u1) const {
     if (k > 0 && (sh.lateral[k] > sh.lateral[k - 1]) == (direction > 0.0)) return Shape{};
     for (int j = 1; j < kSamples; ++j) {
       const double t = c.At(j);
-      if (t > theta[k] && t < theta[k + 1] && !(direction * LateralSlope(c, t) > 0.0)) return Shape{};
+      if (t > theta[k] && t < theta[k + 1] && !(direction * DerivativesAt(c, t).slope > 0.0)) return Shape{};
     }
   }
   sh.n = n;
@@ -330,18 +320,17 @@ double Allocator::MarginOf(int r) const {
 }
 
 Allocator::Derivatives Allocator::DerivativesAt(const Curve& c, double theta2) const {
-  // along the curve p(θ1) = p(θ2) − ũ1: θ1' = p'(θ2)/p'(θ1), θ1'' = (p''(θ2) − p''(θ1)θ1'²)/p'(θ1)
+  // along the curve p(θ1) = p(θ2) − ũ1: θ1' = p'(θ2)/p'(θ1), θ1'' = (p''(θ2) − p''(θ1)θ1'²)/p'(θ1),
+  // with p'(θ) = cos θ · dp/ds
   const Surface f(s_);
   const auto [s1, c1, s2, c2] = PointOf(c, theta2);
   const double dp1 = c1 * f.DpDs(s1), dp2 = c2 * f.DpDs(s2);
-  Derivatives d{-(f.G(s1, c1) + f.G(s2, c2)), 0.0, kNaN};
-  if (!(std::abs(dp1) > 1e-150)) {  // the curve's end: L falls steeply into it
-    d.slope = -1e150;
-    return d;
-  }
-  const double t1 = dp2 / dp1;
+  // at the curve's end θ1 = π/2 and the slope is unbounded: L falls steeply into the end
+  const bool end = !(std::abs(dp1) > 1e-150);
+  const double t1 = end ? 1e150 : dp2 / dp1;
+  Derivatives d{-(f.G(s1, c1) + f.G(s2, c2)), std::clamp(-(f.DgDtheta(s1, c1) * t1 + f.DgDtheta(s2, c2)), -1e150, 1e150), kNaN};
+  if (end) return d;
   const double t11 = (f.D2pDtheta2(s2, c2) - f.D2pDtheta2(s1, c1) * t1 * t1) / dp1;
-  d.slope = std::clamp(-(f.DgDtheta(s1, c1) * t1 + f.DgDtheta(s2, c2)), -1e150, 1e150);
   d.curvature = -(f.D2gDtheta2(s1, c1) * t1 * t1 + f.DgDtheta(s1, c1) * t11 + f.D2gDtheta2(s2, c2));
   return d;
 }
@@ -438,7 +427,7 @@ Allocator::OnCurve Allocator::Place(double u1, double lateral, AllocationMode mo
     return {};
   }
   if (!std::isfinite(on.theta2)) return {};
-  on.theta1 = Theta1Of(c, on.theta2);
+  on.theta1 = on.theta2 == 0.0 ? vartheta : Theta1Of(c, on.theta2);  // (Theta1Of(c, 0) is ϑ, found above)
   on.found = true;
   return on;
 }

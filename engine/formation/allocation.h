@@ -123,7 +123,6 @@ class Allocator {
   };
   CurvePoint PointOf(const Curve& c, double theta2) const;  // θ1 of θ2 on the curve
   double Lateral(const Curve& c, double theta2) const;
-  double LateralSlope(const Curve& c, double theta2) const;  // dL/dθ2 along the curve
   Extremum Refine(const SampledCurve& c, int sample, double sign) const;
   LateralBounds BoundsOf(const SampledCurve& c, Extremum* lowest, Extremum* highest) const;
   double Theta1Of(const Curve& c, double theta2) const;
