@@ -25,6 +25,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math's root finders
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(Deflate REQUIRED IMPORTED_TARGET libdeflate)  # the frames' image data (render/image)
 include(GNUInstallDirs)
 
 # GL back ends: each on by default where pkg-config finds it; at least one is needed

@@ -4,7 +4,7 @@ set -euo pipefail
 AEROFORM_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 AEROFORM_PACKAGES=(
   cmake g++ make pkg-config
-  libeigen3-dev libsundials-dev libpng-dev
+  libeigen3-dev libsundials-dev libpng-dev libdeflate-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfreetype-dev libboost-dev
   python3-glad                               # generates the GL loader at build time
   libegl-dev libegl-mesa0 libgl1-mesa-dri    # the EGL back end and Mesa's llvmpipe behind it

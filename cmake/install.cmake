@@ -56,7 +56,7 @@ set(CPACK_COMPONENTS_ALL runtime dev)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME aeroform)
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME aeroform-dev)
 set(dev_depends "aeroform (= ${PROJECT_VERSION})" libeigen3-dev libsundials-dev libtomlplusplus-dev
-    nlohmann-json3-dev libpng-dev libfreetype-dev pkg-config cmake)
+    nlohmann-json3-dev libpng-dev libdeflate-dev libfreetype-dev pkg-config cmake)
 if(AEROFORM_EGL)
   list(APPEND dev_depends libegl-dev)
 endif()

@@ -385,7 +385,7 @@ struct ViewSpec {
             {.doc = "multisampling on top (0 or 4; for 3-D meshes; slow in software GL)", .min = 0,
              .max = 4});
     v.Field("png_compression_level", png_compression_level,
-            {.doc = "zlib level of the frame PNGs (1 is fast, 9 is small)", .min = 0, .max = 9});
+            {.doc = "deflate level of the frame PNGs (1 is fast, 9 is small)", .min = 0, .max = 9});
     v.Field("video_fps", video_fps,
             {.unit = "1/s", .doc = "frames per second of --video (one frame each frame interval)", .min = 1, .max = 240});
   }

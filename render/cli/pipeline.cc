@@ -30,12 +30,16 @@ bool FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
   view_.Observe(s);
   if (s.frame < range.first || s.frame >= range.last) return true;
   const auto start = std::chrono::steady_clock::now();
-  image::Rgb8 frame;
-  if (sink_) frame.pixels = sink_->TakeBuffer();
-  view_.Draw(s, frame);
-  if (sheet_ && sheet_->Wants(s.frame)) sheet_->Add(s.frame, s.t_s, s.t_orbits, frame);
-  render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto draw = [&](auto& frame) {
+    view_.Draw(s, frame);
+    if (sheet_ && sheet_->Wants(s.frame)) sheet_->Add(s.frame, s.t_s, s.t_orbits, frame);
+    render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   if (sink_) {
+    // read back as RGBA, the fastest, and made RGB on an encoder thread
+    image::Rgba8 frame;
+    frame.pixels = sink_->TakeBuffer();
+    draw(frame);
     try {
       sink_->Submit(s.frame, std::move(frame));
     } catch (const IoError& e) {  // an earlier frame failed: stop the run there
@@ -44,6 +48,8 @@ bool FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
     }
     return true;
   }
+  image::Rgb8 frame;
+  draw(frame);
   // binary PPM: a header, then the rows top to bottom as RGB bytes
   const std::string header = "P6\n" + std::to_string(frame.width) + " " + std::to_string(frame.height) + "\n255\n";
   const bool ok = std::fwrite(header.data(), 1, header.size(), stream_) == header.size() &&

@@ -19,6 +19,9 @@ class ContactSheet {
   bool Wants(int64_t index) const;
   /// Keeps a box-filtered thumbnail of `frame` (which must be one the sheet wants).
   void Add(int64_t index, double t_s, double t_orbits, const image::Rgb8& frame);
+  void Add(int64_t index, double t_s, double t_orbits, const image::Rgba8& frame) {
+    Add(index, t_s, t_orbits, image::DropAlpha(frame));
+  }
   /// The sheet, with each thumbnail's time beneath it.
   image::Rgb8 Compose(text::GlyphAtlas& atlas) const;
 

@@ -52,7 +52,7 @@ void FrameSink::ThrowIfFailed() {
   if (failure_) std::rethrow_exception(failure_);
 }
 
-void FrameSink::Submit(int64_t index, image::Rgb8 frame) {
+void FrameSink::Submit(int64_t index, image::Rgba8 frame) {
   std::unique_lock lock(mutex_);
   space_ready_.wait(lock, [&] { return queue_.size() < capacity_ || failure_; });
   ThrowIfFailed();
@@ -101,7 +101,7 @@ double FrameSink::encode_seconds() const {
 
 void FrameSink::Work() {
   for (;;) {
-    std::pair<int64_t, image::Rgb8> job;
+    std::pair<int64_t, image::Rgba8> job;
     {
       std::unique_lock lock(mutex_);
       work_ready_.wait(lock, [&] { return stopping_ || !queue_.empty(); });

@@ -34,7 +34,7 @@ class FrameSink {
 
   /// Queues frame `index` (indices increase by one from the first); blocks while the queue is full.
   /// Throws aeroform::IoError if an earlier frame could not be written.
-  void Submit(int64_t index, image::Rgb8 frame);
+  void Submit(int64_t index, image::Rgba8 frame);
   /// Waits until every submitted frame is written; throws aeroform::IoError on the first failure.
   void Finish();
 
@@ -57,7 +57,7 @@ class FrameSink {
   image::PngOptions png_;
   mutable std::mutex mutex_;
   std::condition_variable work_ready_, space_ready_, done_;
-  std::deque<std::pair<int64_t, image::Rgb8>> queue_;
+  std::deque<std::pair<int64_t, image::Rgba8>> queue_;
   std::map<int64_t, std::vector<uint8_t>> encoded_;  // waiting for their turn to be written
   std::vector<std::vector<uint8_t>> spare_pixels_;   // buffers the encoders are done with
   size_t capacity_;

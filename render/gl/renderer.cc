@@ -491,7 +491,11 @@ void Renderer::Draw(const draw::DrawList& list) {
   glBindVertexArray(0);
 }
 
-void Renderer::ReadRgb(std::vector<uint8_t>& rgb) {
+void Renderer::ReadRgb(std::vector<uint8_t>& rgb) { Read(GL_RGB, 3, rgb); }
+
+void Renderer::ReadRgba(std::vector<uint8_t>& rgba) { Read(GL_RGBA, 4, rgba); }
+
+void Renderer::Read(unsigned format, int channels, std::vector<uint8_t>& out) {
   Gl& g = *gl_;
   glDisable(GL_SCISSOR_TEST);
   if (aa_.msaa_samples > 0) {
@@ -502,10 +506,10 @@ void Renderer::ReadRgb(std::vector<uint8_t>& rgb) {
   } else {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, g.draw_fbo);
   }
-  // rendered with the top row first, so RGB comes straight out (no flip, no conversion pass)
-  rgb.resize(static_cast<size_t>(width_) * static_cast<size_t>(height_) * 3);
+  // rendered with the top row first, so the rows come straight out (no flip)
+  out.resize(static_cast<size_t>(width_) * static_cast<size_t>(height_) * static_cast<size_t>(channels));
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  glReadPixels(0, 0, width_, height_, format, GL_UNSIGNED_BYTE, out.data());
 }
 
 }  // namespace aeroform::gl

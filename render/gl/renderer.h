@@ -28,6 +28,9 @@ class Renderer {
   void Draw(const draw::DrawList& list);
   /// The last frame as 8-bit RGB rows, top row first (3·width·height bytes).
   void ReadRgb(std::vector<uint8_t>& rgb);
+  /// The same as RGBA (4·width·height bytes; alpha is the framebuffer's): llvmpipe copies its
+  /// framebuffer out as it is, 0.35 ms at 1280×720 against 1.1 ms converting to RGB.
+  void ReadRgba(std::vector<uint8_t>& rgba);
 
   int width_px() const { return width_; }
   int height_px() const { return height_; }
@@ -39,6 +42,8 @@ class Renderer {
   void Flush2d(const draw::Rect& clip);
   // a 3-D mesh in its clip's viewport, depth-tested
   void DrawMesh(const draw::Mesh& mesh, const draw::Rect& clip);
+  // the last frame into `out` as `format` (GL_RGB or GL_RGBA) bytes
+  void Read(unsigned format, int channels, std::vector<uint8_t>& out);
   struct Gl;
   std::unique_ptr<Gl> gl_;
   int width_, height_;

@@ -14,6 +14,16 @@ struct Rgb8 {
   std::vector<uint8_t> pixels;  // 3·width·height
 };
 
+/// An 8-bit RGBA image, top row first, as GL reads a frame back fastest; the alpha is not written.
+struct Rgba8 {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> pixels;  // 4·width·height
+};
+
+/// The image without its alpha.
+Rgb8 DropAlpha(const Rgba8& image);
+
 /// PNG encoding settings; level 1 with no filter is several times faster than libpng's defaults.
 struct PngOptions {
   int compression_level = 1;  // zlib 0..9
@@ -22,6 +32,9 @@ struct PngOptions {
 
 /// The image as PNG bytes; throws std::runtime_error if libpng fails.
 std::vector<uint8_t> EncodePng(const Rgb8& image, const PngOptions& options = {});
+/// The same for RGBA pixels, written as RGB: unfiltered, the alpha is dropped while deflating, which
+/// costs nothing extra, so frames are read back as RGBA and converted on the encoder's thread.
+std::vector<uint8_t> EncodePng(const Rgba8& image, const PngOptions& options = {});
 
 /// Reads a PNG file (any bit depth and colour type, converted to RGB8); throws std::runtime_error
 /// naming the file when it cannot be read or is not a PNG.

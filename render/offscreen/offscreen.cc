@@ -39,6 +39,13 @@ void DashboardRenderer::Draw(const Snapshot& snapshot, image::Rgb8& frame) {
   renderer_->ReadRgb(frame.pixels);
 }
 
+void DashboardRenderer::Draw(const Snapshot& snapshot, image::Rgba8& frame) {
+  renderer_->Draw(dashboard_.Compose(snapshot));
+  frame.width = renderer_->width_px();
+  frame.height = renderer_->height_px();
+  renderer_->ReadRgba(frame.pixels);
+}
+
 std::vector<uint8_t> RenderPng(const std::function<draw::DrawList(text::GlyphAtlas&)>& compose, int width_px,
                                int height_px) {
   const auto context = MakeContext();

@@ -27,6 +27,8 @@ class DashboardRenderer {
   void Observe(const Snapshot& snapshot) { dashboard_.Observe(snapshot); }
   /// Draws `snapshot` (observed already) into `frame`, reusing its pixel buffer.
   void Draw(const Snapshot& snapshot, image::Rgb8& frame);
+  /// The same as RGBA, the fastest to read back: for frames encoded on another thread.
+  void Draw(const Snapshot& snapshot, image::Rgba8& frame);
 
   const gl::Context& context() const { return *context_; }
   text::GlyphAtlas& atlas() { return *atlas_; }

@@ -53,7 +53,7 @@ void BM_Frame(benchmark::State& st) {
   auto renderer = gl::Renderer::Create(w, h, aa, *fx.atlas, &error);
   dashboard::Dashboard dash({w, h}, *fx.atlas);
   for (const Snapshot& s : fx.snapshots) dash.Observe(s);
-  image::Rgb8 frame{w, h, {}};
+  image::Rgba8 frame{w, h, {}};  // as the run's frame pipeline reads back and encodes
   double compose_s = 0, draw_s = 0, read_s = 0, encode_s = 0;
   using clock = std::chrono::steady_clock;
   for (auto _ : st) {
@@ -64,7 +64,7 @@ void BM_Frame(benchmark::State& st) {
     renderer->Draw(list);
     glFinish();
     const auto t2 = clock::now();
-    renderer->ReadRgb(frame.pixels);
+    renderer->ReadRgba(frame.pixels);
     const auto t3 = clock::now();
     benchmark::DoNotOptimize(image::EncodePng(frame).size());
     const auto t4 = clock::now();

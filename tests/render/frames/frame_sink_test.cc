@@ -20,10 +20,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-image::Rgb8 Frame(int k) {
-  image::Rgb8 img{48, 32, std::vector<uint8_t>(48 * 32 * 3)};
+// RGBA, as frames are read back; the alpha varies too, and must not reach the file
+image::Rgba8 Frame(int k) {
+  image::Rgba8 img{48, 32, std::vector<uint8_t>(48 * 32 * 4)};
   for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = static_cast<uint8_t>((i + 7 * k) % 256);
   return img;
+}
+
+// What frame k's file must decode to: its red, green and blue.
+std::vector<uint8_t> RgbOf(int k) {
+  const image::Rgba8 f = Frame(k);
+  std::vector<uint8_t> rgb;
+  for (size_t i = 0; i < f.pixels.size(); ++i) {
+    if (i % 4 != 3) rgb.push_back(f.pixels[i]);
+  }
+  return rgb;
 }
 
 std::string Bytes(const fs::path& p) {
@@ -66,7 +77,7 @@ TEST(FrameSink, WritesEveryFrameAndTheSameBytesForAnyThreadCount) {
       const image::Rgb8 back = image::ReadPng((dir / FrameFileName(k)).string());
       EXPECT_EQ(back.width, 48);
       EXPECT_EQ(back.height, 32);
-      EXPECT_TRUE(back.pixels == Frame(k).pixels) << "frame " << k << ", " << threads << " threads";
+      EXPECT_TRUE(back.pixels == RgbOf(k)) << "frame " << k << ", " << threads << " threads";
     }
   }
 }
@@ -132,7 +143,7 @@ TEST(FrameSink, AFrameThatCannotBeEncodedStopsTheSequenceBeforeIt) {
   std::string message;
   try {
     for (int k = 0; k < 12; ++k) {
-      image::Rgb8 frame = Frame(k);
+      image::Rgba8 frame = Frame(k);
       if (k == 5) frame.pixels.resize(10);  // a buffer that does not match its size
       sink.Submit(k, std::move(frame));
     }
