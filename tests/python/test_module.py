@@ -210,9 +210,12 @@ def test_a_perturbed_scenes_linear_twin_calls_the_law_with_its_own_state():
 CTRL_C = """
 import json, sys, aeroform
 scene = aeroform.load_scene(sys.argv[1], {"time.duration_orbits": 40, "controller.type": "external"})
-print("started", flush=True)
+def law(t, s):
+    if t == 0.0:  # the run is in its loop: a signal before this (GL, fonts) would find no outputs yet
+        print("started", flush=True)
+    return [[0.0, 90.0], [0.0, 90.0]]
 try:
-    aeroform.run(scene, out=sys.argv[2], controller=lambda t, s: [[0.0, 90.0], [0.0, 90.0]])
+    aeroform.run(scene, out=sys.argv[2], controller=law)
 except KeyboardInterrupt:
     print("KeyboardInterrupt", json.load(open(sys.argv[2] + "/summary.json"))["status"])
 """
