@@ -27,7 +27,8 @@ depends=$(dpkg-deb -f "$deb" Depends)
 dpkg -x "$deb" "$work/root"
 exe="$work/root/usr/bin/aeroform"
 for soname in $(readelf -d "$exe" | sed -n "s/.*(NEEDED).*\[\(.*\)\]/\1/p"); do
-  path=$(ldd "$exe" | awk -v s="$soname" '$1 == s { print $3 }')
+  # "libX.so.1 => /path (...)", or for the loader (NEEDED where thread_local needs __tls_get_addr) "/path (...)"
+  path=$(ldd "$exe" | awk -v s="$soname" '$1 == s { print $3 } substr($1, length($1) - length(s)) == "/" s { print $1 }')
   owner=$(dpkg -S "$path" 2>/dev/null || dpkg -S "$(realpath "$path")" 2>/dev/null || dpkg -S "${path#/usr}" 2>/dev/null)
   pkg=${owner%%:*}
   if ! tr ',' '\n' <<<"$depends" | awk '{ print $1 }' | grep -Fxq "$pkg"; then
