@@ -1,9 +1,11 @@
 #include "render/gl/renderer.h"
 
 #include <cmath>
+#include <optional>
 #include <variant>
 
 #include "render/gl/gl.h"
+#include "render/gl/prepaint.h"
 
 namespace aeroform::gl {
 namespace {
@@ -260,6 +262,7 @@ struct Renderer::Gl {
   GLuint atlas_texture = 0;
   GLint u_size = -1, u_aa = -1, u_atlas = -1, u_vp = -1, u_color = -1;
   std::vector<Vertex2d> vertices;
+  std::vector<Vertex2d> scratch;  // an item's vertices, for its footprint
 
   ~Gl() {
     glDeleteFramebuffers(1, &draw_fbo);
@@ -377,22 +380,15 @@ bool Renderer::Init(std::string* error) {
 namespace {
 
 // GL's scissor box of a rectangle, widened to whole pixels (rows are flipped: GL's y is the image's y).
-void Scissor(const draw::Rect& r) {
-  const int x0 = static_cast<int>(std::floor(r.x)), y0 = static_cast<int>(std::floor(r.y));
-  const int x1 = static_cast<int>(std::ceil(r.x + r.w)), y1 = static_cast<int>(std::ceil(r.y + r.h));
-  glScissor(x0, y0, x1 - x0, y1 - y0);
-}
+void Scissor(const PixelRect& p) { glScissor(p.x0, p.y0, p.x1 - p.x0, p.y1 - p.y0); }
+void Scissor(const draw::Rect& r) { Scissor(ScissorPixels(r)); }
 
-// A fill as a scissored clear: far cheaper in llvmpipe than shading the same pixels.
-void ClearRect(const draw::Fill& fill, const draw::Rect& c) {
-  const draw::Rect& r = fill.rect;
-  const float x0 = std::max(c.x, r.x), y0 = std::max(c.y, r.y);
-  const float x1 = std::min(c.x + c.w, r.x + r.w), y1 = std::min(c.y + c.h, r.y + r.h);
-  if (x1 > x0 && y1 > y0) {
-    Scissor({x0, y0, x1 - x0, y1 - y0});
-    glClearColor(fill.color.r, fill.color.g, fill.color.b, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-  }
+// A fill as a scissored clear: half the cost in llvmpipe of shading the same pixels as a quad.
+void ClearPixels(const PixelRect& p, const draw::Color& color) {
+  if (p.empty()) return;
+  Scissor(p);
+  glClearColor(color.r, color.g, color.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
 }
 
 bool SameRect(const draw::Rect& a, const draw::Rect& b) { return a.x == b.x && a.y == b.y && a.w == b.w && a.h == b.h; }
@@ -456,29 +452,73 @@ void Renderer::DrawMesh(const draw::Mesh& mesh, const draw::Rect& r) {
   glViewport(0, 0, width_, height_);
 }
 
+std::vector<Footprint> Renderer::Footprints(const draw::DrawList& list) {
+  Gl& g = *gl_;
+  size_t end = 0;  // past the last fill: what comes after does not decide anything
+  for (size_t i = 0; i < list.items.size(); ++i) {
+    if (std::holds_alternative<draw::Fill>(list.items[i].shape)) end = i + 1;
+  }
+  std::vector<Footprint> out;
+  out.reserve(end);
+  Tessellator tess(atlas_, g.scratch, aa_.analytic);
+  for (size_t i = 0; i < end; ++i) {
+    const draw::Item& item = list.items[i];
+    Footprint f;
+    if (const auto* fill = std::get_if<draw::Fill>(&item.shape)) {
+      f = {true, fill->color, FillPixels(fill->rect, item.clip)};
+    } else if (std::holds_alternative<draw::Mesh>(item.shape)) {
+      f.pixels = ScissorPixels(item.clip);
+    } else {
+      // every pixel a triangle touches lies within its corners' box
+      g.scratch.clear();
+      std::visit(tess, item.shape);
+      if (!g.scratch.empty()) {
+        float x0 = g.scratch[0].x, y0 = g.scratch[0].y, x1 = x0, y1 = y0;
+        for (const Vertex2d& v : g.scratch) {
+          x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
+        }
+        f.pixels = Intersection(ScissorPixels({x0, y0, x1 - x0, y1 - y0}), ScissorPixels(item.clip));
+      }
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
 void Renderer::Draw(const draw::DrawList& list) {
   Gl& g = *gl_;
+  const std::vector<Footprint> footprints = Footprints(list);
+  const std::optional<Prepaint> painted = prepaint_ ? PlanPrepaint(footprints, width_, height_) : std::nullopt;
+  const draw::Color clear = painted ? painted->color : list.background;
+  prepainted_ = painted.has_value();
   glBindFramebuffer(GL_FRAMEBUFFER, g.draw_fbo);
   glViewport(0, 0, width_, height_);
   glDisable(GL_SCISSOR_TEST);
-  glClearColor(list.background.r, list.background.g, list.background.b, 1.0f);
+  glClearColor(clear.r, clear.g, clear.b, 1.0f);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glEnable(GL_SCISSOR_TEST);
+  std::vector<bool> skip(list.items.size(), false);  // fills the clear painted
+  if (painted) {
+    for (const PixelRect& p : painted->uncovered) ClearPixels(p, list.background);
+    for (const size_t i : painted->fills) skip[i] = true;
+  }
 
   // 2-D shapes are batched until the clip changes or a mesh or fill comes
   draw::Rect batch_clip{};
   Tessellator tess(atlas_, g.vertices, aa_.analytic);
   g.vertices.clear();
-  for (const draw::Item& item : list.items) {
+  for (size_t i = 0; i < list.items.size(); ++i) {
+    const draw::Item& item = list.items[i];
+    if (skip[i]) continue;
     if (const auto* mesh = std::get_if<draw::Mesh>(&item.shape)) {
       Flush2d(batch_clip);
       DrawMesh(*mesh, item.clip);
     } else if (const auto* fill = std::get_if<draw::Fill>(&item.shape)) {
       Flush2d(batch_clip);
-      ClearRect(*fill, item.clip);
+      ClearPixels(FillPixels(fill->rect, item.clip), fill->color);
     } else {
       if (!SameRect(item.clip, batch_clip)) {
         Flush2d(batch_clip);

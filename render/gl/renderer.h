@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "render/draw/draw_list.h"
+#include "render/gl/prepaint.h"
 #include "render/text/text.h"
 
 namespace aeroform::gl {
@@ -32,6 +33,12 @@ class Renderer {
   /// framebuffer out as it is, 0.35 ms at 1280×720 against 1.1 ms converting to RGB.
   void ReadRgba(std::vector<uint8_t>& rgba);
 
+  /// Whether panels may be painted by the clear (render/gl/prepaint.h; on by default). The
+  /// pixels are the same either way: off is for comparing them.
+  void set_prepaint(bool on) { prepaint_ = on; }
+  /// Whether the last frame's panels were painted by the clear.
+  bool prepainted() const { return prepainted_; }
+
   int width_px() const { return width_; }
   int height_px() const { return height_; }
 
@@ -44,11 +51,14 @@ class Renderer {
   void DrawMesh(const draw::Mesh& mesh, const draw::Rect& clip);
   // the last frame into `out` as `format` (GL_RGB or GL_RGBA) bytes
   void Read(unsigned format, int channels, std::vector<uint8_t>& out);
+  // each item up to the last fill as the prepaint planning sees it
+  std::vector<Footprint> Footprints(const draw::DrawList& list);
   struct Gl;
   std::unique_ptr<Gl> gl_;
   int width_, height_;
   Antialiasing aa_;
   text::GlyphAtlas& atlas_;
+  bool prepaint_ = true, prepainted_ = false;
 };
 
 }  // namespace aeroform::gl

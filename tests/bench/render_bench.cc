@@ -131,6 +131,26 @@ void BM_FrameAtHistory(benchmark::State& st) {
 }
 BENCHMARK(BM_FrameAtHistory)->ArgName("orbits")->Arg(1)->Arg(10)->Arg(50)->Unit(benchmark::kMillisecond);
 
+// Where a 1280×720 demo frame's drawing goes: the frame's items of one kind alone, drawn until
+// finished (the kind is draw::Item::shape's index: 0 fills, 1 triangles, 2 polylines, 3 discs,
+// 4 text, 5 meshes; 6 none, the clear alone).
+void BM_DrawOneKind(benchmark::State& st) {
+  Fixture& fx = Shared();
+  std::string error;
+  auto renderer = gl::Renderer::Create(1280, 720, {true, 0}, *fx.atlas, &error);
+  dashboard::Dashboard dash({1280, 720}, *fx.atlas);
+  for (const Snapshot& s : fx.snapshots) dash.Observe(s);
+  draw::DrawList list = dash.Compose(fx.snapshots.back());
+  const size_t kind = static_cast<size_t>(st.range(0));
+  std::erase_if(list.items, [&](const draw::Item& item) { return item.shape.index() != kind; });
+  for (auto _ : st) {
+    renderer->Draw(list);
+    glFinish();
+  }
+  st.counters["items"] = static_cast<double>(list.items.size());
+}
+BENCHMARK(BM_DrawOneKind)->ArgName("kind")->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
+
 // A frame outside a process's --frames range: its steps, its snapshot and the dashboard's history,
 // but no drawing. A split render into N ranges repeats this for the other ranges' frames.
 void BM_SkippedFrame(benchmark::State& st) {

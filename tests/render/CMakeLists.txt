@@ -1,6 +1,7 @@
 aeroform_test(render_cli_test LABEL cli COST 20 SOURCES cli/cli_test.cc LIBS aeroform_image nlohmann_json::nlohmann_json)
 add_dependencies(render_cli_test aeroform)
 aeroform_test(render_gl_test LABEL gl SOURCES gl/renderer_test.cc LIBS aeroform_gl)
+aeroform_test(render_prepaint_test LABEL unit SOURCES gl/prepaint_test.cc LIBS aeroform_gl)
 find_package(ZLIB REQUIRED)  # a second look at the PNGs' image data
 aeroform_test(render_image_test LABEL unit SOURCES image/image_test.cc image/compare_test.cc LIBS aeroform_image ZLIB::ZLIB)
 aeroform_test(render_frames_test LABEL unit SOURCES frames/frame_sink_test.cc LIBS aeroform_frames aeroform_text)

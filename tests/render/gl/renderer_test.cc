@@ -168,6 +168,57 @@ TEST_F(Gl, DashedLinesLeaveGaps) {
   EXPECT_EQ(Pixel(rgb, 100, 12, 5)[0], 0);    // in the first gap
 }
 
+// A small dashboard: a header and panels with edges on fractions of a pixel, their content clipped
+// to them, a legend box of another colour, text, a disc, a translucent line across a gap.
+draw::DrawList Panels() {
+  draw::DrawList list;
+  list.width_px = 160;
+  list.height_px = 90;
+  const draw::Color panel = draw::Hex(0x161b26);
+  const draw::Rect header{0, 0, 160, 12}, left{4, 16, 75.3f, 70}, right{82.6f, 16, 73.4f, 70};
+  list.items.push_back({list.Full(), draw::Fill{header, panel}});
+  list.items.push_back({list.Full(), draw::Text{{3, 2}, "aeroform", 9, draw::Hex(0xe0e0e0)}});
+  list.items.push_back({list.Full(), draw::Fill{left, panel}});
+  list.items.push_back({left, draw::Polyline{{{0, 90}, {40, 20}, {100, 60}}, 2.0f, draw::Hex(0x40a0ff)}});
+  list.items.push_back({left, draw::Disc{{40, 50}, 6, 0, draw::Hex(0xff8040, 0.7f)}});
+  list.items.push_back({list.Full(), draw::Fill{right, panel}});
+  list.items.push_back({right, draw::FanOf({{90, 80}, {150, 20}, {150, 80}}, draw::Hex(0x30ff60, 0.5f))});
+  list.items.push_back({list.Full(), draw::Fill{{120.5f, 60.5f, 30, 20}, draw::Hex(0x303848)}});  // a legend box
+  list.items.push_back({list.Full(), draw::Polyline{{{0, 14}, {160, 14}}, 3.0f, draw::Hex(0xffffff, 0.4f)}});
+  return list;
+}
+
+TEST_F(Gl, PanelsPaintedByTheClearGiveTheSamePixels) {
+  draw::DrawList list = Panels();
+  for (const bool analytic : {false, true}) {
+    std::string error;
+    auto r = gl::Renderer::Create(160, 90, {analytic, 0}, *atlas, &error);
+    ASSERT_TRUE(r) << error;
+    std::vector<uint8_t> plain, painted;
+    r->set_prepaint(false);
+    r->Draw(list);
+    EXPECT_FALSE(r->prepainted());
+    r->ReadRgb(plain);
+    r->set_prepaint(true);
+    r->Draw(list);
+    EXPECT_TRUE(r->prepainted());
+    r->ReadRgb(painted);
+    EXPECT_TRUE(plain == painted) << (analytic ? "analytic" : "aliased");
+    EXPECT_EQ(Pixel(painted, 160, 1, 50), Pixel(plain, 160, 1, 50));
+    EXPECT_EQ(Pixel(painted, 160, 1, 50), (std::array<int, 3>{0x10, 0x14, 0x1c}));  // a gap: the background
+  }
+  // a line drawn before the panel under it: painting the panel first would hide the line
+  list.items.insert(list.items.begin() + 2, {list.Full(), draw::Polyline{{{10, 30}, {60, 30}}, 2.0f, draw::Hex(0xff0000)}});
+  std::string error;
+  auto r = gl::Renderer::Create(160, 90, {true, 0}, *atlas, &error);
+  ASSERT_TRUE(r) << error;
+  r->Draw(list);
+  EXPECT_FALSE(r->prepainted());
+  std::vector<uint8_t> rgb;
+  r->ReadRgb(rgb);
+  EXPECT_EQ(Pixel(rgb, 160, 30, 30), (std::array<int, 3>{0x16, 0x1b, 0x26}));  // the panel covers the line
+}
+
 // Each compiled back end gives a context of its own name that draws: a red clear reads back red.
 TEST(GlContext, EveryCompiledBackEndGivesAWorkingContext) {
   const auto backends = gl::CompiledBackends();
