@@ -54,7 +54,7 @@ TEST(Prepaint, APanelsGapsAreAFewRectangles) {
   long long panel_area = 0;
   for (const PixelRect& r : panels) panel_area += r.area();
   EXPECT_EQ(area + panel_area, 1280 * 720);  // the panels do not overlap
-  EXPECT_LE(gaps.size(), 20u);
+  EXPECT_LE(gaps.size(), 20u);  // a few rectangles (13 today): gaps merge down where their columns agree
 }
 
 // The fills painted by the clear, as indices, or {} for none.
