@@ -13,9 +13,17 @@ PixelRect Intersection(const PixelRect& a, const PixelRect& b) {
   return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
 }
 
+namespace {
+
+// A pixel coordinate as an int, within ±2^30 (a state gone non-finite draws at any coordinate;
+// NaN counts as the far end).
+int Whole(double v) { return v > -1073741824.0 ? static_cast<int>(std::min(v, 1073741824.0)) : -1073741824; }
+
+}  // namespace
+
 PixelRect ScissorPixels(const draw::Rect& r) {
-  return {static_cast<int>(std::floor(r.x)), static_cast<int>(std::floor(r.y)), static_cast<int>(std::ceil(r.x + r.w)),
-          static_cast<int>(std::ceil(r.y + r.h))};
+  // the ends summed in float, as GL's scissor always was
+  return {Whole(std::floor(r.x)), Whole(std::floor(r.y)), Whole(std::ceil(r.x + r.w)), Whole(std::ceil(r.y + r.h))};
 }
 
 PixelRect FillPixels(const draw::Rect& r, const draw::Rect& c) {

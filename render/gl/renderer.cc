@@ -469,15 +469,19 @@ std::vector<Footprint> Renderer::Footprints(const draw::DrawList& list) {
     } else if (std::holds_alternative<draw::Mesh>(item.shape)) {
       f.pixels = ScissorPixels(item.clip);
     } else {
-      // every pixel a triangle touches lies within its corners' box
+      // every pixel a triangle touches lies within its corners' box; a corner that is not
+      // finite (a state gone non-finite) may touch the whole clip
       g.scratch.clear();
       std::visit(tess, item.shape);
       if (!g.scratch.empty()) {
         float x0 = g.scratch[0].x, y0 = g.scratch[0].y, x1 = x0, y1 = y0;
+        bool finite = true;
         for (const Vertex2d& v : g.scratch) {
+          finite = finite && std::isfinite(v.x) && std::isfinite(v.y);
           x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
         }
-        f.pixels = Intersection(ScissorPixels({x0, y0, x1 - x0, y1 - y0}), ScissorPixels(item.clip));
+        f.pixels = finite ? Intersection(ScissorPixels({x0, y0, x1 - x0, y1 - y0}), ScissorPixels(item.clip))
+                          : ScissorPixels(item.clip);
       }
     }
     out.push_back(f);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 namespace aeroform::gl {
@@ -115,6 +116,12 @@ TEST(Prepaint, AFillsPixelsAreItsScissorBoxWithinTheClip) {
   EXPECT_EQ(p.x1, 26);
   EXPECT_EQ(p.y1, 10);
   EXPECT_TRUE(FillPixels({10, 10, 5, 5}, {0, 0, 10, 10}).empty());  // they only touch
+  // coordinates of a state gone non-finite stay ints (within ±2^30)
+  const float nan = std::numeric_limits<float>::quiet_NaN(), huge = 1e30f;
+  const PixelRect far = ScissorPixels({-huge, nan, 2 * huge, 1});
+  EXPECT_EQ(far.x0, -(1 << 30));
+  EXPECT_EQ(far.x1, 1 << 30);
+  EXPECT_EQ(far.y0, -(1 << 30));
 }
 
 }  // namespace
