@@ -328,7 +328,8 @@ Allocator::Derivatives Allocator::DerivativesAt(const Curve& c, double theta2) c
   // at the curve's end θ1 = π/2 and the slope is unbounded: L falls steeply into the end
   const bool end = !(std::abs(dp1) > 1e-150);
   const double t1 = end ? 1e150 : dp2 / dp1;
-  Derivatives d{-(f.G(s1, c1) + f.G(s2, c2)), std::clamp(-(f.DgDtheta(s1, c1) * t1 + f.DgDtheta(s2, c2)), -1e150, 1e150), kNaN};
+  const double slope = std::clamp(-(f.DgDtheta(s1, c1) * t1 + f.DgDtheta(s2, c2)), -1e150, 1e150);
+  Derivatives d{-(f.G(s1, c1) + f.G(s2, c2)), slope, kNaN};
   if (end) return d;
   const double t11 = (f.D2pDtheta2(s2, c2) - f.D2pDtheta2(s1, c1) * t1 * t1) / dp1;
   d.curvature = -(f.D2gDtheta2(s1, c1) * t1 * t1 + f.DgDtheta(s1, c1) * t11 + f.D2gDtheta2(s2, c2));

@@ -61,8 +61,7 @@ AllocationLimits LimitsOf(const PlateSurface& surface);
 /// The allocation for one plate surface (both satellites alike).
 ///
 /// Construction tabulates the ũ1 curves (a few milliseconds, once per surface in a process):
-/// sampled L along each curve,
-/// and each curve's shape (its ends and extrema, exact). Allocate places the demand against the
+/// sampled L along each curve, and each curve's shape (its ends and extrema, exact). Allocate places the demand against the
 /// shape interpolated between two tabulated curves, and settles the one angle it needs by Newton's
 /// method with analytic derivatives (docs/performance.md, "The LQR allocation"). A demand the
 /// tables cannot place for certain (near a bound, or where the shape changes between two curves)

@@ -16,7 +16,7 @@ PixelRect Intersection(const PixelRect& a, const PixelRect& b) {
 namespace {
 
 // A pixel coordinate as an int, within ±2^30 (a state gone non-finite draws at any coordinate;
-// NaN counts as the far end).
+// NaN becomes −2^30).
 int Whole(double v) { return v > -1073741824.0 ? static_cast<int>(std::min(v, 1073741824.0)) : -1073741824; }
 
 }  // namespace

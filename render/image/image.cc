@@ -60,6 +60,18 @@ std::vector<uint8_t> WritePng(int width, int height, const uint8_t* rows, const 
   return out;
 }
 
+// `n` pixels of `channels` bytes (3 or 4) as RGB: for RGBA, four bytes a pixel, each alpha
+// overwritten by the next pixel (one load and store a pixel), the last pixel three.
+void CopyRgb(const uint8_t* from, int channels, size_t n, uint8_t* to) {
+  if (channels == 3) {
+    std::memcpy(to, from, 3 * n);
+    return;
+  }
+  if (n == 0) return;
+  for (size_t x = 0; x + 1 < n; ++x) std::memcpy(to + 3 * x, from + 4 * x, 4);
+  std::memcpy(to + 3 * (n - 1), from + 4 * (n - 1), 3);
+}
+
 // A thread's libdeflate compressor and buffers, kept between frames: allocating them costs more
 // than a small frame's compression.
 struct Deflater {
@@ -86,14 +98,7 @@ const std::vector<uint8_t>* DeflateUnfiltered(int width, int height, int channel
   for (size_t y = 0; y < static_cast<size_t>(height); ++y) {
     uint8_t* row = &d.rows[y * (stride + 1)];
     row[0] = 0;
-    const uint8_t* from = pixels + y * w * static_cast<size_t>(channels);
-    if (channels == 3) {
-      std::memcpy(row + 1, from, stride);
-    } else {
-      // four bytes a pixel, the alpha overwritten by the next pixel: one load and store each
-      for (size_t x = 0; x + 1 < w; ++x) std::memcpy(row + 1 + 3 * x, from + 4 * x, 4);
-      std::memcpy(row + 1 + 3 * (w - 1), from + 4 * (w - 1), 3);
-    }
+    CopyRgb(pixels + y * w * static_cast<size_t>(channels), channels, w, row + 1);
   }
   d.compressed.resize(libdeflate_zlib_compress_bound(d.compressor, d.rows.size()));
   const size_t n = libdeflate_zlib_compress(d.compressor, d.rows.data(), d.rows.size(), d.compressed.data(),
@@ -121,7 +126,7 @@ void CheckForPng(const Image& img, int channels, const PngOptions& options) {
 
 Rgb8 DropAlpha(const Rgba8& img) {
   Rgb8 out{img.width, img.height, std::vector<uint8_t>(img.pixels.size() / 4 * 3)};
-  for (size_t i = 0; i < img.pixels.size() / 4; ++i) std::memcpy(&out.pixels[3 * i], &img.pixels[4 * i], 3);
+  CopyRgb(img.pixels.data(), 4, img.pixels.size() / 4, out.pixels.data());
   return out;
 }
 

@@ -26,7 +26,7 @@ Rgb8 DropAlpha(const Rgba8& image);
 
 /// PNG encoding settings; level 1 with no filter is several times faster than libpng's defaults.
 struct PngOptions {
-  int compression_level = 1;  // zlib 0..9
+  int compression_level = 1;  // deflate 0..9 (libdeflate for unfiltered frames, else zlib)
   bool filter = false;        // false: PNG_FILTER_NONE; true: libpng's adaptive filters
 };
 

@@ -298,8 +298,6 @@ TEST(Allocation, EveryDemandOfADenseGridInsideTheRegionIsMetExactly) {
   }
 }
 
-// Issue 21's check of the fast path: a dense grid of demands, inside the region, beyond it and in
-// the gap, near its edges (a bound ± 1e-12 to ± 1e-3 of the largest lateral), in several directions,
 TEST(Allocation, AllocatorsBuiltOnManyThreadsForManySurfacesAllocateAlike) {
   // the tables are shared between allocators of one surface, and the process keeps only a few
   // surfaces': 24 surfaces (pairs of them sharing ε), built again and again on four threads, must
@@ -354,6 +352,9 @@ TEST(Allocation, TheInverseOfPIsExactToTheLastBits) {
   }
 }
 
+// Issue 21's check of the fast path: a dense grid of demands, inside the region, beyond it and in
+// the gap, near its edges (a bound ± 1e-12 to ± 1e-3 of the largest lateral), in several directions,
+// under every rule. The fast path must give the exact method's flags, and its angles to 1e-9 rad;
 // and it must decide most demands itself, or it is not a fast path.
 TEST(Allocation, TheFastPathGivesTheExactMethodsAnglesOnADenseGrid) {
   for (const PlateSurface& s : kSurfaces) {
