@@ -1,7 +1,9 @@
 #include "render/gl/renderer.h"
 
 #include <cmath>
+#include <array>
 #include <optional>
+#include <utility>
 #include <variant>
 
 #include "render/gl/gl.h"
@@ -30,8 +32,11 @@ void main() {
 )";
 
 // kind 0 fill; 1 line (local = across, along; param = half width, dash on, dash off);
-// 2 disc (local = offset from centre; param = radius, inner radius); 3 text (local = atlas uv)
-constexpr const char* kFragment2d = R"(#version 330 core
+// 2 disc (local = offset from centre; param = radius, inner radius); 3 text (local = atlas uv).
+// Compiled for the kinds a batch holds (KINDS, bit k for kind k): llvmpipe runs every branch of a
+// varying condition with a mask, so a line's pixels would otherwise pay for the disc's square root
+// and the text's texture fetch too.
+constexpr const char* kFragment2d = R"(
 in vec4 v_color;
 in vec2 v_local;
 flat in vec4 v_param;
@@ -42,21 +47,35 @@ float edge(float inside) { return u_aa == 1 ? clamp(inside + 0.5, 0.0, 1.0) : st
 void main() {
   int kind = int(v_param.w + 0.5);
   float cover = 1.0;
-  if (kind == 1) {
+#if (KINDS & 2) != 0
+  if (KINDS == 2 || kind == 1) {
     cover = edge(v_param.x - abs(v_local.x));
     float period = v_param.y + v_param.z;
     if (v_param.y > 0.0 && mod(v_local.y, period) > v_param.y) discard;
-  } else if (kind == 2) {
+  }
+#endif
+#if (KINDS & 4) != 0
+  if (KINDS == 4 || kind == 2) {
     float r = length(v_local);
     cover = edge(v_param.x - r);
     if (v_param.y > 0.0) cover *= edge(r - v_param.y);
-  } else if (kind == 3) {
+  }
+#endif
+#if (KINDS & 8) != 0
+  if (KINDS == 8 || kind == 3) {
     cover = texture(u_atlas, v_local).r;
   }
+#endif
   if (cover <= 0.0) discard;
   o_color = vec4(v_color.rgb, v_color.a * cover);
 }
 )";
+constexpr unsigned kAllKinds = 15;
+
+// The 2-D fragment shader for a set of kinds.
+std::string Fragment2d(unsigned kinds) {
+  return "#version 330 core\n#define KINDS " + std::to_string(kinds) + "\n" + kFragment2d;
+}
 
 constexpr const char* kVertex3d = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
@@ -129,6 +148,9 @@ class Tessellator {
   Tessellator(text::GlyphAtlas& atlas, std::vector<Vertex2d>& out, bool fringes)
       : atlas_(atlas), out_(out), fringes_(fringes) {}
 
+  /// The kinds pushed since the last call (bit k for kind k), for the fragment shader to compile.
+  unsigned TakeKinds() { return std::exchange(kinds_, 0u); }
+
   void operator()(const draw::Triangles& t) {
     for (const draw::Vec2& p : t.corners) Push(p, t.color, {0, 0}, {0, 0, 0, 0});
     if (!fringes_) return;
@@ -157,10 +179,12 @@ class Tessellator {
         // the outward normal depends on the winding
         const draw::Vec2 out = area > 0 ? draw::Vec2(d.y(), -d.x()) : draw::Vec2(-d.y(), d.x());
         // a pixel whose centre lies d outside the edge is clamp(0.5 − d) covered: the line rule
-        // with zero half width; pixel-aligned edges stay exact
+        // with zero half width, over the half pixel where it is not 0; pixel-aligned edges stay
+        // exact
         const float param[4] = {0.0f, 0, 0, 1};
-        Quad({a, t.color, {0.0f, 0}}, {a + out, t.color, {1.0f, 0}},
-             {b + out, t.color, {1.0f, 0}}, {b, t.color, {0.0f, 0}}, param);
+        const draw::Vec2 half = 0.5f * out;
+        Quad({a, t.color, {0.0f, 0}}, {a + half, t.color, {0.5f, 0}},
+             {b + half, t.color, {0.5f, 0}}, {b, t.color, {0.0f, 0}}, param);
       }
     }
   }
@@ -169,7 +193,7 @@ class Tessellator {
     const size_t n = l.points.size();
     if (n < 2) return;
     const float hw = 0.5f * l.width_px;
-    const float pad = hw + 1.0f;  // room for the anti-aliased edge
+    const float pad = hw + 0.5f;  // room for the anti-aliased edge, which ends half a pixel out
     float along = 0.0f;
     const size_t segments = l.closed ? n : n - 1;
     for (size_t i = 0; i < segments; ++i) {
@@ -192,7 +216,7 @@ class Tessellator {
   }
 
   void operator()(const draw::Disc& c) {
-    const float e = c.radius_px + 1.0f;
+    const float e = c.radius_px + 0.5f;  // the edge's coverage ends half a pixel out
     const float param[4] = {c.radius_px, c.inner_radius_px, 0, 2};
     const draw::Vec2 o = c.center;
     Quad({o + draw::Vec2(-e, -e), c.color, {-e, -e}}, {o + draw::Vec2(e, -e), c.color, {e, -e}},
@@ -236,6 +260,7 @@ class Tessellator {
     draw::Vec2 local;
   };
   void Push(const draw::Vec2& p, const draw::Color& c, const draw::Vec2& local, const float* param) {
+    kinds_ |= 1u << static_cast<unsigned>(param[3]);
     out_.push_back({p.x(), p.y(), c.r, c.g, c.b, c.a, local.x(), local.y(), param[0], param[1],
                     param[2], param[3]});
   }
@@ -250,6 +275,7 @@ class Tessellator {
   text::GlyphAtlas& atlas_;
   std::vector<Vertex2d>& out_;
   bool fringes_;
+  unsigned kinds_ = 0;
 };
 
 }  // namespace
@@ -257,10 +283,15 @@ class Tessellator {
 struct Renderer::Gl {
   GLuint draw_fbo = 0, resolve_fbo = 0;
   GLuint draw_color = 0, draw_depth = 0, resolve_color = 0;
-  GLuint program2d = 0, program3d = 0;
+  struct Program2d {
+    GLuint id = 0;
+    GLint u_size = -1, u_aa = -1, u_atlas = -1;
+  };
+  std::array<Program2d, kAllKinds + 1> programs2d;  // by the kinds they draw; linked when first needed
+  GLuint program3d = 0;
   GLuint vao2d = 0, vbo2d = 0, vao3d = 0, vbo3d = 0, ibo3d = 0;
   GLuint atlas_texture = 0;
-  GLint u_size = -1, u_aa = -1, u_atlas = -1, u_vp = -1, u_color = -1;
+  GLint u_vp = -1, u_color = -1;
   std::vector<Vertex2d> vertices;
   std::vector<Vertex2d> scratch;  // an item's vertices, for its footprint
 
@@ -270,7 +301,7 @@ struct Renderer::Gl {
     glDeleteRenderbuffers(1, &draw_color);
     glDeleteRenderbuffers(1, &draw_depth);
     glDeleteRenderbuffers(1, &resolve_color);
-    glDeleteProgram(program2d);
+    for (const Program2d& p : programs2d) glDeleteProgram(p.id);
     glDeleteProgram(program3d);
     glDeleteVertexArrays(1, &vao2d);
     glDeleteVertexArrays(1, &vao3d);
@@ -324,12 +355,8 @@ bool Renderer::Init(std::string* error) {
     }
   }
 
-  g.program2d = Link(kVertex2d, kFragment2d, error);
-  g.program3d = g.program2d ? Link(kVertex3d, kFragment3d, error) : 0;
+  g.program3d = LinkProgram2d(kAllKinds, error) ? Link(kVertex3d, kFragment3d, error) : 0;
   if (!g.program3d) return false;
-  g.u_size = glGetUniformLocation(g.program2d, "u_size");
-  g.u_aa = glGetUniformLocation(g.program2d, "u_aa");
-  g.u_atlas = glGetUniformLocation(g.program2d, "u_atlas");
   g.u_vp = glGetUniformLocation(g.program3d, "u_vp");
   g.u_color = glGetUniformLocation(g.program3d, "u_color");
 
@@ -395,7 +422,16 @@ bool SameRect(const draw::Rect& a, const draw::Rect& b) { return a.x == b.x && a
 
 }  // namespace
 
-void Renderer::Flush2d(const draw::Rect& clip) {
+bool Renderer::LinkProgram2d(unsigned kinds, std::string* error) {
+  Gl::Program2d& p = gl_->programs2d[kinds];
+  p.id = Link(kVertex2d, Fragment2d(kinds).c_str(), error);
+  p.u_size = glGetUniformLocation(p.id, "u_size");
+  p.u_aa = glGetUniformLocation(p.id, "u_aa");
+  p.u_atlas = glGetUniformLocation(p.id, "u_atlas");
+  return p.id != 0;
+}
+
+void Renderer::Flush2d(const draw::Rect& clip, unsigned kinds) {
   Gl& g = *gl_;
   if (g.vertices.empty()) return;
   if (atlas_.TakeDirty()) {
@@ -406,10 +442,13 @@ void Renderer::Flush2d(const draw::Rect& clip) {
   }
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
-  glUseProgram(g.program2d);
-  glUniform2f(g.u_size, static_cast<float>(width_), static_cast<float>(height_));
-  glUniform1i(g.u_aa, aa_.analytic ? 1 : 0);
-  glUniform1i(g.u_atlas, 0);
+  // the program of every kind, linked at Init, stands in should one for fewer fail
+  if (!shader_per_batch_ || (g.programs2d[kinds].id == 0 && !LinkProgram2d(kinds, nullptr))) kinds = kAllKinds;
+  const Gl::Program2d& p = g.programs2d[kinds];
+  glUseProgram(p.id);
+  glUniform2f(p.u_size, static_cast<float>(width_), static_cast<float>(height_));
+  glUniform1i(p.u_aa, aa_.analytic ? 1 : 0);
+  glUniform1i(p.u_atlas, 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, g.atlas_texture);
   glBindVertexArray(g.vao2d);
@@ -518,20 +557,20 @@ void Renderer::Draw(const draw::DrawList& list) {
     const draw::Item& item = list.items[i];
     if (skip[i]) continue;
     if (const auto* mesh = std::get_if<draw::Mesh>(&item.shape)) {
-      Flush2d(batch_clip);
+      Flush2d(batch_clip, tess.TakeKinds());
       DrawMesh(*mesh, item.clip);
     } else if (const auto* fill = std::get_if<draw::Fill>(&item.shape)) {
-      Flush2d(batch_clip);
+      Flush2d(batch_clip, tess.TakeKinds());
       ClearPixels(FillPixels(fill->rect, item.clip), fill->color);
     } else {
       if (!SameRect(item.clip, batch_clip)) {
-        Flush2d(batch_clip);
+        Flush2d(batch_clip, tess.TakeKinds());
         batch_clip = item.clip;
       }
       std::visit(tess, item.shape);
     }
   }
-  Flush2d(batch_clip);
+  Flush2d(batch_clip, tess.TakeKinds());
   glBindVertexArray(0);
 }
 

@@ -39,14 +39,21 @@ class Renderer {
   /// Whether the last frame's panels were painted by the clear.
   bool prepainted() const { return prepainted_; }
 
+  /// Whether each batch is drawn by a fragment shader compiled for the kinds of shape it holds
+  /// (on by default). The pixels are the same either way: off, every batch takes the shader of
+  /// every kind, for comparing them.
+  void set_shader_per_batch(bool on) { shader_per_batch_ = on; }
+
   int width_px() const { return width_; }
   int height_px() const { return height_; }
 
  private:
   Renderer(int width_px, int height_px, Antialiasing aa, text::GlyphAtlas& atlas);
   bool Init(std::string* error);
-  // the batched 2-D vertices, drawn clipped to `clip`
-  void Flush2d(const draw::Rect& clip);
+  // the batched 2-D vertices, of the `kinds` the tessellator reports, drawn clipped to `clip`
+  void Flush2d(const draw::Rect& clip, unsigned kinds);
+  // the 2-D program for a set of kinds (bit k for the fragment shader's kind k)
+  bool LinkProgram2d(unsigned kinds, std::string* error);
   // a 3-D mesh in its clip's viewport, depth-tested
   void DrawMesh(const draw::Mesh& mesh, const draw::Rect& clip);
   // the last frame into `out` as `format` (GL_RGB or GL_RGBA) bytes
@@ -58,7 +65,7 @@ class Renderer {
   int width_, height_;
   Antialiasing aa_;
   text::GlyphAtlas& atlas_;
-  bool prepaint_ = true, prepainted_ = false;
+  bool prepaint_ = true, prepainted_ = false, shader_per_batch_ = true;
 };
 
 }  // namespace aeroform::gl

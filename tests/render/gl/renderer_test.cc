@@ -219,6 +219,41 @@ TEST_F(Gl, PanelsPaintedByTheClearGiveTheSamePixels) {
   EXPECT_EQ(Pixel(rgb, 160, 30, 30), (std::array<int, 3>{0x16, 0x1b, 0x26}));  // the panel covers the line
 }
 
+// A batch is drawn by a fragment shader compiled for the kinds it holds: the same pixels as the
+// shader of every kind, for a batch of every kind and for the same items each in a batch of its
+// own (a clip of another value over the same pixels splits them).
+TEST_F(Gl, ABatchesShaderForItsKindsDrawsAsTheShaderOfEveryKind) {
+  draw::DrawList mixed = Panels();
+  draw::Polyline dashed{{{5, 40}, {70, 55}, {150, 30}}, 2.5f, draw::Hex(0xf0d040, 0.8f)};
+  dashed.dash_on_px = 6;
+  dashed.dash_off_px = 3;
+  mixed.items.push_back({mixed.Full(), dashed});
+  mixed.items.push_back({mixed.Full(), draw::Disc{{120, 45}, 9, 4, draw::Hex(0x80ffff, 0.6f)}});
+  mixed.items.push_back({mixed.Full(), draw::Text{{90, 60}, "Δv 12", 11, draw::Hex(0xffffff)}});
+  mixed.items.push_back({mixed.Full(), draw::FanOf({{20, 70}, {60, 62}, {45, 88}}, draw::Hex(0xff60a0, 0.7f))});
+  draw::DrawList alone = mixed;
+  const draw::Rect full = mixed.Full(), wider{0, 0, full.w + 1, full.h + 1};
+  for (size_t i = 0; i < alone.items.size(); i += 2) {
+    draw::Rect& clip = alone.items[i].clip;
+    if (clip.x == full.x && clip.y == full.y && clip.w == full.w && clip.h == full.h) clip = wider;
+  }
+  for (const bool analytic : {false, true}) {
+    std::string error;
+    auto r = gl::Renderer::Create(160, 90, {analytic, 0}, *atlas, &error);
+    ASSERT_TRUE(r) << error;
+    for (const draw::DrawList* list : {&mixed, &alone}) {
+      std::vector<uint8_t> every, own;
+      r->set_shader_per_batch(false);
+      r->Draw(*list);
+      r->ReadRgb(every);
+      r->set_shader_per_batch(true);
+      r->Draw(*list);
+      r->ReadRgb(own);
+      EXPECT_TRUE(every == own) << (analytic ? "analytic, " : "aliased, ") << (list == &mixed ? "together" : "apart");
+    }
+  }
+}
+
 // Each compiled back end gives a context of its own name that draws: a red clear reads back red.
 TEST(GlContext, EveryCompiledBackEndGivesAWorkingContext) {
   const auto backends = gl::CompiledBackends();
