@@ -3,8 +3,10 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "render/gl/gl.h"
 #include "engine/core/sim.h"
@@ -18,26 +20,48 @@ namespace {
 
 using namespace aeroform;
 
-// The demo run up to mid-orbit, with every frame observed (a realistic trail).
+// A scene run up to a frame, with every frame observed (a realistic trail): the demo up to
+// mid-orbit, or AEROFORM_BENCH_SCENE (a path) up to AEROFORM_BENCH_FRACTION of its frames (0.5).
 struct Fixture {
   std::shared_ptr<const Model> model;
+  dashboard::ViewOptions view;  // the scene's, drawn at each benchmark's size
   std::unique_ptr<gl::Context> context;
   std::unique_ptr<text::GlyphAtlas> atlas;
   std::vector<Snapshot> snapshots;
 
   Fixture() {
-    auto parsed = LoadScene(AEROFORM_SOURCE_DIR "/scenes/demo.toml");
+    const char* scene = std::getenv("AEROFORM_BENCH_SCENE");
+    const char* fraction = std::getenv("AEROFORM_BENCH_FRACTION");
+    auto parsed = LoadScene(scene ? scene : AEROFORM_SOURCE_DIR "/scenes/demo.toml");
+    if (!parsed.value) throw std::runtime_error(FormatAll(parsed.diagnostics));
     model = *CompileScene(*parsed.value).value;
+    view = dashboard::ViewOptionsOf(parsed.value->spec.view);
     std::string error;
     context = gl::CreateContext(&error);
     atlas = std::make_unique<text::GlyphAtlas>(text::AssetsDir());
     State s = InitialState(*model);
-    for (int64_t f = 0; f < model->FrameCount() / 2; ++f) {
+    const double upto = fraction ? std::stod(fraction) : 0.5;
+    const auto frames = static_cast<int64_t>(upto * static_cast<double>(model->FrameCount()));
+    for (int64_t f = 0; f < frames; ++f) {
       snapshots.push_back(MakeSnapshot(*model, s, f));
-      for (int k = 0; k < model->frame_interval_steps; ++k) Step(*model, s);
+      for (int k = 0; k < model->frame_interval_steps && s.tick < model->n_ticks; ++k) Step(*model, s);
     }
   }
+
+  dashboard::ViewOptions View(int width_px, int height_px) const {
+    dashboard::ViewOptions v = view;
+    v.width_px = width_px;
+    v.height_px = height_px;
+    return v;
+  }
 };
+
+// One frame drawn until finished: a function of its own, so that callgrind can count the
+// instructions of the drawing alone (docs/performance.md).
+[[gnu::noinline]] void DrawUntilFinished(gl::Renderer& renderer, const draw::DrawList& list) {
+  renderer.Draw(list);
+  glFinish();
+}
 
 Fixture& Shared() {
   static Fixture f;
@@ -51,9 +75,11 @@ void BM_Frame(benchmark::State& st) {
   const gl::Antialiasing aa{st.range(2) >= 1, st.range(2) == 2 ? 4 : 0};
   std::string error;
   auto renderer = gl::Renderer::Create(w, h, aa, *fx.atlas, &error);
-  dashboard::Dashboard dash({w, h}, *fx.atlas);
+  dashboard::Dashboard dash(fx.View(w, h), *fx.atlas);
   for (const Snapshot& s : fx.snapshots) dash.Observe(s);
   image::Rgba8 frame{w, h, {}};  // as the run's frame pipeline reads back and encodes
+  renderer->Draw(dash.Compose(fx.snapshots.back()));  // llvmpipe compiles its shader variants on first use
+  glFinish();
   double compose_s = 0, draw_s = 0, read_s = 0, encode_s = 0;
   using clock = std::chrono::steady_clock;
   for (auto _ : st) {
@@ -61,8 +87,7 @@ void BM_Frame(benchmark::State& st) {
     draw::DrawList list = dash.Compose(fx.snapshots.back());
     if (st.range(3) != 0) list.items.clear();  // the floor: clear, read back, encode
     const auto t1 = clock::now();
-    renderer->Draw(list);
-    glFinish();
+    DrawUntilFinished(*renderer, list);
     const auto t2 = clock::now();
     renderer->ReadRgba(frame.pixels);
     const auto t3 = clock::now();
@@ -113,8 +138,7 @@ void BM_FrameAtHistory(benchmark::State& st) {
     const auto t0 = clock::now();
     const draw::DrawList list = dash.Compose(last);
     const auto t1 = clock::now();
-    renderer->Draw(list);
-    glFinish();
+    DrawUntilFinished(*renderer, list);
     const auto t2 = clock::now();
     compose_s += std::chrono::duration<double>(t1 - t0).count();
     draw_s += std::chrono::duration<double>(t2 - t1).count();
@@ -138,16 +162,20 @@ void BM_DrawOneKind(benchmark::State& st) {
   Fixture& fx = Shared();
   std::string error;
   auto renderer = gl::Renderer::Create(1280, 720, {true, 0}, *fx.atlas, &error);
-  dashboard::Dashboard dash({1280, 720}, *fx.atlas);
+  dashboard::Dashboard dash(fx.View(1280, 720), *fx.atlas);
   for (const Snapshot& s : fx.snapshots) dash.Observe(s);
   draw::DrawList list = dash.Compose(fx.snapshots.back());
   const size_t kind = static_cast<size_t>(st.range(0));
   std::erase_if(list.items, [&](const draw::Item& item) { return item.shape.index() != kind; });
-  for (auto _ : st) {
-    renderer->Draw(list);
-    glFinish();
-  }
+  renderer->Draw(list);  // llvmpipe compiles its shader variants on first use
+  glFinish();
+  for (auto _ : st) DrawUntilFinished(*renderer, list);
   st.counters["items"] = static_cast<double>(list.items.size());
+  size_t points = 0;
+  for (const draw::Item& item : list.items) {
+    if (const auto* line = std::get_if<draw::Polyline>(&item.shape)) points += line->points.size();
+  }
+  if (points > 0) st.counters["polyline_points"] = static_cast<double>(points);
 }
 BENCHMARK(BM_DrawOneKind)->ArgName("kind")->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
 
@@ -185,7 +213,7 @@ void BM_BackendFrame(benchmark::State& st) {
   }
   st.SetLabel(std::string(gl::BackendName(backend)));
   auto renderer = gl::Renderer::Create(1280, 720, {true, 0}, *fx.atlas, &error);
-  dashboard::Dashboard dash({1280, 720}, *fx.atlas);
+  dashboard::Dashboard dash(fx.View(1280, 720), *fx.atlas);
   for (const Snapshot& s : fx.snapshots) dash.Observe(s);
   const draw::DrawList list = dash.Compose(fx.snapshots.back());
   std::vector<uint8_t> rgb;
