@@ -145,8 +145,9 @@ GLuint Link(const char* vs, const char* fs, std::string* error) {
 // Turns 2-D shapes into vertices of the common format.
 class Tessellator {
  public:
-  Tessellator(text::GlyphAtlas& atlas, std::vector<Vertex2d>& out, bool fringes)
-      : atlas_(atlas), out_(out), fringes_(fringes) {}
+  Tessellator(text::GlyphAtlas& atlas, std::vector<Vertex2d>& out, std::vector<uint32_t>& indices,
+              bool fringes)
+      : atlas_(atlas), out_(out), indices_(indices), fringes_(fringes) {}
 
   /// The kinds pushed since the last call (bit k for kind k), for the fragment shader to compile.
   unsigned TakeKinds() { return std::exchange(kinds_, 0u); }
@@ -260,6 +261,10 @@ class Tessellator {
     draw::Vec2 local;
   };
   void Push(const draw::Vec2& p, const draw::Color& c, const draw::Vec2& local, const float* param) {
+    indices_.push_back(static_cast<uint32_t>(out_.size()));
+    Vertex(p, c, local, param);
+  }
+  void Vertex(const draw::Vec2& p, const draw::Color& c, const draw::Vec2& local, const float* param) {
     kinds_ |= 1u << static_cast<unsigned>(param[3]);
     out_.push_back({p.x(), p.y(), c.r, c.g, c.b, c.a, local.x(), local.y(), param[0], param[1],
                     param[2], param[3]});
@@ -269,11 +274,14 @@ class Tessellator {
     Push(p, c, local, param.begin());
   }
   void Quad(const Corner& a, const Corner& b, const Corner& c, const Corner& d, const float* param) {
-    for (const Corner* k : {&a, &b, &c, &a, &c, &d}) Push(k->p, k->c, k->local, param);
+    const auto first = static_cast<uint32_t>(out_.size());
+    for (const Corner* k : {&a, &b, &c, &d}) Vertex(k->p, k->c, k->local, param);
+    for (const uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) indices_.push_back(first + i);
   }
 
   text::GlyphAtlas& atlas_;
   std::vector<Vertex2d>& out_;
+  std::vector<uint32_t>& indices_;
   bool fringes_;
   unsigned kinds_ = 0;
 };
@@ -287,13 +295,18 @@ struct Renderer::Gl {
     GLuint id = 0;
     GLint u_size = -1, u_aa = -1, u_atlas = -1;
   };
-  std::array<Program2d, kAllKinds + 1> programs2d;  // by the kinds they draw; linked when first needed
+  // by the kinds they draw; linked when first needed
+  std::array<Program2d, kAllKinds + 1> programs2d;
   GLuint program3d = 0;
   GLuint vao2d = 0, vbo2d = 0, vao3d = 0, vbo3d = 0, ibo3d = 0;
   GLuint atlas_texture = 0;
   GLint u_vp = -1, u_color = -1;
   std::vector<Vertex2d> vertices;
+  // three a triangle into `vertices`, which hold a quad's four corners once each
+  std::vector<uint32_t> indices;
+  GLuint ibo2d = 0;
   std::vector<Vertex2d> scratch;  // an item's vertices, for its footprint
+  std::vector<uint32_t> scratch_indices;
 
   ~Gl() {
     glDeleteFramebuffers(1, &draw_fbo);
@@ -306,6 +319,7 @@ struct Renderer::Gl {
     glDeleteVertexArrays(1, &vao2d);
     glDeleteVertexArrays(1, &vao3d);
     glDeleteBuffers(1, &vbo2d);
+    glDeleteBuffers(1, &ibo2d);
     glDeleteBuffers(1, &vbo3d);
     glDeleteBuffers(1, &ibo3d);
     glDeleteTextures(1, &atlas_texture);
@@ -364,6 +378,8 @@ bool Renderer::Init(std::string* error) {
   glBindVertexArray(g.vao2d);
   glGenBuffers(1, &g.vbo2d);
   glBindBuffer(GL_ARRAY_BUFFER, g.vbo2d);
+  glGenBuffers(1, &g.ibo2d);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo2d);
   const GLsizei stride = sizeof(Vertex2d);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(0));
@@ -443,7 +459,9 @@ void Renderer::Flush2d(const draw::Rect& clip, unsigned kinds) {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   // the program of every kind, linked at Init, stands in should one for fewer fail
-  if (!shader_per_batch_ || (g.programs2d[kinds].id == 0 && !LinkProgram2d(kinds, nullptr))) kinds = kAllKinds;
+  if (!shader_per_batch_ || (g.programs2d[kinds].id == 0 && !LinkProgram2d(kinds, nullptr))) {
+    kinds = kAllKinds;
+  }
   const Gl::Program2d& p = g.programs2d[kinds];
   glUseProgram(p.id);
   glUniform2f(p.u_size, static_cast<float>(width_), static_cast<float>(height_));
@@ -455,9 +473,14 @@ void Renderer::Flush2d(const draw::Rect& clip, unsigned kinds) {
   glBindBuffer(GL_ARRAY_BUFFER, g.vbo2d);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.vertices.size() * sizeof(Vertex2d)),
                g.vertices.data(), GL_STREAM_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo2d);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(g.indices.size() * sizeof(uint32_t)), g.indices.data(),
+               GL_STREAM_DRAW);
   Scissor(clip);
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(g.vertices.size()));
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.indices.size()), GL_UNSIGNED_INT, nullptr);
   g.vertices.clear();
+  g.indices.clear();
 }
 
 void Renderer::DrawMesh(const draw::Mesh& mesh, const draw::Rect& r) {
@@ -499,7 +522,7 @@ std::vector<Footprint> Renderer::Footprints(const draw::DrawList& list) {
   }
   std::vector<Footprint> out;
   out.reserve(end);
-  Tessellator tess(atlas_, g.scratch, aa_.analytic);
+  Tessellator tess(atlas_, g.scratch, g.scratch_indices, aa_.analytic);
   for (size_t i = 0; i < end; ++i) {
     const draw::Item& item = list.items[i];
     Footprint f;
@@ -511,6 +534,7 @@ std::vector<Footprint> Renderer::Footprints(const draw::DrawList& list) {
       // every pixel a triangle touches lies within its corners' box; a corner that is not
       // finite (a state gone non-finite) may touch the whole clip
       g.scratch.clear();
+      g.scratch_indices.clear();
       std::visit(tess, item.shape);
       if (!g.scratch.empty()) {
         float x0 = g.scratch[0].x, y0 = g.scratch[0].y, x1 = x0, y1 = y0;
@@ -551,8 +575,9 @@ void Renderer::Draw(const draw::DrawList& list) {
 
   // 2-D shapes are batched until the clip changes or a mesh or fill comes
   draw::Rect batch_clip{};
-  Tessellator tess(atlas_, g.vertices, aa_.analytic);
+  Tessellator tess(atlas_, g.vertices, g.indices, aa_.analytic);
   g.vertices.clear();
+  g.indices.clear();
   for (size_t i = 0; i < list.items.size(); ++i) {
     const draw::Item& item = list.items[i];
     if (skip[i]) continue;
