@@ -1,7 +1,7 @@
 #include "render/gl/renderer.h"
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <utility>
 #include <variant>
@@ -441,10 +441,11 @@ bool SameRect(const draw::Rect& a, const draw::Rect& b) { return a.x == b.x && a
 bool Renderer::LinkProgram2d(unsigned kinds, std::string* error) {
   Gl::Program2d& p = gl_->programs2d[kinds];
   p.id = Link(kVertex2d, Fragment2d(kinds).c_str(), error);
+  if (p.id == 0) return false;
   p.u_size = glGetUniformLocation(p.id, "u_size");
   p.u_aa = glGetUniformLocation(p.id, "u_aa");
   p.u_atlas = glGetUniformLocation(p.id, "u_atlas");
-  return p.id != 0;
+  return true;
 }
 
 void Renderer::Flush2d(const draw::Rect& clip, unsigned kinds) {

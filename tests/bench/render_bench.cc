@@ -40,11 +40,14 @@ struct Fixture {
     context = gl::CreateContext(&error);
     atlas = std::make_unique<text::GlyphAtlas>(text::AssetsDir());
     State s = InitialState(*model);
-    const double upto = fraction ? std::stod(fraction) : 0.5;
+    const double upto = fraction ? std::strtod(fraction, nullptr) : 0.5;
+    if (!(upto > 0 && upto <= 1)) throw std::runtime_error("AEROFORM_BENCH_FRACTION must be in (0, 1]");
     const auto frames = static_cast<int64_t>(upto * static_cast<double>(model->FrameCount()));
     for (int64_t f = 0; f < frames; ++f) {
       snapshots.push_back(MakeSnapshot(*model, s, f));
-      for (int k = 0; k < model->frame_interval_steps && s.tick < model->n_ticks; ++k) Step(*model, s);
+      for (int k = 0; k < model->frame_interval_steps && s.tick < model->n_ticks; ++k) {
+        Step(*model, s);
+      }
     }
   }
 
@@ -78,7 +81,9 @@ void BM_Frame(benchmark::State& st) {
   dashboard::Dashboard dash(fx.View(w, h), *fx.atlas);
   for (const Snapshot& s : fx.snapshots) dash.Observe(s);
   image::Rgba8 frame{w, h, {}};  // as the run's frame pipeline reads back and encodes
-  renderer->Draw(dash.Compose(fx.snapshots.back()));  // llvmpipe compiles its shader variants on first use
+  // llvmpipe compiles its shader variants on first use; drawn outside DrawUntilFinished, which
+  // callgrind counts
+  renderer->Draw(dash.Compose(fx.snapshots.back()));
   glFinish();
   double compose_s = 0, draw_s = 0, read_s = 0, encode_s = 0;
   using clock = std::chrono::steady_clock;
@@ -167,7 +172,7 @@ void BM_DrawOneKind(benchmark::State& st) {
   draw::DrawList list = dash.Compose(fx.snapshots.back());
   const size_t kind = static_cast<size_t>(st.range(0));
   std::erase_if(list.items, [&](const draw::Item& item) { return item.shape.index() != kind; });
-  renderer->Draw(list);  // llvmpipe compiles its shader variants on first use
+  renderer->Draw(list);  // the warm-up, as in BM_Frame
   glFinish();
   for (auto _ : st) DrawUntilFinished(*renderer, list);
   st.counters["items"] = static_cast<double>(list.items.size());
