@@ -291,10 +291,13 @@ void Legend(const Chart& c, const draw::Rect& full, const draw::Rect& plot, text
 void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
   const auto [y_lo, y_hi] = YRange(c);
   const Mapping m{list.Full(), PlotArea(c), c.x_min, c.x_max, y_lo, y_hi};
+  const size_t first = list.items.size();
   list.items.push_back({m.full, draw::Fill{c.area, kPanel}});
   Axes(c, m, atlas, list);
   Marks(c, m, atlas, list);
   Legend(c, m.full, m.plot, atlas, list);
+  // a chart decides its own pixels: a renderer may keep them while its series grow
+  list.regions.push_back({c.area, first, list.items.size()});
 }
 
 }  // namespace aeroform::chart

@@ -15,6 +15,7 @@ namespace aeroform::draw {
 struct Color {
   float r = 0, g = 0, b = 0, a = 1;
   Color WithAlpha(float alpha) const { return {r, g, b, alpha}; }
+  bool operator==(const Color&) const = default;
 };
 
 /// Colour from 0xRRGGBB and an alpha.
@@ -27,6 +28,7 @@ constexpr Color Hex(uint32_t rgb, float a = 1.0f) {
 /// A rectangle in pixels: top-left corner and size.
 struct Rect {
   float x = 0, y = 0, w = 0, h = 0;
+  bool operator==(const Rect&) const = default;
 };
 
 using Vec2 = Eigen::Vector2f;
@@ -35,12 +37,14 @@ using Vec2 = Eigen::Vector2f;
 struct Triangles {
   std::vector<Vec2> corners;
   Color color;
+  bool operator==(const Triangles&) const = default;
 };
 
 /// An opaque axis-aligned rectangle (panels, backgrounds): the cheapest thing to fill.
 struct Fill {
   Rect rect;
   Color color;  // alpha is ignored
+  bool operator==(const Fill&) const = default;
 };
 
 /// A polyline with a width, an optional dash pattern and optionally one colour per point
@@ -53,6 +57,7 @@ struct Polyline {
   float dash_on_px = 0.0f;          // 0: solid
   float dash_off_px = 0.0f;
   bool closed = false;
+  bool operator==(const Polyline&) const = default;
 };
 
 /// A disc, or a ring when inner_radius_px > 0.
@@ -61,6 +66,7 @@ struct Disc {
   float radius_px = 1.0f;
   float inner_radius_px = 0.0f;
   Color color;
+  bool operator==(const Disc&) const = default;
 };
 
 /// Horizontal and vertical placement of text relative to its position.
@@ -77,6 +83,7 @@ struct Text {
   Font font = Font::kSans;
   Align halign = Align::kStart;
   Align valign = Align::kStart;
+  bool operator==(const Text&) const = default;
 };
 
 /// A triangle mesh in 3-D with a camera: drawn with depth testing and simple lighting.
@@ -87,6 +94,7 @@ struct Mesh {
   Color color;
   Eigen::Matrix4f view_projection = Eigen::Matrix4f::Identity();  // world → clip
   bool cull_back_faces = true;
+  bool operator==(const Mesh&) const = default;
 };
 
 /// What an item is to a label written over it (the label placement and draw::FindCollisions).
@@ -103,6 +111,16 @@ struct Item {
   Rect clip;
   std::variant<Fill, Triangles, Polyline, Disc, Text, Mesh> shape;
   Layer layer = Layer::kSolid;
+  bool operator==(const Item&) const = default;
+};
+
+/// A part of a frame that its own items decide: items [first_item, end_item), the first an
+/// opaque Fill that covers `rect`, each drawn clipped to `rect`. A renderer may keep a region's
+/// pixels from one frame to the next and redraw only where its items changed, such as the end of
+/// a growing series (render/gl/retained.h).
+struct Region {
+  Rect rect;
+  size_t first_item = 0, end_item = 0;
 };
 
 /// A whole frame.
@@ -111,6 +129,7 @@ struct DrawList {
   int height_px = 720;
   Color background = Hex(0x10141c);
   std::vector<Item> items;
+  std::vector<Region> regions;  // in the order of their items, none overlapping another's items
 
   /// The whole frame as a clip rectangle.
   Rect Full() const { return {0, 0, static_cast<float>(width_px), static_cast<float>(height_px)}; }

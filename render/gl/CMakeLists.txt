@@ -12,7 +12,7 @@ target_include_directories(aeroform_glad PUBLIC $<BUILD_INTERFACE:${glad_dir}/in
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/aeroform/glad>)
 
 # aeroform_gl: the GL context (EGL surfaceless or device, OSMesa) and the draw-list renderer
-add_library(aeroform_gl STATIC context.cc renderer.cc prepaint.cc)
+add_library(aeroform_gl STATIC context.cc renderer.cc prepaint.cc retained.cc)
 target_link_libraries(aeroform_gl PUBLIC aeroform_draw aeroform_text aeroform_glad PRIVATE aeroform_flags)
 if(AEROFORM_EGL)
   target_sources(aeroform_gl PRIVATE context_egl.cc)

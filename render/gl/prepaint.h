@@ -17,6 +17,7 @@ struct PixelRect {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   bool empty() const { return x1 <= x0 || y1 <= y0; }
   long long area() const { return empty() ? 0 : static_cast<long long>(x1 - x0) * (y1 - y0); }
+  bool operator==(const PixelRect&) const = default;
 };
 
 bool Overlap(const PixelRect& a, const PixelRect& b);

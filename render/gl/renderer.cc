@@ -8,6 +8,7 @@
 
 #include "render/gl/gl.h"
 #include "render/gl/prepaint.h"
+#include "render/gl/retained.h"
 
 namespace aeroform::gl {
 namespace {
@@ -151,6 +152,8 @@ class Tessellator {
 
   /// The kinds pushed since the last call (bit k for kind k), for the fragment shader to compile.
   unsigned TakeKinds() { return std::exchange(kinds_, 0u); }
+  /// Line segments that cannot touch `pixels` are left out (a region redrawn in part).
+  void set_cull(const PixelRect& pixels) { cull_ = pixels; }
 
   void operator()(const draw::Triangles& t) {
     for (const draw::Vec2& p : t.corners) Push(p, t.color, {0, 0}, {0, 0, 0, 0});
@@ -195,6 +198,7 @@ class Tessellator {
     if (n < 2) return;
     const float hw = 0.5f * l.width_px;
     const float pad = hw + 0.5f;  // room for the anti-aliased edge, which ends half a pixel out
+    const float reach = hw + pad + 1.0f;  // past a segment's ends, its quad's corners lie within hw + pad
     float along = 0.0f;
     const size_t segments = l.closed ? n : n - 1;
     for (size_t i = 0; i < segments; ++i) {
@@ -203,6 +207,10 @@ class Tessellator {
       const draw::Vec2 d = b - a;
       const float len = d.norm();
       if (len <= 0.0f) continue;
+      if (Outside(a, b, reach)) {
+        along += len;  // the dashes further on keep their phase
+        continue;
+      }
       const draw::Vec2 u = d / len, nrm(-u.y(), u.x());
       // square caps of half the width close the joints between segments
       const draw::Vec2 a0 = a - u * hw, b0 = b + u * hw;
@@ -273,6 +281,13 @@ class Tessellator {
             std::initializer_list<float> param) {
     Push(p, c, local, param.begin());
   }
+  // whether the box of a and b, widened by `reach`, misses the pixels drawn (never when not finite)
+  bool Outside(const draw::Vec2& a, const draw::Vec2& b, float reach) const {
+    if (!cull_) return false;
+    const PixelRect& c = *cull_;
+    return std::min(a.x(), b.x()) - reach >= static_cast<float>(c.x1) || std::max(a.x(), b.x()) + reach <= static_cast<float>(c.x0) ||
+           std::min(a.y(), b.y()) - reach >= static_cast<float>(c.y1) || std::max(a.y(), b.y()) + reach <= static_cast<float>(c.y0);
+  }
   void Quad(const Corner& a, const Corner& b, const Corner& c, const Corner& d, const float* param) {
     const auto first = static_cast<uint32_t>(out_.size());
     for (const Corner* k : {&a, &b, &c, &d}) Vertex(k->p, k->c, k->local, param);
@@ -284,6 +299,7 @@ class Tessellator {
   std::vector<uint32_t>& indices_;
   bool fringes_;
   unsigned kinds_ = 0;
+  std::optional<PixelRect> cull_;
 };
 
 }  // namespace
@@ -307,6 +323,13 @@ struct Renderer::Gl {
   GLuint ibo2d = 0;
   std::vector<Vertex2d> scratch;  // an item's vertices, for its footprint
   std::vector<uint32_t> scratch_indices;
+  // a region's pixels and the items that drew them, by the region's place in the list
+  struct Kept {
+    PixelRect pixels;
+    GLuint texture = 0, fbo = 0;
+    std::vector<draw::Item> items;
+  };
+  std::vector<Kept> kept;
 
   ~Gl() {
     glDeleteFramebuffers(1, &draw_fbo);
@@ -323,6 +346,10 @@ struct Renderer::Gl {
     glDeleteBuffers(1, &vbo3d);
     glDeleteBuffers(1, &ibo3d);
     glDeleteTextures(1, &atlas_texture);
+    for (const Kept& k : kept) {
+      glDeleteFramebuffers(1, &k.fbo);
+      glDeleteTextures(1, &k.texture);
+    }
   }
 };
 
@@ -434,7 +461,30 @@ void ClearPixels(const PixelRect& p, const draw::Color& color) {
   glClear(GL_COLOR_BUFFER_BIT);
 }
 
-bool SameRect(const draw::Rect& a, const draw::Rect& b) { return a.x == b.x && a.y == b.y && a.w == b.w && a.h == b.h; }
+// A texture of width × height and a framebuffer drawing into it, for a region's pixels.
+void MakeKept(GLuint& texture, GLuint& fbo, int width, int height, GLuint draw_fbo) {
+  glDeleteFramebuffers(1, &fbo);
+  glDeleteTextures(1, &texture);
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo);
+}
+
+// Pixels `from` of one framebuffer copied as they are to (to_x, to_y) of another; `draw_fbo`
+// is bound again after.
+void CopyPixels(GLuint from_fbo, GLuint to_fbo, const PixelRect& from, int to_x, int to_y, GLuint draw_fbo) {
+  glDisable(GL_SCISSOR_TEST);  // it would clip the copy
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, from_fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to_fbo);
+  glBlitFramebuffer(from.x0, from.y0, from.x1, from.y1, to_x, to_y, to_x + from.x1 - from.x0,
+                    to_y + from.y1 - from.y0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo);
+  glEnable(GL_SCISSOR_TEST);
+}
 
 }  // namespace
 
@@ -448,7 +498,7 @@ bool Renderer::LinkProgram2d(unsigned kinds, std::string* error) {
   return true;
 }
 
-void Renderer::Flush2d(const draw::Rect& clip, unsigned kinds) {
+void Renderer::Flush2d(const PixelRect& scissor, unsigned kinds) {
   Gl& g = *gl_;
   if (g.vertices.empty()) return;
   if (atlas_.TakeDirty()) {
@@ -478,7 +528,7 @@ void Renderer::Flush2d(const draw::Rect& clip, unsigned kinds) {
   glBufferData(GL_ELEMENT_ARRAY_BUFFER,
                static_cast<GLsizeiptr>(g.indices.size() * sizeof(uint32_t)), g.indices.data(),
                GL_STREAM_DRAW);
-  Scissor(clip);
+  Scissor(scissor);
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.indices.size()), GL_UNSIGNED_INT, nullptr);
   g.vertices.clear();
   g.indices.clear();
@@ -515,40 +565,38 @@ void Renderer::DrawMesh(const draw::Mesh& mesh, const draw::Rect& r) {
   glViewport(0, 0, width_, height_);
 }
 
-std::vector<Footprint> Renderer::Footprints(const draw::DrawList& list) {
+PixelRect Renderer::Touched(const draw::Item& item) {
   Gl& g = *gl_;
+  if (const auto* fill = std::get_if<draw::Fill>(&item.shape)) return FillPixels(fill->rect, item.clip);
+  if (std::holds_alternative<draw::Mesh>(item.shape)) return ScissorPixels(item.clip);
+  // every pixel a triangle touches lies within its corners' box; a corner that is not finite (a
+  // state gone non-finite) may touch the whole clip
+  g.scratch.clear();
+  g.scratch_indices.clear();
+  Tessellator tess(atlas_, g.scratch, g.scratch_indices, aa_.analytic);
+  std::visit(tess, item.shape);
+  if (g.scratch.empty()) return {};
+  float x0 = g.scratch[0].x, y0 = g.scratch[0].y, x1 = x0, y1 = y0;
+  bool finite = true;
+  for (const Vertex2d& v : g.scratch) {
+    finite = finite && std::isfinite(v.x) && std::isfinite(v.y);
+    x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
+  }
+  return finite ? Intersection(ScissorPixels({x0, y0, x1 - x0, y1 - y0}), ScissorPixels(item.clip))
+                : ScissorPixels(item.clip);
+}
+
+std::vector<Footprint> Renderer::Footprints(const draw::DrawList& list) {
   size_t end = 0;  // past the last fill: what comes after does not decide anything
   for (size_t i = 0; i < list.items.size(); ++i) {
     if (std::holds_alternative<draw::Fill>(list.items[i].shape)) end = i + 1;
   }
   std::vector<Footprint> out;
   out.reserve(end);
-  Tessellator tess(atlas_, g.scratch, g.scratch_indices, aa_.analytic);
   for (size_t i = 0; i < end; ++i) {
     const draw::Item& item = list.items[i];
-    Footprint f;
-    if (const auto* fill = std::get_if<draw::Fill>(&item.shape)) {
-      f = {true, fill->color, FillPixels(fill->rect, item.clip)};
-    } else if (std::holds_alternative<draw::Mesh>(item.shape)) {
-      f.pixels = ScissorPixels(item.clip);
-    } else {
-      // every pixel a triangle touches lies within its corners' box; a corner that is not
-      // finite (a state gone non-finite) may touch the whole clip
-      g.scratch.clear();
-      g.scratch_indices.clear();
-      std::visit(tess, item.shape);
-      if (!g.scratch.empty()) {
-        float x0 = g.scratch[0].x, y0 = g.scratch[0].y, x1 = x0, y1 = y0;
-        bool finite = true;
-        for (const Vertex2d& v : g.scratch) {
-          finite = finite && std::isfinite(v.x) && std::isfinite(v.y);
-          x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
-        }
-        f.pixels = finite ? Intersection(ScissorPixels({x0, y0, x1 - x0, y1 - y0}), ScissorPixels(item.clip))
-                          : ScissorPixels(item.clip);
-      }
-    }
-    out.push_back(f);
+    const auto* fill = std::get_if<draw::Fill>(&item.shape);
+    out.push_back({fill != nullptr, fill ? fill->color : draw::Color{}, Touched(item)});
   }
   return out;
 }
@@ -573,31 +621,90 @@ void Renderer::Draw(const draw::DrawList& list) {
     for (const PixelRect& p : painted->uncovered) ClearPixels(p, list.background);
     for (const size_t i : painted->fills) skip[i] = true;
   }
+  const PixelRect frame{0, 0, width_, height_};
+  region_drawn_px_ = region_px_ = 0;
+  size_t next = 0;  // the first item not drawn yet
+  for (size_t r = 0; r < list.regions.size(); ++r) {
+    const draw::Region& region = list.regions[r];
+    // a region out of order, or empty, is no region: its items are drawn as any others
+    if (region.first_item < next || region.end_item <= region.first_item || region.end_item > list.items.size()) {
+      continue;
+    }
+    DrawRange(list, next, region.first_item, &skip, frame);
+    DrawRegion(list, r, skip);
+    next = region.end_item;
+  }
+  DrawRange(list, next, list.items.size(), &skip, frame);
+  glBindVertexArray(0);
+}
 
-  // 2-D shapes are batched until the clip changes or a mesh or fill comes
-  draw::Rect batch_clip{};
+void Renderer::DrawRange(const draw::DrawList& list, size_t first, size_t end, const std::vector<bool>* skip,
+                         const PixelRect& within) {
+  Gl& g = *gl_;
+  // 2-D shapes are batched until the scissor changes or a mesh or fill comes
+  PixelRect batch{};
   Tessellator tess(atlas_, g.vertices, g.indices, aa_.analytic);
   g.vertices.clear();
   g.indices.clear();
-  for (size_t i = 0; i < list.items.size(); ++i) {
+  for (size_t i = first; i < end; ++i) {
     const draw::Item& item = list.items[i];
-    if (skip[i]) continue;
+    if (skip && (*skip)[i]) continue;
+    const PixelRect scissor = Intersection(ScissorPixels(item.clip), within);
+    if (scissor.empty()) continue;  // nothing of it can show
     if (const auto* mesh = std::get_if<draw::Mesh>(&item.shape)) {
-      Flush2d(batch_clip, tess.TakeKinds());
+      Flush2d(batch, tess.TakeKinds());
       DrawMesh(*mesh, item.clip);
     } else if (const auto* fill = std::get_if<draw::Fill>(&item.shape)) {
-      Flush2d(batch_clip, tess.TakeKinds());
-      ClearPixels(FillPixels(fill->rect, item.clip), fill->color);
+      Flush2d(batch, tess.TakeKinds());
+      ClearPixels(Intersection(FillPixels(fill->rect, item.clip), within), fill->color);
     } else {
-      if (!SameRect(item.clip, batch_clip)) {
-        Flush2d(batch_clip, tess.TakeKinds());
-        batch_clip = item.clip;
+      if (scissor != batch) {
+        Flush2d(batch, tess.TakeKinds());
+        batch = scissor;
+        tess.set_cull(scissor);
       }
       std::visit(tess, item.shape);
     }
   }
-  Flush2d(batch_clip, tess.TakeKinds());
-  glBindVertexArray(0);
+  Flush2d(batch, tess.TakeKinds());
+}
+
+void Renderer::DrawRegion(const draw::DrawList& list, size_t r, const std::vector<bool>& skip) {
+  Gl& g = *gl_;
+  const draw::Region& region = list.regions[r];
+  const PixelRect pixels = Intersection(ScissorPixels(region.rect), {0, 0, width_, height_});
+  region_px_ += pixels.area();
+  if (!retain_ || aa_.msaa_samples > 0 || !Retainable(list, region, pixels)) {
+    DrawRange(list, region.first_item, region.end_item, &skip, pixels);
+    region_drawn_px_ += pixels.area();
+    return;
+  }
+  if (g.kept.size() <= r) g.kept.resize(r + 1);
+  Gl::Kept& kept = g.kept[r];
+  const std::span<const draw::Item> items(list.items.data() + region.first_item, region.end_item - region.first_item);
+  std::optional<std::vector<PixelRect>> damage;
+  if (kept.fbo != 0 && kept.pixels == pixels) {
+    damage = Damage(kept.items, items, pixels, [this](const draw::Item& item) { return Touched(item); });
+  }
+  if (damage) {
+    // the last frame's pixels, then what changed drawn afresh from the region's fill up
+    CopyPixels(kept.fbo, g.draw_fbo, {0, 0, pixels.x1 - pixels.x0, pixels.y1 - pixels.y0}, pixels.x0, pixels.y0,
+               g.draw_fbo);
+    for (const PixelRect& d : *damage) DrawRange(list, region.first_item, region.end_item, nullptr, d);
+  } else {
+    DrawRange(list, region.first_item, region.end_item, &skip, pixels);
+    damage = {{pixels}};
+    if (kept.fbo == 0 || kept.pixels.x1 - kept.pixels.x0 != pixels.x1 - pixels.x0 ||
+        kept.pixels.y1 - kept.pixels.y0 != pixels.y1 - pixels.y0) {
+      MakeKept(kept.texture, kept.fbo, pixels.x1 - pixels.x0, pixels.y1 - pixels.y0, g.draw_fbo);
+    }
+  }
+  for (const PixelRect& d : *damage) {
+    CopyPixels(g.draw_fbo, kept.fbo, d, d.x0 - pixels.x0, d.y0 - pixels.y0, g.draw_fbo);
+    region_drawn_px_ += d.area();
+  }
+  kept.pixels = pixels;
+  kept.items.assign(items.begin(), items.end());
 }
 
 void Renderer::ReadRgb(std::vector<uint8_t>& rgb) { Read(GL_RGB, 3, rgb); }

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/draw/draw_list.h"
@@ -44,6 +45,13 @@ class Renderer {
   /// every kind, for comparing them.
   void set_shader_per_batch(bool on) { shader_per_batch_ = on; }
 
+  /// Whether the draw list's regions keep their pixels from frame to frame, redrawn only where
+  /// their items changed (render/gl/retained.h; on by default). The pixels are the same either
+  /// way: off is for comparing them.
+  void set_retained(bool on) { retain_ = on; }
+  /// Of the last frame's regions, the pixels drawn afresh and all their pixels.
+  std::pair<long long, long long> region_pixels_drawn() const { return {region_drawn_px_, region_px_}; }
+
   int width_px() const { return width_; }
   int height_px() const { return height_; }
 
@@ -51,7 +59,14 @@ class Renderer {
   Renderer(int width_px, int height_px, Antialiasing aa, text::GlyphAtlas& atlas);
   bool Init(std::string* error);
   // the batched 2-D vertices, of the `kinds` the tessellator reports, drawn clipped to `clip`
-  void Flush2d(const draw::Rect& clip, unsigned kinds);
+  void Flush2d(const PixelRect& scissor, unsigned kinds);
+  // items [first, end) of `list`, but those `skip` marks, within the pixels `within`
+  void DrawRange(const draw::DrawList& list, size_t first, size_t end, const std::vector<bool>* skip,
+                 const PixelRect& within);
+  // the items of region `r`, kept from the last frame where they did not change
+  void DrawRegion(const draw::DrawList& list, size_t r, const std::vector<bool>& skip);
+  // every pixel an item may touch
+  PixelRect Touched(const draw::Item& item);
   // the 2-D program for a set of kinds (bit k for the fragment shader's kind k)
   bool LinkProgram2d(unsigned kinds, std::string* error);
   // a 3-D mesh in its clip's viewport, depth-tested
@@ -65,7 +80,8 @@ class Renderer {
   int width_, height_;
   Antialiasing aa_;
   text::GlyphAtlas& atlas_;
-  bool prepaint_ = true, prepainted_ = false, shader_per_batch_ = true;
+  bool prepaint_ = true, prepainted_ = false, shader_per_batch_ = true, retain_ = true;
+  long long region_drawn_px_ = 0, region_px_ = 0;
 };
 
 }  // namespace aeroform::gl

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <set>
 
 #include "render/gl/context.h"
 
@@ -251,6 +253,97 @@ TEST_F(Gl, ABatchesShaderForItsKindsDrawsAsTheShaderOfEveryKind) {
       r->ReadRgb(own);
       EXPECT_TRUE(every == own) << (analytic ? "analytic, " : "aliased, ") << (list == &mixed ? "together" : "apart");
     }
+  }
+}
+
+// A plot after `n` samples, as a region: a growing solid line that chatters (its segments overlap
+// and blend), a growing dashed translucent one, a moving cursor and marker, a readout that changes
+// now and then. Before it, a backdrop and a line across its edge that its fill covers; after it, a
+// translucent label over it.
+draw::DrawList Plot(int n, const draw::Rect& area = {20.5f, 10.3f, 150.4f, 90}) {
+  draw::DrawList list;
+  list.width_px = 200;
+  list.height_px = 120;
+  list.items.push_back({list.Full(), draw::Fill{{0, 0, 200, 120}, draw::Hex(0x202838)}});
+  list.items.push_back({list.Full(), draw::Polyline{{{0, 50}, {200, 60}}, 3.0f, draw::Hex(0xffffff, 0.5f)}});
+  const size_t first = list.items.size();
+  list.items.push_back({list.Full(), draw::Fill{area, draw::Hex(0x161b26)}});
+  const draw::Rect plot{area.x + 8, area.y + 12, area.w - 16, area.h - 24};
+  for (int k = 0; k <= 4; ++k) {
+    const float y = plot.y + plot.h * static_cast<float>(k) / 4;
+    list.items.push_back({plot, draw::Polyline{{{plot.x, y}, {plot.x + plot.w, y}}, 1.0f, draw::Hex(0x2a3142)}});
+  }
+  draw::Polyline chatter{{}, 1.8f, draw::Hex(0xffb040)};
+  draw::Polyline dashed{{}, 1.5f, draw::Hex(0x60c0ff, 0.7f)};
+  dashed.dash_on_px = 5;
+  dashed.dash_off_px = 3;
+  for (int i = 0; i < n; ++i) {
+    const float wave = std::sin(0.05f * static_cast<float>(i));
+    chatter.points.emplace_back(plot.x + 0.37f * static_cast<float>(i),
+                                plot.y + plot.h * (0.5f + 0.4f * (i % 3 == 0 ? -wave : wave)));
+    dashed.points.emplace_back(plot.x + 0.45f * static_cast<float>(i),
+                               plot.y + plot.h * (0.5f + 0.3f * std::cos(0.03f * static_cast<float>(i))));
+  }
+  list.items.push_back({plot, chatter, draw::Layer::kPath});
+  list.items.push_back({plot, dashed, draw::Layer::kPath});
+  // the cursor and the marker away from the lines' ends, which only the lines' growth redraws
+  const float now = plot.x + 0.37f * static_cast<float>(n / 2);
+  list.items.push_back({plot, draw::Polyline{{{now, plot.y}, {now, plot.y + plot.h}}, 1.0f, draw::Hex(0xffffff, 0.6f)}});
+  if (n > 0) list.items.push_back({plot, draw::Disc{dashed.points[n / 2], 3, 0, draw::Hex(0xffb040)}});
+  list.items.push_back({list.Full(), draw::Text{{area.x + 4, area.y + 2}, "n " + std::to_string(n / 25), 9, draw::Hex(0xe0e0e0)}});
+  list.regions.push_back({area, first, list.items.size()});
+  list.items.push_back({list.Full(), draw::Text{{60, 70}, "label", 12, draw::Hex(0xffffff, 0.8f)}});
+  return list;
+}
+
+// A region kept from frame to frame draws the same bytes as a whole redraw, frame after frame:
+// while its lines grow (redrawn in part), when a point of theirs moves, when they shrink, when the
+// region moves and when its items change in number (redrawn whole).
+TEST_F(Gl, ARegionKeptBetweenFramesDrawsAsAWholeRedraw) {
+  std::vector<draw::DrawList> frames;
+  for (int n = 0; n <= 300; n += 7) frames.push_back(Plot(n));
+  const size_t grown = frames.size();  // frames 1 to here only grow
+  frames.push_back(Plot(300));
+  std::get<draw::Polyline>(frames.back().items[8].shape).points[150].y() += 3;  // a point moved
+  frames.push_back(Plot(200));                                                // shorter
+  frames.push_back(Plot(210, {24, 10, 150, 90}));                             // moved
+  frames.push_back(Plot(220, {24, 10, 150, 90}));
+  frames.push_back(Plot(230, {24, 10, 150, 90}));
+  draw::DrawList& more = frames.back();                                       // one item more
+  more.items.insert(more.items.begin() + static_cast<std::ptrdiff_t>(more.regions[0].end_item),
+                    {more.Full(), draw::Disc{{100, 60}, 4, 0, draw::Hex(0x80ff80, 0.5f)}});
+  ++more.regions[0].end_item;
+  frames.push_back(Plot(240, {24, 10, 150, 90}));                             // one fewer again
+  frames.push_back(Plot(250, {24, 10, 150, 90}));
+  // the first frame, the second (its marker appears), and the changes above
+  const std::set<size_t> redrawn_whole = {0, 1, grown, grown + 1, grown + 2, grown + 4, grown + 5};
+  for (const bool analytic : {false, true}) {
+    std::string error;
+    // an atlas each: a renderer uploads the glyphs an atlas gained since it last looked
+    text::GlyphAtlas own_atlas(text::AssetsDir());
+    auto kept = gl::Renderer::Create(200, 120, {analytic, 0}, *atlas, &error);
+    auto whole = gl::Renderer::Create(200, 120, {analytic, 0}, own_atlas, &error);
+    ASSERT_TRUE(kept && whole) << error;
+    whole->set_retained(false);
+    long long grown_drawn = 0, grown_px = 0;
+    for (size_t f = 0; f < frames.size(); ++f) {
+      std::vector<uint8_t> a, b;
+      kept->Draw(frames[f]);
+      kept->ReadRgb(a);
+      whole->Draw(frames[f]);
+      whole->ReadRgb(b);
+      ASSERT_TRUE(a == b) << (analytic ? "analytic" : "aliased") << ", frame " << f;
+      const auto [drawn, px] = kept->region_pixels_drawn();
+      if (redrawn_whole.contains(f)) {
+        EXPECT_EQ(drawn, px) << "frame " << f;
+      } else {
+        EXPECT_LT(drawn, px) << "frame " << f;
+      }
+      if (f > 1 && f < grown) grown_drawn += drawn, grown_px += px;
+      EXPECT_EQ(whole->region_pixels_drawn().first, whole->region_pixels_drawn().second);
+    }
+    // the growing frames redraw a few columns of the region, not the whole of it
+    EXPECT_LT(grown_drawn, grown_px / 5);
   }
 }
 
