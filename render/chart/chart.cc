@@ -103,10 +103,37 @@ std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> ContourSegments(const C
   return out;
 }
 
-draw::Rect PlotArea(const Chart& c) {
+namespace {
+
+// The y ticks of a plot of height `plot_h_px` over [y_lo, y_hi], and their spacing.
+std::pair<std::vector<double>, double> YTicks(const Chart& c, double y_lo, double y_hi, float plot_h_px) {
+  std::vector<double> yt = NiceTicks(y_lo, y_hi, std::max(2, static_cast<int>(plot_h_px / (2.2f * c.font_px))));
+  const double step = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
+  return {std::move(yt), step};
+}
+
+// The plot rectangle, its left margin wide enough for the widest y label (a label ends 0.4 f
+// left of the plot and keeps 0.3 f from the chart's edge): a chart draws within its area.
+draw::Rect PlotAreaFor(const Chart& c, double y_lo, double y_hi, text::GlyphAtlas& atlas) {
   const float f = c.font_px;
-  const float left = 4.6f * f, bottom = 2.9f * f, top = 1.9f * f, right = 0.8f * f;
-  return {c.area.x + left, c.area.y + top, c.area.w - left - right, c.area.h - top - bottom};
+  const float bottom = 2.9f * f, top = 1.9f * f, right = 0.8f * f;
+  const float h = c.area.h - top - bottom;
+  float left = 4.6f * f;
+  const auto [yt, step] = YTicks(c, y_lo, y_hi, h);
+  for (const double t : yt) {
+    const float w = atlas.Measure(draw::Font::kSans, static_cast<int>(std::lround(f)), TickText(t, step)).width;
+    left = std::max(left, w + 0.7f * f);
+  }
+  return {c.area.x + left, c.area.y + top, c.area.w - left - right, h};
+}
+
+std::pair<double, double> YRange(const Chart& c);
+
+}  // namespace
+
+draw::Rect PlotArea(const Chart& c, text::GlyphAtlas& atlas) {
+  const auto [y_lo, y_hi] = YRange(c);
+  return PlotAreaFor(c, y_lo, y_hi, atlas);
 }
 
 namespace {
@@ -151,8 +178,8 @@ void Axes(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::DrawL
   const draw::Rect& full = m.full;
   const float f = c.font_px;
   const std::vector<double> xt = NiceTicks(c.x_min, c.x_max, std::max(2, static_cast<int>(plot.w / (6 * f))));
-  const std::vector<double> yt = NiceTicks(m.y_lo, m.y_hi, std::max(2, static_cast<int>(plot.h / (2.2f * f))));
-  const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
+  const auto [yt, ystep] = YTicks(c, m.y_lo, m.y_hi, plot.h);
+  const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0;
   for (double t : xt) {
     const float x = m.X(t);
     list.items.push_back({plot, draw::Polyline{{{x, plot.y}, {x, plot.y + plot.h}}, 1.0f, kGrid}, draw::Layer::kBackdrop});
@@ -290,7 +317,7 @@ void Legend(const Chart& c, const draw::Rect& full, const draw::Rect& plot, text
 
 void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
   const auto [y_lo, y_hi] = YRange(c);
-  const Mapping m{list.Full(), PlotArea(c), c.x_min, c.x_max, y_lo, y_hi};
+  const Mapping m{list.Full(), PlotAreaFor(c, y_lo, y_hi, atlas), c.x_min, c.x_max, y_lo, y_hi};
   const size_t first = list.items.size();
   list.items.push_back({m.full, draw::Fill{c.area, kPanel}});
   Axes(c, m, atlas, list);

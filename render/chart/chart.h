@@ -89,8 +89,8 @@ double NiceStep(double x);
 /// 1-2-5 ticks covering [lo, hi], at most about `max_ticks`.
 std::vector<double> NiceTicks(double lo, double hi, int max_ticks);
 
-/// The plot rectangle (inside the labels) of a chart.
-draw::Rect PlotArea(const Chart& chart);
+/// The plot rectangle (inside the labels) of a chart: its left margin as wide as its y labels.
+draw::Rect PlotArea(const Chart& chart, text::GlyphAtlas& atlas);
 
 /// Appends the chart's items to `list`.
 void Draw(const Chart& chart, text::GlyphAtlas& atlas, draw::DrawList& list);

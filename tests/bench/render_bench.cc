@@ -1,5 +1,7 @@
 // Frames per stage at 1280×720 and 1920×1080, with and without anti-aliasing: compose (snapshot →
-// draw list), draw (GL, until finished), read back, encode (PNG level 1, no filter).
+// draw list), draw (GL, until finished), read back, encode (PNG level 1, no filter). A frame is
+// drawn after the one before it, as in a run, so that the renderer's kept regions redraw what a
+// frame changes (kept:1), or with regions redrawn whole (kept:0).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -71,6 +73,14 @@ Fixture& Shared() {
   return f;
 }
 
+// The frame before, drawn untimed (and uncounted by callgrind) before each timed frame.
+void DrawBefore(benchmark::State& st, gl::Renderer& renderer, const draw::DrawList& before) {
+  st.PauseTiming();
+  renderer.Draw(before);
+  glFinish();
+  st.ResumeTiming();
+}
+
 void BM_Frame(benchmark::State& st) {
   Fixture& fx = Shared();
   const int w = static_cast<int>(st.range(0)), h = static_cast<int>(st.range(1));
@@ -78,8 +88,10 @@ void BM_Frame(benchmark::State& st) {
   const gl::Antialiasing aa{st.range(2) >= 1, st.range(2) == 2 ? 4 : 0};
   std::string error;
   auto renderer = gl::Renderer::Create(w, h, aa, *fx.atlas, &error);
+  renderer->set_retained(st.range(4) != 0);
   dashboard::Dashboard dash(fx.View(w, h), *fx.atlas);
   for (const Snapshot& s : fx.snapshots) dash.Observe(s);
+  const draw::DrawList before = dash.Compose(fx.snapshots[fx.snapshots.size() > 1 ? fx.snapshots.size() - 2 : 0]);
   image::Rgba8 frame{w, h, {}};  // as the run's frame pipeline reads back and encodes
   // llvmpipe compiles its shader variants on first use; drawn outside DrawUntilFinished, which
   // callgrind counts
@@ -88,6 +100,7 @@ void BM_Frame(benchmark::State& st) {
   double compose_s = 0, draw_s = 0, read_s = 0, encode_s = 0;
   using clock = std::chrono::steady_clock;
   for (auto _ : st) {
+    DrawBefore(st, *renderer, before);
     const auto t0 = clock::now();
     draw::DrawList list = dash.Compose(fx.snapshots.back());
     if (st.range(3) != 0) list.items.clear();  // the floor: clear, read back, encode
@@ -110,18 +123,20 @@ void BM_Frame(benchmark::State& st) {
   st.counters["encode_ms"] = 1e3 * encode_s / n;
 }
 BENCHMARK(BM_Frame)
-    ->ArgNames({"w", "h", "aa", "empty"})
-    ->Args({1280, 720, 0, 1})
-    ->Args({1280, 720, 0, 0})
-    ->Args({1280, 720, 1, 0})
-    ->Args({1280, 720, 2, 0})
-    ->Args({1920, 1080, 0, 0})
-    ->Args({1920, 1080, 1, 0})
-    ->Args({1920, 1080, 2, 0})
+    ->ArgNames({"w", "h", "aa", "empty", "kept"})
+    ->Args({1280, 720, 0, 1, 1})
+    ->Args({1280, 720, 0, 0, 1})
+    ->Args({1280, 720, 1, 0, 0})
+    ->Args({1280, 720, 1, 0, 1})
+    ->Args({1280, 720, 2, 0, 0})
+    ->Args({1920, 1080, 0, 0, 1})
+    ->Args({1920, 1080, 1, 0, 1})
+    ->Args({1920, 1080, 2, 0, 0})
     ->Unit(benchmark::kMillisecond);
 
 // A 1280×720 frame's compose and draw after a history of 1, 10 and 50 orbits of the demo (every
-// frame observed): issue 21 asks for a cost that does not grow with the history.
+// frame observed), drawn after the frame before it: issue 21 asks for a cost that does not grow
+// with the history.
 void BM_FrameAtHistory(benchmark::State& st) {
   Fixture& fx = Shared();
   const std::vector<std::string> overrides = {"time.duration_orbits=" + std::to_string(st.range(0))};
@@ -129,17 +144,21 @@ void BM_FrameAtHistory(benchmark::State& st) {
   const std::shared_ptr<const Model> model = *CompileScene(*parsed.value).value;
   dashboard::Dashboard dash(dashboard::ViewOptionsOf(parsed.value->spec.view), *fx.atlas);
   State s = InitialState(*model);
-  Snapshot last;
+  Snapshot before, last;
   for (int64_t f = 0; f < model->FrameCount(); ++f) {
+    before = last;
     last = MakeSnapshot(*model, s, f);
     dash.Observe(last);
     for (int k = 0; k < model->frame_interval_steps && s.tick < model->n_ticks; ++k) Step(*model, s);
   }
   std::string error;
   auto renderer = gl::Renderer::Create(1280, 720, {true, 0}, *fx.atlas, &error);
+  renderer->set_retained(st.range(1) != 0);
+  const draw::DrawList before_list = dash.Compose(before);
   double compose_s = 0, draw_s = 0;
   using clock = std::chrono::steady_clock;
   for (auto _ : st) {
+    DrawBefore(st, *renderer, before_list);
     const auto t0 = clock::now();
     const draw::DrawList list = dash.Compose(last);
     const auto t1 = clock::now();
@@ -158,7 +177,10 @@ void BM_FrameAtHistory(benchmark::State& st) {
   }
   st.counters["polyline_points"] = static_cast<double>(points);
 }
-BENCHMARK(BM_FrameAtHistory)->ArgName("orbits")->Arg(1)->Arg(10)->Arg(50)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FrameAtHistory)
+    ->ArgNames({"orbits", "kept"})
+    ->ArgsProduct({{1, 10, 50}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 
 // Where a 1280×720 demo frame's drawing goes: the frame's items of one kind alone, drawn until
 // finished (the kind is draw::Item::shape's index: 0 fills, 1 triangles, 2 polylines, 3 discs,
@@ -172,6 +194,7 @@ void BM_DrawOneKind(benchmark::State& st) {
   draw::DrawList list = dash.Compose(fx.snapshots.back());
   const size_t kind = static_cast<size_t>(st.range(0));
   std::erase_if(list.items, [&](const draw::Item& item) { return item.shape.index() != kind; });
+  list.regions.clear();  // their items are gone: the kind is drawn whole
   renderer->Draw(list);  // the warm-up, as in BM_Frame
   glFinish();
   for (auto _ : st) DrawUntilFinished(*renderer, list);
@@ -218,6 +241,7 @@ void BM_BackendFrame(benchmark::State& st) {
   }
   st.SetLabel(std::string(gl::BackendName(backend)));
   auto renderer = gl::Renderer::Create(1280, 720, {true, 0}, *fx.atlas, &error);
+  renderer->set_retained(false);  // the same frame again: kept, it would change nothing
   dashboard::Dashboard dash(fx.View(1280, 720), *fx.atlas);
   for (const Snapshot& s : fx.snapshots) dash.Observe(s);
   const draw::DrawList list = dash.Compose(fx.snapshots.back());

@@ -35,6 +35,36 @@ TEST(Chart, ContoursOfAParaboloidAreCircles) {
   EXPECT_TRUE(ContourSegments(c, 10.0).empty());  // above the whole grid
 }
 
+// Wide y labels (4.0e+05) widen the left margin instead of reaching out of the chart's area, which
+// is a region the renderer keeps and clips to (draw::Region); narrow ones keep the usual margin.
+TEST(Chart, YLabelsStayInsideTheChartsArea) {
+  text::GlyphAtlas atlas(text::AssetsDir());
+  for (const double scale : {1.0, 4e5}) {
+    Chart c;
+    c.area = {10, 20, 240, 120};
+    c.series.push_back({"d", draw::Hex(0xffffff), {{0, 0}, {1, 4.3 * scale}}});
+    draw::DrawList list;
+    Draw(c, atlas, list);
+    ASSERT_EQ(list.regions.size(), 1u);
+    EXPECT_EQ(list.regions[0].rect, c.area);
+    int labels = 0;
+    for (const draw::Item& item : list.items) {
+      const auto* t = std::get_if<draw::Text>(&item.shape);
+      if (t == nullptr || t->halign != draw::Align::kEnd) continue;  // the y labels
+      const float width = atlas.Measure(t->font, static_cast<int>(std::lround(t->size_px)), t->utf8).width;
+      EXPECT_GE(t->pos.x() - width, c.area.x) << t->utf8;
+      ++labels;
+    }
+    EXPECT_GE(labels, 2);
+    const float left = PlotArea(c, atlas).x - c.area.x;
+    if (scale == 1.0) {
+      EXPECT_FLOAT_EQ(left, 4.6f * c.font_px);
+    } else {
+      EXPECT_GT(left, 4.6f * c.font_px);
+    }
+  }
+}
+
 TEST(Chart, DrawPutsSeriesInsideThePlotArea) {
   text::GlyphAtlas atlas(text::AssetsDir());
   Chart c;
@@ -46,7 +76,7 @@ TEST(Chart, DrawPutsSeriesInsideThePlotArea) {
   c.series.push_back({"a", draw::Hex(0xffffff), {{0, 0}, {5, 1}, {std::nan(""), 2}, {10, 3}}});
   draw::DrawList list;
   Draw(c, atlas, list);
-  const draw::Rect plot = PlotArea(c);
+  const draw::Rect plot = PlotArea(c, atlas);
   int series_lines = 0;
   for (const draw::Item& item : list.items) {
     const auto* l = std::get_if<draw::Polyline>(&item.shape);
