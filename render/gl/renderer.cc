@@ -285,8 +285,10 @@ class Tessellator {
   bool Outside(const draw::Vec2& a, const draw::Vec2& b, float reach) const {
     if (!cull_) return false;
     const PixelRect& c = *cull_;
-    return std::min(a.x(), b.x()) - reach >= static_cast<float>(c.x1) || std::max(a.x(), b.x()) + reach <= static_cast<float>(c.x0) ||
-           std::min(a.y(), b.y()) - reach >= static_cast<float>(c.y1) || std::max(a.y(), b.y()) + reach <= static_cast<float>(c.y0);
+    return std::min(a.x(), b.x()) - reach >= static_cast<float>(c.x1) ||
+           std::max(a.x(), b.x()) + reach <= static_cast<float>(c.x0) ||
+           std::min(a.y(), b.y()) - reach >= static_cast<float>(c.y1) ||
+           std::max(a.y(), b.y()) + reach <= static_cast<float>(c.y0);
   }
   void Quad(const Corner& a, const Corner& b, const Corner& c, const Corner& d, const float* param) {
     const auto first = static_cast<uint32_t>(out_.size());

@@ -75,7 +75,8 @@ std::optional<std::vector<PixelRect>> Damage(const std::vector<draw::Item>& befo
       // the segments from the last point before on; their square caps reach back over it
       draw::Item tail = a;
       auto& points = std::get<draw::Polyline>(tail.shape).points;
-      points.erase(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(std::max<size_t>(lb->points.size(), 1) - 1));
+      const size_t kept = std::max<size_t>(lb->points.size(), 1) - 1;
+      points.erase(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(kept));
       auto& colors = std::get<draw::Polyline>(tail.shape).point_colors;
       if (!colors.empty()) colors.erase(colors.begin(), colors.end() - static_cast<std::ptrdiff_t>(points.size()));
       add(touched(tail));

@@ -288,9 +288,11 @@ draw::DrawList Plot(int n, const draw::Rect& area = {20.5f, 10.3f, 150.4f, 90}) 
   list.items.push_back({plot, dashed, draw::Layer::kPath});
   // the cursor and the marker away from the lines' ends, which only the lines' growth redraws
   const float now = plot.x + 0.37f * static_cast<float>(n / 2);
-  list.items.push_back({plot, draw::Polyline{{{now, plot.y}, {now, plot.y + plot.h}}, 1.0f, draw::Hex(0xffffff, 0.6f)}});
+  const draw::Polyline cursor{{{now, plot.y}, {now, plot.y + plot.h}}, 1.0f, draw::Hex(0xffffff, 0.6f)};
+  list.items.push_back({plot, cursor});
   if (n > 0) list.items.push_back({plot, draw::Disc{dashed.points[n / 2], 3, 0, draw::Hex(0xffb040)}});
-  list.items.push_back({list.Full(), draw::Text{{area.x + 4, area.y + 2}, "n " + std::to_string(n / 25), 9, draw::Hex(0xe0e0e0)}});
+  const draw::Text readout{{area.x + 4, area.y + 2}, "n " + std::to_string(n / 25), 9, draw::Hex(0xe0e0e0)};
+  list.items.push_back({list.Full(), readout});
   list.regions.push_back({area, first, list.items.size()});
   list.items.push_back({list.Full(), draw::Text{{60, 70}, "label", 12, draw::Hex(0xffffff, 0.8f)}});
   return list;
