@@ -73,13 +73,11 @@ std::optional<std::vector<PixelRect>> Damage(const std::vector<draw::Item>& befo
     const auto* la = std::get_if<draw::Polyline>(&a.shape);
     if (lb && la && a.clip == b.clip && a.layer == b.layer && Extends(*lb, *la)) {
       // the segments from the last point before on; their square caps reach back over it
-      draw::Item tail = a;
-      auto& points = std::get<draw::Polyline>(tail.shape).points;
-      const size_t kept = std::max<size_t>(lb->points.size(), 1) - 1;
-      points.erase(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(kept));
-      auto& colors = std::get<draw::Polyline>(tail.shape).point_colors;
-      if (!colors.empty()) colors.erase(colors.begin(), colors.end() - static_cast<std::ptrdiff_t>(points.size()));
-      add(touched(tail));
+      const auto from = static_cast<std::ptrdiff_t>(std::max<size_t>(lb->points.size(), 1) - 1);
+      draw::Polyline tail{{la->points.begin() + from, la->points.end()}, la->width_px, la->color, {},
+                          la->dash_on_px, la->dash_off_px, la->closed};
+      if (!la->point_colors.empty()) tail.point_colors.assign(la->point_colors.begin() + from, la->point_colors.end());
+      add(touched({a.clip, std::move(tail), a.layer}));
       continue;
     }
     add(touched(b));
