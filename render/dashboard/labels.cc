@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "render/draw/overlap.h"
 
@@ -40,6 +42,28 @@ std::vector<LabelSpot> SpotsAround(Vec2 at, std::initializer_list<float> gaps, V
   }
   return spots;
 }
+
+namespace {
+
+// The interval of t in [0, 1] where a + (b − a)·t lies in `box` (Liang–Barsky), if any.
+std::optional<std::pair<float, float>> Within(const Vec2& a, const Vec2& b, const Rect& box) {
+  float t0 = 0.0f, t1 = 1.0f;
+  const Vec2 d = b - a;
+  for (int axis = 0; axis < 2; ++axis) {
+    const float lo = axis == 0 ? box.x : box.y, hi = lo + (axis == 0 ? box.w : box.h);
+    if (d[axis] == 0.0f) {
+      if (a[axis] < lo || a[axis] > hi) return std::nullopt;
+      continue;
+    }
+    float u0 = (lo - a[axis]) / d[axis], u1 = (hi - a[axis]) / d[axis];
+    if (u0 > u1) std::swap(u0, u1);
+    t0 = std::max(t0, u0), t1 = std::min(t1, u1);
+  }
+  if (!(t0 <= t1)) return std::nullopt;
+  return std::pair{t0, t1};
+}
+
+}  // namespace
 
 LabelPlacer::LabelPlacer(draw::DrawList& list, const Rect& region, float cell_px, text::GlyphAtlas& atlas,
                          std::map<std::string, size_t>& memory)
@@ -107,7 +131,14 @@ void LabelPlacer::MarkItem(const draw::Item& item) {
       const float half_cells = (b - a).norm() / (0.5f * cell_);
       if (!std::isfinite(half_cells)) continue;
       const int steps = std::max(1, static_cast<int>(std::min(std::ceil(half_cells), 1e6f)));
-      for (int k = 0; k < steps; ++k) {
+      // only the samples whose boxes can reach the cells: a zoomed view's segments may run for
+      // kilometres of pixels outside it (a pixel more of margin for the rounding)
+      const Rect reach = draw::Grown(draw::Intersection(item.clip, region_), pad + 1.0f);
+      const auto inside = Within(a, b, reach);
+      if (!inside) continue;
+      const int k0 = std::max(0, static_cast<int>(std::floor(inside->first * static_cast<float>(steps))) - 1);
+      const int k1 = std::min(steps, static_cast<int>(std::ceil(inside->second * static_cast<float>(steps))) + 2);
+      for (int k = k0; k < k1; ++k) {
         const Vec2 p = a + (b - a) * (static_cast<float>(k) / static_cast<float>(steps));
         mark_clipped({p.x() - pad, p.y() - pad, 2 * pad, 2 * pad}, mark);
       }
