@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+
 namespace aeroform::chart {
 namespace {
 
@@ -240,7 +241,10 @@ void Marks(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::Draw
     line.dash_on_px = s.dash_on_px;
     line.dash_off_px = s.dash_off_px;
     auto flush = [&] {
-      if (line.points.size() >= 2) list.items.push_back({plot, line, draw::Layer::kPath});
+      // a series of thousands of samples a few hundred pixels wide: what the pixels can show of it
+      if (line.points.size() >= 2) {
+        list.items.push_back({plot, draw::Simplified(line, c.simplify_px), draw::Layer::kPath});
+      }
       line.points.clear();
     };
     for (const auto& p : s.points) {

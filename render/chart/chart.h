@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "render/draw/draw_list.h"
+#include "render/draw/simplify.h"
 #include "render/text/text.h"
 
 namespace aeroform::chart {
@@ -81,6 +82,8 @@ struct Chart {
   std::vector<Contour> contours;
   std::optional<double> cursor_x;  // a vertical line, e.g. "now"
   float font_px = 12.0f;
+  // solid series are drawn simplified to within this (render/draw/simplify.h); 0: every sample
+  float simplify_px = draw::kSimplifyTolerancePx;
 };
 
 /// The smallest 1, 2 or 5 × 10^k that is at least x (> 0).

@@ -416,9 +416,9 @@ void Dashboard::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::R
   Painter p{list, clip, u};
   // paths: reference orbit, predicted free motion, plan, the travelled trail (fading)
   auto path = [&](const std::vector<Eigen::Vector3d>& pts, Color c, float w, float on, float off) {
-    std::vector<Vec2> px;
-    for (const auto& q : pts) px.push_back(rel_px(q));
-    if (px.size() >= 2) p.Line(std::move(px), w, c, on, off, draw::Layer::kPath);
+    draw::Polyline line{{}, w * u, c, {}, on * u, off * u};
+    for (const auto& q : pts) line.points.push_back(rel_px(q));
+    if (line.points.size() >= 2) p.Add(draw::Simplified(line, view_.simplify_px), draw::Layer::kPath);
   };
   path(s.reference_path, kReference.WithAlpha(0.8f), 1.5f, 8, 5);
   path(s.predicted_free_path, kPredicted.WithAlpha(0.7f), 1.5f, 3, 4);
@@ -436,7 +436,8 @@ void Dashboard::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::R
     const float age = static_cast<float>(i + 1) / static_cast<float>(n);
     trail.point_colors.push_back(kSat2.WithAlpha(0.12f + 0.8f * age));
   }
-  p.Add(std::move(trail), draw::Layer::kPath);
+  // up to kMaxHistory points, often many to a pixel: what the pixels can show of them
+  p.Add(draw::Simplified(trail, view_.simplify_px), draw::Layer::kPath);
   if (s.reference_now) {
     p.Add(draw::Disc{rel_px(*s.reference_now), 4.5f * u, 2.5f * u, kReference});
   }
@@ -605,7 +606,9 @@ void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
     // the scene reader accepts only the names of kPlots (engine/scene/spec.h)
     if (!plot) throw std::invalid_argument("the dashboard has no plot named \"" + name + "\"");
     const PlotInput in{s, history_, {box.x + static_cast<float>(slot) * (w + gap), box.y, w, box.h}, u};
-    chart::Draw(plot(in), atlas_, list);
+    chart::Chart chart = plot(in);
+    chart.simplify_px = view_.simplify_px;
+    chart::Draw(chart, atlas_, list);
   }
 }
 

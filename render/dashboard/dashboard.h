@@ -11,6 +11,7 @@
 #include "engine/scene/spec.h"
 #include "render/dashboard/plots.h"
 #include "render/draw/draw_list.h"
+#include "render/draw/simplify.h"
 #include "render/text/text.h"
 
 namespace aeroform::dashboard {
@@ -23,6 +24,9 @@ struct ViewOptions {
   double camera_azimuth_deg = ViewSpec{}.camera_azimuth_deg;  // 3-D: turned about z from the +y side
   double camera_elevation_deg = ViewSpec{}.camera_elevation_deg;
   std::vector<std::string> plots = ViewSpec{}.plots;  // the strip, left to right
+  // trails and solid series are drawn simplified to within this (render/draw/simplify.h); 0:
+  // every sample, for comparing
+  float simplify_px = draw::kSimplifyTolerancePx;
 };
 
 /// The frame options of a scene's [view].

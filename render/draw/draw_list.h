@@ -57,6 +57,10 @@ struct Polyline {
   float dash_on_px = 0.0f;          // 0: solid
   float dash_off_px = 0.0f;
   bool closed = false;
+  // solid and open: drawn as one shape, every pixel within half the width of the path blended
+  // once, with round joins and ends. So a line that is dense or runs over itself draws as its path
+  // does, however many points it has, and a simplified line (simplify.h) draws the same.
+  bool once = false;
   bool operator==(const Polyline&) const = default;
 };
 

@@ -1,5 +1,6 @@
 #include "render/gl/renderer.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -33,7 +34,10 @@ void main() {
 )";
 
 // kind 0 fill; 1 line (local = across, along; param = half width, dash on, dash off);
-// 2 disc (local = offset from centre; param = radius, inner radius); 3 text (local = atlas uv).
+// 2 disc (local = offset from centre; param = radius, inner radius); 3 text (local = atlas uv);
+// 4 a segment of a line drawn once a pixel (local = across, along from its start; param = half
+// width, length, the line's length before it), covered by its distance to the segment: round
+// joins and ends; its dashes are the batch's (u_dash: one such line a batch), smoothed at their ends.
 // Compiled for the kinds a batch holds (KINDS, bit k for kind k): llvmpipe runs every branch of a
 // varying condition with a mask, so a line's pixels would otherwise pay for the disc's square root
 // and the text's texture fetch too.
@@ -43,6 +47,10 @@ in vec2 v_local;
 flat in vec4 v_param;
 uniform sampler2D u_atlas;
 uniform int u_aa;
+// 0: blended; 1: a once-line's largest coverage kept in alpha (GL_MIN of 1 − α·cover), colour
+// masked; 2: its colour blended by that alpha, which goes back to 1 (render/gl/renderer.h)
+uniform int u_pass;
+uniform vec2 u_dash;
 out vec4 o_color;
 float edge(float inside) { return u_aa == 1 ? clamp(inside + 0.5, 0.0, 1.0) : step(0.0, inside); }
 void main() {
@@ -67,11 +75,38 @@ void main() {
     cover = texture(u_atlas, v_local).r;
   }
 #endif
+#if (KINDS & 16) != 0
+  if (KINDS == 16 || kind == 4) {
+    float t = clamp(v_local.y, 0.0, v_param.y);
+    cover = edge(v_param.x - length(vec2(v_local.x, v_local.y - t)));
+    if (u_dash.x > 0.0) {
+      // smoothed at the dashes' ends too, by the distance along to the nearer end (negative in a
+      // gap): a dash moved on by a little changes its end pixels by as little
+      float s = mod(v_param.z + v_local.y, u_dash.x + u_dash.y);
+      cover = min(cover, edge(s <= u_dash.x ? min(s, u_dash.x - s) : -min(s - u_dash.x, u_dash.x + u_dash.y - s)));
+    }
+  }
+#endif
   if (cover <= 0.0) discard;
-  o_color = vec4(v_color.rgb, v_color.a * cover);
+  if (u_pass == 1) {
+    o_color = vec4(0.0, 0.0, 0.0, 1.0 - v_color.a * cover);
+  } else if (u_pass == 2) {
+    o_color = vec4(v_color.rgb, 1.0);
+  } else {
+    o_color = vec4(v_color.rgb, v_color.a * cover);
+  }
 }
 )";
-constexpr unsigned kAllKinds = 15;
+constexpr unsigned kAllKinds = 31;
+
+// A once-line's second pass when its colour is one: every pixel of its quads takes it, blended by
+// what the first pass left in alpha (pixels it did not cover keep alpha 1, so stay as they are).
+// Half the work of the coverage shader, for the same pixels.
+constexpr const char* kFragmentOneColour = R"(#version 330 core
+in vec4 v_color;
+out vec4 o_color;
+void main() { o_color = vec4(v_color.rgb, 1.0); }
+)";
 
 // The 2-D fragment shader for a set of kinds.
 std::string Fragment2d(unsigned kinds) {
@@ -143,6 +178,16 @@ GLuint Link(const char* vs, const char* fs, std::string* error) {
   return p;
 }
 
+// Whether a line is drawn once a pixel (draw::Polyline::once).
+bool DrawnOnce(const draw::Polyline& l) { return l.once && !l.closed; }
+
+// Whether every point of a line has the same colour but for alpha.
+bool OneColour(const draw::Polyline& l) {
+  return std::all_of(l.point_colors.begin(), l.point_colors.end(), [&](const draw::Color& c) {
+    return c.r == l.point_colors[0].r && c.g == l.point_colors[0].g && c.b == l.point_colors[0].b;
+  });
+}
+
 // Turns 2-D shapes into vertices of the common format.
 class Tessellator {
  public:
@@ -196,6 +241,7 @@ class Tessellator {
   void operator()(const draw::Polyline& l) {
     const size_t n = l.points.size();
     if (n < 2) return;
+    if (DrawnOnce(l)) return Once(l);
     const float hw = 0.5f * l.width_px;
     const float pad = hw + 0.5f;  // room for the anti-aliased edge, which ends half a pixel out
     const float reach = hw + pad + 1.0f;  // past a segment's ends, its quad's corners lie within hw + pad
@@ -221,6 +267,28 @@ class Tessellator {
       Quad({a0 + nrm * pad, ca, {pad, s0}}, {a0 - nrm * pad, ca, {-pad, s0}},
            {b0 - nrm * pad, cb, {-pad, s1}}, {b0 + nrm * pad, cb, {pad, s1}}, param);
       along += len;
+    }
+  }
+
+  // a once-line: each segment a quad reaching half a pixel past its round ends
+  void Once(const draw::Polyline& l) {
+    const float hw = 0.5f * l.width_px;
+    const float pad = hw + 0.5f;
+    const float reach = hw + pad + 1.0f;
+    float along = 0.0f;
+    for (size_t i = 0; i + 1 < l.points.size(); ++i) {
+      const draw::Vec2 a = l.points[i], b = l.points[i + 1];
+      const draw::Vec2 d = b - a;
+      const float len = d.norm(), before = along;
+      if (len > 0.0f) along += len;  // (counted for the dashes further on, drawn or not)
+      if (!(len > 0.0f) || Outside(a, b, reach)) continue;  // a point alone is covered by its neighbours
+      const draw::Vec2 u = d / len, nrm(-u.y(), u.x());
+      const draw::Vec2 a0 = a - u * pad, b0 = b + u * pad;
+      const draw::Color ca = l.point_colors.empty() ? l.color : l.point_colors[i];
+      const draw::Color cb = l.point_colors.empty() ? l.color : l.point_colors[i + 1];
+      const float param[4] = {hw, len, before, 4};
+      Quad({a0 + nrm * pad, ca, {pad, -pad}}, {a0 - nrm * pad, ca, {-pad, -pad}},
+           {b0 - nrm * pad, cb, {-pad, len + pad}}, {b0 + nrm * pad, cb, {pad, len + pad}}, param);
     }
   }
 
@@ -311,10 +379,11 @@ struct Renderer::Gl {
   GLuint draw_color = 0, draw_depth = 0, resolve_color = 0;
   struct Program2d {
     GLuint id = 0;
-    GLint u_size = -1, u_aa = -1, u_atlas = -1;
+    GLint u_size = -1, u_aa = -1, u_atlas = -1, u_pass = -1, u_dash = -1;
   };
   // by the kinds they draw; linked when first needed
   std::array<Program2d, kAllKinds + 1> programs2d;
+  Program2d one_colour;  // kFragmentOneColour's
   GLuint program3d = 0;
   GLuint vao2d = 0, vbo2d = 0, vao3d = 0, vbo3d = 0, ibo3d = 0;
   GLuint atlas_texture = 0;
@@ -340,6 +409,7 @@ struct Renderer::Gl {
     glDeleteRenderbuffers(1, &draw_depth);
     glDeleteRenderbuffers(1, &resolve_color);
     for (const Program2d& p : programs2d) glDeleteProgram(p.id);
+    glDeleteProgram(one_colour.id);
     glDeleteProgram(program3d);
     glDeleteVertexArrays(1, &vao2d);
     glDeleteVertexArrays(1, &vao3d);
@@ -398,7 +468,9 @@ bool Renderer::Init(std::string* error) {
     }
   }
 
-  g.program3d = LinkProgram2d(kAllKinds, error) ? Link(kVertex3d, kFragment3d, error) : 0;
+  g.one_colour.id = Link(kVertex2d, kFragmentOneColour, error);
+  g.one_colour.u_size = glGetUniformLocation(g.one_colour.id, "u_size");
+  g.program3d = g.one_colour.id && LinkProgram2d(kAllKinds, error) ? Link(kVertex3d, kFragment3d, error) : 0;
   if (!g.program3d) return false;
   g.u_vp = glGetUniformLocation(g.program3d, "u_vp");
   g.u_color = glGetUniformLocation(g.program3d, "u_color");
@@ -497,10 +569,12 @@ bool Renderer::LinkProgram2d(unsigned kinds, std::string* error) {
   p.u_size = glGetUniformLocation(p.id, "u_size");
   p.u_aa = glGetUniformLocation(p.id, "u_aa");
   p.u_atlas = glGetUniformLocation(p.id, "u_atlas");
+  p.u_pass = glGetUniformLocation(p.id, "u_pass");
+  p.u_dash = glGetUniformLocation(p.id, "u_dash");
   return true;
 }
 
-void Renderer::Flush2d(const PixelRect& scissor, unsigned kinds) {
+void Renderer::Flush2d(const PixelRect& scissor, unsigned kinds, const draw::Polyline* once) {
   Gl& g = *gl_;
   if (g.vertices.empty()) return;
   if (atlas_.TakeDirty()) {
@@ -531,7 +605,31 @@ void Renderer::Flush2d(const PixelRect& scissor, unsigned kinds) {
                static_cast<GLsizeiptr>(g.indices.size() * sizeof(uint32_t)), g.indices.data(),
                GL_STREAM_DRAW);
   Scissor(scissor);
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.indices.size()), GL_UNSIGNED_INT, nullptr);
+  const auto count = static_cast<GLsizei>(g.indices.size());
+  if (once) {
+    // the framebuffer's alpha is 1 everywhere (opaque clears, and blending keeps it so): pass 1
+    // leaves 1 − (largest α·cover) there, pass 2 blends the colour by it and puts 1 back, so a
+    // pixel covered again keeps what it has
+    glUniform2f(p.u_dash, once->dash_on_px, once->dash_off_px);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+    glBlendEquationSeparate(GL_FUNC_ADD, GL_MIN);
+    glUniform1i(p.u_pass, 1);
+    glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_DST_ALPHA, GL_ONE, GL_ZERO);
+    if (OneColour(*once) && shader_per_batch_) {
+      glUseProgram(g.one_colour.id);
+      glUniform2f(g.one_colour.u_size, static_cast<float>(width_), static_cast<float>(height_));
+    } else {
+      glUniform1i(p.u_pass, 2);
+    }
+    glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  } else {
+    glUniform1i(p.u_pass, 0);
+    glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+  }
   g.vertices.clear();
   g.indices.clear();
 }
@@ -660,12 +758,15 @@ void Renderer::DrawRange(const draw::DrawList& list, size_t first, size_t end, c
       Flush2d(batch, tess.TakeKinds());
       ClearPixels(Intersection(FillPixels(fill->rect, item.clip), within), fill->color);
     } else {
-      if (scissor != batch) {
+      const auto* line = std::get_if<draw::Polyline>(&item.shape);
+      const bool once = line && DrawnOnce(*line);
+      if (scissor != batch || once) {
         Flush2d(batch, tess.TakeKinds());
         batch = scissor;
         tess.set_cull(scissor);
       }
       std::visit(tess, item.shape);
+      if (once) Flush2d(batch, tess.TakeKinds(), line);  // a batch of its own: others blend over it
     }
   }
   Flush2d(batch, tess.TakeKinds());

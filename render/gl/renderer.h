@@ -58,8 +58,10 @@ class Renderer {
  private:
   Renderer(int width_px, int height_px, Antialiasing aa, text::GlyphAtlas& atlas);
   bool Init(std::string* error);
-  // the batched 2-D vertices, of the `kinds` the tessellator reports, drawn clipped to `clip`
-  void Flush2d(const PixelRect& scissor, unsigned kinds);
+  // the batched 2-D vertices, of the `kinds` the tessellator reports, drawn clipped to `clip`;
+  // `once`: they are that once-line's (draw::Polyline::once), drawn in two passes: the largest
+  // coverage of each pixel into the framebuffer's alpha, then the colour blended by it
+  void Flush2d(const PixelRect& scissor, unsigned kinds, const draw::Polyline* once = nullptr);
   // items [first, end) of `list`, but those `skip` marks, within the pixels `within`
   void DrawRange(const draw::DrawList& list, size_t first, size_t end, const std::vector<bool>* skip,
                  const PixelRect& within);

@@ -40,20 +40,23 @@ std::vector<PixelRect> Merged(std::vector<PixelRect> rects) {
 
 }  // namespace
 
-bool Extends(const draw::Polyline& before, const draw::Polyline& after) {
-  const size_t n = before.points.size();
-  if (before.closed || after.closed || after.points.size() < n) return false;
-  if (before.width_px != after.width_px || before.color != after.color ||
-      before.dash_on_px != after.dash_on_px || before.dash_off_px != after.dash_off_px) {
-    return false;
+size_t SharedPoints(const draw::Polyline& before, const draw::Polyline& after) {
+  if (before.closed || after.closed || before.width_px != after.width_px || before.color != after.color ||
+      before.dash_on_px != after.dash_on_px || before.dash_off_px != after.dash_off_px || before.once != after.once) {
+    return 0;
   }
   const bool colors = !after.point_colors.empty();
-  if (colors != !before.point_colors.empty()) return false;
-  if (colors && (before.point_colors.size() != n || after.point_colors.size() != after.points.size() ||
-                 !std::equal(before.point_colors.begin(), before.point_colors.end(), after.point_colors.begin()))) {
-    return false;
+  if (colors != !before.point_colors.empty()) return 0;
+  if (colors && (before.point_colors.size() != before.points.size() ||
+                 after.point_colors.size() != after.points.size())) {
+    return 0;
   }
-  return std::equal(before.points.begin(), before.points.end(), after.points.begin());
+  const size_t most = std::min(before.points.size(), after.points.size());
+  size_t k = 0;
+  while (k < most && before.points[k] == after.points[k] && (!colors || before.point_colors[k] == after.point_colors[k])) {
+    ++k;
+  }
+  return k;
 }
 
 std::optional<std::vector<PixelRect>> Damage(const std::vector<draw::Item>& before,
@@ -71,13 +74,19 @@ std::optional<std::vector<PixelRect>> Damage(const std::vector<draw::Item>& befo
     if (a == b) continue;
     const auto* lb = std::get_if<draw::Polyline>(&b.shape);
     const auto* la = std::get_if<draw::Polyline>(&a.shape);
-    if (lb && la && a.clip == b.clip && a.layer == b.layer && Extends(*lb, *la)) {
-      // the segments from the last point before on; their square caps reach back over it
-      const auto from = static_cast<std::ptrdiff_t>(std::max<size_t>(lb->points.size(), 1) - 1);
-      draw::Polyline tail{{la->points.begin() + from, la->points.end()}, la->width_px, la->color, {},
-                          la->dash_on_px, la->dash_off_px, la->closed};
-      if (!la->point_colors.empty()) tail.point_colors.assign(la->point_colors.begin() + from, la->point_colors.end());
-      add(touched({a.clip, std::move(tail), a.layer}));
+    const size_t shared = lb && la && a.clip == b.clip && a.layer == b.layer ? SharedPoints(*lb, *la) : 0;
+    if (shared > 0) {
+      // the segments from the last point shared on, before and after; their caps reach back over it
+      auto tail = [&](const draw::Item& item, const draw::Polyline& l) {
+        if (l.points.size() <= shared) return;
+        const auto from = static_cast<std::ptrdiff_t>(shared - 1);
+        draw::Polyline t{{l.points.begin() + from, l.points.end()}, l.width_px, l.color, {},
+                         l.dash_on_px, l.dash_off_px, l.closed, l.once};
+        if (!l.point_colors.empty()) t.point_colors.assign(l.point_colors.begin() + from, l.point_colors.end());
+        add(touched({item.clip, std::move(t), item.layer}));
+      };
+      tail(b, *lb);
+      tail(a, *la);
       continue;
     }
     add(touched(b));

@@ -18,14 +18,17 @@ namespace aeroform::gl {
 /// Every pixel an item may touch (its clip included).
 using TouchedFn = std::function<PixelRect(const draw::Item&)>;
 
-/// Whether `after` draws what `before` drew and more: the same line with points added at its end.
-/// Its first segments are then the same quads, dashes included (their phase is the length along
-/// the line), so only the segments from before's last point on are new.
-bool Extends(const draw::Polyline& before, const draw::Polyline& after);
+/// How many first points `after` shares with `before`, when both are the same line but for what
+/// follows them (0 when they differ in anything else). Their first segments are then the same
+/// quads, dashes included (their phase is the length along the line), so only the segments from
+/// the last point shared on can differ: a line that grew, or a simplified line (simplify.h) whose
+/// last point moved on.
+size_t SharedPoints(const draw::Polyline& before, const draw::Polyline& after);
 
 /// The pixels of `region` where `after` (a region's items) can differ from `before` (the same
 /// region's items in the last frame), as few rectangles, or nothing when it is about all of it.
-/// An item that changed counts where it was and where it is; a line that grew, its new segments.
+/// An item that changed counts where it was and where it is; a line that grew or moved its end,
+/// its segments from the last point shared on, before and after.
 std::optional<std::vector<PixelRect>> Damage(const std::vector<draw::Item>& before,
                                              std::span<const draw::Item> after,
                                              const PixelRect& region, const TouchedFn& touched);

@@ -10,12 +10,15 @@ add_dependencies(render_golden_test aeroform)
 aeroform_test(render_dashboard_test LABEL unit SOURCES dashboard/dashboard_test.cc formation/region_chart_test.cc
               dashboard/study_chart_test.cc dashboard/labels_test.cc
               LIBS aeroform_dashboard aeroform_scene)
-aeroform_test(render_draw_test LABEL unit SOURCES draw/draw_list_test.cc draw/overlap_test.cc LIBS aeroform_draw)
+aeroform_test(render_draw_test LABEL unit SOURCES draw/draw_list_test.cc draw/overlap_test.cc draw/simplify_test.cc
+              LIBS aeroform_draw)
 aeroform_test(render_chart_test LABEL unit SOURCES chart/chart_test.cc LIBS aeroform_chart)
 aeroform_test(render_bad_input_test LABEL cli SOURCES cli/bad_input_test.cc LIBS)
 add_dependencies(render_bad_input_test aeroform)
 aeroform_test(render_text_test LABEL unit SOURCES text/text_test.cc LIBS aeroform_text)
 aeroform_test(render_mutation_test LABEL golden SOURCES golden/mutation_test.cc
+              LIBS aeroform_scene aeroform_dashboard aeroform_gl aeroform_image)
+aeroform_test(render_reduced_test LABEL golden COST 30 SOURCES golden/reduced_test.cc
               LIBS aeroform_scene aeroform_dashboard aeroform_gl aeroform_image)
 aeroform_test(render_scene_overlap_test LABEL golden COST 300 SOURCES dashboard/scene_overlap_test.cc
               LIBS aeroform_scene aeroform_dashboard)

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <set>
 
+#include "render/draw/simplify.h"
 #include "render/gl/context.h"
 
 namespace aeroform {
@@ -190,6 +191,62 @@ draw::DrawList Panels() {
   return list;
 }
 
+// A line drawn once a pixel blends each pixel once, however often it passes: a translucent line
+// that runs over itself three times draws the bytes of one pass, where a line drawn segment by
+// segment piles its blends up. A second such line over it blends over it as a line of its own.
+TEST_F(Gl, ALineDrawnOnceAPixelBlendsEachPixelOnce) {
+  const draw::Color bg = draw::Hex(0x202838), ink = draw::Hex(0xffffff, 0.5f);
+  std::vector<draw::Vec2> path;
+  for (int i = 0; i <= 400; ++i) {
+    const float t = 0.01f * static_cast<float>(i);
+    path.emplace_back(20.3f + 30 * t, 30.2f + 12 * std::sin(2 * t));
+  }
+  std::vector<draw::Vec2> thrice = path;
+  thrice.insert(thrice.end(), path.rbegin(), path.rend());
+  thrice.insert(thrice.end(), path.begin(), path.end());
+  auto frame = [&](const std::vector<draw::Vec2>& points, bool once, bool crossed) {
+    draw::DrawList list;
+    list.width_px = 160, list.height_px = 64, list.background = bg;
+    draw::Polyline line{points, 3.0f, ink};
+    line.once = once;
+    list.items.push_back({list.Full(), line});
+    if (crossed) {
+      draw::Polyline across{{{80, 2}, {81, 30}, {80, 60}}, 4.0f, draw::Hex(0xff8000, 0.5f)};
+      across.once = true;
+      list.items.push_back({list.Full(), across});
+    }
+    return list;
+  };
+  for (const bool analytic : {false, true}) {
+    std::string error;
+    auto r = gl::Renderer::Create(160, 64, {analytic, 0}, *atlas, &error);
+    ASSERT_TRUE(r) << error;
+    auto draw_ = [&](const draw::DrawList& list) {
+      r->Draw(list);
+      std::vector<uint8_t> rgb;
+      r->ReadRgb(rgb);
+      return rgb;
+    };
+    const std::vector<uint8_t> once = draw_(frame(path, true, false));
+    EXPECT_TRUE(draw_(frame(thrice, true, false)) == once) << (analytic ? "analytic" : "aliased");
+    EXPECT_FALSE(draw_(frame(thrice, false, false)) == draw_(frame(path, false, false)));  // piled up
+    // on the path, away from its ends: the background half covered by white, once
+    const int x = 50, y = static_cast<int>(std::lround(30.2f + 12 * std::sin(2.0f)));
+    const std::array<int, 3> on = Pixel(once, 160, x, y);
+    const std::array<int, 3> want = {static_cast<int>(std::lround(255 * (0.5f * bg.r + 0.5f))),
+                                     static_cast<int>(std::lround(255 * (0.5f * bg.g + 0.5f))),
+                                     static_cast<int>(std::lround(255 * (0.5f * bg.b + 0.5f)))};
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(on[c], want[c], 1) << c;
+    // where the orange line crosses the white one, it blends over what the white one left
+    const std::vector<uint8_t> crossed = draw_(frame(thrice, true, true));
+    const float y80 = 30.2f + 12 * std::sin(2 * 0.6f);
+    const std::array<int, 3> under = Pixel(once, 160, 80, static_cast<int>(std::lround(y80)));
+    const std::array<int, 3> both = Pixel(crossed, 160, 80, static_cast<int>(std::lround(y80)));
+    const float orange[3] = {1.0f, 128.0f / 255.0f, 0.0f};
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(both[c], 0.5f * static_cast<float>(under[c]) + 0.5f * 255 * orange[c], 1.5f) << c;
+  }
+}
+
 TEST_F(Gl, PanelsPaintedByTheClearGiveTheSamePixels) {
   draw::DrawList list = Panels();
   for (const bool analytic : {false, true}) {
@@ -284,8 +341,17 @@ draw::DrawList Plot(int n, const draw::Rect& area = {20.5f, 10.3f, 150.4f, 90}) 
     dashed.points.emplace_back(plot.x + 0.45f * static_cast<float>(i),
                                plot.y + plot.h * (0.5f + 0.3f * std::cos(0.03f * static_cast<float>(i))));
   }
+  // a fading trail drawn once a pixel, simplified as the dashboard does: its last point moves on
+  draw::Polyline trail{{}, 2.5f, draw::Hex(0x40ff80)};
+  for (int i = 0; i < n; ++i) {
+    const float t = 0.02f * static_cast<float>(i);
+    trail.points.emplace_back(plot.x + 0.5f * plot.w + 0.4f * plot.w * std::sin(t) * std::cos(0.3f * t),
+                              plot.y + 0.5f * plot.h + 0.4f * plot.h * std::cos(t));
+    trail.point_colors.push_back(draw::Hex(0x40ff80, 0.2f + 0.7f * std::min(1.0f, 0.004f * static_cast<float>(i))));
+  }
   list.items.push_back({plot, chatter, draw::Layer::kPath});
   list.items.push_back({plot, dashed, draw::Layer::kPath});
+  list.items.push_back({plot, draw::Simplified(trail, draw::kSimplifyTolerancePx), draw::Layer::kPath});
   // the cursor and the marker away from the lines' ends, which only the lines' growth redraws
   const float now = plot.x + 0.37f * static_cast<float>(n / 2);
   const draw::Polyline cursor{{{now, plot.y}, {now, plot.y + plot.h}}, 1.0f, draw::Hex(0xffffff, 0.6f)};
@@ -299,8 +365,8 @@ draw::DrawList Plot(int n, const draw::Rect& area = {20.5f, 10.3f, 150.4f, 90}) 
 }
 
 // A region kept from frame to frame draws the same bytes as a whole redraw, frame after frame:
-// while its lines grow (redrawn in part), when a point of theirs moves, when they shrink, when the
-// region moves and when its items change in number (redrawn whole).
+// while its lines grow or a point of theirs moves or they shrink (redrawn in part, from the point
+// on), and when the region moves and when its items change in number (redrawn whole).
 TEST_F(Gl, ARegionKeptBetweenFramesDrawsAsAWholeRedraw) {
   std::vector<draw::DrawList> frames;
   for (int n = 0; n <= 300; n += 7) frames.push_back(Plot(n));
@@ -317,8 +383,8 @@ TEST_F(Gl, ARegionKeptBetweenFramesDrawsAsAWholeRedraw) {
   ++more.regions[0].end_item;
   frames.push_back(Plot(240, {24, 10, 150, 90}));                             // one fewer again
   frames.push_back(Plot(250, {24, 10, 150, 90}));
-  // the first frame, the second (its marker appears), and the changes above
-  const std::set<size_t> redrawn_whole = {0, 1, grown, grown + 1, grown + 2, grown + 4, grown + 5};
+  // the first frame, the second (its marker appears), the move and the changes in number
+  const std::set<size_t> redrawn_whole = {0, 1, grown + 2, grown + 4, grown + 5};
   for (const bool analytic : {false, true}) {
     std::string error;
     // an atlas each: a renderer uploads the glyphs an atlas gained since it last looked

@@ -262,7 +262,8 @@ TEST_F(Mutations, EveryPlotCurveMovedByOnePixelFails) {
   int curves = 0;
   for (size_t which = 0; which < frame->items.size(); ++which) {
     const auto* line = std::get_if<draw::Polyline>(&frame->items[which].shape);
-    if (line == nullptr || line->points.size() < 16 || !Inside(kLayout.plots, line->points.front())) continue;
+    // a series: drawn once a pixel, as simplified (render/draw/simplify.h), unlike grid and cursor
+    if (line == nullptr || !line->once || !Inside(kLayout.plots, line->points.front())) continue;
     ++curves;
     const image::Rgb8 changed = Changed([&](draw::DrawList& list) {
       for (Vec2& p : std::get<draw::Polyline>(list.items[which].shape).points) p.y() += 1.0f;
