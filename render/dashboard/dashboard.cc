@@ -315,6 +315,13 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   for (const Snapshot::Marker& m : s.markers) anchors.markers.emplace_back(rel_px(m.r_O_m), m.label);
   anchors.zone_radius_px = static_cast<float>(s.zone.radius_m * px_per_m);
   FormationLabels(s, anchors, first_item, list);
+  // the paths, up to kMaxHistory points and often many to a pixel, reduced to what the pixels
+  // show; after the labels, which then sit where every point would have put them
+  for (size_t i = first_item; i < list.items.size(); ++i) {
+    if (auto* line = std::get_if<draw::Polyline>(&list.items[i].shape); line && line->once) {
+      *line = draw::Simplified(*line, view_.simplify_px);
+    }
+  }
 }
 
 void Dashboard::FormationLabels(const Snapshot& s, const Anchors& a, size_t first_item, draw::DrawList& list) {
@@ -418,7 +425,8 @@ void Dashboard::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::R
   auto path = [&](const std::vector<Eigen::Vector3d>& pts, Color c, float w, float on, float off) {
     draw::Polyline line{{}, w * u, c, {}, on * u, off * u};
     for (const auto& q : pts) line.points.push_back(rel_px(q));
-    if (line.points.size() >= 2) p.Add(draw::Simplified(line, view_.simplify_px), draw::Layer::kPath);
+    // every point, drawn once a pixel: simplified after the labels are placed (FormationView)
+    if (line.points.size() >= 2) p.Add(draw::Simplified(line, 0.0f), draw::Layer::kPath);
   };
   path(s.reference_path, kReference.WithAlpha(0.8f), 1.5f, 8, 5);
   path(s.predicted_free_path, kPredicted.WithAlpha(0.7f), 1.5f, 3, 4);
@@ -436,8 +444,7 @@ void Dashboard::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::R
     const float age = static_cast<float>(i + 1) / static_cast<float>(n);
     trail.point_colors.push_back(kSat2.WithAlpha(0.12f + 0.8f * age));
   }
-  // up to kMaxHistory points, often many to a pixel: what the pixels can show of them
-  p.Add(draw::Simplified(trail, view_.simplify_px), draw::Layer::kPath);
+  p.Add(draw::Simplified(trail, 0.0f), draw::Layer::kPath);
   if (s.reference_now) {
     p.Add(draw::Disc{rel_px(*s.reference_now), 4.5f * u, 2.5f * u, kReference});
   }
