@@ -119,6 +119,9 @@ void LabelPlacer::MarkItem(const draw::Item& item) {
   } else if (const auto* l = std::get_if<draw::Polyline>(&item.shape)) {
     // samples half a cell apart, each grown by the half width and half a cell: no gap between them
     const float pad = 0.5f * l->width_px + 0.5f * cell_;
+    // only the samples whose boxes can reach the cells: a zoomed view's segments may run for
+    // kilometres of pixels outside it (a pixel more of margin for the rounding)
+    const Rect reach = draw::Grown(draw::Intersection(item.clip, region_), pad + 1.0f);
     const size_t n = l->points.size();
     for (size_t i = 0; i < n; ++i) {
       if (i + 1 == n && !(l->closed && n > 2)) {
@@ -131,9 +134,6 @@ void LabelPlacer::MarkItem(const draw::Item& item) {
       const float half_cells = (b - a).norm() / (0.5f * cell_);
       if (!std::isfinite(half_cells)) continue;
       const int steps = std::max(1, static_cast<int>(std::min(std::ceil(half_cells), 1e6f)));
-      // only the samples whose boxes can reach the cells: a zoomed view's segments may run for
-      // kilometres of pixels outside it (a pixel more of margin for the rounding)
-      const Rect reach = draw::Grown(draw::Intersection(item.clip, region_), pad + 1.0f);
       const auto inside = Within(a, b, reach);
       if (!inside) continue;
       const int k0 = std::max(0, static_cast<int>(std::floor(inside->first * static_cast<float>(steps))) - 1);
