@@ -7,6 +7,8 @@
 #include <utility>
 #include <variant>
 
+#include <Eigen/Geometry>
+
 #include "render/gl/gl.h"
 #include "render/gl/prepaint.h"
 #include "render/gl/retained.h"
@@ -199,6 +201,12 @@ class Tessellator {
   unsigned TakeKinds() { return std::exchange(kinds_, 0u); }
   /// Line segments that cannot touch `pixels` are left out (a region redrawn in part).
   void set_cull(const PixelRect& pixels) { cull_ = pixels; }
+  /// Where the next once-line of one colour puts the triangles of its second pass (none: it takes
+  /// its first pass's again). That pass may cover any pixels that hold those of the first: a pixel
+  /// the first did not reach keeps alpha 1, so the blend leaves it as it is (Flush2d).
+  void set_cover(std::vector<uint32_t>* cover) { cover_ = cover; }
+  /// The boxes of second passes made since the last call.
+  long long TakeBoxes() { return std::exchange(boxes_, 0); }
 
   void operator()(const draw::Triangles& t) {
     for (const draw::Vec2& p : t.corners) Push(p, t.color, {0, 0}, {0, 0, 0, 0});
@@ -276,6 +284,7 @@ class Tessellator {
     const float pad = hw + 0.5f;
     const float reach = hw + pad + 1.0f;
     float along = 0.0f;
+    CoverRun cover;
     for (size_t i = 0; i + 1 < l.points.size(); ++i) {
       const draw::Vec2 a = l.points[i], b = l.points[i + 1];
       const draw::Vec2 d = b - a;
@@ -287,9 +296,47 @@ class Tessellator {
       const draw::Color ca = l.point_colors.empty() ? l.color : l.point_colors[i];
       const draw::Color cb = l.point_colors.empty() ? l.color : l.point_colors[i + 1];
       const float param[4] = {hw, len, before, 4};
+      if (cover_ && cover.segments == 0) cover.first_index = indices_.size();
       Quad({a0 + nrm * pad, ca, {pad, -pad}}, {a0 - nrm * pad, ca, {-pad, -pad}},
            {b0 - nrm * pad, cb, {-pad, len + pad}}, {b0 + nrm * pad, cb, {pad, len + pad}}, param);
+      if (cover_) {
+        for (size_t k = out_.size() - 4; k < out_.size(); ++k) cover.box.extend(Eigen::Vector2f(out_[k].x, out_[k].y));
+        cover.quads_px += (len + 2.0f * pad) * 2.0f * pad;
+        if (++cover.segments == CoverRun::kSegments) EndCover(cover, ca);
+      }
     }
+    if (cover_) EndCover(cover, l.point_colors.empty() ? l.color : l.point_colors.back());
+  }
+  // consecutive segments of a once-line, for its second pass: their quads, or the box around
+  // them where that box is the smaller (a line that chatters to and fro within a few pixels)
+  struct CoverRun {
+    static constexpr size_t kSegments = 64;
+    size_t first_index = 0, segments = 0;
+    Eigen::AlignedBox2f box;
+    float quads_px = 0.0f;
+  };
+  void EndCover(CoverRun& run, const draw::Color& c) {
+    if (run.segments == 0) return;
+    // the pixels it costs are those the scissor (the cull) lets through; the box itself is left
+    // to the scissor, which under multisampling lets through what it lets through of the quads
+    Eigen::AlignedBox2f seen = run.box;
+    if (cull_) {
+      seen = seen.intersection(Eigen::AlignedBox2f(Eigen::Vector2f(cull_->x0, cull_->y0),
+                                                   Eigen::Vector2f(cull_->x1, cull_->y1)));
+    }
+    if (!seen.isEmpty() && seen.volume() < run.quads_px) {
+      const auto first = static_cast<uint32_t>(out_.size());
+      const float param[4] = {0, 0, 0, 4};
+      for (const auto corner : {Eigen::AlignedBox2f::BottomLeft, Eigen::AlignedBox2f::BottomRight,
+                                Eigen::AlignedBox2f::TopRight, Eigen::AlignedBox2f::TopLeft}) {
+        Vertex(run.box.corner(corner), c, {0, 0}, param);
+      }
+      for (const uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) cover_->push_back(first + i);
+      ++boxes_;
+    } else {
+      cover_->insert(cover_->end(), indices_.begin() + static_cast<std::ptrdiff_t>(run.first_index), indices_.end());
+    }
+    run = CoverRun{};
   }
 
   void operator()(const draw::Disc& c) {
@@ -370,6 +417,8 @@ class Tessellator {
   bool fringes_;
   unsigned kinds_ = 0;
   std::optional<PixelRect> cull_;
+  std::vector<uint32_t>* cover_ = nullptr;
+  long long boxes_ = 0;
 };
 
 }  // namespace
@@ -391,6 +440,8 @@ struct Renderer::Gl {
   std::vector<Vertex2d> vertices;
   // three a triangle into `vertices`, which hold a quad's four corners once each
   std::vector<uint32_t> indices;
+  // a once-line's second pass, when it is not its first's again (Tessellator::set_cover)
+  std::vector<uint32_t> cover_indices;
   GLuint ibo2d = 0;
   std::vector<Vertex2d> scratch;  // an item's vertices, for its footprint
   std::vector<uint32_t> scratch_indices;
@@ -600,12 +651,15 @@ void Renderer::Flush2d(const PixelRect& scissor, unsigned kinds, const draw::Pol
   glBindBuffer(GL_ARRAY_BUFFER, g.vbo2d);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.vertices.size() * sizeof(Vertex2d)),
                g.vertices.data(), GL_STREAM_DRAW);
+  // a once-line's second pass after its first, in the same buffer
+  const auto count = static_cast<GLsizei>(g.indices.size());
+  const auto cover_count = static_cast<GLsizei>(g.cover_indices.size());
+  g.indices.insert(g.indices.end(), g.cover_indices.begin(), g.cover_indices.end());
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo2d);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER,
                static_cast<GLsizeiptr>(g.indices.size() * sizeof(uint32_t)), g.indices.data(),
                GL_STREAM_DRAW);
   Scissor(scissor);
-  const auto count = static_cast<GLsizei>(g.indices.size());
   if (once) {
     // the framebuffer's alpha is 1 everywhere (opaque clears, and blending keeps it so): pass 1
     // leaves 1 − (largest α·cover) there, pass 2 blends the colour by it and puts 1 back, so a
@@ -618,13 +672,18 @@ void Renderer::Flush2d(const PixelRect& scissor, unsigned kinds, const draw::Pol
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glBlendEquation(GL_FUNC_ADD);
     glBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_DST_ALPHA, GL_ONE, GL_ZERO);
-    if (OneColour(*once) && shader_per_batch_) {
+    if (OneColourPass(*once)) {
       glUseProgram(g.one_colour.id);
       glUniform2f(g.one_colour.u_size, static_cast<float>(width_), static_cast<float>(height_));
     } else {
       glUniform1i(p.u_pass, 2);
     }
-    glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+    if (cover_count > 0) {
+      glDrawElements(GL_TRIANGLES, cover_count, GL_UNSIGNED_INT,
+                     reinterpret_cast<const void*>(static_cast<uintptr_t>(count) * sizeof(uint32_t)));
+    } else {
+      glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+    }
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   } else {
     glUniform1i(p.u_pass, 0);
@@ -632,7 +691,10 @@ void Renderer::Flush2d(const PixelRect& scissor, unsigned kinds, const draw::Pol
   }
   g.vertices.clear();
   g.indices.clear();
+  g.cover_indices.clear();
 }
+
+bool Renderer::OneColourPass(const draw::Polyline& once) const { return shader_per_batch_ && OneColour(once); }
 
 void Renderer::DrawMesh(const draw::Mesh& mesh, const draw::Rect& r) {
   Gl& g = *gl_;
@@ -722,7 +784,7 @@ void Renderer::Draw(const draw::DrawList& list) {
     for (const size_t i : painted->fills) skip[i] = true;
   }
   const PixelRect frame{0, 0, width_, height_};
-  region_drawn_px_ = region_px_ = 0;
+  region_drawn_px_ = region_px_ = cover_rects_drawn_ = 0;
   size_t next = 0;  // the first item not drawn yet
   for (size_t r = 0; r < list.regions.size(); ++r) {
     const draw::Region& region = list.regions[r];
@@ -765,11 +827,13 @@ void Renderer::DrawRange(const draw::DrawList& list, size_t first, size_t end, c
         batch = scissor;
         tess.set_cull(scissor);
       }
+      tess.set_cover(once && cover_rects_ && OneColourPass(*line) ? &g.cover_indices : nullptr);
       std::visit(tess, item.shape);
       if (once) Flush2d(batch, tess.TakeKinds(), line);  // a batch of its own: others blend over it
     }
   }
   Flush2d(batch, tess.TakeKinds());
+  cover_rects_drawn_ += tess.TakeBoxes();
 }
 
 void Renderer::DrawRegion(const draw::DrawList& list, size_t r, const std::vector<bool>& skip) {

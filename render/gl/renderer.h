@@ -45,6 +45,14 @@ class Renderer {
   /// every kind, for comparing them.
   void set_shader_per_batch(bool on) { shader_per_batch_ = on; }
 
+  /// Whether a once-line of one colour (draw::Polyline::once) takes its colour, the second pass,
+  /// from boxes around runs of its segments where they are smaller than the segments' quads (on by
+  /// default): a line that chatters within a few pixels then blends them from a few rectangles.
+  /// The pixels are the same either way: off is for comparing them.
+  void set_cover_rects(bool on) { cover_rects_ = on; }
+  /// The boxes the last frame's once-lines took their colour from.
+  long long cover_rects_drawn() const { return cover_rects_drawn_; }
+
   /// Whether the draw list's regions keep their pixels from frame to frame, redrawn only where
   /// their items changed (render/gl/retained.h; on by default). The pixels are the same either
   /// way: off is for comparing them.
@@ -62,6 +70,8 @@ class Renderer {
   // `once`: they are that once-line's (draw::Polyline::once), drawn in two passes: the largest
   // coverage of each pixel into the framebuffer's alpha, then the colour blended by it
   void Flush2d(const PixelRect& scissor, unsigned kinds, const draw::Polyline* once = nullptr);
+  // whether a once-line's second pass takes the shader that only writes its one colour
+  bool OneColourPass(const draw::Polyline& once) const;
   // items [first, end) of `list`, but those `skip` marks, within the pixels `within`
   void DrawRange(const draw::DrawList& list, size_t first, size_t end, const std::vector<bool>* skip,
                  const PixelRect& within);
@@ -82,8 +92,9 @@ class Renderer {
   int width_, height_;
   Antialiasing aa_;
   text::GlyphAtlas& atlas_;
-  bool prepaint_ = true, prepainted_ = false, shader_per_batch_ = true, retain_ = true;
-  long long region_drawn_px_ = 0, region_px_ = 0;
+  bool prepaint_ = true, prepainted_ = false, shader_per_batch_ = true, retain_ = true,
+       cover_rects_ = true;
+  long long region_drawn_px_ = 0, region_px_ = 0, cover_rects_drawn_ = 0;
 };
 
 }  // namespace aeroform::gl

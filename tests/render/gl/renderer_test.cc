@@ -247,6 +247,65 @@ TEST_F(Gl, ALineDrawnOnceAPixelBlendsEachPixelOnce) {
   }
 }
 
+// A once-line of one colour takes its colour from boxes around runs of its segments where they are
+// smaller than the segments' quads: the same pixels as from the quads, for lines that chatter (solid,
+// dashed, fading in alpha, across a clip's edge), under a line of several colours that takes no boxes,
+// aliased, analytic and multisampled, and in a region redrawn in part.
+TEST_F(Gl, ALinesColourFromBoxesAroundItsSegmentsIsTheColourFromTheirQuads) {
+  auto chatter = [](float y0, float amplitude, float phase) {
+    std::vector<draw::Vec2> points;
+    for (int i = 0; i <= 3000; ++i) {
+      const float t = static_cast<float>(i);
+      const float x = 4.3f + 0.05f * t;
+      points.emplace_back(x, y0 + amplitude * std::sin(2.3f * t + phase) + 4.0f * std::sin(0.01f * t));
+    }
+    return points;
+  };
+  draw::DrawList list;
+  list.width_px = 160, list.height_px = 96, list.background = draw::Hex(0x202838);
+  draw::Polyline solid{chatter(20.2f, 9.0f, 0.0f), 1.8f, draw::Hex(0xffffff, 0.6f)};
+  draw::Polyline dashed{chatter(46.7f, 6.0f, 1.0f), 1.8f, draw::Hex(0xf0d040, 0.8f)};
+  dashed.dash_on_px = 5, dashed.dash_off_px = 3;
+  draw::Polyline fading{chatter(70.1f, 12.0f, 2.0f), 2.5f, draw::Hex(0x80c0ff)};
+  draw::Polyline rainbow{chatter(58.0f, 20.0f, 0.5f), 1.5f, draw::Hex(0xffffff)};
+  for (size_t i = 0; i < fading.points.size(); ++i) {
+    const float age = static_cast<float>(i) / static_cast<float>(fading.points.size());
+    fading.point_colors.push_back(draw::Hex(0x80c0ff, 0.12f + 0.8f * age));
+    rainbow.point_colors.push_back(draw::Hex(i % 2 ? 0xff4040 : 0x40ff40, 0.5f));
+  }
+  const draw::Rect clip{10.5f, 5.0f, 130.0f, 80.0f};  // the lines run past its edges
+  for (draw::Polyline* line : {&solid, &dashed, &fading, &rainbow}) {
+    line->once = true;
+    list.items.push_back({line == &solid ? list.Full() : clip, *line});
+  }
+  list.regions.push_back({{0, 0, 160, 96}, 0, list.items.size()});
+  draw::DrawList moved = list;  // a kept region whose last points moved: redrawn in part
+  std::get<draw::Polyline>(moved.items[0].shape).points.back() += draw::Vec2(0, 3);
+  for (const gl::Antialiasing aa : {gl::Antialiasing{false, 0}, gl::Antialiasing{true, 0}, gl::Antialiasing{true, 4}}) {
+    const std::string name = aa.msaa_samples ? "msaa" : aa.analytic ? "analytic" : "aliased";
+    std::string error;
+    auto r = gl::Renderer::Create(160, 96, aa, *atlas, &error);
+    ASSERT_TRUE(r) << error;
+    std::vector<std::vector<uint8_t>> frames[2];
+    for (const bool boxes : {false, true}) {
+      r->set_cover_rects(boxes);
+      for (const draw::DrawList* l : {&list, &moved}) {
+        r->Draw(*l);
+        if (boxes) {
+          EXPECT_GT(r->cover_rects_drawn(), 10) << name;
+        } else {
+          EXPECT_EQ(r->cover_rects_drawn(), 0) << name;
+        }
+        frames[boxes].emplace_back();
+        r->ReadRgb(frames[boxes].back());
+      }
+    }
+    EXPECT_TRUE(frames[0][0] == frames[1][0]) << name;
+    EXPECT_TRUE(frames[0][1] == frames[1][1]) << name << ", redrawn in part";
+    EXPECT_FALSE(frames[1][0] == frames[1][1]) << name;  // (the moved point shows)
+  }
+}
+
 TEST_F(Gl, PanelsPaintedByTheClearGiveTheSamePixels) {
   draw::DrawList list = Panels();
   for (const bool analytic : {false, true}) {
