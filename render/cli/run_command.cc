@@ -384,7 +384,8 @@ int FinishRun(const RunPlan& p, FramePipeline* frames, RunOutputs& outputs, Atom
     code = kExitIo;
   }
   WriteFileAtomic(p.dir / "summary.json", SummaryJson(model, run, info));  // if even this fails: exit 3
-  bool review = whole && p.scene.spec.run.review_page && code != kExitIo;
+  // (a run that takes no steps, run.simulate = false, has no telemetry to review)
+  bool review = whole && p.scene.spec.run.review_page && p.scene.spec.run.simulate && code != kExitIo;
   if (review) {
     // from the files just written, as `aeroform review DIR` would (render/review/page.h); a run
     // that failed gets one where its outputs allow, and keeps its own exit code and message

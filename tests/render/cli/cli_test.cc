@@ -692,6 +692,13 @@ TEST(Cli, SelectedSceneCarriesTheWeightsTheSelectionStudyFinds) {
                                  (dir / "thesis").string() + "'");
   ASSERT_EQ(thesis.code, 0) << thesis.err;
   EXPECT_NE(Slurp(dir / "thesis" / "summary.json").find("\"saturates\": true"), std::string::npos);
+  // with its frame: it takes no steps, so it has no review page (which reads the telemetry)
+  const Result drawn = Aeroform("run '" AEROFORM_SOURCE_DIR "/scenes/k2_lqr_selection_base.toml' -q -o '" +
+                                (dir / "drawn").string() + "'");
+  ASSERT_EQ(drawn.code, 0) << drawn.err;
+  EXPECT_TRUE(drawn.err.empty()) << drawn.err;
+  EXPECT_TRUE(fs::is_regular_file(dir / "drawn" / "summary.json"));
+  EXPECT_FALSE(fs::exists(dir / "drawn" / "review.html"));
 }
 
 }  // namespace
