@@ -41,6 +41,7 @@ void OrbitNoIo(benchmark::State& st, const std::string& controller) {
   }
   st.counters["sim_s_per_wall_s"] = benchmark::Counter(
       model->TimeOf(model->n_ticks) * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["steps"] = static_cast<double>(model->n_ticks);
 }
 BENCHMARK_CAPTURE(OrbitNoIo, turning_plates, std::string())->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(OrbitNoIo, held_plates, std::string("none"))->Unit(benchmark::kMicrosecond);
@@ -66,6 +67,7 @@ void SceneOrbit(benchmark::State& st, const std::string& stem) {
     const aeroform::RunResult r = aeroform::Run(*model, none, false);
     benchmark::DoNotOptimize(r.final_state.sat[1].x_O.data());
   }
+  st.counters["steps"] = static_cast<double>(model->n_ticks);
 }
 BENCHMARK_CAPTURE(SceneOrbit, avoid_linear, std::string("k1_avoid_linear"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(SceneOrbit, lqr, std::string("k2_lqr_reconfiguration"))->Unit(benchmark::kMillisecond);
