@@ -1,7 +1,7 @@
 #!/bin/bash
 # Issue 21's targets measured in one run, on this machine, as a markdown table (docs/performance.md,
 # "Issue 21's targets"). A benchmark, not a test: the machine is shared, so run it on an idle one
-# and compare figures of one run only. About 15 minutes on the 2-core CI machine.
+# and compare figures of one run only. About 12 minutes with RUNS=3 on the 2-core CI machine.
 #
 #   tests/bench/targets.sh [BUILD_DIR]        (default: build; RUNS=3: the best of three;
 #                                             SCENES='scenes/demo.toml ...': only those for the fps)
