@@ -13,33 +13,35 @@ bool Near(const Color& a, const Color& b, float tolerance) {
 
 // The run of points from an anchor: which ends a chord from the anchor may take so that every
 // point passed lies within the tolerance of it. A point passed at distance d > tolerance allows
-// the directions within asin(tolerance / d) of its own (a wedge, kept as its two edges' unit
-// vectors: it is under 180°); one nearer allows any. An end at least as far as every point passed
-// then keeps each of them within the tolerance of the chord.
+// the directions within asin(tolerance / d) of its own (a wedge, kept as its two edges' vectors,
+// not normalised: only the signs of their products are read; it is under 180°); one nearer allows
+// any. An end at least as far as every point passed then keeps each of them within the tolerance
+// of the chord.
 struct Run {
   Eigen::Vector2d anchor, lo{0, 0}, hi{0, 0};  // the wedge's clockwise and anticlockwise edges
-  double farthest = 0.0;
-  double length = 0.0;  // along the points passed, to the last (dashed lines only)
-  bool aimed = false;   // whether a passed point has set the wedge
-  bool empty = false;   // no direction is left
+  double farthest2 = 0.0;  // the squared distance of the farthest point passed
+  double length = 0.0;     // along the points passed, to the last (dashed lines only)
+  bool aimed = false;      // whether a passed point has set the wedge
+  bool empty = false;      // no direction is left
 
   static double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-  // whether the chord may end at anchor + v, |v| = d
-  bool Allows(const Eigen::Vector2d& v, double d) const {
-    if (d < farthest) return false;
+  // whether the chord may end at anchor + v, |v|² = d2
+  bool Allows(const Eigen::Vector2d& v, double d2) const {
+    if (d2 < farthest2) return false;
     if (!aimed) return true;  // every point passed is within the tolerance of the anchor
     return !empty && Cross(lo, v) >= 0.0 && Cross(v, hi) >= 0.0;
   }
   // how much longer the points passed and then `step` more are than the chord of length d
   double Slack(double step, double d) const { return length + step - d; }
-  void Pass(const Eigen::Vector2d& v, double d, double step, double tolerance) {
+  void Pass(const Eigen::Vector2d& v, double d2, double step, double tolerance) {
     length += step;
-    farthest = std::max(farthest, d);
-    if (d <= tolerance) return;
-    // the point's own direction turned by ∓asin(tolerance / d)
-    const Eigen::Vector2d e = v / d, side(-e.y(), e.x());
-    const double s = tolerance / d, c = std::sqrt(1.0 - s * s);
-    const Eigen::Vector2d new_lo = c * e - s * side, new_hi = c * e + s * side;
+    farthest2 = std::max(farthest2, d2);
+    const double t2 = tolerance * tolerance;
+    if (d2 <= t2) return;
+    // the point's own direction turned by ∓asin(tolerance / d), times d²: cos·d·v ∓ sin·d·v⊥
+    const Eigen::Vector2d side(-v.y(), v.x());
+    const double c = std::sqrt(d2 - t2);
+    const Eigen::Vector2d new_lo = c * v - tolerance * side, new_hi = c * v + tolerance * side;
     if (!aimed) {
       lo = new_lo, hi = new_hi, aimed = true;
       return;
@@ -83,19 +85,19 @@ Polyline Simplified(const Polyline& line, float tolerance_px, float color_tolera
     const Eigen::Vector2d p = at(i);
     const double step = dashed ? (p - last).norm() : 0.0;
     Eigen::Vector2d v = p - run.anchor;
-    double d = v.norm();
-    if (!run.Allows(v, d) || (dashed && run.Slack(step, d) > phase_left)) {
+    double d2 = v.squaredNorm();
+    if (!run.Allows(v, d2) || (dashed && run.Slack(step, std::sqrt(d2)) > phase_left)) {
       // the run ends at the point before, which it allowed (the first point of a run is always allowed)
       if (dashed) phase_left -= run.Slack(0.0, (last - run.anchor).norm());
       anchor = i - 1;
       keep(anchor);
       run = Run{last};
-      v = p - last, d = v.norm();
+      v = p - last, d2 = v.squaredNorm();
     }
-    run.Pass(v, d, step, tol);
+    run.Pass(v, d2, step, tol);
     if (colors && !Near(line.point_colors[i], line.point_colors[anchor], color_tolerance) && i + 1 < n) {
       // too different a colour to be dropped: it ends the run
-      if (dashed) phase_left -= run.Slack(0.0, d);
+      if (dashed) phase_left -= run.Slack(0.0, std::sqrt(d2));
       anchor = i;
       keep(anchor);
       run = Run{p};
