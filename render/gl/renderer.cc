@@ -285,6 +285,8 @@ class Tessellator {
     const float reach = hw + pad + 1.0f;
     float along = 0.0f;
     CoverRun cover;
+    // the boxes' colour: a line that takes them has one but for alpha
+    const draw::Color rgb = l.point_colors.empty() ? l.color : l.point_colors.front();
     for (size_t i = 0; i + 1 < l.points.size(); ++i) {
       const draw::Vec2 a = l.points[i], b = l.points[i + 1];
       const draw::Vec2 d = b - a;
@@ -302,10 +304,10 @@ class Tessellator {
       if (cover_) {
         for (size_t k = out_.size() - 4; k < out_.size(); ++k) cover.box.extend(Eigen::Vector2f(out_[k].x, out_[k].y));
         cover.quads_px += (len + 2.0f * pad) * 2.0f * pad;
-        if (++cover.segments == CoverRun::kSegments) EndCover(cover, ca);
+        if (++cover.segments == CoverRun::kSegments) EndCover(cover, rgb);
       }
     }
-    if (cover_) EndCover(cover, l.point_colors.empty() ? l.color : l.point_colors.back());
+    if (cover_) EndCover(cover, rgb);
   }
   // consecutive segments of a once-line, for its second pass: their quads, or the box around
   // them where that box is the smaller (a line that chatters to and fro within a few pixels)
@@ -625,7 +627,7 @@ bool Renderer::LinkProgram2d(unsigned kinds, std::string* error) {
   return true;
 }
 
-void Renderer::Flush2d(const PixelRect& scissor, unsigned kinds, const draw::Polyline* once) {
+void Renderer::Flush2d(const PixelRect& scissor, unsigned kinds, const draw::Polyline* once, bool one_colour) {
   Gl& g = *gl_;
   if (g.vertices.empty()) return;
   if (atlas_.TakeDirty()) {
@@ -672,7 +674,7 @@ void Renderer::Flush2d(const PixelRect& scissor, unsigned kinds, const draw::Pol
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glBlendEquation(GL_FUNC_ADD);
     glBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_DST_ALPHA, GL_ONE, GL_ZERO);
-    if (OneColourPass(*once)) {
+    if (one_colour) {
       glUseProgram(g.one_colour.id);
       glUniform2f(g.one_colour.u_size, static_cast<float>(width_), static_cast<float>(height_));
     } else {
@@ -693,8 +695,6 @@ void Renderer::Flush2d(const PixelRect& scissor, unsigned kinds, const draw::Pol
   g.indices.clear();
   g.cover_indices.clear();
 }
-
-bool Renderer::OneColourPass(const draw::Polyline& once) const { return shader_per_batch_ && OneColour(once); }
 
 void Renderer::DrawMesh(const draw::Mesh& mesh, const draw::Rect& r) {
   Gl& g = *gl_;
@@ -827,9 +827,11 @@ void Renderer::DrawRange(const draw::DrawList& list, size_t first, size_t end, c
         batch = scissor;
         tess.set_cull(scissor);
       }
-      tess.set_cover(once && cover_rects_ && OneColourPass(*line) ? &g.cover_indices : nullptr);
+      // its second pass by the shader that only writes its colour, from boxes where they are smaller
+      const bool one_colour = once && shader_per_batch_ && OneColour(*line);
+      tess.set_cover(one_colour && cover_rects_ ? &g.cover_indices : nullptr);
       std::visit(tess, item.shape);
-      if (once) Flush2d(batch, tess.TakeKinds(), line);  // a batch of its own: others blend over it
+      if (once) Flush2d(batch, tess.TakeKinds(), line, one_colour);  // a batch of its own: others blend over it
     }
   }
   Flush2d(batch, tess.TakeKinds());

@@ -68,10 +68,10 @@ class Renderer {
   bool Init(std::string* error);
   // the batched 2-D vertices, of the `kinds` the tessellator reports, drawn clipped to `clip`;
   // `once`: they are that once-line's (draw::Polyline::once), drawn in two passes: the largest
-  // coverage of each pixel into the framebuffer's alpha, then the colour blended by it
-  void Flush2d(const PixelRect& scissor, unsigned kinds, const draw::Polyline* once = nullptr);
-  // whether a once-line's second pass takes the shader that only writes its one colour
-  bool OneColourPass(const draw::Polyline& once) const;
+  // coverage of each pixel into the framebuffer's alpha, then the colour blended by it (by the
+  // shader that only writes the colour when `one_colour`: the line has one but for alpha)
+  void Flush2d(const PixelRect& scissor, unsigned kinds, const draw::Polyline* once = nullptr,
+               bool one_colour = false);
   // items [first, end) of `list`, but those `skip` marks, within the pixels `within`
   void DrawRange(const draw::DrawList& list, size_t first, size_t end, const std::vector<bool>* skip,
                  const PixelRect& within);
