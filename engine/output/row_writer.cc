@@ -1,5 +1,6 @@
 #include "engine/output/row_writer.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <string>
 
@@ -44,7 +45,8 @@ bool RowWriter::Finish() {
 
 void RowWriter::Loop() {
   std::vector<double> block;
-  std::string text;
+  TelemetryText writer;
+  std::vector<char> text;  // grown once: resizing a string to the block's most would fill it each time
   for (;;) {
     {
       std::unique_lock<std::mutex> lock(mutex_);
@@ -54,11 +56,12 @@ void RowWriter::Loop() {
       has_pending_ = false;
     }
     changed_.notify_all();
-    text.clear();
-    for (size_t row = 0; row < block.size(); row += columns_) AppendTelemetryText(block.data() + row, columns_, text);
+    text.resize(std::max(text.size(), block.size() / columns_ * writer.RowChars()));
+    char* end = text.data();
+    for (size_t row = 0; row < block.size(); row += columns_) end = writer.Write(block.data() + row, end);
     if (!failed_.load(std::memory_order_relaxed)) {  // after a failure the rest is dropped: the run stops, its file is not kept
       errno = 0;
-      out_.write(text.data(), static_cast<std::streamsize>(text.size()));
+      out_.write(text.data(), static_cast<std::streamsize>(end - text.data()));
       out_.flush();
       if (!out_) {
         errno_ = errno;

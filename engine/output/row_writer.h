@@ -10,7 +10,7 @@
 
 namespace aeroform {
 
-/// Collects rows of telemetry values and writes their text (AppendTelemetryText) to a stream, in
+/// Collects rows of telemetry values and writes their text (TelemetryText) to a stream, in
 /// order, from a second thread; the stream is the thread's alone until Finish returns.
 class RowWriter {
  public:

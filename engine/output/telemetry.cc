@@ -1,11 +1,11 @@
 #include "engine/output/telemetry.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include <Eigen/Geometry>
 
-#include "engine/core/number_text.h"
 #include "engine/core/units.h"
 #include "engine/core/feature.h"
 
@@ -86,18 +86,60 @@ void AppendTelemetryValues(const StepRecord& r, const ZoneStatus& z, std::vector
 std::string TelemetryRow(const StepRecord& r, const ZoneStatus& z) {
   std::vector<double> values;
   AppendTelemetryValues(r, z, values);
-  std::string row;
-  AppendTelemetryText(values.data(), values.size(), row);
+  TelemetryText text;
+  std::string row(text.RowChars(), '\0');
+  row.resize(text.Write(values.data(), row.data()) - row.data());
   return row;
 }
 
-void AppendTelemetryText(const double* values, size_t count, std::string& row) {
-  for (size_t i = 0; i < count; ++i) {
-    if (i > 0) row += ',';
-    if (TelemetryColumnIsFlag(i)) row += values[i] != 0.0 ? '1' : '0';
-    else if (!std::isnan(values[i])) AppendNumber(row, values[i]);
+TelemetryText::TelemetryText() {
+  const std::vector<std::string>& names = TelemetryColumns();
+  const auto index_of = [&](const std::string& name) {
+    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  cells_.resize(names.size());
+  start_.resize(names.size() + 1);
+  for (size_t i = 0; i < names.size(); ++i) {
+    cells_[i].flag = TelemetryColumnIsFlag(i);
+    // "u1_cmd" is often "u1"; "u1_dem" is often "u1" or, saturated, "u1_cmd"
+    for (const auto& [suffix, earlier] : {std::pair<std::string, std::vector<std::string>>{"_cmd", {""}},
+                                          {"_dem", {"", "_cmd"}}}) {
+      const size_t at = names[i].find(suffix);
+      if (at == std::string::npos) continue;
+      for (size_t k = 0; k < earlier.size(); ++k) {
+        const int j = index_of(std::string(names[i]).replace(at, suffix.size(), earlier[k]));
+        if (j < static_cast<int>(i)) cells_[i].same_as[k] = j;
+      }
+    }
   }
-  row += '\n';
+}
+
+char* TelemetryText::Write(const double* values, char* out) {
+  // straight into the caller's characters: appending to a string cost a third of the text's time
+  for (size_t i = 0; i < cells_.size(); ++i) {
+    if (i > 0) *out++ = ',';
+    start_[i] = out;
+    const double v = values[i];
+    const Cell& c = cells_[i];
+    if (c.flag) {
+      *out++ = v != 0.0 ? '1' : '0';
+      continue;
+    }
+    if (std::isnan(v)) continue;
+    const int same = c.same_as[0] >= 0 && values[c.same_as[0]] == v   ? c.same_as[0]
+                     : c.same_as[1] >= 0 && values[c.same_as[1]] == v ? c.same_as[1]
+                                                                       : -1;
+    if (same >= 0 && std::signbit(values[same]) == std::signbit(v)) {  // 0 and -0 are equal, not the same text
+      const char* from = start_[same];
+      const char* to = start_[same + 1] - 1;  // before the comma that follows
+      out = std::copy(from, to, out);
+    } else {
+      out = std::to_chars(out, out + kCellChars - 1, v).ptr;
+    }
+  }
+  start_[cells_.size()] = out + 1;
+  *out++ = '\n';
+  return out;
 }
 
 }  // namespace aeroform

@@ -29,8 +29,29 @@ void AppendTelemetryValues(const StepRecord& record, const ZoneStatus& zone, std
 
 /// One row (with newline) of the same values; NaN values are written as empty cells.
 std::string TelemetryRow(const StepRecord& record, const ZoneStatus& zone);
-/// The text of one row of `count` values (AppendTelemetryValues' order), appended to `row`.
-void AppendTelemetryText(const double* values, size_t count, std::string& row);
+
+/// Writes rows of telemetry values (AppendTelemetryValues' order) as text: numbers as their
+/// shortest round-trip text, NaN as an empty cell, flags as 0 or 1. A command and a demand equal
+/// what was realised on most steps, so such a cell copies the earlier cell's text when the two
+/// values are the same, rather than making it again (docs/performance.md, "Telemetry's text").
+class TelemetryText {
+ public:
+  TelemetryText();
+  /// The most characters a row takes, with its newline.
+  size_t RowChars() const { return cells_.size() * kCellChars + 1; }
+  /// Writes one row at `out`, which has room for RowChars(); returns its end.
+  char* Write(const double* values, char* out);
+
+ private:
+  // the shortest round-trip text of a double is 24 characters at most ("-2.2250738585072014e-308")
+  static constexpr size_t kCellChars = 25;  // with its comma
+  struct Cell {
+    bool flag = false;
+    int same_as[2] = {-1, -1};  // earlier columns that often hold the same value (-1: none)
+  };
+  std::vector<Cell> cells_;
+  std::vector<const char*> start_;  // where each cell's text starts in this row (and the row's end)
+};
 
 }  // namespace aeroform
 

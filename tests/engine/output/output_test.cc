@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -10,6 +13,7 @@
 #include "engine/avoidance/controller.h"
 #include "engine/avoidance/feature.h"
 #include "engine/core/hcw.h"
+#include "engine/core/number_text.h"
 #include "engine/io/files.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
@@ -118,6 +122,47 @@ TEST(Telemetry, TheWriterThreadWritesEveryRowInOrder) {
   EXPECT_FALSE(recorder.write_failed());
   EXPECT_EQ(std::count(direct.text.begin(), direct.text.end(), '\n'), 5001);
   EXPECT_TRUE(out.str() == direct.text) << out.str().size() << " against " << direct.text.size() << " bytes";
+}
+
+TEST(Telemetry, ACellCopiedFromAnEarlierCellIsTheTextOfItsOwnValue) {
+  // the text as defined, a cell at a time: what TelemetryText's copies must reproduce
+  const std::vector<std::string>& names = TelemetryColumns();
+  const auto plain = [&](const std::vector<double>& v) {
+    std::string row;
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (i > 0) row += ',';
+      if (TelemetryColumnIsFlag(i)) row += v[i] != 0.0 ? '1' : '0';
+      else if (!std::isnan(v[i])) row += FormatNumber(v[i]);
+    }
+    return row + "\n";
+  };
+  const auto column = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  TelemetryText text;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> any(-1e3, 1e3);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<double> v(names.size());
+    for (double& x : v) x = any(rng);
+    // commands equal to what was realised, demands equal to either, or to neither; signed zeros,
+    // short and long texts, and NaN on both sides
+    const double cases[] = {0.0, -0.0, 1.0, 0.1, 1e-300, -123456.789012345678, kNaN};
+    for (const auto& [r, c, d] : {std::array<const char*, 3>{"u1", "u1_cmd", "u1_dem"}, {"u3", "u3_cmd", "u3_dem"},
+                                  {"du_y_mps2", "du_y_cmd_mps2", "du_y_dem_mps2"}, {"theta1_deg", "theta1_cmd_deg", ""},
+                                  {"phi2_deg", "phi2_cmd_deg", ""}}) {
+      const std::string name = r;
+      const size_t realised = column(r), cmd = column(c), dem = column(d);
+      ASSERT_LT(realised, names.size()) << name;
+      ASSERT_LT(cmd, names.size()) << name;
+      v[realised] = cases[rng() % std::size(cases)];
+      v[cmd] = rng() % 3 == 0 ? -v[realised] : rng() % 2 ? v[realised] : cases[rng() % std::size(cases)];
+      if (dem < names.size()) v[dem] = rng() % 3 == 0 ? v[cmd] : rng() % 2 ? v[realised] : -v[realised];
+    }
+    std::string row(text.RowChars(), '\0');
+    row.resize(text.Write(v.data(), row.data()) - row.data());
+    ASSERT_EQ(row, plain(v)) << "trial " << trial;
+  }
 }
 
 // A stream that takes `room` bytes and then fails, as a full disk does.
