@@ -74,13 +74,15 @@ perturbed_ms=$(bench_value "$work/loop.json" PerturbedOrbit/lqr real_time)
 twin_ms=$(bench_value "$work/loop.json" PerturbedOrbit/lqr_with_twin real_time)
 echo "  the loop: done" >&2
 
-# 3. the same with telemetry: 20 orbits of the LQR scene, and of it with its plates held
-twenty=(run scenes/k2_lqr_reconfiguration.toml -q --no-render -o "$work/twenty" --set time.duration_orbits=20)
+# 3. the same with telemetry: 20 orbits of the LQR scene, and of it with its plates held, each into
+# a new folder (replacing the last run's 106 MB telemetry.csv costs the kernel time of its own)
+twenty=(run scenes/k2_lqr_reconfiguration.toml -q --no-render --set time.duration_orbits=20)
 lqr_t=()
 held_t=()
 for ((r = 0; r < runs; ++r)); do
-  lqr_t+=("$(seconds "$aeroform" "${twenty[@]}")")
-  held_t+=("$(seconds "$aeroform" "${twenty[@]}" --set controller.type=none)")
+  rm -rf "$work/twenty" "$work/held"
+  lqr_t+=("$(seconds "$aeroform" "${twenty[@]}" -o "$work/twenty")")
+  held_t+=("$(seconds "$aeroform" "${twenty[@]}" -o "$work/held" --set controller.type=none)")
 done
 twenty_steps=$(($(wc -l < "$work/twenty/telemetry.csv") - 1))
 echo "  20 orbits with telemetry: done" >&2
