@@ -213,7 +213,8 @@ void Axes(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::DrawL
 }
 
 // Bands, reference lines, the series, contours, markers and the cursor.
-void Marks(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::DrawList& list) {
+void Marks(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::DrawList& list,
+           std::vector<draw::GrowingSimplifier>* growing) {
   const draw::Rect& plot = m.plot;
   const float f = c.font_px;
   for (const Band& b : c.bands) {
@@ -236,6 +237,7 @@ void Marks(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::Draw
                                            f, l.color, draw::Font::kSans, draw::Align::kEnd,
                                            below ? draw::Align::kStart : draw::Align::kEnd}});
   }
+  size_t lines = 0;  // the chart's lines so far: the k-th goes on from (*growing)[k]
   for (const Series& s : c.series) {
     draw::Polyline line{{}, s.width_px, s.color};
     line.dash_on_px = s.dash_on_px;
@@ -243,7 +245,12 @@ void Marks(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::Draw
     auto flush = [&] {
       // a series of thousands of samples a few hundred pixels wide: what the pixels can show of it
       if (line.points.size() >= 2) {
-        list.items.push_back({plot, draw::Simplified(line, c.simplify_px), draw::Layer::kPath});
+        if (growing && growing->size() <= lines) growing->resize(lines + 1);
+        list.items.push_back({plot,
+                              growing ? (*growing)[lines].Simplified(line, c.simplify_px)
+                                      : draw::Simplified(line, c.simplify_px),
+                              draw::Layer::kPath});
+        ++lines;
       }
       line.points.clear();
     };
@@ -319,13 +326,13 @@ void Legend(const Chart& c, const draw::Rect& full, const draw::Rect& plot, text
 
 }  // namespace
 
-void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list) {
+void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list, std::vector<draw::GrowingSimplifier>* growing) {
   const auto [y_lo, y_hi] = YRange(c);
   const Mapping m{list.Full(), PlotAreaFor(c, y_lo, y_hi, atlas), c.x_min, c.x_max, y_lo, y_hi};
   const size_t first = list.items.size();
   list.items.push_back({m.full, draw::Fill{c.area, kPanel}});
   Axes(c, m, atlas, list);
-  Marks(c, m, atlas, list);
+  Marks(c, m, atlas, list, growing);
   Legend(c, m.full, m.plot, atlas, list);
   // a chart decides its own pixels: a renderer may keep them while its series grow
   list.regions.push_back({c.area, first, list.items.size()});

@@ -95,7 +95,10 @@ std::vector<double> NiceTicks(double lo, double hi, int max_ticks);
 /// The plot rectangle (inside the labels) of a chart: its left margin as wide as its y labels.
 draw::Rect PlotArea(const Chart& chart, text::GlyphAtlas& atlas);
 
-/// Appends the chart's items to `list`.
-void Draw(const Chart& chart, text::GlyphAtlas& atlas, draw::DrawList& list);
+/// Appends the chart's items to `list`. With `growing`, the chart's lines are simplified by its
+/// walkers, one a line in order (as many are added as needed): a chart drawn again with samples
+/// appended walks only the new ones (draw::GrowingSimplifier); the items are the same.
+void Draw(const Chart& chart, text::GlyphAtlas& atlas, draw::DrawList& list,
+          std::vector<draw::GrowingSimplifier>* growing = nullptr);
 
 }  // namespace aeroform::chart

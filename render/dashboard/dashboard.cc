@@ -615,7 +615,8 @@ void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
     const PlotInput in{s, history_, {box.x + static_cast<float>(slot) * (w + gap), box.y, w, box.h}, u};
     chart::Chart chart = plot(in);
     chart.simplify_px = view_.simplify_px;
-    chart::Draw(chart, atlas_, list);
+    if (plot_lines_.size() <= slot) plot_lines_.resize(slot + 1);
+    chart::Draw(chart, atlas_, list, &plot_lines_[slot]);
   }
 }
 

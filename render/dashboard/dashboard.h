@@ -89,6 +89,9 @@ class Dashboard {
   std::vector<Sample> history_;
   std::string title_source_, title_;  // the name last given, and its elided title
   std::map<std::string, size_t> label_spots_;  // each label's spot in the last frame (labels.h)
+  // each plot slot's lines, walked on from the last frame's (chart::Draw): the plots' series grow
+  // by a sample a frame, and walking every sample again was most of composing a long run's frame
+  std::vector<std::vector<draw::GrowingSimplifier>> plot_lines_;
   // the formation view Observe laid out, for Compose of that snapshot (frame and time)
   std::vector<draw::Item> formation_items_;
   int64_t formation_frame_ = -1;

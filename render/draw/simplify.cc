@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <optional>
 
 namespace aeroform::draw {
 namespace {
@@ -54,58 +56,150 @@ struct Run {
 
 }  // namespace
 
-Polyline Simplified(const Polyline& line, float tolerance_px, float color_tolerance) {
+// Simplified()'s walk along a line's points, kept between calls by GrowingSimplifier: the state
+// after every point but the last, which alone is walked as the last (its colour ends no run).
+struct GrowingSimplifier::Walk {
+  // where the walk stands: the points kept and the run from the last of them
+  struct Cursor {
+    Polyline out;
+    size_t anchor = 0;
+    Run run;
+    Eigen::Vector2d last{0, 0};
+    double phase_left = 0.0;
+  };
+  // what the walk is for: the line's style, and with `keeps` every point walked (all of the
+  // line's but its last), which are read from `source`: `line`, or for one call the caller's
+  Polyline line;
+  bool keeps;
+  const Polyline* source;
+  float tolerance_px = 0.0f, color_tolerance = 0.0f;
+  size_t next = 1;  // the points walked
+  Cursor at;
+
+  Walk(const Walk&) = delete;  // `source` may point at its own `line`
+  Walk& operator=(const Walk&) = delete;
+  Walk(const Polyline& from, float tolerance, float colour_tolerance, bool keep_points)
+      : line{{from.points[0]}, from.width_px, from.color, {}, from.dash_on_px, from.dash_off_px, false, false},
+        keeps(keep_points),
+        source(keep_points ? &line : &from),
+        tolerance_px(tolerance),
+        color_tolerance(colour_tolerance) {
+    if (!from.point_colors.empty()) line.point_colors.push_back(from.point_colors[0]);
+    at.out = {{}, from.width_px, from.color, {}, from.dash_on_px, from.dash_off_px, false, true};
+    at.run = Run{from.points[0].cast<double>()};
+    at.last = from.points[0].cast<double>();
+    at.phase_left = 0.5 * tolerance;
+    Keep(at, 0);
+  }
+  bool dashed() const { return line.dash_on_px > 0.0f; }
+  bool colors() const { return !line.point_colors.empty(); }
+  size_t walked() const { return next; }
+  void Keep(Cursor& c, size_t i) const {
+    c.out.points.push_back(source->points[i]);
+    if (colors()) c.out.point_colors.push_back(source->point_colors[i]);
+  }
+  // walks point i, at `point` with `colour` (null: the line's last, whose colour ends no run)
+  void Step(Cursor& c, size_t i, const Vec2& point, const Color* colour) const {
+    const Eigen::Vector2d p = point.cast<double>();
+    const double step = dashed() ? (p - c.last).norm() : 0.0;
+    Eigen::Vector2d v = p - c.run.anchor;
+    double d2 = v.squaredNorm();
+    if (!c.run.Allows(v, d2) || (dashed() && c.run.Slack(step, std::sqrt(d2)) > c.phase_left)) {
+      // the run ends at the point before, which it allowed (the first point of a run is always allowed)
+      if (dashed()) c.phase_left -= c.run.Slack(0.0, (c.last - c.run.anchor).norm());
+      c.anchor = i - 1;
+      Keep(c, c.anchor);
+      c.run = Run{c.last};
+      v = p - c.last, d2 = v.squaredNorm();
+    }
+    c.run.Pass(v, d2, step, tolerance_px);
+    if (colour && !Near(*colour, source->point_colors[c.anchor], color_tolerance)) {
+      // too different a colour to be dropped: it ends the run
+      if (dashed()) c.phase_left -= c.run.Slack(0.0, std::sqrt(d2));
+      c.anchor = i;
+      Keep(c, c.anchor);
+      c.run = Run{p};
+    }
+    c.last = p;
+  }
+  // walks `from`'s points after those walked, all but its last
+  void Extend(const Polyline& from) {
+    const size_t n = from.points.size();
+    for (; next + 1 < n; ++next) {
+      if (keeps) {
+        line.points.push_back(from.points[next]);
+        if (colors()) line.point_colors.push_back(from.point_colors[next]);
+      }
+      Step(at, next, from.points[next], colors() ? &from.point_colors[next] : nullptr);
+    }
+  }
+  // the result for `from`, all of whose points but the last have been walked
+  Polyline Finish(const Polyline& from) const {
+    const size_t n = from.points.size();
+    Cursor end = at;
+    Step(end, n - 1, from.points[n - 1], nullptr);
+    if (end.anchor != n - 1) {
+      end.out.points.push_back(from.points[n - 1]);
+      if (colors()) end.out.point_colors.push_back(from.point_colors[n - 1]);
+    }
+    return std::move(end.out);
+  }
+  // whether `from` is the line walked with points added, in the same style and tolerances
+  bool Continues(const Polyline& from, float tolerance, float colour_tolerance) const {
+    const size_t m = walked();
+    const auto begins_with = [m](const auto& longer, const auto& walked_values) {
+      return longer.size() > m && std::memcmp(longer.data(), walked_values.data(), m * sizeof(walked_values[0])) == 0;
+    };
+    return tolerance == tolerance_px && colour_tolerance == color_tolerance && from.width_px == line.width_px &&
+           from.color == line.color && from.dash_on_px == line.dash_on_px && from.dash_off_px == line.dash_off_px &&
+           !from.closed && from.point_colors.empty() == !colors() && begins_with(from.points, line.points) &&
+           (!colors() || begins_with(from.point_colors, line.point_colors));
+  }
+};
+
+namespace {
+
+// The lines Simplified() returns without walking them: closed, of mismatched colours, with a
+// point not finite, or too short or at tolerance 0 (then drawn once a pixel).
+std::optional<Polyline> Unwalked(const Polyline& line, float tolerance_px, size_t from) {
   const size_t n = line.points.size();
-  const bool colors = !line.point_colors.empty();
-  if (line.closed || (colors && line.point_colors.size() != n)) return line;
-  for (const Vec2& p : line.points) {
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) return line;
+  if (line.closed || (!line.point_colors.empty() && line.point_colors.size() != n)) return line;
+  for (size_t i = from; i < n; ++i) {
+    if (!std::isfinite(line.points[i].x()) || !std::isfinite(line.points[i].y())) return line;
   }
   if (n < 3 || !(tolerance_px > 0.0f)) {
     Polyline out = line;
     out.once = true;
     return out;
   }
-  Polyline out{{}, line.width_px, line.color, {}, line.dash_on_px, line.dash_off_px, false, true};
-  const double tol = tolerance_px;
-  auto keep = [&](size_t i) {
-    out.points.push_back(line.points[i]);
-    if (colors) out.point_colors.push_back(line.point_colors[i]);
-  };
-  auto at = [&](size_t i) { return line.points[i].cast<double>().eval(); };
-  // dashes are laid along the points drawn: chords shorter than the points they stand for move
-  // them on, here by at most half the tolerance over the whole line
-  const bool dashed = line.dash_on_px > 0.0f;
-  double phase_left = 0.5 * tol;
-  size_t anchor = 0;
-  Run run{at(0)};
-  keep(0);
-  Eigen::Vector2d last = at(0);
-  for (size_t i = 1; i < n; ++i) {
-    const Eigen::Vector2d p = at(i);
-    const double step = dashed ? (p - last).norm() : 0.0;
-    Eigen::Vector2d v = p - run.anchor;
-    double d2 = v.squaredNorm();
-    if (!run.Allows(v, d2) || (dashed && run.Slack(step, std::sqrt(d2)) > phase_left)) {
-      // the run ends at the point before, which it allowed (the first point of a run is always allowed)
-      if (dashed) phase_left -= run.Slack(0.0, (last - run.anchor).norm());
-      anchor = i - 1;
-      keep(anchor);
-      run = Run{last};
-      v = p - last, d2 = v.squaredNorm();
-    }
-    run.Pass(v, d2, step, tol);
-    if (colors && !Near(line.point_colors[i], line.point_colors[anchor], color_tolerance) && i + 1 < n) {
-      // too different a colour to be dropped: it ends the run
-      if (dashed) phase_left -= run.Slack(0.0, std::sqrt(d2));
-      anchor = i;
-      keep(anchor);
-      run = Run{p};
-    }
-    last = p;
+  return std::nullopt;
+}
+
+}  // namespace
+
+Polyline Simplified(const Polyline& line, float tolerance_px, float color_tolerance) {
+  if (auto as_is = Unwalked(line, tolerance_px, 0)) return *std::move(as_is);
+  GrowingSimplifier::Walk walk(line, tolerance_px, color_tolerance, false);
+  walk.Extend(line);
+  return walk.Finish(line);
+}
+
+GrowingSimplifier::GrowingSimplifier() = default;
+GrowingSimplifier::~GrowingSimplifier() = default;
+GrowingSimplifier::GrowingSimplifier(GrowingSimplifier&&) noexcept = default;
+GrowingSimplifier& GrowingSimplifier::operator=(GrowingSimplifier&&) noexcept = default;
+
+Polyline GrowingSimplifier::Simplified(const Polyline& line, float tolerance_px, float color_tolerance) {
+  const bool goes_on = walk_ && walk_->Continues(line, tolerance_px, color_tolerance);
+  // the points walked before are finite (or there would be no walk)
+  if (auto as_is = Unwalked(line, tolerance_px, goes_on ? walk_->walked() : 0)) {
+    walk_.reset();
+    return *std::move(as_is);
   }
-  if (anchor != n - 1) keep(n - 1);
-  return out;
+  if (!goes_on) walk_ = std::make_unique<Walk>(line, tolerance_px, color_tolerance, true);
+  points_walked_ += line.points.size() - walk_->walked();
+  walk_->Extend(line);
+  return walk_->Finish(line);
 }
 
 }  // namespace aeroform::draw

@@ -156,5 +156,48 @@ TEST(Simplify, ClosedAndUnfiniteLinesComeBackAsTheyAre) {
   EXPECT_TRUE(Simplified(all, 0.0f).once);
 }
 
+// A plot's series drawn frame after frame: the walker that goes on from the last frame's points
+// gives Simplified()'s line to the bit, whether the line grew, changed behind its end, changed
+// style, or lost a point to NaN, and it walks each point once while the line only grows.
+TEST(Simplify, AGrowingLineGoesOnToSimplifiedsLine) {
+  std::mt19937 rng(11);
+  for (const std::vector<Vec2>& points : Curves()) {
+    for (const int style : {0, 1, 2}) {  // solid, dashed, fading in alpha
+      Polyline line{{}, 2.0f, Hex(0x40b0ff)};
+      if (style == 1) line.dash_on_px = 4, line.dash_off_px = 3;
+      GrowingSimplifier growing;
+      size_t n = 0, calls = 0;
+      while (n < points.size()) {
+        n = std::min(points.size(), n + 1 + rng() % 40);
+        line.points.assign(points.begin(), points.begin() + static_cast<ptrdiff_t>(n));
+        line.point_colors.clear();
+        if (style == 2) {
+          for (size_t i = 0; i < n; ++i) line.point_colors.push_back(Hex(0x40b0ff, 0.12f + 0.8f * float(i % 500) / 500));
+        }
+        ASSERT_EQ(growing.Simplified(line, kSimplifyTolerancePx), Simplified(line, kSimplifyTolerancePx))
+            << "style " << style << ", " << n << " points";
+        ++calls;
+      }
+      // each point walked once, but the first of each call's (walked again from the state before it)
+      EXPECT_LE(growing.points_walked(), points.size() + calls) << "style " << style;
+      // a point moved behind the end, a style changed, a NaN point: the same line as Simplified's
+      line.points[n / 2].y() += 0.5f;
+      EXPECT_EQ(growing.Simplified(line, kSimplifyTolerancePx), Simplified(line, kSimplifyTolerancePx));
+      line.width_px = 3.0f;
+      EXPECT_EQ(growing.Simplified(line, kSimplifyTolerancePx), Simplified(line, kSimplifyTolerancePx));
+      EXPECT_EQ(growing.Simplified(line, 0.5f), Simplified(line, 0.5f));
+      line.points.emplace_back(std::nanf(""), 1.0f);
+      if (style == 2) line.point_colors.push_back(Hex(0x40b0ff));
+      const Polyline lost = growing.Simplified(line, kSimplifyTolerancePx);
+      EXPECT_EQ(lost.points.size(), line.points.size());
+      EXPECT_FALSE(lost.once);
+      line.points.back() = {1.0f, 1.0f};
+      line.points.emplace_back(2.0f, 2.0f);
+      if (style == 2) line.point_colors.push_back(Hex(0x40b0ff));
+      EXPECT_EQ(growing.Simplified(line, kSimplifyTolerancePx), Simplified(line, kSimplifyTolerancePx));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace aeroform::draw
