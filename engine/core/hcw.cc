@@ -60,14 +60,7 @@ Vector6d StateFromHcwConstants(const Vector6d& c_m, double omega_rad_s) {
 }
 
 Vector6d HcwFreeMotion(const Vector6d& c_m, double omega_rad_s, double t_s) {
-  // M(t) c written out (the LQR asks for the reference every step): the same sums in the same
-  // order as the product with StateFromConstantsMatrix, without its zeros
-  const double w = omega_rad_s, s = std::sin(w * t_s), co = std::cos(w * t_s);
-  const double c1 = c_m(0), c2 = c_m(1), c3 = c_m(2), c4 = c_m(3), c5 = c_m(4), c6 = c_m(5);
-  Vector6d x;
-  x << -3.0 * w * t_s * c1 + 2.0 * co * c2 + -2.0 * s * c3 + c4, s * c5 + co * c6, 2.0 * c1 + s * c2 + co * c3,
-      -3.0 * w * c1 + -2.0 * w * s * c2 + -2.0 * w * co * c3, w * co * c5 + -w * s * c6, w * co * c2 + -w * s * c3;
-  return x;
+  return StateFromConstantsMatrix(omega_rad_s, t_s) * c_m;
 }
 
 Matrix6d HcwTransition(double omega_rad_s, double t_s) {
