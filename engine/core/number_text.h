@@ -5,7 +5,5 @@ namespace aeroform {
 
 /// Shortest text that reads back to the same double ("26", "0.1", "1e-11"); "nan", "inf".
 std::string FormatNumber(double value);
-/// The same text appended to `out`, without a string of its own (telemetry rows).
-void AppendNumber(std::string& out, double value);
 
 }  // namespace aeroform

@@ -98,7 +98,7 @@ TelemetryText::TelemetryText() {
     return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
   };
   cells_.resize(names.size());
-  start_.resize(names.size() + 1);
+  start_.resize(names.size());
   for (size_t i = 0; i < names.size(); ++i) {
     cells_[i].flag = TelemetryColumnIsFlag(i);
     // "u1_cmd" is often "u1"; "u1_dem" is often "u1" or, saturated, "u1_cmd"
@@ -137,7 +137,6 @@ char* TelemetryText::Write(const double* values, char* out) {
       out = std::to_chars(out, out + kCellChars - 1, v).ptr;
     }
   }
-  start_[cells_.size()] = out + 1;
   *out++ = '\n';
   return out;
 }

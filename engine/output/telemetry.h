@@ -50,7 +50,7 @@ class TelemetryText {
     int same_as[2] = {-1, -1};  // earlier columns that often hold the same value (-1: none)
   };
   std::vector<Cell> cells_;
-  std::vector<const char*> start_;  // where each cell's text starts in this row (and the row's end)
+  std::vector<const char*> start_;  // where each cell's text starts in this row
 };
 
 }  // namespace aeroform
