@@ -87,6 +87,7 @@ void Dashboard::Observe(const Snapshot& s) {
     for (size_t i = 0; i < old; i += 2) history_[w++] = history_[i];
     for (size_t i = old; i < history_.size(); ++i) history_[w++] = history_[i];
     history_.resize(w);
+    ++history_generation_;
   }
   history_.push_back(k);
   // the view's half size must hold the trail, the zone and the reference orbit
@@ -287,23 +288,22 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   const double px_per_m = FormationScale();
   const Camera cam = Camera::Of(view_);
   const Vec2 sat1_px{view.x + 0.5f * view.w, view.y + 0.5f * view.h};
-  const auto rel_px = [&](const Eigen::Vector3d& rel) {
-    return Vec2(sat1_px + cam.Dir(rel) * static_cast<float>(px_per_m));
-  };
+  const Projector rel_px{sat1_px, static_cast<float>(px_per_m), cam};
   const double step_m = chart::NiceStep(55.0 * u / px_per_m);
   const float step_px = static_cast<float>(step_m * px_per_m);
   const Vec2 bar0{view.x + 18 * u, view.y + view.h - 18 * u};
   MetricGrid(p, view, sat1_px, view_.camera_3d, extent_m_, step_m, step_px, bar0, rel_px);
   FlowStreaks(p, view, s);
   ZoneShape(p, view, sat1_px, s, cam, view_.camera_3d, px_per_m, extent_m_);
-  DrawPaths(s, list, view, rel_px);
+  const size_t trail = DrawPaths(s, list, view, rel_px, formation_trail_);
   AxisArrows(p, sat1_px, cam);
   const float body_r = 8 * u, plate_half = 24 * u;
   const Vec2 at[2] = {sat1_px, rel_px(s.rel_O.head<3>())};
   const auto control = Satellites(p, s, at, body_r, plate_half, cam);
-  if (s.zone.radius_m > 0.0 && s.zone.radius_m * px_per_m < 0.08 * std::min(view.w, view.h)) {
-    ZoneInset(s, view, rel_px, list);
-  }
+  const size_t inset_trail =
+      s.zone.radius_m > 0.0 && s.zone.radius_m * px_per_m < 0.08 * std::min(view.w, view.h)
+          ? ZoneInset(s, view, rel_px, list)
+          : SIZE_MAX;
 
   // the labels, last: placed where they hide the least of what is drawn
   Anchors anchors{{at[0], at[1]}, body_r, plate_half, control, {}, {}, 0.0f,
@@ -314,7 +314,8 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   }
   for (const Snapshot::Marker& m : s.markers) anchors.markers.emplace_back(rel_px(m.r_O_m), m.label);
   anchors.zone_radius_px = static_cast<float>(s.zone.radius_m * px_per_m);
-  FormationLabels(s, anchors, first_item, list);
+  FormationLabels(s, anchors, first_item, {{trail, &formation_trail_.marks}, {inset_trail, &inset_trail_.marks}},
+                  list);
   // the paths, up to kMaxHistory points and often many to a pixel, reduced to what the pixels
   // show; after the labels, which then sit where every point would have put them
   for (size_t i = first_item; i < list.items.size(); ++i) {
@@ -324,12 +325,13 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   }
 }
 
-void Dashboard::FormationLabels(const Snapshot& s, const Anchors& a, size_t first_item, draw::DrawList& list) {
+void Dashboard::FormationLabels(const Snapshot& s, const Anchors& a, size_t first_item,
+                                std::initializer_list<LabelPlacer::Kept> kept, draw::DrawList& list) {
   // render/dashboard/labels.h: each label among candidate spots around what it names
   const float u = static_cast<float>(view_.height_px) / 720.0f;
   const draw::Rect& view = layout_.formation;
   LabelPlacer labels(list, view, 3.0f * u, atlas_, label_spots_);
-  labels.MarkFrom(first_item);
+  labels.MarkFrom(first_item, kept);
   // opaque: a path seen faintly through a halo would be edges of too little contrast for the
   // snapshot comparison to tell from noise (docs/snapshots.md)
   const Color halo = kPanel;
@@ -417,16 +419,34 @@ size_t Dashboard::Legend(const Snapshot& s, const draw::Rect& view, draw::DrawLi
   return list.items.size() - before;
 }
 
-void Dashboard::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::Rect& clip,
-                          const std::function<Vec2(const Eigen::Vector3d&)>& rel_px) const {
+size_t Dashboard::TrailLength(const Snapshot& s) const {
+  // the history is in time order (Observe): a frame drawn again after later ones were observed
+  // has the shorter trail of its own time
+  size_t n = history_.size();
+  while (n > 0 && history_[n - 1].t_s > s.t_s) --n;
+  return n;
+}
+
+const std::vector<Vec2>& Dashboard::TrailPixels(TrailView& view, const Projector& to_px, size_t n) const {
+  if (!(view.origin_px == to_px.origin_px) || !(view.px_per_m == to_px.px_per_m) ||
+      view.generation != history_generation_) {
+    view.points_px.clear();
+    view.origin_px = to_px.origin_px, view.px_per_m = to_px.px_per_m, view.generation = history_generation_;
+  }
+  for (size_t i = view.points_px.size(); i < n; ++i) view.points_px.push_back(to_px(history_[i].rel_O_m));
+  return view.points_px;
+}
+
+size_t Dashboard::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::Rect& clip, const Projector& to_px,
+                            TrailView& trail_view) {
   const float u = static_cast<float>(view_.height_px) / 720.0f;
   Painter p{list, clip, u};
   // paths: reference orbit, predicted free motion, plan, the travelled trail (fading)
   auto path = [&](const std::vector<Eigen::Vector3d>& pts, Color c, float w, float on, float off) {
     draw::Polyline line{{}, w * u, c, {}, on * u, off * u};
-    for (const auto& q : pts) line.points.push_back(rel_px(q));
+    for (const auto& q : pts) line.points.push_back(to_px(q));
     // every point, drawn once a pixel: simplified after the labels are placed (FormationView)
-    if (line.points.size() >= 2) p.Add(draw::Simplified(line, 0.0f), draw::Layer::kPath);
+    if (line.points.size() >= 2) p.Add(draw::Simplified(std::move(line), 0.0f), draw::Layer::kPath);
   };
   path(s.reference_path, kReference.WithAlpha(0.8f), 1.5f, 8, 5);
   path(s.predicted_free_path, kPredicted.WithAlpha(0.7f), 1.5f, 3, 4);
@@ -438,22 +458,25 @@ void Dashboard::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::R
   path(s.planned_path, kPlanned, 2.0f, 10, 4);
   draw::Polyline trail;
   trail.width_px = 2.5f * u;
-  const size_t n = history_.size();
-  for (size_t i = 0; i < n && history_[i].t_s <= s.t_s; ++i) {
-    trail.points.push_back(rel_px(history_[i].rel_O_m));
+  const size_t n = history_.size(), drawn = TrailLength(s);
+  const std::vector<Vec2>& points_px = TrailPixels(trail_view, to_px, drawn);
+  trail.points.assign(points_px.begin(), points_px.begin() + static_cast<std::ptrdiff_t>(drawn));
+  trail.point_colors.resize(drawn);
+  for (size_t i = 0; i < drawn; ++i) {
     const float age = static_cast<float>(i + 1) / static_cast<float>(n);
-    trail.point_colors.push_back(kSat2.WithAlpha(0.12f + 0.8f * age));
+    trail.point_colors[i] = kSat2.WithAlpha(0.12f + 0.8f * age);
   }
-  p.Add(draw::Simplified(trail, 0.0f), draw::Layer::kPath);
+  const size_t trail_item = list.items.size();
+  p.Add(draw::Simplified(std::move(trail), 0.0f), draw::Layer::kPath);
   if (s.reference_now) {
-    p.Add(draw::Disc{rel_px(*s.reference_now), 4.5f * u, 2.5f * u, kReference});
+    p.Add(draw::Disc{to_px(*s.reference_now), 4.5f * u, 2.5f * u, kReference});
   }
-  for (const Snapshot::Marker& m : s.markers) p.Add(draw::Disc{rel_px(m.r_O_m), 5 * u, 0, kPlanned});
+  for (const Snapshot::Marker& m : s.markers) p.Add(draw::Disc{to_px(m.r_O_m), 5 * u, 0, kPlanned});
+  return trail_item;
 }
 
-void Dashboard::ZoneInset(const Snapshot& s, const draw::Rect& view,
-                          const std::function<Vec2(const Eigen::Vector3d&)>& formation_px,
-                          draw::DrawList& list) const {
+size_t Dashboard::ZoneInset(const Snapshot& s, const draw::Rect& view, const Projector& formation_px,
+                            draw::DrawList& list) {
   // a close-up of the zone when the formation view draws it small: the skim is centimetres
   const float u = static_cast<float>(view_.height_px) / 720.0f;
   // in the corner of the view that hides the fewest of the trajectories' points (top right on a tie)
@@ -462,22 +485,25 @@ void Dashboard::ZoneInset(const Snapshot& s, const draw::Rect& view,
                                  {view.x + 12 * u, view.y + 32 * u, bw, bh},
                                  {view.x + view.w - bw - 12 * u, view.y + view.h - bh - 72 * u, bw, bh},
                                  {view.x + 12 * u, view.y + view.h - bh - 40 * u, bw, bh}};
-  int fewest = std::numeric_limits<int>::max();
-  draw::Rect box = corners[0];
-  for (const draw::Rect& r : corners) {
-    int hidden = 0;
-    auto count = [&](const Eigen::Vector3d& q) {
-      const Vec2 at = formation_px(q);
-      hidden += at.x() >= r.x && at.x() <= r.x + r.w && at.y() >= r.y && at.y() <= r.y + r.h;
-    };
-    for (const auto& q : s.planned_path) count(q);
-    for (const auto& q : s.predicted_free_path) count(q);
-    for (const auto& q : s.reference_path) count(q);
-    for (const Sample& k : history_) {
-      if (k.t_s <= s.t_s) count(k.rel_O_m);
+  int hidden[4] = {0, 0, 0, 0};
+  auto count_px = [&](const Vec2& at) {
+    for (int i = 0; i < 4; ++i) {
+      const draw::Rect& r = corners[i];
+      hidden[i] += at.x() >= r.x && at.x() <= r.x + r.w && at.y() >= r.y && at.y() <= r.y + r.h;
     }
-    for (int i = 0; i < 20; ++i) count(s.rel_O.head<3>());  // satellite 2 and its labels weigh most
-    if (hidden < fewest) fewest = hidden, box = r;
+  };
+  auto count = [&](const Eigen::Vector3d& q) { count_px(formation_px(q)); };
+  for (const auto& q : s.planned_path) count(q);
+  for (const auto& q : s.predicted_free_path) count(q);
+  for (const auto& q : s.reference_path) count(q);
+  // the trail's points as the formation view drew them (DrawPaths, before this)
+  const size_t drawn = TrailLength(s);
+  const std::vector<Vec2>& trail_px = TrailPixels(formation_trail_, formation_px, drawn);
+  for (size_t i = 0; i < drawn; ++i) count_px(trail_px[i]);
+  for (int i = 0; i < 20; ++i) count(s.rel_O.head<3>());  // satellite 2 and its labels weigh most
+  draw::Rect box = corners[0];
+  for (int i = 1, fewest = hidden[0]; i < 4; ++i) {
+    if (hidden[i] < fewest) fewest = hidden[i], box = corners[i];
   }
   Painter frame{list, view, u};
   frame.Add(draw::Fill{box, kPanel});
@@ -485,14 +511,11 @@ void Dashboard::ZoneInset(const Snapshot& s, const draw::Rect& view,
   const Color c = s.zone.violated ? kViolated : kZone;
   const Vec2 centre{box.x + 0.5f * box.w, box.y + 0.55f * box.h};
   const double px_per_m = 0.36 * std::min(box.w, box.h) / s.zone.radius_m;
-  const Camera cam = Camera::Of(view_);
-  const auto rel_px = [&](const Eigen::Vector3d& rel) {
-    return Vec2(centre + cam.Dir(rel) * static_cast<float>(px_per_m));
-  };
+  const Projector rel_px{centre, static_cast<float>(px_per_m), formation_px.cam};
   const float r = static_cast<float>(s.zone.radius_m * px_per_m);
   p.Add(draw::Disc{centre, r, 0.0f, c.WithAlpha(0.14f)}, draw::Layer::kBackdrop);
   p.Add(draw::Disc{centre, r, r - 2.0f * u, c.WithAlpha(0.85f)}, draw::Layer::kPath);
-  DrawPaths(s, list, box, rel_px);
+  const size_t trail = DrawPaths(s, list, box, rel_px, inset_trail_);
   p.Body(centre, 5 * u, kSat1);
   p.Body(rel_px(s.rel_O.head<3>()), 5 * u, kSat2);
   p.Add(draw::Fill{{box.x, box.y, box.w, 22 * u}, kPanel});  // a header strip under the labels
@@ -507,6 +530,7 @@ void Dashboard::ZoneInset(const Snapshot& s, const draw::Rect& view,
           std::abs(clearance_m) < 1e4 ? Format("clearance %+.2f m", clearance_m)
                                       : Format("clearance %+.2f km", clearance_m / 1000.0),
           12, c, Align::kEnd);
+  return trail;
 }
 
 void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {

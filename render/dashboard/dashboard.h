@@ -1,14 +1,17 @@
 #pragma once
 // Snapshots → a draw list: the frame a user sees. Draws from snapshots only, plus its own history.
+#include <cmath>
+#include <cstdint>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <utility>
 #include <string>
-#include <functional>
 #include <vector>
 
 #include "engine/core/sim.h"
 #include "engine/scene/spec.h"
+#include "render/dashboard/labels.h"
 #include "render/dashboard/plots.h"
 #include "render/draw/draw_list.h"
 #include "render/draw/simplify.h"
@@ -38,6 +41,8 @@ struct Layout {
 };
 Layout LayoutOf(const ViewOptions& view);
 
+struct Projector;  // render/dashboard/painter.h
+
 /// Builds frames. Feed every snapshot to Observe (in order, also those not drawn) so that trails
 /// and the view extent are the same whichever frames are drawn.
 class Dashboard {
@@ -56,13 +61,27 @@ class Dashboard {
   // the scene name elided to the header's room, measured once per name
   const std::string& Title(const Snapshot& s, float u);
   void FormationView(const Snapshot& s, draw::DrawList& list);
-  // the trajectories and plan markers, through a projector of relative positions to pixels
-  void DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::Rect& clip,
-                 const std::function<draw::Vec2(const Eigen::Vector3d&)>& rel_px) const;
-  // a close-up of the zone in the corner of the formation view that hides least
-  void ZoneInset(const Snapshot& s, const draw::Rect& view,
-                 const std::function<draw::Vec2(const Eigen::Vector3d&)>& formation_px,
-                 draw::DrawList& list) const;
+  // a view's pixels of the trail, kept from frame to frame: the history only grows between its
+  // thinnings (history_generation_), so while the view's projection stays the same only the
+  // samples added are projected, and marked for the labels
+  struct TrailView {
+    draw::Vec2 origin_px{std::nanf(""), std::nanf("")};
+    float px_per_m = std::nanf("");
+    uint64_t generation = 0;
+    std::vector<draw::Vec2> points_px;  // of history_[0, size)
+    PathMarks marks;                    // of the trail's item
+  };
+  // the samples of the history up to the snapshot's time
+  size_t TrailLength(const Snapshot& s) const;
+  // view.points_px for the first n samples of the history under `to_px`
+  const std::vector<draw::Vec2>& TrailPixels(TrailView& view, const Projector& to_px, size_t n) const;
+  // the trajectories and plan markers, through a projector of relative positions to pixels; returns
+  // the trail's item
+  size_t DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::Rect& clip, const Projector& to_px,
+                   TrailView& trail);
+  // a close-up of the zone in the corner of the formation view that hides least; returns its
+  // trail's item
+  size_t ZoneInset(const Snapshot& s, const draw::Rect& view, const Projector& formation_px, draw::DrawList& list);
   // what the formation view's labels name, in pixels
   struct Anchors {
     draw::Vec2 sat_px[2];
@@ -75,7 +94,8 @@ class Dashboard {
     std::string scale_label;
   };
   // the formation view's labels, placed over what list.items[first_item, end) drew
-  void FormationLabels(const Snapshot& s, const Anchors& anchors, size_t first_item, draw::DrawList& list);
+  void FormationLabels(const Snapshot& s, const Anchors& anchors, size_t first_item,
+                       std::initializer_list<LabelPlacer::Kept> kept, draw::DrawList& list);
   // the key to the paths drawn, bottom right; returns the number of items it added
   size_t Legend(const Snapshot& s, const draw::Rect& view, draw::DrawList& list);
   void CloseUp(const Snapshot& s, draw::DrawList& list);
@@ -87,6 +107,8 @@ class Dashboard {
   text::GlyphAtlas& atlas_;
   static constexpr size_t kMaxHistory = 8192;
   std::vector<Sample> history_;
+  uint64_t history_generation_ = 0;  // how many times the history was thinned
+  TrailView formation_trail_, inset_trail_;
   std::string title_source_, title_;  // the name last given, and its elided title
   std::map<std::string, size_t> label_spots_;  // each label's spot in the last frame (labels.h)
   // each plot slot's lines, walked on from the last frame's (chart::Draw): the plots' series grow

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <utility>
 
@@ -91,11 +92,11 @@ bool LabelPlacer::CellsOf(const Rect& r, int& x0, int& y0, int& x1, int& y1) con
   return true;
 }
 
-void LabelPlacer::MarkRect(const Rect& r, Mark mark) {
+void LabelPlacer::MarkRect(const Rect& r, Mark mark, std::vector<uint8_t>& cells) {
   int x0, y0, x1, y1;
   if (!CellsOf(r, x0, y0, x1, y1)) return;
   for (int y = y0; y <= y1; ++y) {
-    uint8_t* row = &cells_[static_cast<size_t>(y) * static_cast<size_t>(nx_)];
+    uint8_t* row = &cells[static_cast<size_t>(y) * static_cast<size_t>(nx_)];
     for (int x = x0; x <= x1; ++x) row[x] = std::max<uint8_t>(row[x], mark);
   }
 }
@@ -117,31 +118,12 @@ void LabelPlacer::MarkItem(const draw::Item& item) {
       mark_clipped({x0, y0, x1 - x0, y1 - y0}, mark);
     }
   } else if (const auto* l = std::get_if<draw::Polyline>(&item.shape)) {
-    // samples half a cell apart, each grown by the half width and half a cell: no gap between them
-    const float pad = 0.5f * l->width_px + 0.5f * cell_;
-    // only the samples whose boxes can reach the cells: a zoomed view's segments may run for
-    // kilometres of pixels outside it (a pixel more of margin for the rounding)
-    const Rect reach = draw::Grown(draw::Intersection(item.clip, region_), pad + 1.0f);
     const size_t n = l->points.size();
-    for (size_t i = 0; i < n; ++i) {
-      if (i + 1 == n && !(l->closed && n > 2)) {
-        mark_clipped({l->points[i].x() - pad, l->points[i].y() - pad, 2 * pad, 2 * pad}, mark);
-        break;
-      }
-      const Vec2 a = l->points[i], b = l->points[(i + 1) % n];
-      // a non-finite state draws non-finite points (a failed run's last frame): nothing to cover, and
-      // their count would be a NaN cast to int; a finite but huge segment is bounded the same way
-      const float half_cells = (b - a).norm() / (0.5f * cell_);
-      if (!std::isfinite(half_cells)) continue;
-      const int steps = std::max(1, static_cast<int>(std::min(std::ceil(half_cells), 1e6f)));
-      const auto inside = Within(a, b, reach);
-      if (!inside) continue;
-      const int k0 = std::max(0, static_cast<int>(std::floor(inside->first * static_cast<float>(steps))) - 1);
-      const int k1 = std::min(steps, static_cast<int>(std::ceil(inside->second * static_cast<float>(steps))) + 2);
-      for (int k = k0; k < k1; ++k) {
-        const Vec2 p = a + (b - a) * (static_cast<float>(k) / static_cast<float>(steps));
-        mark_clipped({p.x() - pad, p.y() - pad, 2 * pad, 2 * pad}, mark);
-      }
+    for (size_t i = 0; i + 1 < n; ++i) MarkSegment(*l, item.clip, i, i + 1, mark, cells_);
+    if (l->closed && n > 2) {
+      MarkSegment(*l, item.clip, n - 1, 0, mark, cells_);
+    } else if (n > 0) {
+      MarkSegment(*l, item.clip, n - 1, n - 1, mark, cells_);
     }
   } else if (const auto* d = std::get_if<draw::Disc>(&item.shape)) {
     // the cells whose nearest point is within the radius and whose farthest is outside the hole
@@ -168,8 +150,66 @@ void LabelPlacer::MarkItem(const draw::Item& item) {
   }
 }
 
-void LabelPlacer::MarkFrom(size_t first) {
-  for (size_t i = first; i < list_.items.size(); ++i) MarkItem(list_.items[i]);
+void LabelPlacer::MarkSegment(const draw::Polyline& line, const Rect& clip, size_t i, size_t j, Mark mark,
+                              std::vector<uint8_t>& cells) {
+  // samples half a cell apart, each grown by the half width and half a cell: no gap between them
+  const float pad = 0.5f * line.width_px + 0.5f * cell_;
+  auto mark_clipped = [&](const Vec2& p) {
+    MarkRect(draw::Intersection({p.x() - pad, p.y() - pad, 2 * pad, 2 * pad}, clip), mark, cells);
+  };
+  const Vec2 a = line.points[i], b = line.points[j];
+  if (i == j) return mark_clipped(a);  // an open line's last point
+  // a non-finite state draws non-finite points (a failed run's last frame): nothing to cover, and
+  // their count would be a NaN cast to int; a finite but huge segment is bounded the same way
+  const float half_cells = (b - a).norm() / (0.5f * cell_);
+  if (!std::isfinite(half_cells)) return;
+  const int steps = std::max(1, static_cast<int>(std::min(std::ceil(half_cells), 1e6f)));
+  // only the samples whose boxes can reach the cells: a zoomed view's segments may run for
+  // kilometres of pixels outside it (a pixel more of margin for the rounding)
+  const auto inside = Within(a, b, draw::Grown(draw::Intersection(clip, region_), pad + 1.0f));
+  if (!inside) return;
+  const int k0 = std::max(0, static_cast<int>(std::floor(inside->first * static_cast<float>(steps))) - 1);
+  const int k1 = std::min(steps, static_cast<int>(std::ceil(inside->second * static_cast<float>(steps))) + 2);
+  for (int k = k0; k < k1; ++k) mark_clipped(a + (b - a) * (static_cast<float>(k) / static_cast<float>(steps)));
+}
+
+void LabelPlacer::MarkKept(const draw::Item& item, PathMarks& kept) {
+  const auto* l = std::get_if<draw::Polyline>(&item.shape);
+  if (!l || l->closed || l->points.empty() || item.layer == draw::Layer::kBackdrop ||
+      item.layer == draw::Layer::kHalo) {
+    return MarkItem(item);
+  }
+  const Mark mark = item.layer == draw::Layer::kPath ? kPathCell : kTaken;
+  const size_t n = l->points.size(), m = kept.points_.size();
+  const bool goes_on = kept.cells_.size() == cells_.size() && kept.clip_ == item.clip && kept.region_ == region_ &&
+                       kept.width_px_ == l->width_px && kept.cell_px_ == cell_ && kept.mark_ == mark && m <= n &&
+                       std::memcmp(kept.points_.data(), l->points.data(), m * sizeof(Vec2)) == 0;
+  if (!goes_on) {
+    kept.points_.clear();
+    kept.cells_.assign(cells_.size(), kFree);
+    kept.clip_ = item.clip, kept.region_ = region_, kept.width_px_ = l->width_px, kept.cell_px_ = cell_;
+    kept.mark_ = mark;
+  }
+  // the segments from the last point kept on; the cells are marked with a maximum, in any order
+  for (size_t i = std::max<size_t>(kept.points_.size(), 1) - 1; i + 1 < n; ++i) {
+    MarkSegment(*l, item.clip, i, i + 1, mark, kept.cells_);
+    ++kept.segments_marked_;
+  }
+  kept.points_.insert(kept.points_.end(), l->points.begin() + static_cast<std::ptrdiff_t>(kept.points_.size()),
+                      l->points.end());
+  for (size_t c = 0; c < cells_.size(); ++c) cells_[c] = std::max(cells_[c], kept.cells_[c]);
+  MarkSegment(*l, item.clip, n - 1, n - 1, mark, cells_);
+}
+
+void LabelPlacer::MarkFrom(size_t first, std::initializer_list<Kept> kept) {
+  for (size_t i = first; i < list_.items.size(); ++i) {
+    const auto k = std::find_if(kept.begin(), kept.end(), [i](const Kept& e) { return e.item == i; });
+    if (k != kept.end()) {
+      MarkKept(list_.items[i], *k->marks);
+    } else {
+      MarkItem(list_.items[i]);
+    }
+  }
 }
 
 LabelPlacer::Cost LabelPlacer::CostOf(const Rect& box) const {

@@ -4,6 +4,7 @@
 // other text costs most, crossing a path (trail, plan, orbit) little, a later spot a little more.
 // What covers is read from the draw list itself, on a coarse grid of cells marked conservatively (a
 // cell free on the grid is free in the picture). A label that crosses a path is drawn on a halo.
+#include <cstdint>
 #include <initializer_list>
 #include <map>
 #include <string>
@@ -33,6 +34,24 @@ std::vector<LabelSpot> SpotsAround(draw::Vec2 at, float gap, draw::Vec2 toward =
 /// SpotsAround at each gap in turn: nearer rings first.
 std::vector<LabelSpot> SpotsAround(draw::Vec2 at, std::initializer_list<float> gaps, draw::Vec2 toward = {0, 0});
 
+/// What a path drawn frame after frame with points added at its end (the trail) marks, kept by the
+/// caller between frames, so that LabelPlacer::MarkFrom marks only the segments it has not marked
+/// (the same cells as marking the whole path again).
+class PathMarks {
+ public:
+  /// Segments marked through these marks since construction (a test's and a benchmark's count).
+  size_t segments_marked() const { return segments_marked_; }
+
+ private:
+  friend class LabelPlacer;
+  std::vector<draw::Vec2> points_;  // the points whose segments are marked
+  draw::Rect clip_, region_;
+  float width_px_ = 0.0f, cell_px_ = 0.0f;
+  uint8_t mark_ = 0;
+  std::vector<uint8_t> cells_;  // what those segments mark, on the placer's grid
+  size_t segments_marked_ = 0;
+};
+
 /// Places the labels of one region of one frame. `memory` (kept by the caller between frames) holds
 /// each label's last spot, so that a label stays where it is while that spot stays free.
 class LabelPlacer {
@@ -42,10 +61,17 @@ class LabelPlacer {
 
   /// Marks what list.items[first, end) paint inside the region: solid things, text and opaque
   /// fills as taken, paths as crossable on a halo; backdrops not at all.
-  void MarkFrom(size_t first);
+  /// The items `kept` names (an index into the list, and its marks) are marked through those marks.
+  struct Kept {
+    size_t item;
+    PathMarks* marks;
+  };
+  void MarkFrom(size_t first, std::initializer_list<Kept> kept = {});
   /// Adds `text` at the best of `spots` (the text's own pos and alignment are replaced), on a halo
   /// if it crosses a path, and marks it taken. Returns the spot's index.
   size_t Place(const std::string& key, draw::Text text, const std::vector<LabelSpot>& spots, draw::Color halo);
+  /// What is marked so far: a cell_px grid over the region, row by row (0 free, 1 a path, 2 taken).
+  const std::vector<uint8_t>& marks() const { return cells_; }
 
  private:
   // cells of solid things and of paths covered; a spot further down the list costs a little more,
@@ -60,8 +86,14 @@ class LabelPlacer {
   Cost CostOf(const draw::Rect& box) const;
   // the cells [x0, x1] × [y0, y1] that `r` meets inside the region; false when none
   bool CellsOf(const draw::Rect& r, int& x0, int& y0, int& x1, int& y1) const;
-  void MarkRect(const draw::Rect& r, Mark mark);
+  void MarkRect(const draw::Rect& r, Mark mark, std::vector<uint8_t>& cells);
+  void MarkRect(const draw::Rect& r, Mark mark) { MarkRect(r, mark, cells_); }
   void MarkItem(const draw::Item& item);
+  // a line's segment from point i to point j, samples half a cell apart, into `cells`
+  void MarkSegment(const draw::Polyline& line, const draw::Rect& clip, size_t i, size_t j, Mark mark,
+                   std::vector<uint8_t>& cells);
+  // an open line through its kept marks: marks the segments they lack, then the whole line
+  void MarkKept(const draw::Item& item, PathMarks& kept);
 
   draw::DrawList& list_;
   draw::Rect region_;

@@ -50,6 +50,15 @@ struct Camera {
   }
 };
 
+// Relative positions (m, frame O) to a view's pixels: where satellite 1 sits, the scale and the
+// camera. The dashboard's trails are kept per projector (Dashboard::TrailView).
+struct Projector {
+  draw::Vec2 origin_px;
+  float px_per_m;
+  Camera cam;
+  draw::Vec2 operator()(const Eigen::Vector3d& rel_O_m) const { return origin_px + cam.Dir(rel_O_m) * px_per_m; }
+};
+
 // Items of one region of the frame.
 struct Painter {
   draw::DrawList& list;

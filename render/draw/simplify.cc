@@ -160,28 +160,37 @@ struct GrowingSimplifier::Walk {
 namespace {
 
 // The lines Simplified() returns without walking them: closed, of mismatched colours, with a
-// point not finite, or too short or at tolerance 0 (then drawn once a pixel).
-std::optional<Polyline> Unwalked(const Polyline& line, float tolerance_px, size_t from) {
+// point not finite (as they are), or too short or at tolerance 0 (drawn once a pixel).
+enum class Unwalked { kNo, kAsIs, kOnce };
+Unwalked UnwalkedOf(const Polyline& line, float tolerance_px, size_t from) {
   const size_t n = line.points.size();
-  if (line.closed || (!line.point_colors.empty() && line.point_colors.size() != n)) return line;
+  if (line.closed || (!line.point_colors.empty() && line.point_colors.size() != n)) return Unwalked::kAsIs;
   for (size_t i = from; i < n; ++i) {
-    if (!std::isfinite(line.points[i].x()) || !std::isfinite(line.points[i].y())) return line;
+    if (!std::isfinite(line.points[i].x()) || !std::isfinite(line.points[i].y())) return Unwalked::kAsIs;
   }
-  if (n < 3 || !(tolerance_px > 0.0f)) {
-    Polyline out = line;
-    out.once = true;
-    return out;
-  }
-  return std::nullopt;
+  if (n < 3 || !(tolerance_px > 0.0f)) return Unwalked::kOnce;
+  return Unwalked::kNo;
 }
 
 }  // namespace
 
 Polyline Simplified(const Polyline& line, float tolerance_px, float color_tolerance) {
-  if (auto as_is = Unwalked(line, tolerance_px, 0)) return *std::move(as_is);
-  GrowingSimplifier::Walk walk(line, tolerance_px, color_tolerance, false);
-  walk.Extend(line);
-  return walk.Finish(line);
+  const Unwalked as_is = UnwalkedOf(line, tolerance_px, 0);
+  if (as_is == Unwalked::kNo) {
+    GrowingSimplifier::Walk walk(line, tolerance_px, color_tolerance, false);
+    walk.Extend(line);
+    return walk.Finish(line);
+  }
+  Polyline out = line;
+  out.once = out.once || as_is == Unwalked::kOnce;
+  return out;
+}
+
+Polyline Simplified(Polyline&& line, float tolerance_px, float color_tolerance) {
+  const Unwalked as_is = UnwalkedOf(line, tolerance_px, 0);
+  if (as_is == Unwalked::kNo) return Simplified(static_cast<const Polyline&>(line), tolerance_px, color_tolerance);
+  line.once = line.once || as_is == Unwalked::kOnce;
+  return std::move(line);
 }
 
 GrowingSimplifier::GrowingSimplifier() = default;
@@ -192,9 +201,11 @@ GrowingSimplifier& GrowingSimplifier::operator=(GrowingSimplifier&&) noexcept = 
 Polyline GrowingSimplifier::Simplified(const Polyline& line, float tolerance_px, float color_tolerance) {
   const bool goes_on = walk_ && walk_->Continues(line, tolerance_px, color_tolerance);
   // the points walked before are finite (or there would be no walk)
-  if (auto as_is = Unwalked(line, tolerance_px, goes_on ? walk_->walked() : 0)) {
+  if (const Unwalked as_is = UnwalkedOf(line, tolerance_px, goes_on ? walk_->walked() : 0); as_is != Unwalked::kNo) {
     walk_.reset();
-    return *std::move(as_is);
+    Polyline out = line;
+    out.once = out.once || as_is == Unwalked::kOnce;
+    return out;
   }
   if (!goes_on) walk_ = std::make_unique<Walk>(line, tolerance_px, color_tolerance, true);
   points_walked_ += line.points.size() - walk_->walked();

@@ -16,6 +16,8 @@ namespace aeroform::draw {
 /// points). Open lines come back drawn once a pixel (Polyline::once), with every point when the
 /// tolerance is 0; closed lines, and lines with a point that is not finite, come back as they are.
 Polyline Simplified(const Polyline& line, float tolerance_px, float color_tolerance = 1.0f / 255.0f);
+/// The same, taking the line's points when it comes back as it is or with every point.
+Polyline Simplified(Polyline&& line, float tolerance_px, float color_tolerance = 1.0f / 255.0f);
 
 /// Simplified() of a line drawn again with points added at its end (a plot's series as the run
 /// goes on): when the line begins with the points of the last call, it goes on from where that
@@ -29,6 +31,8 @@ class GrowingSimplifier {
   GrowingSimplifier& operator=(GrowingSimplifier&&) noexcept;
 
   Polyline Simplified(const Polyline& line, float tolerance_px, float color_tolerance = 1.0f / 255.0f);
+/// The same, taking the line's points when it comes back as it is or with every point.
+Polyline Simplified(Polyline&& line, float tolerance_px, float color_tolerance = 1.0f / 255.0f);
   /// Points walked again since construction (a test's and a benchmark's count).
   size_t points_walked() const { return points_walked_; }
 

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "render/draw/overlap.h"
 
 namespace aeroform::dashboard {
@@ -73,6 +76,51 @@ TEST_F(LabelsTest, ALabelWithEverySpotOnAPathIsDrawnOnAHalo) {
   // without the halo the label would be on the paths
   list.items.erase(list.items.end() - 2);
   EXPECT_FALSE(Collisions().empty());
+}
+
+TEST_F(LabelsTest, AGrowingPathMarksTheCellsTheWholePathMarks) {
+  // a trail that loops, leaves the region and comes back, with a NaN sample, grown a few points a
+  // frame under a body; marked through kept marks it must mark each frame's cells exactly
+  std::vector<draw::Vec2> trail;
+  for (int i = 0; i < 900; ++i) {
+    const float t = 0.02f * static_cast<float>(i), r = 40.0f + 0.3f * static_cast<float>(i);
+    trail.emplace_back(200.0f + r * std::cos(t), 150.0f + 0.8f * r * std::sin(3.0f * t));
+  }
+  trail[417] = {std::nanf(""), 3.0f};
+  const draw::Rect clip{20, 10, 330, 260};
+  PathMarks kept;
+  const auto marks_of = [&](const draw::Polyline& line, float width, PathMarks* through) {
+    list.items.clear();
+    list.items.push_back({region, draw::RectOf({190, 140, 20, 20}, {})});
+    draw::Polyline l = line;
+    l.width_px = width;
+    list.items.push_back({clip, std::move(l), draw::Layer::kPath});
+    LabelPlacer placer(list, region, 3.0f, atlas, memory);
+    if (through) {
+      placer.MarkFrom(0, {{1, through}});
+    } else {
+      placer.MarkFrom(0);
+    }
+    return placer.marks();
+  };
+  draw::Polyline line{{}, 2.5f, {}};
+  size_t frames = 0;
+  for (size_t n = 1; n <= trail.size(); n = n < trail.size() ? std::min(trail.size(), n + 1 + n % 7) : n + 1, ++frames) {
+    line.points.assign(trail.begin(), trail.begin() + static_cast<std::ptrdiff_t>(n));
+    const std::vector<uint8_t> whole = marks_of(line, 2.5f, nullptr);
+    ASSERT_EQ(marks_of(line, 2.5f, &kept), whole) << n << " points";
+    ASSERT_GT(std::count(whole.begin(), whole.end(), 1), 0);
+  }
+  // each segment was marked once, not once a frame
+  EXPECT_EQ(kept.segments_marked(), trail.size() - 1);
+  EXPECT_GT(frames, 200u);
+  // a point behind the end moved, another width, a shorter line: each marks afresh, and rightly
+  line.points[300] += draw::Vec2(0, 60);
+  EXPECT_EQ(marks_of(line, 2.5f, &kept), marks_of(line, 2.5f, nullptr));
+  EXPECT_EQ(marks_of(line, 9.0f, &kept), marks_of(line, 9.0f, nullptr));
+  line.points.resize(500);
+  EXPECT_EQ(marks_of(line, 9.0f, &kept), marks_of(line, 9.0f, nullptr));
+  EXPECT_EQ(kept.segments_marked(), 3 * (trail.size() - 1) + 499);
 }
 
 }  // namespace
