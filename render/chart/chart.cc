@@ -242,6 +242,7 @@ void Marks(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::Draw
     draw::Polyline line{{}, s.width_px, s.color};
     line.dash_on_px = s.dash_on_px;
     line.dash_off_px = s.dash_off_px;
+    line.points.reserve(s.points.size());
     auto flush = [&] {
       // a series of thousands of samples a few hundred pixels wide: what the pixels can show of it
       if (line.points.size() >= 2) {

@@ -320,7 +320,7 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   // show; after the labels, which then sit where every point would have put them
   for (size_t i = first_item; i < list.items.size(); ++i) {
     if (auto* line = std::get_if<draw::Polyline>(&list.items[i].shape); line && line->once) {
-      *line = draw::Simplified(*line, view_.simplify_px);
+      *line = draw::Simplified(std::move(*line), view_.simplify_px);
     }
   }
 }

@@ -197,7 +197,10 @@ void LabelPlacer::MarkKept(const draw::Item& item, PathMarks& kept) {
   }
   kept.points_.insert(kept.points_.end(), l->points.begin() + static_cast<std::ptrdiff_t>(kept.points_.size()),
                       l->points.end());
-  for (size_t c = 0; c < cells_.size(); ++c) cells_[c] = std::max(cells_[c], kept.cells_[c]);
+  // through pointers held apart from the vectors: bytes may alias anything, their own data pointers too
+  uint8_t* const to = cells_.data();
+  const uint8_t* const from = kept.cells_.data();
+  for (size_t c = 0, n_cells = cells_.size(); c < n_cells; ++c) to[c] = std::max(to[c], from[c]);
   MarkSegment(*l, item.clip, n - 1, n - 1, mark, cells_);
 }
 

@@ -185,6 +185,7 @@ chart::Chart PlotInput::Make(std::string title) const {
 chart::Series PlotInput::SeriesOf(const char* label, draw::Color color, double (*value)(const Sample&), float on,
                                   float off) const {
   chart::Series ser{label, color, {}, 1.8f * u, on * u, off * u};
+  ser.points.reserve(history.size());
   for (const Sample& k : history) {
     if (k.t_s > s.t_s) break;
     ser.points.emplace_back(k.t_s, value(k));

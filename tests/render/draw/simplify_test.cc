@@ -154,6 +154,17 @@ TEST(Simplify, ClosedAndUnfiniteLinesComeBackAsTheyAre) {
   Polyline all{points, 2.0f, Hex(0xffffff)};
   EXPECT_EQ(Simplified(all, 0.0f).points, points);  // tolerance 0: every point, drawn once a pixel
   EXPECT_TRUE(Simplified(all, 0.0f).once);
+  // a line given up to Simplified() comes back the same in each case, walked or not
+  for (const Polyline& line : {closed, all, Polyline{Curves()[3], 1.5f, Hex(0xff8800)}}) {
+    for (const float tolerance : {0.0f, 0.5f}) {
+      EXPECT_EQ(Simplified(Polyline(line), tolerance), Simplified(line, tolerance)) << tolerance;
+    }
+  }
+  Polyline given = lost;
+  const Polyline given_back = Simplified(std::move(given), 0.5f);
+  EXPECT_EQ(given_back.points.size(), lost.points.size());
+  EXPECT_TRUE(std::isnan(given_back.points[10].x()));
+  EXPECT_FALSE(given_back.once);
 }
 
 // A plot's series drawn frame after frame: the walker that goes on from the last frame's points
