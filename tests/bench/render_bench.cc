@@ -182,6 +182,43 @@ BENCHMARK(BM_FrameAtHistory)
     ->ArgsProduct({{1, 10, 50}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 
+// What each new frame costs to lay out as a run goes on (Observe, which lays out the formation view,
+// then Compose), over the last frames of a 1-, 10- and 50-orbit run: BM_FrameAtHistory composes one
+// frame again, whose trail and plots were all kept, while here each frame adds a sample, and a
+// view whose scale follows a drifting deputy projects its trail anew (scene 0 the demo, which
+// drifts, 1 k2_lqr_reconfiguration, which settles).
+void BM_LayoutAsTheRunGoes(benchmark::State& st) {
+  Fixture& fx = Shared();
+  const char* scenes[] = {"demo", "k2_lqr_reconfiguration"};
+  const std::vector<std::string> overrides = {"time.duration_orbits=" + std::to_string(st.range(1))};
+  auto parsed = LoadScene(std::string(AEROFORM_SOURCE_DIR "/scenes/") + scenes[st.range(0)] + ".toml", overrides);
+  const std::shared_ptr<const Model> model = *CompileScene(*parsed.value).value;
+  dashboard::Dashboard dash(dashboard::ViewOptionsOf(parsed.value->spec.view), *fx.atlas);
+  State s = InitialState(*model);
+  const int64_t timed = st.max_iterations, first = model->FrameCount() - timed;
+  int64_t f = 0;
+  auto next = [&] {
+    const Snapshot snapshot = MakeSnapshot(*model, s, f++);
+    for (int k = 0; k < model->frame_interval_steps && s.tick < model->n_ticks; ++k) Step(*model, s);
+    return snapshot;
+  };
+  while (f < first) dash.Observe(next());
+  double layout_s = 0;
+  for (auto _ : st) {
+    const Snapshot snapshot = next();
+    const auto t0 = std::chrono::steady_clock::now();
+    dash.Observe(snapshot);
+    benchmark::DoNotOptimize(dash.Compose(snapshot).items.size());
+    layout_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  st.counters["layout_ms"] = 1e3 * layout_s / static_cast<double>(st.iterations());
+}
+BENCHMARK(BM_LayoutAsTheRunGoes)
+    ->ArgNames({"scene", "orbits"})
+    ->ArgsProduct({{0, 1}, {1, 10, 50}})
+    ->Iterations(100)
+    ->Unit(benchmark::kMillisecond);
+
 // Where a 1280×720 demo frame's drawing goes: the frame's items of one kind alone, drawn until
 // finished (the kind is draw::Item::shape's index: 0 fills, 1 triangles, 2 polylines, 3 discs,
 // 4 text, 5 meshes; 6 none, the clear alone).
