@@ -183,7 +183,7 @@ void LabelPlacer::MarkKept(const draw::Item& item, PathMarks& kept) {
   const size_t n = l->points.size(), m = kept.points_.size();
   const bool goes_on = kept.cells_.size() == cells_.size() && kept.clip_ == item.clip && kept.region_ == region_ &&
                        kept.width_px_ == l->width_px && kept.cell_px_ == cell_ && kept.mark_ == mark && m <= n &&
-                       std::memcmp(kept.points_.data(), l->points.data(), m * sizeof(Vec2)) == 0;
+                       (m == 0 || std::memcmp(kept.points_.data(), l->points.data(), m * sizeof(Vec2)) == 0);
   if (!goes_on) {
     kept.points_.clear();
     kept.cells_.assign(cells_.size(), kFree);
