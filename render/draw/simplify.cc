@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <optional>
+#include <utility>
 
 namespace aeroform::draw {
 namespace {
@@ -172,25 +172,30 @@ Unwalked UnwalkedOf(const Polyline& line, float tolerance_px, size_t from) {
   return Unwalked::kNo;
 }
 
+// A line Simplified() does not walk, as it comes back
+Polyline AsIs(Polyline line, Unwalked how) {
+  line.once = line.once || how == Unwalked::kOnce;
+  return line;
+}
+
 }  // namespace
 
+Polyline GrowingSimplifier::WalkedOnce(const Polyline& line, float tolerance_px, float color_tolerance) {
+  Walk walk(line, tolerance_px, color_tolerance, false);
+  walk.Extend(line);
+  return walk.Finish(line);
+}
+
 Polyline Simplified(const Polyline& line, float tolerance_px, float color_tolerance) {
-  const Unwalked as_is = UnwalkedOf(line, tolerance_px, 0);
-  if (as_is == Unwalked::kNo) {
-    GrowingSimplifier::Walk walk(line, tolerance_px, color_tolerance, false);
-    walk.Extend(line);
-    return walk.Finish(line);
-  }
-  Polyline out = line;
-  out.once = out.once || as_is == Unwalked::kOnce;
-  return out;
+  const Unwalked how = UnwalkedOf(line, tolerance_px, 0);
+  if (how != Unwalked::kNo) return AsIs(line, how);
+  return GrowingSimplifier::WalkedOnce(line, tolerance_px, color_tolerance);
 }
 
 Polyline Simplified(Polyline&& line, float tolerance_px, float color_tolerance) {
-  const Unwalked as_is = UnwalkedOf(line, tolerance_px, 0);
-  if (as_is == Unwalked::kNo) return Simplified(static_cast<const Polyline&>(line), tolerance_px, color_tolerance);
-  line.once = line.once || as_is == Unwalked::kOnce;
-  return std::move(line);
+  const Unwalked how = UnwalkedOf(line, tolerance_px, 0);
+  if (how != Unwalked::kNo) return AsIs(std::move(line), how);
+  return GrowingSimplifier::WalkedOnce(line, tolerance_px, color_tolerance);
 }
 
 GrowingSimplifier::GrowingSimplifier() = default;
@@ -201,11 +206,9 @@ GrowingSimplifier& GrowingSimplifier::operator=(GrowingSimplifier&&) noexcept = 
 Polyline GrowingSimplifier::Simplified(const Polyline& line, float tolerance_px, float color_tolerance) {
   const bool goes_on = walk_ && walk_->Continues(line, tolerance_px, color_tolerance);
   // the points walked before are finite (or there would be no walk)
-  if (const Unwalked as_is = UnwalkedOf(line, tolerance_px, goes_on ? walk_->walked() : 0); as_is != Unwalked::kNo) {
+  if (const Unwalked how = UnwalkedOf(line, tolerance_px, goes_on ? walk_->walked() : 0); how != Unwalked::kNo) {
     walk_.reset();
-    Polyline out = line;
-    out.once = out.once || as_is == Unwalked::kOnce;
-    return out;
+    return AsIs(line, how);
   }
   if (!goes_on) walk_ = std::make_unique<Walk>(line, tolerance_px, color_tolerance, true);
   points_walked_ += line.points.size() - walk_->walked();

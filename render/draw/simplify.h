@@ -31,14 +31,15 @@ class GrowingSimplifier {
   GrowingSimplifier& operator=(GrowingSimplifier&&) noexcept;
 
   Polyline Simplified(const Polyline& line, float tolerance_px, float color_tolerance = 1.0f / 255.0f);
-/// The same, taking the line's points when it comes back as it is or with every point.
-Polyline Simplified(Polyline&& line, float tolerance_px, float color_tolerance = 1.0f / 255.0f);
   /// Points walked again since construction (a test's and a benchmark's count).
   size_t points_walked() const { return points_walked_; }
 
  private:
   friend Polyline draw::Simplified(const Polyline&, float, float);
+  friend Polyline draw::Simplified(Polyline&&, float, float);
   struct Walk;  // Simplified()'s state between two points
+  // Simplified()'s walk of a line that needs one, from its first point to its last
+  static Polyline WalkedOnce(const Polyline& line, float tolerance_px, float color_tolerance);
   std::unique_ptr<Walk> walk_;
   size_t points_walked_ = 0;
 };
