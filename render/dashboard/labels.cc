@@ -118,12 +118,14 @@ void LabelPlacer::MarkItem(const draw::Item& item) {
       mark_clipped({x0, y0, x1 - x0, y1 - y0}, mark);
     }
   } else if (const auto* l = std::get_if<draw::Polyline>(&item.shape)) {
-    const size_t n = l->points.size();
-    for (size_t i = 0; i + 1 < n; ++i) MarkSegment(*l, item.clip, i, i + 1, mark, cells_);
+    const LineMarks how = LineMarksOf(*l, item.clip, mark);
+    const std::vector<Vec2>& p = l->points;
+    const size_t n = p.size();
+    for (size_t i = 0; i + 1 < n; ++i) MarkSegment(how, p[i], p[i + 1], false, cells_);
     if (l->closed && n > 2) {
-      MarkSegment(*l, item.clip, n - 1, 0, mark, cells_);
+      MarkSegment(how, p[n - 1], p[0], false, cells_);
     } else if (n > 0) {
-      MarkSegment(*l, item.clip, n - 1, n - 1, mark, cells_);
+      MarkSegment(how, p[n - 1], p[n - 1], true, cells_);
     }
   } else if (const auto* d = std::get_if<draw::Disc>(&item.shape)) {
     // the cells whose nearest point is within the radius and whose farthest is outside the hole
@@ -150,23 +152,27 @@ void LabelPlacer::MarkItem(const draw::Item& item) {
   }
 }
 
-void LabelPlacer::MarkSegment(const draw::Polyline& line, const Rect& clip, size_t i, size_t j, Mark mark,
-                              std::vector<uint8_t>& cells) {
+LabelPlacer::LineMarks LabelPlacer::LineMarksOf(const draw::Polyline& line, const Rect& clip, Mark mark) const {
   // samples half a cell apart, each grown by the half width and half a cell: no gap between them
   const float pad = 0.5f * line.width_px + 0.5f * cell_;
+  // only the samples whose boxes can reach the cells: a zoomed view's segments may run for
+  // kilometres of pixels outside it (a pixel more of margin for the rounding)
+  return {pad, draw::Grown(draw::Intersection(clip, region_), pad + 1.0f), clip, mark};
+}
+
+void LabelPlacer::MarkSegment(const LineMarks& how, const Vec2& a, const Vec2& b, bool last,
+                              std::vector<uint8_t>& cells) {
+  const float pad = how.pad;
   auto mark_clipped = [&](const Vec2& p) {
-    MarkRect(draw::Intersection({p.x() - pad, p.y() - pad, 2 * pad, 2 * pad}, clip), mark, cells);
+    MarkRect(draw::Intersection({p.x() - pad, p.y() - pad, 2 * pad, 2 * pad}, how.clip), how.mark, cells);
   };
-  const Vec2 a = line.points[i], b = line.points[j];
-  if (i == j) return mark_clipped(a);  // an open line's last point
+  if (last) return mark_clipped(a);
   // a non-finite state draws non-finite points (a failed run's last frame): nothing to cover, and
   // their count would be a NaN cast to int; a finite but huge segment is bounded the same way
   const float half_cells = (b - a).norm() / (0.5f * cell_);
   if (!std::isfinite(half_cells)) return;
   const int steps = std::max(1, static_cast<int>(std::min(std::ceil(half_cells), 1e6f)));
-  // only the samples whose boxes can reach the cells: a zoomed view's segments may run for
-  // kilometres of pixels outside it (a pixel more of margin for the rounding)
-  const auto inside = Within(a, b, draw::Grown(draw::Intersection(clip, region_), pad + 1.0f));
+  const auto inside = Within(a, b, how.reach);
   if (!inside) return;
   const int k0 = std::max(0, static_cast<int>(std::floor(inside->first * static_cast<float>(steps))) - 1);
   const int k1 = std::min(steps, static_cast<int>(std::ceil(inside->second * static_cast<float>(steps))) + 2);
@@ -191,8 +197,10 @@ void LabelPlacer::MarkKept(const draw::Item& item, PathMarks& kept) {
     kept.mark_ = mark;
   }
   // the segments from the last point kept on; the cells are marked with a maximum, in any order
+  const LineMarks how = LineMarksOf(*l, item.clip, mark);
+  const std::vector<Vec2>& p = l->points;
   for (size_t i = std::max<size_t>(kept.points_.size(), 1) - 1; i + 1 < n; ++i) {
-    MarkSegment(*l, item.clip, i, i + 1, mark, kept.cells_);
+    MarkSegment(how, p[i], p[i + 1], false, kept.cells_);
     ++kept.segments_marked_;
   }
   kept.points_.insert(kept.points_.end(), l->points.begin() + static_cast<std::ptrdiff_t>(kept.points_.size()),
@@ -201,7 +209,7 @@ void LabelPlacer::MarkKept(const draw::Item& item, PathMarks& kept) {
   uint8_t* const to = cells_.data();
   const uint8_t* const from = kept.cells_.data();
   for (size_t c = 0, n_cells = cells_.size(); c < n_cells; ++c) to[c] = std::max(to[c], from[c]);
-  MarkSegment(*l, item.clip, n - 1, n - 1, mark, cells_);
+  MarkSegment(how, p[n - 1], p[n - 1], true, cells_);
 }
 
 void LabelPlacer::MarkFrom(size_t first, std::initializer_list<Kept> kept) {

@@ -89,8 +89,16 @@ class LabelPlacer {
   void MarkRect(const draw::Rect& r, Mark mark, std::vector<uint8_t>& cells);
   void MarkRect(const draw::Rect& r, Mark mark) { MarkRect(r, mark, cells_); }
   void MarkItem(const draw::Item& item);
-  // a line's segment from point i to point j, samples half a cell apart, into `cells`
-  void MarkSegment(const draw::Polyline& line, const draw::Rect& clip, size_t i, size_t j, Mark mark,
+  // how one line's samples mark, worked out once a line: each sample's box grows by `pad`, only
+  // boxes within `reach` can meet the cells, and every box is clipped to the item's `clip`
+  struct LineMarks {
+    float pad;
+    draw::Rect reach, clip;
+    Mark mark;
+  };
+  LineMarks LineMarksOf(const draw::Polyline& line, const draw::Rect& clip, Mark mark) const;
+  // the segment a→b, samples half a cell apart, into `cells`; with `last`, a alone (an open line's end)
+  void MarkSegment(const LineMarks& how, const draw::Vec2& a, const draw::Vec2& b, bool last,
                    std::vector<uint8_t>& cells);
   // an open line through its kept marks: marks the segments they lack, then the whole line
   void MarkKept(const draw::Item& item, PathMarks& kept);
