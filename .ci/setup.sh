@@ -17,6 +17,7 @@ AEROFORM_PACKAGES=(
   python3-matplotlib                         # and its examples' plots
   chromium                                   # the review pages' browser tests (tests/review/)
   clang libclang-rt-14-dev                   # the sanitized tree (.ci/test): clang and its sanitizers' runtime
+  universal-ctags                            # function extents for the function-length check (tests/docs/)
 )
 # node and npm for those tests (puppeteer-core from npm): Debian's, unless the machine has its own
 command -v node >/dev/null || AEROFORM_PACKAGES+=(nodejs)

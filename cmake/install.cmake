@@ -1,4 +1,4 @@
-# Install rules, exported targets (aeroform::core, aeroform::scene, ...) and the Debian package.
+# Install rules, exported targets (aeroform::engine, the umbrella, and aeroform::core, aeroform::scene, ...) and the Debian package.
 #   cmake --install build --prefix P   ->  P/bin/aeroform, P/share/aeroform/{fonts,gost2004,scenes},
 #                                          P/share/doc/aeroform, P/include/aeroform, P/lib/cmake/aeroform
 #   cd build && cpack -G DEB           ->  aeroform_<version>_amd64.deb
@@ -15,6 +15,11 @@ foreach(target IN LISTS aeroform_libraries)
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
 endforeach()
 set_target_properties(aeroform_flags PROPERTIES EXPORT_NAME flags)
+# aeroform::engine, the front door: every library at once, for a consumer that does not pick
+add_library(aeroform_engine INTERFACE)
+target_link_libraries(aeroform_engine INTERFACE ${aeroform_libraries})
+set_target_properties(aeroform_engine PROPERTIES EXPORT_NAME engine)
+add_library(aeroform::engine ALIAS aeroform_engine)
 
 # component "runtime": the program and what it reads
 install(TARGETS aeroform RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
@@ -24,7 +29,7 @@ install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT ru
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 
 # component "dev": the libraries, their headers and the CMake package
-install(TARGETS ${aeroform_libraries} aeroform_flags EXPORT aeroformTargets
+install(TARGETS ${aeroform_libraries} aeroform_engine aeroform_flags EXPORT aeroformTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 install(DIRECTORY engine render DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aeroform COMPONENT dev
         FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE)

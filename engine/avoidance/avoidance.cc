@@ -215,25 +215,12 @@ bool CoastStaysOut(const AvoidanceProblem& p, const Vector4d& s_T) {
   return CoastMinDistance(p, s_T) >= p.zone_radius_m * (1.0 - 1e-6);
 }
 
-}  // namespace
-
-LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p, RootChoice choice, const std::optional<NewtonStart>& warm) {
-  LinearLawPlan plan;
+// Newton's method on the tangency conditions (K-18) from (u0, t_T), in place, stopping on a small
+// step (K-19); whether it stopped there with a small residual.
+bool NewtonTangency(const AvoidanceProblem& p, double& u0, double& t_T, int& iterations) {
   const double R = p.zone_radius_m;
-  auto accept = [&](double u0, double t_T, const std::string& solver) {
-    plan.realisable = true;
-    plan.u0 = u0;
-    plan.tangency_time_s = t_T;
-    plan.s_T = LinearLawTangency(p, u0, t_T).s_T;
-    plan.q = -u0 * u0 * (t_T - p.t0_s) / 3.0;
-    plan.solver = solver;
-  };
-
-  // Newton (K-18) from (0, T0), stopping on a small step (K-19) with a small residual
-  double u0 = warm ? warm->u0 : 0.0, t_T = warm ? warm->tangency_time_s : p.entry_time_s;
-  bool converged = false;
   for (int it = 0; it < 60 && std::isfinite(u0) && std::isfinite(t_T); ++it) {
-    plan.newton_iterations = it + 1;
+    iterations = it + 1;
     if (!(t_T - p.t0_s > 0.0)) break;
     const TangencyResidual r = LinearLawTangency(p, u0, t_T);
     const Eigen::FullPivLU<Eigen::Matrix2d> lu(r.jacobian);
@@ -244,11 +231,28 @@ LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p, RootChoice choice, const 
     if (std::abs(step(0)) <= 1e-13 * std::max(1.0, std::abs(u0)) &&
         std::abs(step(1)) <= 1e-10 * std::max(1.0, std::abs(t_T))) {
       const TangencyResidual end = LinearLawTangency(p, u0, t_T);
-      converged = std::abs(end.f(0)) <= 1e-8 * R * R &&
-                  std::abs(end.f(1)) <= 1e-8 * R * R * p.omega_rad_s;
-      break;
+      return std::abs(end.f(0)) <= 1e-8 * R * R && std::abs(end.f(1)) <= 1e-8 * R * R * p.omega_rad_s;
     }
   }
+  return false;
+}
+
+}  // namespace
+
+LinearLawPlan PlanLinearLaw(const AvoidanceProblem& p, RootChoice choice, const std::optional<NewtonStart>& warm) {
+  LinearLawPlan plan;
+  auto accept = [&](double u0, double t_T, const std::string& solver) {
+    plan.realisable = true;
+    plan.u0 = u0;
+    plan.tangency_time_s = t_T;
+    plan.s_T = LinearLawTangency(p, u0, t_T).s_T;
+    plan.q = -u0 * u0 * (t_T - p.t0_s) / 3.0;
+    plan.solver = solver;
+  };
+
+  // Newton (K-18) from (0, T0), or from the last plan's root
+  double u0 = warm ? warm->u0 : 0.0, t_T = warm ? warm->tangency_time_s : p.entry_time_s;
+  const bool converged = NewtonTangency(p, u0, t_T, plan.newton_iterations);
   const bool newton_ok = converged && CheckLinearLaw(p, u0, t_T).ok();
   if (warm && newton_ok &&
       (choice != RootChoice::kOutside || CoastStaysOut(p, LinearLawTangency(p, u0, t_T).s_T))) {

@@ -68,6 +68,54 @@ ZoneStatus ZoneOf(const Model& model, const Vector6d& rel, double t_s) {
   return z;
 }
 
+namespace {
+
+// Each plate slewed toward its command and the forces on it; returns the forces the commanded
+// plates would give.
+std::array<Eigen::Vector3d, 2> SlewAndForces(const Model& model, const ControlCommand& cmd, State& state,
+                                             StepRecord& rec) {
+  std::array<Eigen::Vector3d, 2> f_cmd_O;
+  for (size_t i = 0; i < 2; ++i) {
+    SatelliteState& s = state.sat[i];
+    rec.x_O[i] = s.x_O;
+    rec.n_cmd_O[i] = cmd.n_cmd_O[i];
+    SlewStep(model.sat[i].slew, cmd.n_cmd_O[i], model.step_s, s.plate);
+    s.n_cmd_O = cmd.n_cmd_O[i];
+    s.f_O = ForceAt(model, state, i, s.plate.n_O);
+    // a plate that sits on its command gives the commanded force (either side is the same plate)
+    const bool on_command = s.plate.n_O == cmd.n_cmd_O[i] || s.plate.n_O == -cmd.n_cmd_O[i];
+    f_cmd_O[i] = on_command ? s.f_O : ForceAt(model, state, i, cmd.n_cmd_O[i]);
+    rec.n_O[i] = s.plate.n_O;
+    rec.slew_rate_rad_s[i] = s.plate.w_rad_s_O.norm();
+  }
+  return f_cmd_O;
+}
+
+// The step's control, realised, commanded and demanded, into the record and the state.
+void RecordControl(const Model& model, const ControlCommand& cmd, const std::array<Eigen::Vector3d, 2>& f_cmd_O,
+                   State& state, StepRecord& rec) {
+  rec.du_mps2 = state.sat[1].f_O - state.sat[0].f_O + cmd.thrust_O_mps2;
+  rec.du_cmd_mps2 = f_cmd_O[1] - f_cmd_O[0] + cmd.thrust_O_mps2;
+  rec.du_dem_mps2 = cmd.du_dem_mps2;
+  // an engine's control is its demand (§8: the thrust direction), not the plates' force
+  const bool engine = model.controller->ControlIsDemand();
+  rec.u = engine ? cmd.u_dem : ControlOfForceDifference(model, rec.du_mps2);
+  rec.u_cmd = engine ? cmd.u_dem : ControlOfForceDifference(model, rec.du_cmd_mps2);
+  rec.u_dem = cmd.u_dem;
+  rec.saturated = cmd.saturated;
+  rec.unrealisable = cmd.unrealisable;
+  state.u = rec.u;
+  state.thrust_O_mps2 = cmd.thrust_O_mps2;
+  state.u_cmd = rec.u_cmd;
+  state.u_dem = rec.u_dem;
+  // the control is held over the step: its square integrates exactly
+  double u2 = 0.0;
+  for (int i = 0; i < 3; ++i) u2 += std::isnan(rec.u(i)) ? 0.0 : rec.u(i) * rec.u(i);
+  state.control_effort_s += u2 * model.step_s;
+}
+
+}  // namespace
+
 StepRecord Step(const Model& model, State& state) {
   StepRecord rec;
   rec.tick = state.tick;
@@ -93,20 +141,7 @@ StepRecord Step(const Model& model, State& state) {
   }
 
   // slew-limited actual attitudes, then forces from them
-  std::array<Eigen::Vector3d, 2> f_cmd_O;
-  for (size_t i = 0; i < 2; ++i) {
-    SatelliteState& s = state.sat[i];
-    rec.x_O[i] = s.x_O;
-    rec.n_cmd_O[i] = cmd.n_cmd_O[i];
-    SlewStep(model.sat[i].slew, cmd.n_cmd_O[i], model.step_s, s.plate);
-    s.n_cmd_O = cmd.n_cmd_O[i];
-    s.f_O = ForceAt(model, state, i, s.plate.n_O);
-    // a plate that sits on its command gives the commanded force (either side is the same plate)
-    const bool on_command = s.plate.n_O == cmd.n_cmd_O[i] || s.plate.n_O == -cmd.n_cmd_O[i];
-    f_cmd_O[i] = on_command ? s.f_O : ForceAt(model, state, i, cmd.n_cmd_O[i]);
-    rec.n_O[i] = s.plate.n_O;
-    rec.slew_rate_rad_s[i] = s.plate.w_rad_s_O.norm();
-  }
+  const std::array<Eigen::Vector3d, 2> f_cmd_O = SlewAndForces(model, cmd, state, rec);
 
   bool moved = true;
   if (model.dynamics) {
@@ -126,24 +161,7 @@ StepRecord Step(const Model& model, State& state) {
   for (const SatelliteState& s : state.sat) finite = finite && s.x_O.allFinite() && s.plate.n_O.allFinite();
   if (moved) ++state.tick;  // a step the truth could not take leaves the state where it was
 
-  rec.du_mps2 = state.sat[1].f_O - state.sat[0].f_O + cmd.thrust_O_mps2;
-  rec.du_cmd_mps2 = f_cmd_O[1] - f_cmd_O[0] + cmd.thrust_O_mps2;
-  rec.du_dem_mps2 = cmd.du_dem_mps2;
-  // an engine's control is its demand (§8: the thrust direction), not the plates' force
-  const bool engine = model.controller->ControlIsDemand();
-  rec.u = engine ? cmd.u_dem : ControlOfForceDifference(model, rec.du_mps2);
-  rec.u_cmd = engine ? cmd.u_dem : ControlOfForceDifference(model, rec.du_cmd_mps2);
-  rec.u_dem = cmd.u_dem;
-  rec.saturated = cmd.saturated;
-  rec.unrealisable = cmd.unrealisable;
-  state.u = rec.u;
-  state.thrust_O_mps2 = cmd.thrust_O_mps2;
-  state.u_cmd = rec.u_cmd;
-  state.u_dem = rec.u_dem;
-  // the control is held over the step: its square integrates exactly
-  double u2 = 0.0;
-  for (int i = 0; i < 3; ++i) u2 += std::isnan(rec.u(i)) ? 0.0 : rec.u(i) * rec.u(i);
-  state.control_effort_s += u2 * model.step_s;
+  RecordControl(model, cmd, f_cmd_O, state, rec);
   rec.status = !moved ? StepStatus::kDynamicsFailed : finite ? StepStatus::kOk : StepStatus::kNonFinite;
   if (rec.status == StepStatus::kOk && twin_status != StepStatus::kOk) {
     rec.status = twin_status;

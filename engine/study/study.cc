@@ -100,6 +100,42 @@ StudyTable TableOf(const StudyPlan& plan, const std::vector<size_t>& points, std
   return table;
 }
 
+// The first failing point's diagnostics, and how many more points failed (often all, alike).
+Diagnostics PointFailures(const StudyPlan& plan, const std::vector<size_t>& points,
+                          const std::vector<PointOutcome>& outcomes) {
+  Diagnostics out;
+  const size_t n = points.size();
+  size_t failed = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (outcomes[i].diagnostics.empty()) continue;
+    if (failed++ > 0) continue;
+    for (Diagnostic d : outcomes[i].diagnostics) {
+      d.message += " (study point " + std::to_string(points[i]) + ": " + plan.PointText(points[i]) + ")";
+      out.push_back(std::move(d));
+    }
+  }
+  if (failed > 1) {
+    out.push_back({plan.name, 0, 0, "study",
+                   std::to_string(failed - 1) + " more of the " + std::to_string(n) + " points failed too"});
+  }
+  if (n == 0) out.push_back({plan.name, 0, 0, "study", "the shard holds no points"});
+  return out;
+}
+
+// The collected keys that are not among a point's results.
+Diagnostics MissingCollectedKeys(const StudyPlan& plan, const nlohmann::json& results) {
+  Diagnostics out;
+  for (size_t i = 0; i < plan.collect.size(); ++i) {
+    if (!results.contains(plan.collect[i])) {
+      std::string known;
+      for (const auto& [key, value] : results.items()) known += (known.empty() ? "" : ", ") + key;
+      out.push_back({plan.name, 0, 0, "study.collect[" + std::to_string(i) + "]",
+                     "\"" + plan.collect[i] + "\" is not a result of the base scene; its results are " + known});
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 double StudyValue::AsNumber() const {
@@ -163,33 +199,8 @@ Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<s
   work();
   for (std::thread& t : threads) t.join();
 
-  // the first failing point's diagnostics, and how many more points failed (often all, alike)
-  size_t failed = 0;
-  for (size_t i = 0; i < n; ++i) {
-    if (outcomes[i].diagnostics.empty()) continue;
-    if (failed++ > 0) continue;
-    for (Diagnostic d : outcomes[i].diagnostics) {
-      d.message += " (study point " + std::to_string(points[i]) + ": " + plan.PointText(points[i]) + ")";
-      out.diagnostics.push_back(std::move(d));
-    }
-  }
-  if (failed > 1) {
-    out.diagnostics.push_back({plan.name, 0, 0, "study",
-                               std::to_string(failed - 1) + " more of the " + std::to_string(n) +
-                                   " points failed too"});
-  }
-  if (!out.diagnostics.empty() || n == 0) {
-    if (n == 0) out.diagnostics.push_back({plan.name, 0, 0, "study", "the shard holds no points"});
-    return out;
-  }
-  for (size_t i = 0; i < plan.collect.size(); ++i) {
-    if (!outcomes.front().results.contains(plan.collect[i])) {
-      std::string known;
-      for (const auto& [key, value] : outcomes.front().results.items()) known += (known.empty() ? "" : ", ") + key;
-      out.diagnostics.push_back({plan.name, 0, 0, "study.collect[" + std::to_string(i) + "]",
-                                 "\"" + plan.collect[i] + "\" is not a result of the base scene; its results are " + known});
-    }
-  }
+  out.diagnostics = PointFailures(plan, points, outcomes);
+  if (out.diagnostics.empty()) out.diagnostics = MissingCollectedKeys(plan, outcomes.front().results);
   if (!out.diagnostics.empty()) return out;
 
   std::vector<std::vector<StudyValue>> rows;

@@ -478,28 +478,16 @@ struct Renderer::Gl {
   }
 };
 
-Renderer::Renderer(int w, int h, Antialiasing aa, text::GlyphAtlas& atlas)
-    : gl_(std::make_unique<Gl>()), width_(w), height_(h), aa_(aa), atlas_(atlas) {}
-
-Renderer::~Renderer() = default;
-
-std::unique_ptr<Renderer> Renderer::Create(int w, int h, Antialiasing aa, text::GlyphAtlas& atlas,
-                                           std::string* error) {
-  std::unique_ptr<Renderer> r(new Renderer(w, h, aa, atlas));
-  if (!r->Init(error)) return nullptr;
-  return r;
-}
-
-bool Renderer::Init(std::string* error) {
+// The framebuffer drawn into (multisampled with anti-aliasing) and the one read back.
+bool Renderer::InitFramebuffers(std::string* error) {
   Gl& g = *gl_;
-  // the framebuffer drawn into (multisampled with anti-aliasing) and the one read back
-  const GLsizei samples = aa_.msaa_samples;
+  const GLsizei samples = aa_.msaa_samples, width = width_, height = height_;
   glGenRenderbuffers(1, &g.draw_color);
   glBindRenderbuffer(GL_RENDERBUFFER, g.draw_color);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width_, height_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
   glGenRenderbuffers(1, &g.draw_depth);
   glBindRenderbuffer(GL_RENDERBUFFER, g.draw_depth);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width_, height_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
   glGenFramebuffers(1, &g.draw_fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, g.draw_fbo);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.draw_color);
@@ -511,7 +499,7 @@ bool Renderer::Init(std::string* error) {
   if (samples > 0) {
     glGenRenderbuffers(1, &g.resolve_color);
     glBindRenderbuffer(GL_RENDERBUFFER, g.resolve_color);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
     glGenFramebuffers(1, &g.resolve_fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.resolve_color);
@@ -520,14 +508,12 @@ bool Renderer::Init(std::string* error) {
       return false;
     }
   }
+  return true;
+}
 
-  g.one_colour.id = Link(kVertex2d, kFragmentOneColour, error);
-  g.one_colour.u_size = glGetUniformLocation(g.one_colour.id, "u_size");
-  g.program3d = g.one_colour.id && LinkProgram2d(kAllKinds, error) ? Link(kVertex3d, kFragment3d, error) : 0;
-  if (!g.program3d) return false;
-  g.u_vp = glGetUniformLocation(g.program3d, "u_vp");
-  g.u_color = glGetUniformLocation(g.program3d, "u_color");
-
+// The vertex layouts of 2-D batches (position, colour, texture or shape coordinates, kind data) and 3-D meshes.
+void Renderer::InitVertexArrays() {
+  Gl& g = *gl_;
   glGenVertexArrays(1, &g.vao2d);
   glBindVertexArray(g.vao2d);
   glGenBuffers(1, &g.vbo2d);
@@ -556,6 +542,31 @@ bool Renderer::Init(std::string* error) {
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
                         reinterpret_cast<void*>(3 * sizeof(float)));
   glBindVertexArray(0);
+}
+
+Renderer::Renderer(int w, int h, Antialiasing aa, text::GlyphAtlas& atlas)
+    : gl_(std::make_unique<Gl>()), width_(w), height_(h), aa_(aa), atlas_(atlas) {}
+
+Renderer::~Renderer() = default;
+
+std::unique_ptr<Renderer> Renderer::Create(int w, int h, Antialiasing aa, text::GlyphAtlas& atlas,
+                                           std::string* error) {
+  std::unique_ptr<Renderer> r(new Renderer(w, h, aa, atlas));
+  if (!r->Init(error)) return nullptr;
+  return r;
+}
+
+bool Renderer::Init(std::string* error) {
+  Gl& g = *gl_;
+  if (!InitFramebuffers(error)) return false;
+  g.one_colour.id = Link(kVertex2d, kFragmentOneColour, error);
+  g.one_colour.u_size = glGetUniformLocation(g.one_colour.id, "u_size");
+  g.program3d = g.one_colour.id && LinkProgram2d(kAllKinds, error) ? Link(kVertex3d, kFragment3d, error) : 0;
+  if (!g.program3d) return false;
+  g.u_vp = glGetUniformLocation(g.program3d, "u_vp");
+  g.u_color = glGetUniformLocation(g.program3d, "u_color");
+
+  InitVertexArrays();
 
   glGenTextures(1, &g.atlas_texture);
   glBindTexture(GL_TEXTURE_2D, g.atlas_texture);

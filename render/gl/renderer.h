@@ -66,6 +66,8 @@ class Renderer {
  private:
   Renderer(int width_px, int height_px, Antialiasing aa, text::GlyphAtlas& atlas);
   bool Init(std::string* error);
+  bool InitFramebuffers(std::string* error);
+  void InitVertexArrays();
   // the batched 2-D vertices, of the `kinds` the tessellator reports, drawn clipped to `clip`;
   // `once`: they are that once-line's (draw::Polyline::once), drawn in two passes: the largest
   // coverage of each pixel into the framebuffer's alpha, then the colour blended by it (by the

@@ -1,7 +1,8 @@
 #!/bin/bash
-# Issue 21's targets measured in one run, on this machine, as a markdown table (docs/performance.md,
-# "Issue 21's targets"). A benchmark, not a test: the machine is shared, so run it on an idle one
-# and compare figures of one run only. About 12 minutes with RUNS=3 on the 2-core CI machine.
+# The current figures measured in one run, on this machine, as the markdown table of
+# docs/performance.md ("Current figures"), each with its target and the command that measures it
+# alone. A benchmark, not a test: the machine is shared, so run it on an idle one and compare
+# figures of one run only. About 12 minutes with RUNS=3 on the 2-core CI machine.
 #
 #   tests/bench/targets.sh [BUILD_DIR]        (default: build; RUNS=3: the best of three;
 #                                             SCENES='scenes/demo.toml ...': only those for the fps)
@@ -38,7 +39,7 @@ print(min(r["real_time"] * scale[r["time_unit"]] for r in runs) if key == "real_
 ' "$@"
 }
 
-echo "Issue 21's targets at $(git rev-parse --short HEAD), $(date -u '+%Y-%m-%d %H:%M UTC'), best of $runs" >&2
+echo "current figures at $(git rev-parse --short HEAD 2> /dev/null || echo '(no git)'), $(date -u '+%Y-%m-%d %H:%M UTC'), best of $runs" >&2
 
 # 1. every scene that draws frames, end to end at its 1280x720: frames ÷ wall time
 fps_rows=()
@@ -114,22 +115,28 @@ history = list(map(float, a[16:22]))
 lqr_us, plain_us = lqr_ms * 1e3 / lqr_steps, plain_ms * 1e3 / plain_steps
 above_us = lqr_us - plain_us
 above_io_us = (lqr_s - held_s) * 1e6 / twenty_steps
-def met(ok): return "yes" if ok else "**no**"
-print("| target | measured | met |")
-print("|---|---|---|")
-print(f"| every scene at 120 fps, the demo at 150 | {scenes} scenes, the slowest `{slowest}` at {slowest_fps:.1f}; "
-      f"the demo at {demo_fps:.1f} | {met(slowest_fps >= 120 and demo_fps >= 150)} |")
-print(f"| the LQR step within 1 µs of the plain step | without I/O {above_us:.2f} µs above (`SceneOrbit/lqr` "
-      f"{lqr_us:.2f} µs a step, `OrbitNoIo/turning_plates` {plain_us:.2f} µs); with telemetry {above_io_us:.2f} µs "
-      f"above ({lqr_s:.3f} s against {held_s:.3f} s for {twenty_steps:.0f} steps) "
-      f"| {met(above_us <= 1.0)} without I/O; {met(above_io_us <= 1.0)} with telemetry |")
-print(f"| the perturbed LQR at 100 ms an orbit | {perturbed_ms:.1f} ms (`PerturbedOrbit/lqr`) | {met(perturbed_ms <= 100)} |")
-print(f"| the linear twin adds 10 % or less | {twin_ms:.1f} ms, {100 * (twin_ms / perturbed_ms - 1):+.1f} % "
-      f"| {met(twin_ms <= 1.1 * perturbed_ms)} |")
-print(f"| the 1000-sample perturbed Monte Carlo in 5 minutes | {mc_s:.0f} s on 2 jobs | {met(mc_s <= 300)} |")
-print(f"| a study 1.8× from one job to two | `k2_lqr_smooth_monte_carlo` {one:.2f} s → {two:.2f} s (×{one / two:.2f}) "
-      f"| {met(one / two >= 1.8)} |")
-print("| the demo's frame flat against the history | draw / compose after 1, 10, 50 orbits: "
-      + ", ".join(f"{history[2 * k]:.2f} / {history[2 * k + 1]:.2f} ms" for k in range(3))
-      + f" | drawing {met(max(history[0::2]) <= 1.3 * history[0])} (within 30 % of one orbit's) |")
+def met(ok): return "met" if ok else "**not met**"
+def row(figure, measured, target, ok, command):
+    command = command.replace("|", "\\|")  # a pipe inside a table's cell
+    print(f"| {figure} | {measured} | {target}: {met(ok)} | `{command}` |")
+print("| figure | measured | target | command |")
+print("|---|---|---|---|")
+row("frames per second, end to end at 1280×720", f"{scenes} scenes, the slowest `{slowest}` {slowest_fps:.1f}; the demo {demo_fps:.1f}",
+    "120, the demo 150", slowest_fps >= 120 and demo_fps >= 150, "aeroform run scenes/S.toml -q -o o")
+row("the LQR step above the plain step, no I/O", f"{above_us:.2f} µs ({lqr_us:.2f} against {plain_us:.2f} µs a step)",
+    "1 µs", above_us <= 1.0, "aeroform_bench --benchmark_filter='SceneOrbit/lqr$|OrbitNoIo/turning_plates$'")
+row("the same with telemetry, 20 orbits", f"{above_io_us:.2f} µs ({lqr_s:.3f} s against {held_s:.3f} s, {twenty_steps:.0f} steps)",
+    "1 µs", above_io_us <= 1.0, "aeroform run scenes/k2_lqr_reconfiguration.toml -q --no-render -o o --set time.duration_orbits=20 [--set controller.type=none]")
+row("an orbit of the perturbed LQR", f"{perturbed_ms:.1f} ms", "100 ms", perturbed_ms <= 100,
+    "aeroform_bench --benchmark_filter='PerturbedOrbit/lqr$'")
+row("the same with its linear twin", f"{twin_ms:.1f} ms, {100 * (twin_ms / perturbed_ms - 1):+.1f} %", "+10 %",
+    twin_ms <= 1.1 * perturbed_ms, "aeroform_bench --benchmark_filter='PerturbedOrbit/lqr_with_twin$'")
+row("the 1000-sample perturbed Monte Carlo, 2 jobs", f"{mc_s:.0f} s", "300 s", mc_s <= 300,
+    "aeroform run scenes/k2_perturbed_monte_carlo.toml -q -o o --jobs 2")
+row("a study from one job to two", f"{one:.2f} s → {two:.2f} s (×{one / two:.2f})", "×1.8", one / two >= 1.8,
+    "aeroform run scenes/k2_lqr_smooth_monte_carlo.toml -q -o o --jobs J")
+row("the demo's frame after 1, 10, 50 orbits: draw / compose",
+    ", ".join(f"{history[2 * k]:.2f} / {history[2 * k + 1]:.2f} ms" for k in range(3)),
+    "drawing within 30 % of one orbit's", max(history[0::2]) <= 1.3 * history[0],
+    "aeroform_render_bench --benchmark_filter='BM_FrameAtHistory/.*/kept:1'")
 PYTHON

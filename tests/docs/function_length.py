@@ -1,36 +1,42 @@
 #!/usr/bin/env python3
-"""No function in engine/ or render/ runs over about 80 lines (docs/development.md, "Layout").
+"""No function in engine/, render/ or python/ runs over 80 lines (docs/development.md, "Short functions").
 
-A function here is a definition that starts at column 0 with a line holding "(" and ending in "{",
-and ends at the next "}" at column 0 (the project's clang-format layout); the limit counts both
-lines. usage: function_length.py SOURCE_DIR [LIMIT]
+The extents are universal-ctags' (its `end` field), which reads a definition from its first line
+(a signature wrapped over several lines included) to its closing brace, or for Python to its last
+statement; lambdas count in the function that holds them. usage: function_length.py SOURCE_DIR [LIMIT]
 """
+import json
 import pathlib
-import re
+import shutil
+import subprocess
 import sys
 
 root = pathlib.Path(sys.argv[1])
-limit = int(sys.argv[2]) if len(sys.argv) > 2 else 90
+limit = int(sys.argv[2]) if len(sys.argv) > 2 else 80
+ctags = shutil.which("ctags")
+if not ctags or "Universal Ctags" not in subprocess.run([ctags, "--version"], capture_output=True, text=True).stdout:
+    sys.exit("function_length.py needs universal-ctags (Debian: apt-get install universal-ctags)")
+folders = [str(root / f) for f in ("engine", "render", "python")]
+out = subprocess.run(
+    [ctags, "--output-format=json", "--fields=+ne", "--languages=C++,Python", "--langmap=C++:+.h",
+     "--kinds-C++=f", "--kinds-Python=fm", "-R", "-f", "-", *folders],
+    capture_output=True, text=True, check=True).stdout
+functions = 0
 too_long = []
-for folder in ("engine", "render"):
-    for path in sorted((root / folder).rglob("*")):
-        if path.suffix not in (".cc", ".h"):
-            continue
-        lines = path.read_text(encoding="utf-8").split("\n")
-        i = 0
-        while i < len(lines):
-            line = lines[i]
-            if (line and not line[0].isspace() and line.rstrip().endswith("{") and "(" in line
-                    and not re.match(r"(namespace|struct|class|enum|union|extern)\b", line)):
-                j = i + 1
-                while j < len(lines) and not lines[j].startswith("}"):
-                    j += 1
-                if j - i + 1 > limit:
-                    too_long.append(f"{path.relative_to(root)}:{i + 1}: {j - i + 1} lines: {line.strip()[:80]}")
-                i = j
-            i += 1
+for line in out.splitlines():
+    tag = json.loads(line)
+    if tag.get("_type") != "tag" or "end" not in tag:
+        continue
+    functions += 1
+    length = tag["end"] - tag["line"] + 1
+    if length > limit:
+        where = pathlib.Path(tag["path"]).resolve().relative_to(root.resolve())
+        scope = tag.get("scope", "")
+        too_long.append(f"{where}:{tag['line']}: {length} lines: {scope + '::' if scope else ''}{tag['name']}")
+if functions < 500:  # the check itself broken (ctags reads nothing): fail rather than pass
+    sys.exit(f"function_length.py: ctags found only {functions} functions under {', '.join(folders)}")
 if too_long:
     print(f"functions over {limit} lines:")
-    print("\n".join(too_long))
+    print("\n".join(sorted(too_long)))
     sys.exit(1)
-print(f"no function in engine/ or render/ over {limit} lines")
+print(f"none of {functions} functions in engine/, render/ and python/ is over {limit} lines")

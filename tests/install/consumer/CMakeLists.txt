@@ -5,4 +5,4 @@ project(aeroform_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 find_package(aeroform 0.2 REQUIRED)
 add_executable(fly fly.cc)
-target_link_libraries(fly PRIVATE aeroform::scene aeroform::core)
+target_link_libraries(fly PRIVATE aeroform::engine)  # the front door alone
