@@ -9,7 +9,7 @@ set(aeroform_libraries
   aeroform_io aeroform_core aeroform_atmosphere aeroform_avoidance aeroform_formation aeroform_perturbed
   aeroform_thrust aeroform_external aeroform_scene aeroform_output aeroform_study
   aeroform_draw aeroform_text aeroform_chart aeroform_glad aeroform_gl aeroform_image aeroform_frames
-  aeroform_dashboard aeroform_offscreen aeroform_review)
+  aeroform_dashboard aeroform_offscreen aeroform_review aeroform_run)
 foreach(target IN LISTS aeroform_libraries)
   string(REPLACE "aeroform_" "" name ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})

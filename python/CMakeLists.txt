@@ -1,7 +1,7 @@
 # the Python module `aeroform`: the package in python/aeroform and its native half _aeroform
 # (pybind11). In the build tree: PYTHONPATH=<build>/python; installed: AEROFORM_PYTHON_INSTALL_DIR.
 pybind11_add_module(_aeroform MODULE src/module.cc)
-target_link_libraries(_aeroform PRIVATE aeroform_cli aeroform_external aeroform_offscreen aeroform_flags)
+target_link_libraries(_aeroform PRIVATE aeroform_run aeroform_flags)  # the run library, never the program's
 set(package_dir ${CMAKE_BINARY_DIR}/python/aeroform)
 set_target_properties(_aeroform PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 set(package_files __init__.py _errors.py _aeroform.pyi py.typed)

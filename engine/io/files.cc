@@ -1,9 +1,9 @@
 #include "engine/io/files.h"
 
-#include <csignal>
-
 #include <cerrno>
+#include <csignal>
 #include <cstring>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -107,6 +107,14 @@ void PrepareOutputDir(const std::filesystem::path& dir) {
   std::filesystem::remove(probe, ec);
   if (!ok) throw IoError("output folder '" + dir.string() + "' is not writable: " + reason);
   RemoveDeadTemporaries(dir);  // a killed run's; never a live process's
+}
+
+std::optional<std::string> ReadFileText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) return std::nullopt;
+  return text.str();
 }
 
 }  // namespace aeroform

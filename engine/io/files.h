@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -49,6 +50,9 @@ int RemoveDeadTemporaries(const std::filesystem::path& dir);
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view contents);
 /// The same for bytes (e.g. an encoded PNG).
 void WriteFileAtomic(const std::filesystem::path& path, const std::vector<uint8_t>& bytes);
+
+/// A file's bytes, or nothing when it cannot be read.
+std::optional<std::string> ReadFileText(const std::filesystem::path& path);
 
 /// Creates `dir` (and parents), checks a file can be created in it, and removes the temporaries of
 /// processes that no longer run (RemoveDeadTemporaries); throws IoError.

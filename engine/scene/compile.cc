@@ -1,4 +1,5 @@
 // Scene compilation: consistency checks and every derived constant, into a const Model.
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 
@@ -268,7 +269,14 @@ Diagnostic DiagnosticAt(const ParsedScene& scene, const std::string& key, std::s
   return d;
 }
 
+namespace {
+std::atomic<int64_t> g_scenes_compiled{0};
+}  // namespace
+
+int64_t ScenesCompiled() { return g_scenes_compiled; }
+
 Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, const CompileOptions& options) {
+  ++g_scenes_compiled;
   const SceneSpec& s = scene.spec;
   Checker check(scene);
   auto model = std::make_shared<Model>();

@@ -1,5 +1,6 @@
 #pragma once
 // Scene files: TOML → SceneSpec (parse, with --set overrides) → const Model (compile).
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -56,6 +57,9 @@ struct CompileOptions {
 
 /// Validates consistency and derives every constant: the const Model of a run.
 Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, const CompileOptions& options = {});
+
+/// How many times CompileScene ran in this process (the Python module's tests count a run's compiles).
+int64_t ScenesCompiled();
 
 /// The spec as a TOML document with every default filled in; it parses back to the same spec.
 std::string ResolvedToml(const SceneSpec& spec);

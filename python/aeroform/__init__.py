@@ -23,7 +23,7 @@ from typing import Any, Callable, Mapping, Optional
 import numpy as np
 
 from . import _aeroform
-from ._errors import Diagnostic, SceneError
+from ._errors import Diagnostic, RunError, SceneError
 
 __version__: str = _aeroform.__version__
 
@@ -31,7 +31,7 @@ __version__: str = _aeroform.__version__
 # <prefix>/share/aeroform (in the build tree the native module knows the source's assets/)
 _aeroform.set_installed_assets_dir(
     os.path.normpath(os.path.join(os.path.dirname(__file__), *[os.pardir] * 4, "share", "aeroform")))
-__all__ = ["Diagnostic", "Result", "Scene", "SceneError", "Simulation", "StudyResult", "compare", "density", "review",
+__all__ = ["Diagnostic", "Result", "RunError", "Scene", "SceneError", "Simulation", "StudyResult", "compare", "density", "review",
            "load_scene", "run", "run_study", "telemetry_columns", "__version__"]
 
 #: f(t_s, state) -> the plates' commands; see Simulation.
@@ -140,6 +140,12 @@ def run(scene: Scene, out: Optional[str | os.PathLike] = None, render: bool = Fa
 
     controller flies a scene with controller.type = "external" (see Simulation). An exception in it
     stops the run and is raised again; the files written up to then stay valid.
+
+    What the program reports as an error is raised with its message (the text after
+    "aeroform: "): SceneError for bad input, OSError for an output that cannot be written, RunError
+    (a RuntimeError) for a run that failed on valid input (a solver, a state that stops being
+    finite; its summary in .summary, and with out the files stay valid) or cannot go on (no GL
+    context to render with).
     """
     if out is None:
         if render:
@@ -147,14 +153,8 @@ def run(scene: Scene, out: Optional[str | os.PathLike] = None, render: bool = Fa
         summary_text, table = _aeroform.run_in_memory(scene._native, controller)
         return Result(json.loads(summary_text), _columns(table))
     folder = os.fspath(out)
-    code, table = _aeroform.run_to_folder(scene._native, folder, render, controller)
-    summary_path = os.path.join(folder, "summary.json")
-    if code not in (0, 1) or not os.path.exists(summary_path):
-        raise RuntimeError(f"aeroform run of {scene.path} into {folder} failed with exit code {code} "
-                           "(its message is on standard error)")
-    with open(summary_path, encoding="utf-8") as f:
-        summary = json.load(f)
-    return Result(summary, _columns(table), folder)
+    summary_text, table = _aeroform.run_to_folder(scene._native, folder, render, controller)
+    return Result(json.loads(summary_text), _columns(table), folder)
 
 
 class Simulation:
@@ -264,11 +264,7 @@ def run_study(scene: Scene, out: Optional[str | os.PathLike] = None, jobs: int =
     that is removed."""
 
     def into(folder: str) -> StudyResult:
-        code = _aeroform.run_study_to_folder(scene._native, folder, jobs, render)
-        if code != 0 or not os.path.exists(os.path.join(folder, "study.csv")):
-            raise RuntimeError(f"the study {scene.path} failed with exit code {code} (its message is on standard error)")
-        with open(os.path.join(folder, "summary.json"), encoding="utf-8") as f:
-            summary = json.load(f)
+        summary = json.loads(_aeroform.run_study_to_folder(scene._native, folder, jobs, render))
         return StudyResult(_read_study_csv(os.path.join(folder, "study.csv")), summary, folder)
 
     if out is not None:

@@ -1,6 +1,7 @@
 """aeroform's exceptions (the native module raises them too)."""
 from __future__ import annotations
 
+import json
 from typing import NamedTuple
 
 
@@ -24,3 +25,13 @@ class SceneError(ValueError):
     def __init__(self, message: str, diagnostics=()):
         super().__init__(message)
         self.diagnostics: list[Diagnostic] = [Diagnostic(*d) for d in diagnostics]
+
+
+class RunError(RuntimeError):
+    """A run that could not go on or failed on valid input, with the message the command line
+    prints; `summary` is its summary.json as a dict when it wrote one (with out=, the file is there
+    too), else None."""
+
+    def __init__(self, message: str, summary_json: str = ""):
+        super().__init__(message)
+        self.summary: dict | None = json.loads(summary_json) if summary_json else None

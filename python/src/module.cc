@@ -1,5 +1,5 @@
 // aeroform._aeroform: the native half of the Python module, thin glue over the engine, the
-// offscreen dashboard and the command line's run (docs/python.md). The public API, its
+// offscreen dashboard and the run library (render/run/; docs/python.md). The public API, its
 // docstrings and SceneError live in python/aeroform/__init__.py.
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
@@ -24,12 +24,11 @@
 #include "engine/output/summary.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
-#include "render/cli/common.h"
-#include "render/cli/density_command.h"
-#include "render/cli/run_command.h"
 #include "render/image/compare.h"
 #include "render/offscreen/offscreen.h"
 #include "render/review/page.h"
+#include "render/run/density.h"
+#include "render/run/run.h"
 
 namespace py = pybind11;
 
@@ -46,6 +45,38 @@ namespace {
   const py::object error = type(FormatAll(diagnostics), items);
   PyErr_SetObject(type.ptr(), error.ptr());
   throw py::error_already_set();
+}
+
+[[noreturn]] void RaiseOsError(const std::string& message) {
+  PyErr_SetString(PyExc_OSError, message.c_str());
+  throw py::error_already_set();
+}
+
+// Raises aeroform.RunError (a RuntimeError) with the program's message and the summary, if any.
+[[noreturn]] void RaiseRunError(const std::string& message, const std::string& summary_json) {
+  const py::object type = py::module_::import("aeroform._errors").attr("RunError");
+  const py::object error = type(message, summary_json);
+  PyErr_SetObject(type.ptr(), error.ptr());
+  throw py::error_already_set();
+}
+
+// Raises what a report of the run library says went wrong, with the message the program prints:
+// SceneError for bad input, OSError for an output not written, RunError for a run that failed or
+// could not go on. A run stopped by the caller returns (its summary says "interrupted").
+void RaiseUnlessComplete(const run::Report& report) {
+  switch (report.outcome) {
+    case run::Outcome::kBadInput: {
+      Diagnostics located;
+      for (const Diagnostic& d : report.diagnostics) {
+        located.push_back(d.file.empty() ? Diagnostic{d.file, d.line, d.column, d.key, run::Report::TextOf(d)} : d);
+      }
+      RaiseSceneError(located);
+    }
+    case run::Outcome::kIo: RaiseOsError(report.Message());
+    case run::Outcome::kFailed: RaiseRunError(report.Message(), report.summary_json);
+    case run::Outcome::kInterrupted:
+    case run::Outcome::kComplete: return;
+  }
 }
 
 // A parsed scene and how it was given (a run with outputs parses it again from there).
@@ -304,32 +335,17 @@ class Simulation {
 py::tuple RunInMemory(const Scene& scene, const py::object& controller) {
   const auto raised = std::make_shared<std::optional<py::error_already_set>>();
   const std::shared_ptr<const Model> model = CompileOrRaise(scene, controller, raised);
-  TelemetryRecorder recorder(*model, nullptr);
   TelemetryTable table(*model);
   SignalCheck signals(raised);
-  ObserverList all({&recorder, &table, &signals});
-  const auto start = std::chrono::steady_clock::now();
-  const RunResult run = Run(*model, all, false);
-  SummaryInfo info;
-  info.scene_file = scene.path;
-  info.kind = scene.parsed.spec.kind;
-  info.version = Version();
-  info.wall_s = info.simulation_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  AddRunStatistics(recorder, info);
-  info.valid_until_s = model->TimeOf(run.ticks_done);
-  if (run.status == RunResult::Status::kStopped) {
-    info.status = "interrupted";
-    info.message = run.error.empty() ? "interrupted by KeyboardInterrupt" : run.error;
-  } else if (run.status != RunResult::Status::kComplete) {
-    info.status = "failed";
-    info.message = run.error.empty() ? "the state stopped being finite" : run.error;
-  }
+  ObserverList also({&table, &signals});
+  const run::Report report = run::RunInMemory(scene.parsed, *model, scene.path, &also);
   RaiseKept(raised);
-  return py::make_tuple(SummaryJson(*model, run, info), table.Array());
+  RaiseUnlessComplete(report);
+  return py::make_tuple(report.summary_json, table.Array());
 }
 
-// A run with the command line's outputs in `out` (the same files as `aeroform run`): its exit
-// code and the telemetry table.
+// A run with the program's outputs in `out` (the same files as `aeroform run`): summary.json's text
+// and the telemetry table.
 py::tuple RunToFolder(const Scene& scene, const std::string& out, bool render, const py::object& controller) {
   const auto raised = std::make_shared<std::optional<py::error_already_set>>();
   // compiled once, here: the same checks and errors as the other calls, and the run flies it
@@ -337,21 +353,20 @@ py::tuple RunToFolder(const Scene& scene, const std::string& out, bool render, c
   TelemetryTable table(*model);
   SignalCheck signals(raised);
   ObserverList also({&table, &signals});
-  cli::RunOptions options;
-  options.out_dir = out;
-  options.render = render;
-  options.quiet = true;
-  options.handle_signals = false;  // Python keeps its own SIGINT handler
-  options.tee = &also;
-  const int code = cli::RunCompiledScene(scene.parsed, *model, scene.path, options);
+  run::RunRequest request;  // no signal handlers: Python keeps its own SIGINT handler
+  request.out_dir = out;
+  request.render = render;
+  request.tee = &also;
+  const run::Report report = run::RunCompiled(scene.parsed, *model, scene.path, request);
   RaiseKept(raised);  // after the outputs: what was written stays valid
-  return py::make_tuple(code, table.Array());
+  RaiseUnlessComplete(report);
+  return py::make_tuple(report.summary_json, table.Array());
 }
 
 // `aeroform density` with the keywords given (the others at the command line's defaults): its
 // JSON text; ValueError for bad input, OSError when the tables cannot be read.
 std::string DensityJson(const py::kwargs& given) {
-  cli::DensityOptions o;
+  run::DensityQuery o;
   for (const auto& [key_object, value] : given) {
     const std::string key = py::str(key_object);
     if (key == "altitude_km") o.altitude_km = value.cast<double>();
@@ -376,13 +391,13 @@ std::string DensityJson(const py::kwargs& given) {
   if (o.model != "gost2004" && o.model != "exponential" && o.model != "constant") {
     throw py::value_error("model must be \"gost2004\", \"exponential\" or \"constant\", got \"" + o.model + "\"");
   }
-  const cli::DensityReport report = cli::EvaluateDensityReport(o);
-  if (report.code == cli::kExitIo) {
-    PyErr_SetString(PyExc_OSError, report.error.c_str());
-    throw py::error_already_set();
+  try {
+    const auto answer = run::DensityJson(o);
+    if (!answer.ok()) throw py::value_error(answer.diagnostics.front().message);
+    return answer.value->dump(2);
+  } catch (const IoError& e) {
+    RaiseOsError(e.what());
   }
-  if (report.code != cli::kExitOk) throw py::value_error(report.error);
-  return report.json.dump(2);
 }
 
 // An H×W×3 uint8 array, or a PNG file's pixels.
@@ -421,20 +436,23 @@ py::dict CompareImagesPy(const py::object& expected, const py::object& actual, i
   return d;
 }
 
-// A study with the command line's outputs in `out`; the exit code.
-int RunStudyToFolder(const Scene& scene, const std::string& out, int jobs, bool render) {
+// A study with the program's outputs in `out`: summary.json's text.
+std::string RunStudyToFolder(const Scene& scene, const std::string& out, int jobs, bool render) {
   if (scene.parsed.spec.kind != "study") {
     throw py::value_error("scene '" + scene.path + "' is a run (kind = \"" + scene.parsed.spec.kind +
                           "\"); aeroform.run flies it");
   }
-  cli::RunOptions options;
-  options.out_dir = out;
-  options.render = render;
-  options.quiet = true;
-  options.jobs = jobs;
-  options.handle_signals = false;
-  py::gil_scoped_release release;  // the points run on threads in C++ alone
-  return cli::RunScene(scene.path, scene.overrides, options);
+  run::RunRequest request;
+  request.out_dir = out;
+  request.render = render;
+  request.jobs = jobs;
+  run::Report report;
+  {
+    py::gil_scoped_release release;  // the points run on threads in C++ alone
+    report = run::RunParsed(scene.parsed, scene.path, request);
+  }
+  RaiseUnlessComplete(report);
+  return report.summary_json;
 }
 
 // `aeroform review`: the page of run folders, written to `page`; ValueError for a folder that is
@@ -446,8 +464,7 @@ void WriteReviewPy(const std::vector<std::string>& dirs, const std::string& page
   } catch (const review::ReviewError& e) {
     throw py::value_error(e.what());
   } catch (const IoError& e) {
-    PyErr_SetString(PyExc_OSError, e.what());
-    throw py::error_already_set();
+    RaiseOsError(e.what());
   }
 }
 
@@ -495,5 +512,6 @@ PYBIND11_MODULE(_aeroform, m) {
         py::arg("max_cluster_px") = d.max_cluster_px, py::arg("max_fraction") = d.max_fraction);
   m.def("write_review", &WriteReviewPy, py::arg("dirs"), py::arg("page"));
   m.def("run_study_to_folder", &RunStudyToFolder, py::arg("scene"), py::arg("out"), py::arg("jobs"), py::arg("render"));
+  m.def("compile_count", &ScenesCompiled);
   m.def("run_to_folder", &RunToFolder, py::arg("scene"), py::arg("out"), py::arg("render"), py::arg("controller"));
 }

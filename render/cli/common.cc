@@ -1,10 +1,6 @@
 #include "render/cli/common.h"
 
-#include <algorithm>
-#include <fstream>
 #include <iostream>
-#include <sstream>
-#include <thread>
 
 namespace aeroform::cli {
 
@@ -26,20 +22,21 @@ std::shared_ptr<const Model> Compile(const ParsedScene& scene) {
   return std::move(*compiled.value);
 }
 
-std::filesystem::path DefaultOutputDir(const std::string& scene_path) {
-  return std::filesystem::path("out") / std::filesystem::path(scene_path).stem();
+int ExitCodeOf(const run::Report& report) {
+  switch (report.outcome) {
+    case run::Outcome::kComplete: return kExitOk;
+    case run::Outcome::kFailed: return kExitRunFailed;
+    case run::Outcome::kBadInput: return kExitBadInput;
+    case run::Outcome::kIo: return kExitIo;
+    case run::Outcome::kInterrupted: return report.signal != 0 ? 128 + report.signal : kExitOk;
+  }
+  return kExitRunFailed;
 }
 
-int JobsOrCores(int jobs) {
-  return jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-std::optional<std::string> ReadText(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (!in) return std::nullopt;
-  return s.str();
+void PrintDiagnostics(const run::Report& report, const std::string& prefix) {
+  for (const Diagnostic& d : report.diagnostics) {
+    std::cerr << (d.file.empty() ? prefix + ": " : "") << run::Report::TextOf(d) << "\n";
+  }
 }
 
 std::optional<std::pair<int64_t, int64_t>> ParseWholePair(const std::string& text, char separator, size_t max_digits) {

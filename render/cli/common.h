@@ -1,6 +1,6 @@
 #pragma once
-// What the subcommands of the aeroform program share: exit codes and reading scenes.
-#include <filesystem>
+// What the subcommands of the aeroform program share: exit codes, reading scenes, and the run
+// library's reports turned into messages and exit codes.
 #include <memory>
 #include <optional>
 #include <string>
@@ -9,6 +9,7 @@
 
 #include "engine/core/model.h"
 #include "engine/scene/scene.h"
+#include "render/run/report.h"
 
 namespace aeroform::cli {
 
@@ -23,14 +24,13 @@ std::optional<ParsedScene> Parse(const std::string& path, const std::vector<std:
 /// Compiles a parsed run scene; prints the diagnostics and returns null when it is bad.
 std::shared_ptr<const Model> Compile(const ParsedScene& scene);
 
-/// `out/<scene file stem>`, the default output folder.
-std::filesystem::path DefaultOutputDir(const std::string& scene_path);
+/// The exit code of a report: 0 complete (or stopped by the caller), 1 failed, 2 bad input, 3 an
+/// output not written, 128 + N stopped by signal N (as the shell reports a signal).
+int ExitCodeOf(const run::Report& report);
 
-/// Threads to use: `jobs`, or one per core when 0.
-int JobsOrCores(int jobs);
-
-/// A file's bytes, or nothing when it cannot be read.
-std::optional<std::string> ReadText(const std::filesystem::path& path);
+/// Prints the report's diagnostics on standard error: a located one as it is, a message of no
+/// file after `prefix` ("aeroform", "aeroform merge").
+void PrintDiagnostics(const run::Report& report, const std::string& prefix);
 
 /// "A<separator>B" of two whole numbers of at most `max_digits` digits each, or nothing.
 std::optional<std::pair<int64_t, int64_t>> ParseWholePair(const std::string& text, char separator, size_t max_digits);

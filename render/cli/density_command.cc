@@ -1,84 +1,24 @@
 #include "render/cli/density_command.h"
 
 #include <iostream>
-#include <utility>
 
-#include <nlohmann/json.hpp>
-
-#include "engine/atmosphere/gost2004.h"
-#include "engine/io/assets.h"
-#include "engine/core/units.h"
+#include "engine/io/files.h"
 #include "render/cli/common.h"
 
 namespace aeroform::cli {
 
-DensityReport EvaluateDensityReport(DensityOptions o) {
-  const auto epoch = ParseEpoch(o.epoch);
-  if (!epoch) {
-    return {kExitBadInput, "--epoch " + o.epoch + ": expected an ISO 8601 UTC date, e.g. 2012-01-01T00:00:00Z (years 1900-2100)", {}};
-  }
-  DensityPoint point;
-  if (o.altitude_km) {
-    point.geodetic = {DegToRad(o.lat_deg), DegToRad(o.lon_deg), *o.altitude_km * 1000.0};
-  } else if (!o.ecef_m.empty()) {
-    point.kind = DensityPoint::Kind::kEcef;
-    point.r_m = {o.ecef_m[0], o.ecef_m[1], o.ecef_m[2]};
-  } else if (!o.eci_m.empty()) {
-    point.kind = DensityPoint::Kind::kEci;
-    point.r_m = {o.eci_m[0], o.eci_m[1], o.eci_m[2]};
-  } else {
-    return {kExitBadInput, "give the point: --altitude-km (with --lat-deg, --lon-deg), --ecef-m X,Y,Z or --eci-m X,Y,Z", {}};
-  }
-  if (o.kpp) {
-    o.settings.weather.kp = *o.kpp;
-    o.settings.weather.three_hour = true;
-  }
-  o.settings.model = o.model == "constant"      ? DensityModel::kConstant
-                     : o.model == "exponential" ? DensityModel::kExponential
-                                                : DensityModel::kGost2004;
-  std::optional<Gost2004Tables> tables;
-  if (o.settings.model == DensityModel::kGost2004) {
-    try {
-      tables = LoadGost2004(AssetsDir() + "/gost2004");
-    } catch (const std::runtime_error& e) {
-      return {kExitIo, e.what(), {}};
+int Density(const run::DensityQuery& query) {
+  try {
+    const auto answer = run::DensityJson(query);
+    if (!answer.ok()) {
+      for (const Diagnostic& d : answer.diagnostics) std::cerr << "aeroform density: " << d.message << "\n";
+      return kExitBadInput;
     }
+    std::cout << answer.value->dump(2) << "\n";
+  } catch (const IoError& e) {
+    std::cerr << "aeroform density: " << e.what() << "\n";
+    return kExitIo;
   }
-  const DensityAnswer a =
-      EvaluateDensity(o.settings, tables ? &*tables : nullptr, point, *epoch);
-  if (!a.result) {
-    return {kExitBadInput, a.error, {}};
-  }
-  const DensityResult& r = *a.result;
-  const bool gost = o.settings.model == DensityModel::kGost2004;
-  nlohmann::ordered_json j;
-  j["model"] = o.model;
-  j["rho_kg_m3"] = r.rho_kg_m3;
-  j["rho_night_kg_m3"] = r.rho_night_kg_m3;
-  for (const auto& [key, value] : {std::pair{"K0", r.k0}, std::pair{"K1", r.k1}, std::pair{"K2", r.k2},
-                                   std::pair{"K3", r.k3}, std::pair{"K4", r.k4}}) {
-    j[key] = gost && r.height_km >= 120.0 ? nlohmann::ordered_json(value) : nlohmann::ordered_json();
-  }
-  j["F0"] = gost ? nlohmann::ordered_json(r.f0) : nlohmann::ordered_json();
-  j["geodetic_height_km"] = a.geodetic.height_m / 1000.0;
-  j["geodetic_lat_deg"] = RadToDeg(a.geodetic.lat_rad);
-  j["geodetic_lon_deg"] = RadToDeg(a.geodetic.lon_rad);
-  j["sun_ra_deg"] = RadToDeg(r.sun_ra_rad);
-  j["sun_dec_deg"] = RadToDeg(r.sun_dec_rad);
-  j["epoch"] = o.epoch;
-  j["f107"] = o.settings.weather.f107;
-  j["f81"] = o.settings.weather.f81;
-  j[o.settings.weather.three_hour ? "kpp" : "kp"] = o.settings.weather.kp;
-  return {kExitOk, "", std::move(j)};
-}
-
-int Density(DensityOptions options) {
-  const DensityReport report = EvaluateDensityReport(std::move(options));
-  if (report.code != kExitOk) {
-    std::cerr << "aeroform density: " << report.error << "\n";
-    return report.code;
-  }
-  std::cout << report.json.dump(2) << "\n";
   return kExitOk;
 }
 

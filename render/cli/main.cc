@@ -16,7 +16,6 @@
 #include "render/cli/density_command.h"
 #include "render/cli/options.h"
 #include "render/cli/run_command.h"
-#include "render/cli/study_command.h"
 #include "render/gl/context.h"
 
 namespace {
@@ -76,7 +75,7 @@ struct CompareArgs {
   bool exact = false;
 };
 
-// `run SCENE`: a scene into an output folder (render/cli/run_command.cc).
+// `run SCENE`: a scene into an output folder (render/cli/run_command.cc, render/run/run.h).
 CLI::App* AddRun(CLI::App& app, SceneArgs& scene, aeroform::cli::RunOptions& run_options, bool& no_render) {
   CLI::App* run = app.add_subcommand("run", "run a scene into an output folder");
   run->add_option("SCENE", scene.path, "scene file (TOML)")->required();
@@ -100,7 +99,7 @@ CLI::App* AddRun(CLI::App& app, SceneArgs& scene, aeroform::cli::RunOptions& run
   return run;
 }
 
-// `merge DIR... -o OUT`: a study's shards into its outputs (render/cli/study_command.cc).
+// `merge DIR... -o OUT`: a study's shards into its outputs (render/run/study.h).
 CLI::App* AddMerge(CLI::App& app, MergeArgs& m) {
   CLI::App* merge = app.add_subcommand("merge", "assemble the shards of a study into its outputs");
   merge->add_option("DIR", m.inputs, "shard folders, or folders holding shard-I-of-N/ folders")->required();
@@ -139,7 +138,7 @@ CLI::App* AddCompare(CLI::App& app, CompareArgs& c) {
 }
 
 // `density`: the atmosphere model at a point and epoch (render/cli/density_command.cc).
-CLI::App* AddDensity(CLI::App& app, aeroform::cli::DensityOptions& density_options) {
+CLI::App* AddDensity(CLI::App& app, aeroform::run::DensityQuery& density_options) {
   CLI::App* density = app.add_subcommand("density", "the atmosphere model at a point and epoch, as JSON");
   auto* alt = density->add_option("--altitude-km", density_options.altitude_km,
                                   "geodetic height above WGS-84 (with --lat-deg, --lon-deg)")
@@ -191,7 +190,7 @@ int aeroform::cli::Main(int argc, char** argv) {
   MergeArgs merge_args;
   CompareArgs compare_args;
   ReviewArgs review_args;
-  aeroform::cli::DensityOptions density_options;
+  aeroform::run::DensityQuery density_options;
   CLI::App* run = AddRun(app, scene, run_options, no_render);
   CLI::App* merge = AddMerge(app, merge_args);
   CLI::App* check = app.add_subcommand("check", "parse and validate a scene, print it resolved");

@@ -34,14 +34,4 @@ int Review(const std::vector<std::string>& dirs, const std::string& out, bool qu
   return kExitOk;
 }
 
-std::string WriteRunReviewPage(const fs::path& dir) {
-  try {
-    const fs::path folders[] = {dir};
-    review::WriteReviewPage(folders, dir / "review.html");
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 }  // namespace aeroform::cli

@@ -11,7 +11,4 @@ namespace aeroform::cli {
 /// success, 2 when a folder cannot be reviewed (nothing written), 3 when the page cannot be written.
 int Review(const std::vector<std::string>& dirs, const std::string& out, bool quiet);
 
-/// The page of the run just written into `dir`, as DIR/review.html; the error, or empty.
-std::string WriteRunReviewPage(const std::filesystem::path& dir);
-
 }  // namespace aeroform::cli

@@ -236,3 +236,65 @@ def test_ctrl_c_stops_a_run_from_python_with_its_outputs_complete(tmp_path):
     assert printed.strip() == "KeyboardInterrupt interrupted"
     header, rows = read_csv(out / "telemetry.csv")
     assert 0 < len(rows) < 40 * 5400 and rows[-1][0] == str(len(rows) - 1)
+
+
+def program_stderr(*args):
+    done = subprocess.run([BINARY, *args], capture_output=True, text=True)
+    return done.returncode, done.stderr
+
+
+def test_a_run_into_a_folder_compiles_its_scene_once(tmp_path):
+    scene = aeroform.load_scene(DEMO, SHORT)
+    before = aeroform._aeroform.compile_count()
+    result = aeroform.run(scene, out=tmp_path)
+    assert aeroform._aeroform.compile_count() - before == 1
+    assert result.status == "complete" and (tmp_path / "summary.json").exists()
+    assert result.summary == __import__("json").load(open(tmp_path / "summary.json"))
+
+
+def test_each_failure_raises_its_exception_with_the_programs_message(tmp_path):
+    # a scene the program refuses: SceneError, its diagnostics the program's lines
+    code, err = program_stderr("run", DEMO, "--no-render", "-o", str(tmp_path / "a"), "--set", 'controller.type="external"')
+    assert code == 2
+    with pytest.raises(aeroform.SceneError) as caught:
+        aeroform.run(aeroform.load_scene(DEMO, {"controller.type": "external"}), out=tmp_path / "b")
+    assert [d.text for d in caught.value.diagnostics] == err.splitlines()
+    assert not (tmp_path / "b").exists()
+
+    # a folder that cannot be made: OSError, the program's message after "aeroform: "
+    (tmp_path / "file").write_text("")
+    unwritable = tmp_path / "file" / "out"
+    code, err = program_stderr("run", DEMO, "--no-render", "-q", "-o", str(unwritable), "--set", "time.duration_s=60")
+    assert code == 3
+    with pytest.raises(OSError) as caught:
+        aeroform.run(aeroform.load_scene(DEMO, {"time.duration_s": 60}), out=unwritable)
+    assert err == f"aeroform: {caught.value}\n"
+
+    # a run that fails on valid input: RunError (a RuntimeError) with the summary, files kept
+    strict = os.path.join(SOURCE, "scenes", "k1_avoid_linear.toml")
+    code, err = program_stderr("run", strict, "--no-render", "-q", "-o", str(tmp_path / "c"),
+                               "--set", "run.require_no_zone_violation=true")
+    assert code == 1
+    scene = aeroform.load_scene(strict, {"run.require_no_zone_violation": True})
+    with pytest.raises(RuntimeError) as caught:
+        aeroform.run(scene, out=tmp_path / "d")
+    assert isinstance(caught.value, aeroform.RunError)
+    assert err == f"aeroform: {caught.value}\n"
+    assert caught.value.summary["results"]["zone_violated"] is True
+    assert (tmp_path / "d" / "telemetry.csv").exists()
+    with pytest.raises(aeroform.RunError) as in_memory:
+        aeroform.run(scene)
+    assert str(in_memory.value) == str(caught.value)
+
+
+def defined_symbols(path):
+    done = subprocess.run(["nm", "-C", "--defined-only", path], capture_output=True, text=True, check=True)
+    return done.stdout
+
+
+def test_the_module_links_the_run_library_and_nothing_of_the_program():
+    module = defined_symbols(aeroform._aeroform.__file__)
+    assert "aeroform::run::RunCompiled" in module
+    for program_only in ("CLI::", "aeroform::cli::"):
+        assert program_only in defined_symbols(BINARY)  # the check can see them where they are
+        assert program_only not in module, program_only

@@ -1,4 +1,4 @@
-#include "render/cli/pipeline.h"
+#include "render/run/pipeline.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -7,7 +7,7 @@
 
 #include "engine/io/files.h"
 
-namespace aeroform::cli {
+namespace aeroform::run {
 
 FramePipeline::FramePipeline(const ViewSpec& view, const std::filesystem::path& frames_dir,
                              int encoder_threads, int64_t contact_sheet_frames, std::FILE* stream)
@@ -60,9 +60,10 @@ bool FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
 }
 
 RunOutputs::RunOutputs(const Model& model, std::ostream* telemetry, FramePipeline* frames,
-                       FrameRange range, bool progress, double realtime_speed, const std::atomic<bool>* stop,
-                       RunObserver* tee)
-    : telemetry_(model, telemetry), sample_every_(model.frame_interval_steps), frames_(frames), range_(range), progress_(progress),
+                       FrameRange range, std::function<void(const FrameProgress&)> progress, double realtime_speed,
+                       const std::atomic<int>* stop, RunObserver* tee)
+    : telemetry_(model, telemetry), sample_every_(model.frame_interval_steps), frames_(frames), range_(range),
+      progress_(std::move(progress)),
       step_s_(model.step_s), realtime_speed_(realtime_speed), stop_requested_(stop), tee_(tee), start_(std::chrono::steady_clock::now()), last_print_(start_) {}
 
 bool RunOutputs::OnStep(const StepRecord& record) {
@@ -81,7 +82,7 @@ bool RunOutputs::OnStep(const StepRecord& record) {
                                   std::chrono::duration<double>((record.t_s + step_s_) / realtime_speed_));
     std::this_thread::sleep_until(due);
   }
-  if (frames_ == nullptr && stop_requested_ && *stop_requested_) {  // unrendered: stop after this step
+  if (frames_ == nullptr && stop_requested_ && *stop_requested_ != 0) {  // unrendered: stop after this step
     stop_ = StopReason::kSignal;
     return false;
   }
@@ -97,23 +98,20 @@ bool RunOutputs::OnFrame(const Snapshot& s) {
   }
   const auto now = std::chrono::steady_clock::now();
   const bool last = s.frame + 1 >= range_.last;
-  if (progress_ && s.frame >= range_.first && (now - last_print_ > std::chrono::milliseconds(250) || last)) {
+  const bool stop = stop_requested_ && *stop_requested_ != 0;  // a signal: this frame is done, stop here
+  if (progress_ && s.frame >= range_.first && (now - last_print_ > std::chrono::milliseconds(250) || last || stop)) {
     last_print_ = now;
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     const double done = static_cast<double>(s.frame - range_.first + 1);
     const double total = static_cast<double>(range_.last - range_.first);
     const double rate = elapsed > 0 ? done / elapsed : 0.0;
-    std::fprintf(stderr, "\raeroform: frame %lld/%lld  %.0f frames/s  ETA %.0f s   ",
-                 static_cast<long long>(s.frame + 1), static_cast<long long>(range_.last), rate,
-                 rate > 0 ? (total - done) / rate : 0.0);
-    if (last) std::fputc('\n', stderr);
+    progress_({s.frame + 1, range_.last, rate, rate > 0 ? (total - done) / rate : 0.0, last || stop});
   }
-  if (stop_requested_ && *stop_requested_) {  // a signal: this frame is done, stop here
-    if (progress_) std::fputc('\n', stderr);
+  if (stop) {
     stop_ = StopReason::kSignal;
     return false;
   }
   return true;
 }
 
-}  // namespace aeroform::cli
+}  // namespace aeroform::run

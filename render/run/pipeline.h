@@ -16,8 +16,9 @@
 #include "render/frames/contact_sheet.h"
 #include "render/frames/frame_sink.h"
 #include "render/offscreen/offscreen.h"
+#include "render/run/report.h"
 
-namespace aeroform::cli {
+namespace aeroform::run {
 
 /// Which frames to draw: [first, last) of the run's frames.
 struct FrameRange {
@@ -71,11 +72,12 @@ enum class StopReason { kNone, kTelemetry, kFrameWrite, kStreamClosed, kSignal }
 /// Telemetry, frames, a progress line, and pacing to the wall clock.
 class RunOutputs final : public RunObserver {
  public:
-  /// `realtime_speed` > 0 paces simulated time to the wall clock, that many times faster. When
-  /// `stop` turns true (a signal), the run stops after the current frame (or step, unrendered).
+  /// `progress` hears how far the frames are. `realtime_speed` > 0 paces simulated time to the
+  /// wall clock, that many times faster. When `stop` turns non-zero (a signal's number), the run
+  /// stops after the current frame (or step, unrendered).
   RunOutputs(const Model& model, std::ostream* telemetry, FramePipeline* frames, FrameRange range,
-             bool progress, double realtime_speed = 0.0, const std::atomic<bool>* stop = nullptr,
-             RunObserver* tee = nullptr);
+             std::function<void(const FrameProgress&)> progress, double realtime_speed = 0.0,
+             const std::atomic<int>* stop = nullptr, RunObserver* tee = nullptr);
   bool OnStep(const StepRecord& record) override;
   void OnEnd(const State& state) override {
     telemetry_.OnEnd(state);  // the last rows are written here
@@ -98,13 +100,13 @@ class RunOutputs final : public RunObserver {
   std::vector<Eigen::Vector3d> demanded_, realised_;
   FramePipeline* frames_;
   FrameRange range_;
-  bool progress_;
+  std::function<void(const FrameProgress&)> progress_;
   double step_s_;
   double realtime_speed_;
-  const std::atomic<bool>* stop_requested_;
+  const std::atomic<int>* stop_requested_;
   RunObserver* tee_;  // sees what the outputs see (the Python module), or null
   StopReason stop_ = StopReason::kNone;
   std::chrono::steady_clock::time_point start_, last_print_;
 };
 
-}  // namespace aeroform::cli
+}  // namespace aeroform::run
