@@ -62,6 +62,8 @@ add_test(NAME docs.NoFunctionOver80Lines COMMAND python3 ${CMAKE_CURRENT_SOURCE_
 set_tests_properties(docs.NoFunctionOver80Lines PROPERTIES LABELS unit)
 add_test(NAME docs.DocumentsCarryNoHistory COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/no_history.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.DocumentsCarryNoHistory PROPERTIES LABELS unit)
+add_test(NAME docs.OneWayToFail COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/error_styles.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.OneWayToFail PROPERTIES LABELS unit)
 add_test(NAME docs.TheReadmePictureIsTheDemosFrame300
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_image.sh $<TARGET_FILE:aeroform> ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.TheReadmePictureIsTheDemosFrame300 PROPERTIES LABELS golden)

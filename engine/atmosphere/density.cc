@@ -32,7 +32,7 @@ DensityAnswer EvaluateDensity(const DensitySettings& s, const Gost2004Tables* ta
   char buf[160];
   if (!(h_km >= 0.0)) {
     std::snprintf(buf, sizeof buf, "the point is %.3f km below the ellipsoid", -h_km);
-    a.error = buf;
+    a.result = Result<DensityResult>::Fail(buf);
     return a;
   }
   const SunDirection& sun = at.sun;
@@ -52,13 +52,13 @@ DensityAnswer EvaluateDensity(const DensitySettings& s, const Gost2004Tables* ta
       if (h_km > kGost2004MaxHeightKm) {
         std::snprintf(buf, sizeof buf, "the GOST model is defined up to 1500 km; the point is at %.3f km",
                       h_km);
-        a.error = buf;
+        a.result = Result<DensityResult>::Fail(buf);
         return a;
       }
       r = Gost2004Density(*tables, s.weather, h_km, r_E, at);
       break;
   }
-  a.result = r;
+  a.result = Result<DensityResult>::Of(r);
   return a;
 }
 

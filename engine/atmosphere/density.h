@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "engine/io/result.h"
 #include "engine/atmosphere/geodesy.h"
 #include "engine/atmosphere/gost2004.h"
 
@@ -30,9 +31,8 @@ struct DensityPoint {
 
 /// The density, or why it cannot be given (a height outside the model's range).
 struct DensityAnswer {
-  std::optional<DensityResult> result;
-  Geodetic geodetic;   // the point used
-  std::string error;
+  Result<DensityResult> result;  // or why the model does not reach the point
+  Geodetic geodetic;             // the point used
 };
 
 /// Evaluates the model (tables needed only for kGost2004).

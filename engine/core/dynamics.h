@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "engine/core/hcw.h"
+#include "engine/io/result.h"
 
 namespace aeroform {
 
@@ -59,9 +60,9 @@ class Dynamics {
                                       const Eigen::Vector3d& n_O) const = 0;
   /// Whether the air acts on the satellites at all.
   virtual bool AirActs() const { return true; }
-  /// Moves the state one step on, the plate normals in state.sat held in the orbital frame.
-  /// On failure returns false with the reason in `error` (the state is then not to be used).
-  virtual bool Advance(const Model& model, State& state, std::string& error) const = 0;
+  /// Moves the state one step on, the plate normals in state.sat held in the orbital frame; on
+  /// failure the state is not to be used.
+  virtual Status Advance(const Model& model, State& state) const = 0;
 };
 
 }  // namespace aeroform

@@ -145,7 +145,9 @@ StepRecord Step(const Model& model, State& state) {
 
   bool moved = true;
   if (model.dynamics) {
-    moved = model.dynamics->Advance(model, state, rec.error);
+    const Status advanced = model.dynamics->Advance(model, state);
+    moved = advanced.ok();
+    if (!moved) rec.error = advanced.Message();
   } else {
     // both satellites about O; O carries the common-mode aerodynamic force (§2), and an engine
     // pushes satellite 2 alone (satellite 1, passive, stays at O)

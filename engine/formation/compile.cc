@@ -49,15 +49,15 @@ RelativeModel DesignPlant(const SceneSpec& s, Model& m, Checker& check) {
                                                "has no J2 (set physics.model = \"perturbed\", or use \"hcw\")");
   }
   if (choice == "hcw" || !perturbed || (choice == "auto" && !TruthHasJ2(s)) || !m.has_reference) return hcw;
-  const MeanModelFit fit =
+  const Result<RelativeModel> fit =
       FitMeanRelativeModel(TruthGravityOf(s), Satellite1Start_I(s, m), StateFromHcwConstants(m.reference_c_m, m.orbit.omega_rad_s),
                            m.orbit.omega_rad_s, m.orbit.period_s, m.step_s);
-  if (!fit.ok) {
-    check.SolverFailure("controller.lqr.design_model", "cannot fit the J2 design model: " + fit.error);
+  if (!fit.ok()) {
+    check.SolverFailure("controller.lqr.design_model", "cannot fit the J2 design model: " + fit.Message());
     return hcw;
   }
-  m.reference_model = fit.model;
-  return fit.model;
+  m.reference_model = *fit.value;
+  return *fit.value;
 }
 
 namespace {

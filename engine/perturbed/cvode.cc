@@ -42,7 +42,10 @@ struct OdeIntegrator::Common {
   static int Rhs(realtype t, N_Vector y, N_Vector ydot, void* self) {
     Common& c = *static_cast<Common*>(self);
     // a positive return asks for a retry with a smaller step; a model that cannot be evaluated is final
-    return c.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), c.rhs_error) == 0 ? 0 : -1;
+    const Status evaluated = c.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    if (evaluated.ok()) return 0;
+    c.rhs_error = evaluated.Message();
+    return -1;
   }
 
   static void OnError(int code, const char* /*module*/, const char* function, char* message, void* self) {
@@ -60,14 +63,14 @@ struct OdeIntegrator::Common {
   }
 
   // After a failed advance: the model's own reason where it gave one, and the last good time.
-  bool Failed(realtype t_reached) {
+  Status Failed(realtype t_reached) {
     if (!rhs_error.empty()) {
       char at[48];
       std::snprintf(at, sizeof at, " (at t = %.9g s)", t_reached);
       error = rhs_error + at;
     }
     t = t_reached;
-    return false;
+    return Status::Fail(error);
   }
 
   void Set(double t_s, const Eigen::VectorXd& y_new) {
@@ -80,7 +83,6 @@ OdeIntegrator::OdeIntegrator(std::unique_ptr<Common> common) : common_(std::move
 OdeIntegrator::~OdeIntegrator() = default;
 double OdeIntegrator::t() const { return common_->t; }
 Eigen::Map<const Eigen::VectorXd> OdeIntegrator::y() const { return {N_VGetArrayPointer(common_->y), common_->n}; }
-const std::string& OdeIntegrator::error() const { return common_->error; }
 
 struct Cvode::Impl {
   SUNNonlinearSolver solver = nullptr;
@@ -111,14 +113,14 @@ Cvode::Cvode(CvodeRhs rhs, double t0, const Eigen::VectorXd& y0, const CvodeSett
 
 Cvode::~Cvode() = default;
 
-bool Cvode::Advance(double t_s) {
+Status Cvode::Advance(double t_s) {
   Common& c = *common_;
   c.Clear();
   realtype t_reached = c.t;
   // on failure the state CVODE returns is its last successful one
   if (CVode(impl_->cvode, t_s, c.y, &t_reached, CV_NORMAL) < 0) return c.Failed(t_reached);
   c.t = t_s;
-  return true;
+  return {};
 }
 
 void Cvode::Restart(double t_s, const Eigen::VectorXd& y) {
@@ -152,7 +154,7 @@ RungeKutta::~RungeKutta() {
   if (erk_ != nullptr) ERKStepFree(&erk_);
 }
 
-bool RungeKutta::Advance(double t_s) {
+Status RungeKutta::Advance(double t_s) {
   Common& c = *common_;
   c.Clear();
   // Each interval afresh, its length the first step: continued across stop times, ARKODE 5.4
@@ -163,7 +165,7 @@ bool RungeKutta::Advance(double t_s) {
   realtype t_reached = c.t;
   if (ERKStepEvolve(erk_, t_s, c.y, &t_reached, ARK_NORMAL) < 0) return c.Failed(t_reached);
   c.t = t_s;
-  return true;
+  return {};
 }
 
 void RungeKutta::Restart(double t_s, const Eigen::VectorXd& y) { common_->Set(t_s, y); }

@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 
+#include "engine/io/result.h"
+
 namespace aeroform {
 
 /// Tolerances and limits of one integration.
@@ -15,8 +17,8 @@ struct CvodeSettings {
   long max_steps = 100000;      // internal steps per Advance
 };
 
-/// y' = f(t, y). Returns 0, or non-zero with `error` set when f cannot be evaluated there.
-using CvodeRhs = std::function<int(double t, const double* y, double* ydot, std::string& error)>;
+/// y' = f(t, y), into ydot; fails where f cannot be evaluated.
+using CvodeRhs = std::function<Status(double t, const double* y, double* ydot)>;
 
 /// One integration from (t0, y0), advanced to successive times.
 class OdeIntegrator {
@@ -25,15 +27,14 @@ class OdeIntegrator {
   OdeIntegrator(const OdeIntegrator&) = delete;
   OdeIntegrator& operator=(const OdeIntegrator&) = delete;
 
-  /// The state at t_s. Returns false with error() set when the integrator fails.
-  virtual bool Advance(double t_s) = 0;
+  /// The state at t_s; fails with the integrator's (or the right-hand side's) reason.
+  virtual Status Advance(double t_s) = 0;
   /// Restarts at (t_s, y) (where the right-hand side jumped, or from another state).
   virtual void Restart(double t_s, const Eigen::VectorXd& y) = 0;
   virtual long rhs_evaluations() const = 0;
 
   double t() const;
   Eigen::Map<const Eigen::VectorXd> y() const;
-  const std::string& error() const;
 
   struct Common;  // the SUNDIALS context, the state vector and the messages (cvode.cc)
 
@@ -53,7 +54,7 @@ class Cvode final : public OdeIntegrator {
   /// at every t_s instead would cap the steps and hold the order low, and the error per step
   /// would add up over thousands of steps. A restart begins again at first order with small
   /// steps: where the right-hand side jumps at every t_s, RungeKutta is the cheaper choice.
-  bool Advance(double t_s) override;
+  Status Advance(double t_s) override;
   void Restart(double t_s, const Eigen::VectorXd& y) override;
   long rhs_evaluations() const override;
 
@@ -70,7 +71,7 @@ class RungeKutta final : public OdeIntegrator {
   RungeKutta(CvodeRhs rhs, double t0, const Eigen::VectorXd& y0, const CvodeSettings& settings);
   ~RungeKutta() override;
 
-  bool Advance(double t_s) override;
+  Status Advance(double t_s) override;
   void Restart(double t_s, const Eigen::VectorXd& y) override;
   long rhs_evaluations() const override;
 

@@ -8,19 +8,18 @@
 
 namespace aeroform {
 
-MeanModelFit FitMeanRelativeModel(const GravityParams& gravity, const Vector6d& x1_I, const Vector6d& rel_O,
-                                  double omega_rad_s, double period_s, double step_s) {
-  MeanModelFit fit;
-  fit.model = RelativeModel::Hcw(omega_rad_s);
+Result<RelativeModel> FitMeanRelativeModel(const GravityParams& gravity, const Vector6d& x1_I, const Vector6d& rel_O,
+                                           double omega_rad_s, double period_s, double step_s) {
+  RelativeModel model = RelativeModel::Hcw(omega_rad_s);
   Eigen::VectorXd y0(12);
   y0 << x1_I, InertialOfRelative(x1_I, rel_O);
-  const CvodeRhs rhs = [&](double, const double* y, double* ydot, std::string&) {
+  const CvodeRhs rhs = [&](double, const double* y, double* ydot) {
     for (int s = 0; s < 2; ++s) {
       const Eigen::Map<const Eigen::Vector3d> r(y + 6 * s), v(y + 6 * s + 3);
       Eigen::Map<Eigen::Vector3d>(ydot + 6 * s) = v;
       Eigen::Map<Eigen::Vector3d>(ydot + 6 * s + 3) = GravityAccel_I(gravity, r);
     }
-    return 0;
+    return Status{};
   };
   CvodeSettings settings;
   settings.rtol = 1e-13;
@@ -32,10 +31,7 @@ MeanModelFit FitMeanRelativeModel(const GravityParams& gravity, const Vector6d& 
   std::vector<Vector6d> rel(static_cast<size_t>(n) + 1);
   rel[0] = rel_O;
   for (int i = 1; i <= n; ++i) {
-    if (!ode.Advance(i * step_s)) {
-      fit.error = ode.error();
-      return fit;
-    }
+    if (Status advanced = ode.Advance(i * step_s); !advanced.ok()) return {std::nullopt, advanced.diagnostics};
     const Eigen::VectorXd y = ode.y();
     rel[static_cast<size_t>(i)] = RelativeOfInertial(y.head<6>(), y.tail<6>());
   }
@@ -52,11 +48,12 @@ MeanModelFit FitMeanRelativeModel(const GravityParams& gravity, const Vector6d& 
     accel(r + 1) = d(5);
   }
   const Eigen::Vector2d ab = lhs.colPivHouseholderQr().solve(accel);
-  fit.model.a_rad_s = ab(0);
-  fit.model.b_1_s2 = ab(1);
-  fit.ok = std::isfinite(ab(0)) && std::isfinite(ab(1)) && fit.model.InPlaneRate_rad_s() > 0.0;
-  if (!fit.ok) fit.error = "the fitted in-plane motion is not an ellipse (4a² ≤ b)";
-  return fit;
+  model.a_rad_s = ab(0);
+  model.b_1_s2 = ab(1);
+  if (!(std::isfinite(ab(0)) && std::isfinite(ab(1)) && model.InPlaneRate_rad_s() > 0.0)) {
+    return Result<RelativeModel>::Fail("the fitted in-plane motion is not an ellipse (4a² ≤ b)");
+  }
+  return Result<RelativeModel>::Of(model);
 }
 
 }  // namespace aeroform

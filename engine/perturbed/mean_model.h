@@ -5,22 +5,18 @@
 #include <string>
 
 #include "engine/core/relative_model.h"
+#include "engine/io/result.h"
 #include "engine/perturbed/orbit.h"
 
 namespace aeroform {
-
-struct MeanModelFit {
-  RelativeModel model;
-  bool ok = false;
-  std::string error;  // when not ok: the integrator's message
-};
 
 /// Satellite 1 from x1_I and a deputy from rel_O (frame O) flown under gravity alone for one
 /// period_s, sampled every step_s: the a and b of x'' = −2a z', z'' = 2a x' + b z that fit the
 /// sampled accelerations (central differences of the relative velocity) in the least-squares
 /// sense. k stays ω²: the cross-track motion under J2 is driven by the node's differential drift,
-/// which a constant stiffness does not hold.
-MeanModelFit FitMeanRelativeModel(const GravityParams& gravity, const Vector6d& x1_I, const Vector6d& rel_O,
+/// which a constant stiffness does not hold. Fails with the integrator's message, or when the fit
+/// is no ellipse.
+Result<RelativeModel> FitMeanRelativeModel(const GravityParams& gravity, const Vector6d& x1_I, const Vector6d& rel_O,
                                   double omega_rad_s, double period_s, double step_s);
 
 }  // namespace aeroform

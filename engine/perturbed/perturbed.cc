@@ -54,24 +54,26 @@ InstantAngles PerturbedDynamics::AnglesAt(double t_s) const {
   return InstantAnglesOf(EpochAfter(settings_.epoch, t_s));
 }
 
-bool PerturbedDynamics::Atmosphere(const Eigen::Vector3d& r_I, const InstantAngles& at, double& rho,
-                                   double& height_m, std::string& error) const {
+Result<double> PerturbedDynamics::Atmosphere(const Eigen::Vector3d& r_I, const InstantAngles& at,
+                                             double& height_m) const {
   DensityPoint point;
   point.kind = DensityPoint::Kind::kEci;
   point.r_m = r_I;
   const DensityAnswer a = EvaluateDensity(settings_.density, settings_.tables.get(), point, at);
   height_m = a.geodetic.height_m;
-  if (!a.result) {
-    error = "the density model cannot be evaluated: " + a.error;
-    return false;
-  }
-  rho = a.result->rho_kg_m3;
-  return true;
+  if (!a.result.ok()) return Result<double>::Fail("the density model cannot be evaluated: " + a.result.Message());
+  return Result<double>::Of(a.result.value->rho_kg_m3);
 }
 
-bool PerturbedDynamics::Derivative(const Model& model, double t_s, const double* y,
-                                   const std::array<Eigen::Vector3d, 2>& n_O, double* ydot,
-                                   std::string& error) const {
+namespace {
+
+// A satellite's failure, with which satellite it was.
+Status OfSatellite(size_t i, const std::string& why) { return Status::Fail("satellite " + std::to_string(i + 1) + ": " + why); }
+
+}  // namespace
+
+Status PerturbedDynamics::Derivative(const Model& model, double t_s, const double* y,
+                                     const std::array<Eigen::Vector3d, 2>& n_O, double* ydot) const {
   const Eigen::Map<const Vector12d> x(y);
   const OrbitalFrame frame = OrbitalFrameOf(x.head<6>());
   const InstantAngles at = settings_.aerodynamics ? AnglesAt(t_s) : InstantAngles{};
@@ -79,18 +81,16 @@ bool PerturbedDynamics::Derivative(const Model& model, double t_s, const double*
     const Vector6d xi = x.segment<6>(6 * i);
     Eigen::Vector3d a = GravityAccel_I(settings_.gravity, xi.head<3>());
     if (settings_.aerodynamics) {
-      double rho = 0.0, height_m = 0.0;
-      if (!Atmosphere(xi.head<3>(), at, rho, height_m, error)) {
-        error = "satellite " + std::to_string(i + 1) + ": " + error;
-        return false;
-      }
+      double height_m = 0.0;
+      const Result<double> rho = Atmosphere(xi.head<3>(), at, height_m);
+      if (!rho.ok()) return OfSatellite(static_cast<size_t>(i), rho.Message());
       a += AeroAccel(model.sat[static_cast<size_t>(i)], model.force_model, model.surface,
-                     frame.g_OI.transpose() * n_O[static_cast<size_t>(i)], AirVelocity_I(xi), rho);
+                     frame.g_OI.transpose() * n_O[static_cast<size_t>(i)], AirVelocity_I(xi), *rho.value);
     }
     Eigen::Map<Vector6d> out(ydot + 6 * i);
     out << xi.tail<3>(), a;
   }
-  return true;
+  return {};
 }
 
 void PerturbedDynamics::Initialise(const Model& /*model*/, State& state) const {
@@ -98,10 +98,8 @@ void PerturbedDynamics::Initialise(const Model& /*model*/, State& state) const {
   truth.x_I = settings_.x0_I;
   const InstantAngles at = AnglesAt(0.0);
   for (size_t i = 0; i < 2; ++i) {
-    std::string ignored;  // a start outside the density model fails at the first step, with its reason
-    if (!Atmosphere(truth.x_I[i].head<3>(), at, truth.density_kg_m3[i], truth.height_m[i], ignored)) {
-      truth.density_kg_m3[i] = kNaN;
-    }
+    // a start outside the density model fails at the first step, with its reason
+    truth.density_kg_m3[i] = Atmosphere(truth.x_I[i].head<3>(), at, truth.height_m[i]).value.value_or(kNaN);
   }
   truth.work = std::make_shared<PerturbedWork>();
   state.sat[0].x_O.setZero();
@@ -121,7 +119,7 @@ Eigen::Vector3d PerturbedDynamics::AeroForce_O(const Model& model, const State& 
   return frame.g_OI * f_I;
 }
 
-bool PerturbedDynamics::Advance(const Model& model, State& state, std::string& error) const {
+Status PerturbedDynamics::Advance(const Model& model, State& state) const {
   TruthState& truth = *state.truth;
   auto& work = static_cast<PerturbedWork&>(*truth.work);
   const double t0 = model.TimeOf(state.tick), t1 = model.TimeOf(state.tick + 1);
@@ -135,8 +133,8 @@ bool PerturbedDynamics::Advance(const Model& model, State& state, std::string& e
         Eigen::Vector3d::Constant(settings_.atol_m), Eigen::Vector3d::Constant(settings_.atol_mps);
     // the callback reads the normals held over the current step
     PerturbedWork* w = &work;
-    CvodeRhs rhs = [this, w](double t, const double* y, double* ydot, std::string& err) {
-      return Derivative(*w->model, t, y, w->n_O_held, ydot, err) ? 0 : 1;
+    CvodeRhs rhs = [this, w](double t, const double* y, double* ydot) {
+      return Derivative(*w->model, t, y, w->n_O_held, ydot);
     };
     if (settings_.method == OdeMethod::kRungeKutta) {
       work.integrator = std::make_unique<RungeKutta>(std::move(rhs), t0, y0, cs);
@@ -149,26 +147,21 @@ bool PerturbedDynamics::Advance(const Model& model, State& state, std::string& e
   }
   work.model = &model;
   work.n_O_held = n_O;
-  if (!work.integrator->Advance(t1)) {
-    error = work.integrator->error();
+  if (Status advanced = work.integrator->Advance(t1); !advanced.ok()) {
     work.y_end.setConstant(kNaN);
-    return false;
+    return advanced;
   }
   work.y_end = work.integrator->y();
   truth.x_I = {work.y_end.head<6>(), work.y_end.tail<6>()};
   const InstantAngles at = AnglesAt(t1);
   for (size_t i = 0; i < 2; ++i) {
-    if (!Atmosphere(truth.x_I[i].head<3>(), at, truth.density_kg_m3[i], truth.height_m[i], error)) {
-      if (settings_.aerodynamics) {
-        error = "satellite " + std::to_string(i + 1) + ": " + error;
-        return false;
-      }
-      truth.density_kg_m3[i] = kNaN;
-    }
+    const Result<double> rho = Atmosphere(truth.x_I[i].head<3>(), at, truth.height_m[i]);
+    if (!rho.ok() && settings_.aerodynamics) return OfSatellite(i, rho.Message());
+    truth.density_kg_m3[i] = rho.value.value_or(kNaN);
   }
   state.sat[0].x_O.setZero();
   state.sat[1].x_O = RelativeOfInertial(truth.x_I[0], truth.x_I[1]);
-  return true;
+  return {};
 }
 
 }  // namespace aeroform

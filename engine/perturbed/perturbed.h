@@ -45,7 +45,7 @@ class PerturbedDynamics final : public Dynamics {
   void Initialise(const Model& model, State& state) const override;
   Eigen::Vector3d AeroForce_O(const Model& model, const State& state, int index,
                               const Eigen::Vector3d& n_O) const override;
-  bool Advance(const Model& model, State& state, std::string& error) const override;
+  Status Advance(const Model& model, State& state) const override;
   bool AirActs() const override { return settings_.aerodynamics; }
 
   const PerturbedSettings& settings() const { return settings_; }
@@ -54,13 +54,12 @@ class PerturbedDynamics final : public Dynamics {
   Eigen::Vector3d AirVelocity_I(const Vector6d& x_I) const;
   /// The density's angles at time t_s after the epoch, shared by both satellites.
   InstantAngles AnglesAt(double t_s) const;
-  /// Density at and geodetic height of r_I at the instant `at`; false (with `error`) where the
-  /// model does not reach.
-  bool Atmosphere(const Eigen::Vector3d& r_I_m, const InstantAngles& at, double& rho_kg_m3,
-                  double& height_m, std::string& error) const;
+  /// Density at r_I at the instant `at`, kg/m^3, and its geodetic height into `height_m`; fails
+  /// where the model does not reach.
+  Result<double> Atmosphere(const Eigen::Vector3d& r_I_m, const InstantAngles& at, double& height_m) const;
   /// y' of both satellites' 12-D state with the plate normals n_O held in satellite 1's frame.
-  bool Derivative(const Model& model, double t_s, const double* y, const std::array<Eigen::Vector3d, 2>& n_O,
-                  double* ydot, std::string& error) const;
+  Status Derivative(const Model& model, double t_s, const double* y, const std::array<Eigen::Vector3d, 2>& n_O,
+                    double* ydot) const;
 
  private:
   PerturbedSettings settings_;

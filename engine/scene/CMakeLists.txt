@@ -2,7 +2,6 @@
 add_library(aeroform_scene STATIC
   compile.cc
   controllers.cc
-  diagnostic.cc
   format.cc
   reader.cc
   study.cc

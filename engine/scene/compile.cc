@@ -275,7 +275,7 @@ std::atomic<int64_t> g_scenes_compiled{0};
 
 int64_t ScenesCompiled() { return g_scenes_compiled; }
 
-Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, const CompileOptions& options) {
+Result<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, const CompileOptions& options) {
   ++g_scenes_compiled;
   const SceneSpec& s = scene.spec;
   Checker check(scene);
@@ -316,7 +316,7 @@ Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, cons
   if (s.physics.model == "perturbed") CompilePerturbed(s, m, check);
   CheckView(s, check);
 
-  Loaded<std::shared_ptr<const Model>> result;
+  Result<std::shared_ptr<const Model>> result;
   result.diagnostics = check.Take();
   if (result.diagnostics.empty()) result.value = std::move(model);
   return result;

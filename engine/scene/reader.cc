@@ -319,12 +319,6 @@ bool TomlppMisreads(char32_t cp) {
   return child != 5 && child != 7;
 }
 
-struct TomlInput {
-  std::string text;   // for toml++
-  std::string error;  // or why the text is refused, at line:column
-  int line = 0, column = 0;
-};
-
 // Where a scan of TOML text is: code, a comment, or one of the four kinds of string.
 enum class TomlIn { kCode, kComment, kBasic, kLiteral, kMultiBasic, kMultiLiteral };
 
@@ -344,21 +338,21 @@ std::pair<char32_t, size_t> DecodeUtf8(std::string_view text, size_t i) {
 }
 
 // A non-ASCII character as toml++ reads it safely: '?' in a comment, an escape in a basic string,
-// itself in a literal string; an error where it cannot be (outside strings, or misread).
-std::string SafeNonAscii(TomlIn in, char32_t cp, std::string_view bytes, std::string& error) {
-  if (in == TomlIn::kComment) return "?";
+// itself in a literal string; fails where it cannot be (outside strings, or misread).
+Result<std::string> SafeNonAscii(TomlIn in, char32_t cp, std::string_view bytes) {
+  if (in == TomlIn::kComment) return Result<std::string>::Of("?");
   if (in == TomlIn::kBasic || in == TomlIn::kMultiBasic) {
     char escape[16];
     std::snprintf(escape, sizeof escape, cp > 0xFFFF ? "\\U%08X" : "\\u%04X", static_cast<unsigned>(cp));
-    return escape;
+    return Result<std::string>::Of(escape);
   }
   if (TomlppMisreads(cp)) {
     char name[16];
     std::snprintf(name, sizeof name, "U+%04X", static_cast<unsigned>(cp));
-    error = std::string("toml++ 3.3.0 cannot read ") + name + " safely in a 'literal' string; write it in a \"basic\" string";
-    return "";
+    return Result<std::string>::Fail(std::string("toml++ 3.3.0 cannot read ") + name +
+                                     " safely in a 'literal' string; write it in a \"basic\" string");
   }
-  return std::string(bytes);
+  return Result<std::string>::Of(std::string(bytes));
 }
 
 // One ASCII character at text[i] (already copied to `out`, not a newline): where the scan goes on;
@@ -410,18 +404,18 @@ TomlIn AfterAscii(TomlIn in, std::string_view text, size_t& i, std::string& out)
   return in;
 }
 
-TomlInput SafeForToml(std::string_view in_text) {
+// The text for toml++, or why it is refused, at its line and column (the caller names the file).
+Result<std::string> SafeForToml(std::string_view in_text) {
   TomlIn in = TomlIn::kCode;
-  TomlInput out;
-  out.text.reserve(in_text.size());
+  Result<std::string> out = Result<std::string>::Of("");
+  std::string& text = *out.value;
+  text.reserve(in_text.size());
   int line = 1;
   size_t line_start = 0;
   const auto fail = [&](size_t i, std::string message) {
-    out.line = line;
-    out.column = 1;
-    for (size_t k = line_start; k < i; ++k) out.column += (static_cast<unsigned char>(in_text[k]) & 0xC0) != 0x80;
-    out.error = std::move(message);
-    return out;
+    int column = 1;
+    for (size_t k = line_start; k < i; ++k) column += (static_cast<unsigned char>(in_text[k]) & 0xC0) != 0x80;
+    return Result<std::string>{std::nullopt, {{"", line, column, "", std::move(message)}}};
   };
   for (size_t i = 0; i < in_text.size(); ++i) {
     const char c = in_text[i];
@@ -432,20 +426,20 @@ TomlInput SafeForToml(std::string_view in_text) {
       }
       const auto [cp, length] = DecodeUtf8(in_text, i);
       if (length == 0) return fail(i, "not valid UTF-8");
-      std::string error;
-      out.text += SafeNonAscii(in, cp, in_text.substr(i, length), error);
-      if (!error.empty()) return fail(i, std::move(error));
+      Result<std::string> safe = SafeNonAscii(in, cp, in_text.substr(i, length));
+      if (!safe.ok()) return fail(i, safe.Message());
+      text += *safe.value;
       i += length - 1;
       continue;
     }
-    out.text += c;
+    text += c;
     if (c == '\n') {
       ++line;
       line_start = i + 1;
       if (in == TomlIn::kComment || in == TomlIn::kBasic || in == TomlIn::kLiteral) in = TomlIn::kCode;
       continue;
     }
-    in = AfterAscii(in, in_text, i, out.text);
+    in = AfterAscii(in, in_text, i, text);
   }
   return out;
 }
@@ -465,13 +459,13 @@ bool ApplyOverride(toml::table& root, const std::string& text, Context& ctx) {
   toml::table line;
   std::string why;
   const auto parse = [&](const std::string& line_text) {
-    const TomlInput safe = SafeForToml(line_text);
-    if (!safe.error.empty()) {
-      why = safe.error;
+    const Result<std::string> safe = SafeForToml(line_text);
+    if (!safe.ok()) {
+      why = safe.diagnostics.front().message;
       return false;
     }
     try {
-      line = toml::parse(safe.text, origin);
+      line = toml::parse(*safe.value, origin);
       return true;
     } catch (const toml::parse_error& e) {
       why = std::string(e.description());
@@ -519,19 +513,21 @@ void Resolve(SceneSpec& spec, const std::map<std::string, SourcePos>& sources) {
 
 }  // namespace
 
-Loaded<ParsedScene> ParseScene(std::string_view text, const std::string& file,
+Result<ParsedScene> ParseScene(std::string_view text, const std::string& file,
                                std::span<const std::string> overrides) {
   Context ctx;
   ctx.file = file;
-  Loaded<ParsedScene> result;
+  Result<ParsedScene> result;
   toml::table root;
-  const TomlInput safe = SafeForToml(text);
-  if (!safe.error.empty()) {
-    result.diagnostics.push_back({file, safe.line, safe.column, "", safe.error});
+  const Result<std::string> safe = SafeForToml(text);
+  if (!safe.ok()) {
+    Diagnostic d = safe.diagnostics.front();
+    d.file = file;
+    result.diagnostics.push_back(std::move(d));
     return result;
   }
   try {
-    root = toml::parse(safe.text, file);
+    root = toml::parse(*safe.value, file);
   } catch (const toml::parse_error& e) {
     const SourcePos at = PosOf(e.source());
     result.diagnostics.push_back({file, at.line, at.column, "", std::string(e.description())});
@@ -559,16 +555,16 @@ Loaded<ParsedScene> ParseScene(std::string_view text, const std::string& file,
   return result;
 }
 
-Loaded<ParsedScene> LoadScene(const std::string& path, std::span<const std::string> overrides) {
+Result<ParsedScene> LoadScene(const std::string& path, std::span<const std::string> overrides) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
-    Loaded<ParsedScene> result;
+    Result<ParsedScene> result;
     result.diagnostics.push_back({path, 0, 0, "", "is a folder, not a scene file"});
     return result;
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    Loaded<ParsedScene> result;
+    Result<ParsedScene> result;
     result.diagnostics.push_back({path, 0, 0, "", "cannot open the scene file"});
     return result;
   }

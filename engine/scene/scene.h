@@ -8,7 +8,7 @@
 #include <string>
 
 #include "engine/core/model.h"
-#include "engine/scene/diagnostic.h"
+#include "engine/io/result.h"
 #include "engine/scene/spec.h"
 
 namespace aeroform {
@@ -27,21 +27,13 @@ struct ParsedScene {
   std::map<std::string, SourcePos> sources;  // dotted key path → where it was set
 };
 
-/// A parse or compile result: a value, or the diagnostics that explain why there is none.
-template <class T>
-struct Loaded {
-  std::optional<T> value;
-  Diagnostics diagnostics;
-  bool ok() const { return value.has_value(); }
-};
-
 /// Parses TOML text as the scene at `file`, then applies `overrides` ("key.path=VALUE", VALUE in
 /// TOML syntax or a bare string). Fails with diagnostics on any syntax, key, type or range error.
-Loaded<ParsedScene> ParseScene(std::string_view text, const std::string& file,
+Result<ParsedScene> ParseScene(std::string_view text, const std::string& file,
                                std::span<const std::string> overrides = {});
 
 /// Reads and parses the scene file at `path` (see ParseScene).
-Loaded<ParsedScene> LoadScene(const std::string& path,
+Result<ParsedScene> LoadScene(const std::string& path,
                               std::span<const std::string> overrides = {});
 
 /// A diagnostic about `key`, located where the key, or its nearest given parent, was set (the
@@ -56,7 +48,7 @@ struct CompileOptions {
 };
 
 /// Validates consistency and derives every constant: the const Model of a run.
-Loaded<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, const CompileOptions& options = {});
+Result<std::shared_ptr<const Model>> CompileScene(const ParsedScene& scene, const CompileOptions& options = {});
 
 /// How many times CompileScene ran in this process (the Python module's tests count a run's compiles).
 int64_t ScenesCompiled();

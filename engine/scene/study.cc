@@ -314,9 +314,9 @@ void CompileSetAndSelect(const StudySpec& s, StudyPlan& plan, const Error& error
 
 }  // namespace
 
-Loaded<StudyPlan> CompileStudy(const ParsedScene& scene) {
+Result<StudyPlan> CompileStudy(const ParsedScene& scene) {
   const StudySpec& s = scene.spec.study;
-  Loaded<StudyPlan> out;
+  Result<StudyPlan> out;
   const Error error = [&](const std::string& key, const std::string& message) {
     out.diagnostics.push_back(DiagnosticAt(scene, key, message));
   };

@@ -48,7 +48,7 @@ inline constexpr size_t kMaxStudyDepth = 8;
 /// given; a sweep's points come from `values` or `from`, `to`, `count`; a Monte Carlo study's
 /// samples are drawn here, from the base scene's initial state and covariance. A chain of studies
 /// as bases that comes back to a study it passed, or nests deeper than kMaxStudyDepth, is an error.
-Loaded<StudyPlan> CompileStudy(const ParsedScene& scene);
+Result<StudyPlan> CompileStudy(const ParsedScene& scene);
 
 /// L with P = L·Lᵀ, from the eigendecomposition, so that a semidefinite P (the LQR covariance's x'
 /// follows z) has one too.

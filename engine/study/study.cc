@@ -146,9 +146,9 @@ double StudyValue::AsNumber() const {
   }
 }
 
-Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<std::string>& base_overrides,
+Result<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<std::string>& base_overrides,
                             StudyShard shard) {
-  Loaded<StudyTable> out;
+  Result<StudyTable> out;
   const auto start = std::chrono::steady_clock::now();
   std::ifstream in(plan.base_file, std::ios::binary);
   std::stringstream text;
@@ -244,8 +244,8 @@ std::string ShardJson(const StudyTable& t, const StudyShard& shard, size_t total
   return j.dump(1) + "\n";
 }
 
-Loaded<ShardFile> ParseShard(const std::string& text, const std::string& file) {
-  Loaded<ShardFile> out;
+Result<ShardFile> ParseShard(const std::string& text, const std::string& file) {
+  Result<ShardFile> out;
   auto fail = [&](const std::string& message) {
     out.diagnostics.push_back({file, 0, 0, "", message});
     return out;
@@ -278,8 +278,8 @@ Loaded<ShardFile> ParseShard(const std::string& text, const std::string& file) {
   return out;
 }
 
-Loaded<StudyTable> MergeShards(const StudyPlan& plan, const std::vector<ShardFile>& shards) {
-  Loaded<StudyTable> out;
+Result<StudyTable> MergeShards(const StudyPlan& plan, const std::vector<ShardFile>& shards) {
+  Result<StudyTable> out;
   auto fail = [&](const std::string& message) {
     out.diagnostics.push_back({plan.name, 0, 0, "", message});
     return out;

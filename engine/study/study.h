@@ -44,7 +44,7 @@ struct StudyShard {
 /// Runs the shard's points (`jobs` threads). `base_overrides` apply to the base scene before the
 /// swept key. Bad input (a point's scene does not compile, a key that is not a result) gives
 /// diagnostics and no table.
-Loaded<StudyTable> RunStudy(const StudyPlan& plan, int jobs,
+Result<StudyTable> RunStudy(const StudyPlan& plan, int jobs,
                             const std::vector<std::string>& base_overrides = {}, StudyShard shard = {});
 
 /// A shard's results as a file (shard.json): the study scene it ran, which slice, and the rows.
@@ -61,11 +61,11 @@ std::string ShardJson(const StudyTable& table, const StudyShard& shard, size_t t
                       const std::string& scene_file, const std::string& scene_file_absolute,
                       const std::string& scene_toml);
 /// Reads shard.json text; diagnostics name `file` when it is not one.
-Loaded<ShardFile> ParseShard(const std::string& text, const std::string& file);
+Result<ShardFile> ParseShard(const std::string& text, const std::string& file);
 
 /// The whole table from the shards of one study: the same shard count, every index once, every
 /// point once, all of the same scene. The plan is that scene compiled.
-Loaded<StudyTable> MergeShards(const StudyPlan& plan, const std::vector<ShardFile>& shards);
+Result<StudyTable> MergeShards(const StudyPlan& plan, const std::vector<ShardFile>& shards);
 
 /// study.csv: the swept key, then the collected keys; numbers in shortest round-trip form,
 /// true/false, empty for null.

@@ -65,13 +65,7 @@ namespace {
 // could not go on. A run stopped by the caller returns (its summary says "interrupted").
 void RaiseUnlessComplete(const run::Report& report) {
   switch (report.outcome) {
-    case run::Outcome::kBadInput: {
-      Diagnostics located;
-      for (const Diagnostic& d : report.diagnostics) {
-        located.push_back(d.file.empty() ? Diagnostic{d.file, d.line, d.column, d.key, run::Report::TextOf(d)} : d);
-      }
-      RaiseSceneError(located);
-    }
+    case run::Outcome::kBadInput: RaiseSceneError(report.diagnostics);
     case run::Outcome::kIo: RaiseOsError(report.Message());
     case run::Outcome::kFailed: RaiseRunError(report.Message(), report.summary_json);
     case run::Outcome::kInterrupted:
@@ -87,7 +81,7 @@ struct Scene {
 };
 
 Scene LoadSceneOrRaise(const std::string& path, const std::vector<std::string>& overrides) {
-  Loaded<ParsedScene> loaded = LoadScene(path, overrides);
+  Result<ParsedScene> loaded = LoadScene(path, overrides);
   if (!loaded.ok()) RaiseSceneError(loaded.diagnostics);
   return Scene{std::move(*loaded.value), path, overrides};
 }

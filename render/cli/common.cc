@@ -35,7 +35,7 @@ int ExitCodeOf(const run::Report& report) {
 
 void PrintDiagnostics(const run::Report& report, const std::string& prefix) {
   for (const Diagnostic& d : report.diagnostics) {
-    std::cerr << (d.file.empty() ? prefix + ": " : "") << run::Report::TextOf(d) << "\n";
+    std::cerr << (d.file.empty() ? prefix + ": " : "") << d.Format() << "\n";
   }
 }
 

@@ -13,7 +13,7 @@ target_include_directories(aeroform_glad PUBLIC $<BUILD_INTERFACE:${glad_dir}/in
 
 # aeroform_gl: the GL context (EGL surfaceless or device, OSMesa) and the draw-list renderer
 add_library(aeroform_gl STATIC context.cc renderer.cc prepaint.cc retained.cc)
-target_link_libraries(aeroform_gl PUBLIC aeroform_draw aeroform_text aeroform_glad PRIVATE aeroform_flags)
+target_link_libraries(aeroform_gl PUBLIC aeroform_draw aeroform_text aeroform_glad aeroform_io PRIVATE aeroform_flags)
 if(AEROFORM_EGL)
   target_sources(aeroform_gl PRIVATE context_egl.cc)
   target_link_libraries(aeroform_gl PRIVATE PkgConfig::EGL)

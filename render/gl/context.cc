@@ -38,31 +38,29 @@ std::string Context::Describe() const {
 
 namespace internal {
 
-bool LoadGl(ProcLoader load, std::string* error) {
-  if (gladLoadGL(load) != 0) return true;
-  if (error) *error = "the context does not provide the OpenGL 3.3 core entry points";
-  return false;
+Status LoadGl(ProcLoader load) {
+  if (gladLoadGL(load) != 0) return {};
+  return Status::Fail("the context does not provide the OpenGL 3.3 core entry points");
 }
 
 }  // namespace internal
 
 namespace {
 
-std::unique_ptr<Context> CreateBackend(Backend backend, std::string* error) {
+internal::MadeContext CreateBackend(Backend backend) {
   switch (backend) {
 #if AEROFORM_HAVE_EGL
     case Backend::kEgl:
-      return internal::CreateEglSurfaceless(error);
+      return internal::CreateEglSurfaceless();
     case Backend::kEglDevice:
-      return internal::CreateEglDevice(error);
+      return internal::CreateEglDevice();
 #endif
 #if AEROFORM_HAVE_OSMESA
     case Backend::kOsMesa:
-      return internal::CreateOsMesa(error);
+      return internal::CreateOsMesa();
 #endif
     default:
-      if (error) *error = "not compiled into this build";
-      return nullptr;
+      return internal::MadeContext::Fail("not compiled into this build");
   }
 }
 
@@ -74,12 +72,12 @@ std::string CompiledList() {
 
 }  // namespace
 
-std::unique_ptr<Context> CreateContext(std::string* error) {
+Result<std::unique_ptr<Context>> CreateContext() {
   const char* env = std::getenv("AEROFORM_GL");
-  return CreateContext(env != nullptr ? env : "", error);
+  return CreateContext(env != nullptr ? env : "");
 }
 
-std::unique_ptr<Context> CreateContext(std::string_view request, std::string* error) {
+Result<std::unique_ptr<Context>> CreateContext(std::string_view request) {
   setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
   std::vector<Backend> order;
   if (request.empty() || request == "auto") {
@@ -89,23 +87,19 @@ std::unique_ptr<Context> CreateContext(std::string_view request, std::string* er
       if (request == BackendName(b)) order = {b};
     }
     if (order.empty()) {
-      if (error) {
-        *error = "AEROFORM_GL must be one of auto, egl, egl-device, osmesa; got '" + std::string(request) + "'";
-      }
-      return nullptr;
+      return internal::MadeContext::Fail("AEROFORM_GL must be one of auto, egl, egl-device, osmesa; got '" +
+                                         std::string(request) + "'");
     }
   }
   std::string tried;
   for (const Backend b : order) {
-    std::string why;
-    if (auto ctx = CreateBackend(b, &why)) return ctx;
-    tried += "\n  " + std::string(BackendName(b)) + ": " + why;
+    internal::MadeContext made = CreateBackend(b);
+    if (made.ok()) return made;
+    tried += "\n  " + std::string(BackendName(b)) + ": " + made.Message();
   }
-  if (error) {
-    *error = "no OpenGL context (AEROFORM_GL=" + std::string(request.empty() ? "auto" : request) +
-             "; compiled in: " + CompiledList() + "):" + (tried.empty() ? "\n  no back end to try" : tried);
-  }
-  return nullptr;
+  return internal::MadeContext::Fail("no OpenGL context (AEROFORM_GL=" + std::string(request.empty() ? "auto" : request) +
+                                     "; compiled in: " + CompiledList() + "):" +
+                                     (tried.empty() ? "\n  no back end to try" : tried));
 }
 
 }  // namespace aeroform::gl

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/io/result.h"
+
 namespace aeroform::gl {
 
 /// The back ends, in the order `auto` tries them.
@@ -29,14 +31,14 @@ class Context {
 };
 
 /// A context from the back end AEROFORM_GL names (auto, egl, egl-device, osmesa; unset or empty is
-/// auto, which tries the compiled back ends in order). nullptr, and `error` listing every back end
-/// tried and why it failed, when none gives one. AEROFORM_EGL_DEVICE=N picks device N of the
+/// auto, which tries the compiled back ends in order). When none gives one, the diagnostic lists
+/// every back end tried and why it failed. AEROFORM_EGL_DEVICE=N picks device N of the
 /// device platform (default: the first that gives a context). Software back ends get
 /// LP_NUM_THREADS=0 unless the environment sets it: more rasteriser threads do not speed up these
 /// frames, and the second core encodes PNGs.
-std::unique_ptr<Context> CreateContext(std::string* error);
+Result<std::unique_ptr<Context>> CreateContext();
 
 /// The same for a request spelled as AEROFORM_GL is ("auto", "egl", ...).
-std::unique_ptr<Context> CreateContext(std::string_view request, std::string* error);
+Result<std::unique_ptr<Context>> CreateContext(std::string_view request);
 
 }  // namespace aeroform::gl

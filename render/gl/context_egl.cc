@@ -60,16 +60,10 @@ class EglContext final : public Context {
 };
 
 // An OpenGL 3.3 core context on `display`, current with no surface (EGL_KHR_surfaceless_context).
-std::unique_ptr<Context> ContextOn(Backend backend, EGLDisplay display, std::string* error) {
+MadeContext ContextOn(Backend backend, EGLDisplay display) {
   EGLint major = 0, minor = 0;
-  if (eglInitialize(display, &major, &minor) != EGL_TRUE) {
-    *error = Failed("eglInitialize");
-    return nullptr;
-  }
-  auto give_up = [&](std::string why) -> std::unique_ptr<Context> {
-    *error = std::move(why);
-    return nullptr;
-  };
+  if (eglInitialize(display, &major, &minor) != EGL_TRUE) return MadeContext::Fail(Failed("eglInitialize"));
+  auto give_up = [](std::string why) { return MadeContext::Fail(std::move(why)); };
   if (!HasExtension(eglQueryString(display, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context")) {
     return give_up("the display has no EGL_KHR_surfaceless_context");
   }
@@ -93,8 +87,8 @@ std::unique_ptr<Context> ContextOn(Backend backend, EGLDisplay display, std::str
     return give_up(why);
   }
   auto ctx = std::make_unique<EglContext>(backend, display, context);
-  if (!LoadGl(&eglGetProcAddress, error)) return nullptr;
-  return ctx;
+  if (const Status loaded = LoadGl(&eglGetProcAddress); !loaded.ok()) return {std::nullopt, loaded.diagnostics};
+  return MadeContext::Of(std::move(ctx));
 }
 
 template <typename F>
@@ -104,29 +98,23 @@ F Extension(const char* name) {
 
 }  // namespace
 
-std::unique_ptr<Context> CreateEglSurfaceless(std::string* error) {
+MadeContext CreateEglSurfaceless() {
   if (!HasExtension(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS), "EGL_MESA_platform_surfaceless")) {
-    *error = "EGL has no EGL_MESA_platform_surfaceless (not Mesa's EGL?)";
-    return nullptr;
+    return MadeContext::Fail("EGL has no EGL_MESA_platform_surfaceless (not Mesa's EGL?)");
   }
   auto get_display = Extension<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
-  if (get_display == nullptr) {
-    *error = "EGL has no eglGetPlatformDisplayEXT";
-    return nullptr;
-  }
+  if (get_display == nullptr) return MadeContext::Fail("EGL has no eglGetPlatformDisplayEXT");
   EGLDisplay display = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   if (display == EGL_NO_DISPLAY) {
-    *error = Failed("eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA)");
-    return nullptr;
+    return MadeContext::Fail(Failed("eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA)"));
   }
-  return ContextOn(Backend::kEgl, display, error);
+  return ContextOn(Backend::kEgl, display);
 }
 
-std::unique_ptr<Context> CreateEglDevice(std::string* error) {
+MadeContext CreateEglDevice() {
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!HasExtension(client, "EGL_EXT_platform_device") || !HasExtension(client, "EGL_EXT_device_enumeration")) {
-    *error = "EGL has no EGL_EXT_platform_device with EGL_EXT_device_enumeration";
-    return nullptr;
+    return MadeContext::Fail("EGL has no EGL_EXT_platform_device with EGL_EXT_device_enumeration");
   }
   auto query_devices = Extension<PFNEGLQUERYDEVICESEXTPROC>("eglQueryDevicesEXT");
   auto get_display = Extension<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
@@ -134,21 +122,16 @@ std::unique_ptr<Context> CreateEglDevice(std::string* error) {
   EGLDeviceEXT devices[16];
   EGLint count = 0;
   if (query_devices == nullptr || get_display == nullptr || query_devices(16, devices, &count) != EGL_TRUE) {
-    *error = Failed("eglQueryDevicesEXT");
-    return nullptr;
+    return MadeContext::Fail(Failed("eglQueryDevicesEXT"));
   }
-  if (count == 0) {
-    *error = "eglQueryDevicesEXT lists no device";
-    return nullptr;
-  }
+  if (count == 0) return MadeContext::Fail("eglQueryDevicesEXT lists no device");
   int first = 0, last = count;
   if (const char* pick = std::getenv("AEROFORM_EGL_DEVICE"); pick != nullptr && *pick != '\0') {
     char* end = nullptr;
     const long index = std::strtol(pick, &end, 10);
     if (*end != '\0' || index < 0 || index >= count) {
-      *error = "AEROFORM_EGL_DEVICE must be a device index from 0 to " + std::to_string(count - 1) + "; got '" +
-               pick + "'";
-      return nullptr;
+      return MadeContext::Fail("AEROFORM_EGL_DEVICE must be a device index from 0 to " + std::to_string(count - 1) +
+                               "; got '" + pick + "'");
     }
     first = static_cast<int>(index);
     last = first + 1;
@@ -161,13 +144,14 @@ std::unique_ptr<Context> CreateEglDevice(std::string* error) {
     std::string why;
     if (display == EGL_NO_DISPLAY) {
       why = Failed("eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT)");
-    } else if (auto ctx = ContextOn(Backend::kEglDevice, display, &why)) {
-      return ctx;
+    } else if (MadeContext made = ContextOn(Backend::kEglDevice, display); made.ok()) {
+      return made;
+    } else {
+      why = made.Message();
     }
     tried += (tried.empty() ? "" : "; ") + ("device " + std::to_string(i) + " (" + name + "): ") + why;
   }
-  *error = tried;
-  return nullptr;
+  return MadeContext::Fail(tried);
 }
 
 }  // namespace aeroform::gl::internal

@@ -22,23 +22,17 @@ class OsMesaContext final : public Context {
 
 }  // namespace
 
-std::unique_ptr<Context> CreateOsMesa(std::string* error) {
+MadeContext CreateOsMesa() {
   // RGBA: an OSMESA_RGB context renders wrong colours (measured on Mesa 22.3)
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                          OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
                          OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
   OSMesaContext raw = OSMesaCreateContextAttribs(attribs, nullptr);
-  if (raw == nullptr) {
-    *error = "OSMesaCreateContextAttribs gave no OpenGL 3.3 core context";
-    return nullptr;
-  }
+  if (raw == nullptr) return MadeContext::Fail("OSMesaCreateContextAttribs gave no OpenGL 3.3 core context");
   auto ctx = std::make_unique<OsMesaContext>(raw);
-  if (!ctx->MakeCurrent()) {
-    *error = "OSMesaMakeCurrent failed";
-    return nullptr;
-  }
-  if (!LoadGl(&OSMesaGetProcAddress, error)) return nullptr;
-  return ctx;
+  if (!ctx->MakeCurrent()) return MadeContext::Fail("OSMesaMakeCurrent failed");
+  if (const Status loaded = LoadGl(&OSMesaGetProcAddress); !loaded.ok()) return {std::nullopt, loaded.diagnostics};
+  return MadeContext::Of(std::move(ctx));
 }
 
 }  // namespace aeroform::gl::internal

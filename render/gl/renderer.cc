@@ -145,7 +145,7 @@ struct Vertex2d {
   float p0, p1, p2, kind;
 };
 
-GLuint Compile(GLenum type, const char* source, std::string* error) {
+Result<GLuint> Compile(GLenum type, const char* source) {
   const GLuint s = glCreateShader(type);
   glShaderSource(s, 1, &source, nullptr);
   glCompileShader(s);
@@ -154,17 +154,21 @@ GLuint Compile(GLenum type, const char* source, std::string* error) {
   if (!ok) {
     char log[2048];
     glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    if (error) *error = std::string("shader: ") + log;
     glDeleteShader(s);
-    return 0;
+    return Result<GLuint>::Fail(std::string("shader: ") + log);
   }
-  return s;
+  return Result<GLuint>::Of(s);
 }
 
-GLuint Link(const char* vs, const char* fs, std::string* error) {
-  const GLuint v = Compile(GL_VERTEX_SHADER, vs, error);
-  const GLuint f = v ? Compile(GL_FRAGMENT_SHADER, fs, error) : 0;
-  if (!f) return 0;
+Result<GLuint> Link(const char* vs, const char* fs) {
+  const Result<GLuint> vertex = Compile(GL_VERTEX_SHADER, vs);
+  if (!vertex.ok()) return vertex;
+  const Result<GLuint> fragment = Compile(GL_FRAGMENT_SHADER, fs);
+  if (!fragment.ok()) {
+    glDeleteShader(*vertex.value);
+    return fragment;
+  }
+  const GLuint v = *vertex.value, f = *fragment.value;
   const GLuint p = glCreateProgram();
   glAttachShader(p, v);
   glAttachShader(p, f);
@@ -173,11 +177,8 @@ GLuint Link(const char* vs, const char* fs, std::string* error) {
   glDeleteShader(f);
   GLint ok = 0;
   glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    if (error) *error = "shader program did not link";
-    return 0;
-  }
-  return p;
+  if (!ok) return Result<GLuint>::Fail("shader program did not link");
+  return Result<GLuint>::Of(p);
 }
 
 // Whether a line is drawn once a pixel (draw::Polyline::once).
@@ -479,7 +480,7 @@ struct Renderer::Gl {
 };
 
 // The framebuffer drawn into (multisampled with anti-aliasing) and the one read back.
-bool Renderer::InitFramebuffers(std::string* error) {
+Status Renderer::InitFramebuffers() {
   Gl& g = *gl_;
   const GLsizei samples = aa_.msaa_samples, width = width_, height = height_;
   glGenRenderbuffers(1, &g.draw_color);
@@ -493,8 +494,7 @@ bool Renderer::InitFramebuffers(std::string* error) {
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.draw_color);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.draw_depth);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    if (error) *error = "the drawing framebuffer is incomplete";
-    return false;
+    return Status::Fail("the drawing framebuffer is incomplete");
   }
   if (samples > 0) {
     glGenRenderbuffers(1, &g.resolve_color);
@@ -504,11 +504,10 @@ bool Renderer::InitFramebuffers(std::string* error) {
     glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.resolve_color);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      if (error) *error = "the resolve framebuffer is incomplete";
-      return false;
+      return Status::Fail("the resolve framebuffer is incomplete");
     }
   }
-  return true;
+  return {};
 }
 
 // The vertex layouts of 2-D batches (position, colour, texture or shape coordinates, kind data) and 3-D meshes.
@@ -549,20 +548,23 @@ Renderer::Renderer(int w, int h, Antialiasing aa, text::GlyphAtlas& atlas)
 
 Renderer::~Renderer() = default;
 
-std::unique_ptr<Renderer> Renderer::Create(int w, int h, Antialiasing aa, text::GlyphAtlas& atlas,
-                                           std::string* error) {
+Result<std::unique_ptr<Renderer>> Renderer::Create(int w, int h, Antialiasing aa, text::GlyphAtlas& atlas) {
   std::unique_ptr<Renderer> r(new Renderer(w, h, aa, atlas));
-  if (!r->Init(error)) return nullptr;
-  return r;
+  if (const Status init = r->Init(); !init.ok()) return {std::nullopt, init.diagnostics};
+  return Result<std::unique_ptr<Renderer>>::Of(std::move(r));
 }
 
-bool Renderer::Init(std::string* error) {
+Status Renderer::Init() {
   Gl& g = *gl_;
-  if (!InitFramebuffers(error)) return false;
-  g.one_colour.id = Link(kVertex2d, kFragmentOneColour, error);
+  if (Status made = InitFramebuffers(); !made.ok()) return made;
+  const Result<GLuint> one_colour = Link(kVertex2d, kFragmentOneColour);
+  if (!one_colour.ok()) return {one_colour.diagnostics};
+  g.one_colour.id = *one_colour.value;
   g.one_colour.u_size = glGetUniformLocation(g.one_colour.id, "u_size");
-  g.program3d = g.one_colour.id && LinkProgram2d(kAllKinds, error) ? Link(kVertex3d, kFragment3d, error) : 0;
-  if (!g.program3d) return false;
+  if (Status linked = LinkProgram2d(kAllKinds); !linked.ok()) return linked;
+  const Result<GLuint> program3d = Link(kVertex3d, kFragment3d);
+  if (!program3d.ok()) return {program3d.diagnostics};
+  g.program3d = *program3d.value;
   g.u_vp = glGetUniformLocation(g.program3d, "u_vp");
   g.u_color = glGetUniformLocation(g.program3d, "u_color");
 
@@ -578,11 +580,8 @@ bool Renderer::Init(std::string* error) {
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas_.size_px(), atlas_.size_px(), 0, GL_RED,
                GL_UNSIGNED_BYTE, atlas_.pixels().data());
-  if (glGetError() != GL_NO_ERROR) {
-    if (error) *error = "GL error during set-up";
-    return false;
-  }
-  return true;
+  if (glGetError() != GL_NO_ERROR) return Status::Fail("GL error during set-up");
+  return {};
 }
 
 namespace {
@@ -626,16 +625,17 @@ void CopyPixels(GLuint from_fbo, GLuint to_fbo, const PixelRect& from, int to_x,
 
 }  // namespace
 
-bool Renderer::LinkProgram2d(unsigned kinds, std::string* error) {
+Status Renderer::LinkProgram2d(unsigned kinds) {
   Gl::Program2d& p = gl_->programs2d[kinds];
-  p.id = Link(kVertex2d, Fragment2d(kinds).c_str(), error);
-  if (p.id == 0) return false;
+  const Result<GLuint> linked = Link(kVertex2d, Fragment2d(kinds).c_str());
+  if (!linked.ok()) return {linked.diagnostics};
+  p.id = *linked.value;
   p.u_size = glGetUniformLocation(p.id, "u_size");
   p.u_aa = glGetUniformLocation(p.id, "u_aa");
   p.u_atlas = glGetUniformLocation(p.id, "u_atlas");
   p.u_pass = glGetUniformLocation(p.id, "u_pass");
   p.u_dash = glGetUniformLocation(p.id, "u_dash");
-  return true;
+  return {};
 }
 
 void Renderer::Flush2d(const PixelRect& scissor, unsigned kinds, const draw::Polyline* once, bool one_colour) {
@@ -650,7 +650,7 @@ void Renderer::Flush2d(const PixelRect& scissor, unsigned kinds, const draw::Pol
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   // the program of every kind, linked at Init, stands in should one for fewer fail
-  if (!shader_per_batch_ || (g.programs2d[kinds].id == 0 && !LinkProgram2d(kinds, nullptr))) {
+  if (!shader_per_batch_ || (g.programs2d[kinds].id == 0 && !LinkProgram2d(kinds).ok())) {
     kinds = kAllKinds;
   }
   const Gl::Program2d& p = g.programs2d[kinds];

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/io/result.h"
 #include "render/draw/draw_list.h"
 #include "render/gl/prepaint.h"
 #include "render/text/text.h"
@@ -21,9 +22,9 @@ struct Antialiasing {
 /// Renders draw lists of one size into an offscreen framebuffer.
 class Renderer {
  public:
-  /// nullptr and `error` set if the framebuffers or shaders cannot be made.
-  static std::unique_ptr<Renderer> Create(int width_px, int height_px, Antialiasing aa,
-                                          text::GlyphAtlas& atlas, std::string* error);
+  /// Fails when the framebuffers or shaders cannot be made.
+  static Result<std::unique_ptr<Renderer>> Create(int width_px, int height_px, Antialiasing aa,
+                                                  text::GlyphAtlas& atlas);
   ~Renderer();
 
   /// Draws `list` (its size must be the renderer's) into the framebuffer.
@@ -65,8 +66,8 @@ class Renderer {
 
  private:
   Renderer(int width_px, int height_px, Antialiasing aa, text::GlyphAtlas& atlas);
-  bool Init(std::string* error);
-  bool InitFramebuffers(std::string* error);
+  Status Init();
+  Status InitFramebuffers();
   void InitVertexArrays();
   // the batched 2-D vertices, of the `kinds` the tessellator reports, drawn clipped to `clip`;
   // `once`: they are that once-line's (draw::Polyline::once), drawn in two passes: the largest
@@ -82,7 +83,7 @@ class Renderer {
   // every pixel an item may touch
   PixelRect Touched(const draw::Item& item);
   // the 2-D program for a set of kinds (bit k for the fragment shader's kind k)
-  bool LinkProgram2d(unsigned kinds, std::string* error);
+  Status LinkProgram2d(unsigned kinds);
   // a 3-D mesh in its clip's viewport, depth-tested
   void DrawMesh(const draw::Mesh& mesh, const draw::Rect& clip);
   // the last frame into `out` as `format` (GL_RGB or GL_RGBA) bytes

@@ -8,19 +8,17 @@
 namespace aeroform::offscreen {
 
 std::unique_ptr<gl::Context> MakeContext() {
-  std::string error;
-  auto ctx = gl::CreateContext(&error);
-  if (!ctx) throw std::runtime_error(error);
-  return ctx;
+  auto made = gl::CreateContext();
+  if (!made.ok()) throw std::runtime_error(made.Message());
+  return std::move(*made.value);
 }
 
 namespace {
 
 std::unique_ptr<gl::Renderer> MakeRenderer(int width_px, int height_px, gl::Antialiasing aa, text::GlyphAtlas& atlas) {
-  std::string error;
-  auto renderer = gl::Renderer::Create(width_px, height_px, aa, atlas, &error);
-  if (!renderer) throw std::runtime_error(error);
-  return renderer;
+  auto made = gl::Renderer::Create(width_px, height_px, aa, atlas);
+  if (!made.ok()) throw std::runtime_error(made.Message());
+  return std::move(*made.value);
 }
 
 }  // namespace

@@ -99,7 +99,7 @@ void ReadScene(RunFolder& r) {
   const fs::path file = r.dir / "scene.resolved.toml";
   if (!fs::is_regular_file(file)) throw ReviewError(r.dir.string() + ": no scene.resolved.toml");
   r.scene_toml = ReadWhole(file);
-  const Loaded<ParsedScene> scene = ParseScene(r.scene_toml, file.string());
+  const Result<ParsedScene> scene = ParseScene(r.scene_toml, file.string());
   if (!scene.ok()) throw ReviewError(FormatAll(scene.diagnostics));
   const SceneSpec& s = scene.value->spec;
   if (s.kind == "study") throw ReviewError(r.dir.string() + ": a study's folder; a review page shows runs");

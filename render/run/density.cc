@@ -13,15 +13,11 @@ namespace aeroform::run {
 
 namespace {
 
-Loaded<nlohmann::ordered_json> Rejected(std::string message) {
-  Loaded<nlohmann::ordered_json> out;
-  out.diagnostics.push_back({"", 0, 0, "", std::move(message)});
-  return out;
-}
+Result<nlohmann::ordered_json> Rejected(std::string message) { return Result<nlohmann::ordered_json>::Fail(std::move(message)); }
 
 }  // namespace
 
-Loaded<nlohmann::ordered_json> DensityJson(DensityQuery o) {
+Result<nlohmann::ordered_json> DensityJson(DensityQuery o) {
   const auto epoch = ParseEpoch(o.epoch);
   if (!epoch) {
     return Rejected("--epoch " + o.epoch + ": expected an ISO 8601 UTC date, e.g. 2012-01-01T00:00:00Z (years 1900-2100)");
@@ -55,8 +51,8 @@ Loaded<nlohmann::ordered_json> DensityJson(DensityQuery o) {
   }
   const DensityAnswer a =
       EvaluateDensity(o.settings, tables ? &*tables : nullptr, point, *epoch);
-  if (!a.result) return Rejected(a.error);
-  const DensityResult& r = *a.result;
+  if (!a.result.ok()) return {std::nullopt, a.result.diagnostics};
+  const DensityResult& r = *a.result.value;
   const bool gost = o.settings.model == DensityModel::kGost2004;
   nlohmann::ordered_json j;
   j["model"] = o.model;
@@ -76,9 +72,7 @@ Loaded<nlohmann::ordered_json> DensityJson(DensityQuery o) {
   j["f107"] = o.settings.weather.f107;
   j["f81"] = o.settings.weather.f81;
   j[o.settings.weather.three_hour ? "kpp" : "kp"] = o.settings.weather.kp;
-  Loaded<nlohmann::ordered_json> out;
-  out.value = std::move(j);
-  return out;
+  return Result<nlohmann::ordered_json>::Of(std::move(j));
 }
 
 }  // namespace aeroform::run

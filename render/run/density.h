@@ -25,6 +25,6 @@ struct DensityQuery {
 
 /// The density and what it was computed from, as a JSON object; bad input as diagnostics (the
 /// program's option names in them). Throws IoError when GOST's tables cannot be read.
-Loaded<nlohmann::ordered_json> DensityJson(DensityQuery query);
+Result<nlohmann::ordered_json> DensityJson(DensityQuery query);
 
 }  // namespace aeroform::run

@@ -26,9 +26,9 @@ void FramePipeline::WriteContactSheet(const std::filesystem::path& dir) {
                   image::EncodePng(sheet_->Compose(view_.atlas()), image::PngOptions{6, true}));
 }
 
-bool FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
+Status FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
   view_.Observe(s);
-  if (s.frame < range.first || s.frame >= range.last) return true;
+  if (s.frame < range.first || s.frame >= range.last) return {};
   const auto start = std::chrono::steady_clock::now();
   const auto draw = [&](auto& frame) {
     view_.Draw(s, frame);
@@ -43,10 +43,9 @@ bool FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
     try {
       sink_->Submit(s.frame, std::move(frame));
     } catch (const IoError& e) {  // an earlier frame failed: stop the run there
-      error_ = e.what();
-      return false;
+      return Status::Fail(e.what());
     }
-    return true;
+    return {};
   }
   image::Rgb8 frame;
   draw(frame);
@@ -55,8 +54,9 @@ bool FramePipeline::OnFrame(const Snapshot& s, const FrameRange& range) {
   const bool ok = std::fwrite(header.data(), 1, header.size(), stream_) == header.size() &&
                   std::fwrite(frame.pixels.data(), 1, frame.pixels.size(), stream_) == frame.pixels.size() &&
                   std::fflush(stream_) == 0;
-  if (ok) ++streamed_;
-  return ok;
+  if (!ok) return Status::Fail("the frame stream was closed");
+  ++streamed_;
+  return {};
 }
 
 RunOutputs::RunOutputs(const Model& model, std::ostream* telemetry, FramePipeline* frames,
@@ -92,8 +92,9 @@ bool RunOutputs::OnStep(const StepRecord& record) {
 bool RunOutputs::OnFrame(const Snapshot& s) {
   if (tee_ && !tee_->OnFrame(s)) return false;
   if (frames_ == nullptr) return true;
-  if (!frames_->OnFrame(s, range_)) {
-    stop_ = frames_->error().empty() ? StopReason::kStreamClosed : StopReason::kFrameWrite;
+  if (Status drawn = frames_->OnFrame(s, range_); !drawn.ok()) {
+    stop_ = frames_->streaming() ? StopReason::kStreamClosed : StopReason::kFrameWrite;
+    frame_failure_ = std::move(drawn);
     return false;
   }
   const auto now = std::chrono::steady_clock::now();

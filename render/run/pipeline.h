@@ -34,11 +34,11 @@ class FramePipeline {
   FramePipeline(const ViewSpec& view, const std::filesystem::path& frames_dir, int encoder_threads,
                 int64_t contact_sheet_frames, std::FILE* stream = nullptr);
 
-  /// Adds the snapshot to the history and, if it is in `range`, draws and queues it. False when
-  /// a frame could not be encoded or written (`error` says why) or the stream's reader went away.
-  bool OnFrame(const Snapshot& snapshot, const FrameRange& range);
-  /// Why frames could not be written, or empty.
-  const std::string& error() const { return error_; }
+  /// Adds the snapshot to the history and, if it is in `range`, draws and queues it. Fails when
+  /// a frame could not be encoded or written, or the stream's reader went away.
+  Status OnFrame(const Snapshot& snapshot, const FrameRange& range);
+  /// Whether the frames go to a stream (whose failure is its reader gone) rather than PNG files.
+  bool streaming() const { return stream_ != nullptr; }
   /// Waits for every frame to be written; throws IoError.
   void Finish() {
     if (sink_) sink_->Finish();
@@ -61,7 +61,6 @@ class FramePipeline {
   std::optional<frames::FrameSink> sink_;  // PNG files, or
   std::FILE* stream_ = nullptr;            // PPM to a pipe
   int64_t streamed_ = 0;
-  std::string error_;
   std::optional<frames::ContactSheet> sheet_;
   double render_s_ = 0.0;
 };
@@ -93,6 +92,8 @@ class RunOutputs final : public RunObserver {
   StopReason stop_reason() const { return stop_; }
   /// errno of the telemetry write that failed (StopReason::kTelemetry).
   int telemetry_errno() const { return telemetry_.write_errno(); }
+  /// Why the frames stopped the run (StopReason::kFrameWrite).
+  const Status& frame_failure() const { return frame_failure_; }
 
  private:
   TelemetryRecorder telemetry_;
@@ -106,6 +107,7 @@ class RunOutputs final : public RunObserver {
   const std::atomic<int>* stop_requested_;
   RunObserver* tee_;  // sees what the outputs see (the Python module), or null
   StopReason stop_ = StopReason::kNone;
+  Status frame_failure_;
   std::chrono::steady_clock::time_point start_, last_print_;
 };
 

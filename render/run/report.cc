@@ -4,20 +4,15 @@
 
 namespace aeroform::run {
 
-std::string Report::TextOf(const Diagnostic& d) {
-  if (!d.file.empty()) return d.Format();
-  return d.key.empty() ? d.message : d.key + ": " + d.message;
-}
-
 std::string Report::Message() const {
   std::string text;
-  for (const Diagnostic& d : diagnostics) text += (text.empty() ? "" : "\n") + TextOf(d);
+  for (const Diagnostic& d : diagnostics) text += (text.empty() ? "" : "\n") + d.Format();
   return text;
 }
 
 Report& Report::Fail(Outcome o, std::string message) {
   outcome = o;
-  diagnostics.push_back({"", 0, 0, "", std::move(message)});
+  diagnostics.push_back(Problem(std::move(message)));
   return *this;
 }
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/scene/diagnostic.h"
+#include "engine/io/result.h"
 
 namespace aeroform::run {
 
@@ -58,8 +58,6 @@ struct Report {
   bool ok() const { return outcome == Outcome::kComplete; }
   /// Every diagnostic's text, one a line (a message with no file is its message alone).
   std::string Message() const;
-  /// One diagnostic's text as Message() gives it.
-  static std::string TextOf(const Diagnostic& d);
   /// Sets the outcome and adds a message of no file.
   Report& Fail(Outcome outcome, std::string message);
   /// Sets the outcome to bad input and adds located diagnostics.

@@ -35,23 +35,15 @@ namespace {
 namespace fs = std::filesystem;
 
 // The frame range asked for, against the run's frame count.
-Loaded<FrameRange> CheckFrameRange(const std::optional<std::pair<int64_t, int64_t>>& asked, int64_t count) {
-  Loaded<FrameRange> out;
-  if (!asked) {
-    out.value = FrameRange{0, count};
-    return out;
-  }
+Result<FrameRange> CheckFrameRange(const std::optional<std::pair<int64_t, int64_t>>& asked, int64_t count) {
+  if (!asked) return Result<FrameRange>::Of({0, count});
   const std::string text = "--frames " + std::to_string(asked->first) + ":" + std::to_string(asked->second);
-  auto fail = [&](const std::string& why) {
-    out.diagnostics.push_back({"", 0, 0, "", text + ": " + why});
-    return out;
-  };
-  if (asked->first >= asked->second) return fail("A must be less than B");
+  if (asked->first >= asked->second) return Result<FrameRange>::Fail(text + ": A must be less than B");
   if (asked->first >= count) {
-    return fail("the run has " + std::to_string(count) + " frames (0:" + std::to_string(count) + ")");
+    return Result<FrameRange>::Fail(text + ": the run has " + std::to_string(count) + " frames (0:" +
+                                    std::to_string(count) + ")");
   }
-  out.value = FrameRange{asked->first, std::min(asked->second, count)};
-  return out;
+  return Result<FrameRange>::Of({asked->first, std::min(asked->second, count)});
 }
 
 // Removes frames a longer earlier run left beyond this run's last frame (a killed process's
@@ -156,20 +148,17 @@ Report WriteSolverFailure(const ParsedScene& parsed, const std::string& scene_pa
 
 // --resume: the frames complete in `dir`, which must hold this scene's run (the same resolved scene,
 // every key alike).
-Loaded<int64_t> ResumedFrames(const fs::path& dir, const std::string& resolved, const Model& model) {
-  Loaded<int64_t> out;
+Result<int64_t> ResumedFrames(const fs::path& dir, const std::string& resolved, const Model& model) {
   const fs::path file = dir / "scene.resolved.toml";
   if (!fs::is_regular_file(file)) {
-    out.diagnostics.push_back({"", 0, 0, "", "--resume: " + dir.string() + "/ holds no earlier run (no scene.resolved.toml)"});
-  } else if (ReadFileText(file) != resolved) {
-    out.diagnostics.push_back({"", 0, 0, "",
-                               "--resume: " + dir.string() +
-                                   "/ holds a run of a different scene or settings (scene.resolved.toml differs); run "
-                                   "without --resume"});
-  } else {
-    out.value = CompleteFrames(dir / "frames", model.FrameCount());
+    return Result<int64_t>::Fail("--resume: " + dir.string() + "/ holds no earlier run (no scene.resolved.toml)");
   }
-  return out;
+  if (ReadFileText(file) != resolved) {
+    return Result<int64_t>::Fail("--resume: " + dir.string() +
+                                 "/ holds a run of a different scene or settings (scene.resolved.toml differs); run "
+                                 "without --resume");
+  }
+  return Result<int64_t>::Of(CompleteFrames(dir / "frames", model.FrameCount()));
 }
 
 // A resumed run's contact sheet takes its earlier frames from their files.
@@ -355,7 +344,7 @@ bool WritePageAndVideo(const RunPlan& p, bool whole, Report& report) {
 // diagnostic; a run stopped by the caller (signal 0) says nothing.
 void AddSummaryMessage(Outcome settled, const SummaryInfo& info, Report& report) {
   if (settled != Outcome::kComplete && !(settled == Outcome::kInterrupted && report.signal == 0) && !info.message.empty()) {
-    report.diagnostics.push_back({"", 0, 0, "", info.message});
+    report.diagnostics.push_back(Problem(info.message));
   }
 }
 
@@ -427,7 +416,7 @@ Report FlyAndWrite(const RunPlan& p) {
   const RunResult run = Run(p.model, outputs, p.request.render);
   FirstIoError io;
   if (frames) io.Attempt([&] { frames->Finish(); });
-  if (outputs.stop_reason() == StopReason::kFrameWrite) io.Set(frames->error());
+  if (outputs.stop_reason() == StopReason::kFrameWrite) io.Set(outputs.frame_failure().Message());
   if (outputs.stop_reason() == StopReason::kTelemetry) {
     io.Set("cannot write '" + (p.dir / "telemetry.csv").string() + "'" +
            (outputs.telemetry_errno() != 0 ? std::string(": ") + std::strerror(outputs.telemetry_errno()) : ""));

@@ -124,8 +124,7 @@ Report RunStudyScene(const ParsedScene& scene, const std::string& scene_path, co
 namespace {
 
 // The shard.json files of the inputs: each a shard folder, or a folder of shard-I-of-N/ folders.
-Loaded<std::vector<fs::path>> ShardFiles(const std::vector<std::string>& inputs) {
-  Loaded<std::vector<fs::path>> out;
+Result<std::vector<fs::path>> ShardFiles(const std::vector<std::string>& inputs) {
   std::vector<fs::path> files;
   for (const std::string& input : inputs) {
     const fs::path in(input);
@@ -142,14 +141,14 @@ Loaded<std::vector<fs::path>> ShardFiles(const std::vector<std::string>& inputs)
       }
     }
     if (found.empty()) {
-      out.diagnostics.push_back({"", 0, 0, "", input + (fs::exists(in) ? ": neither a shard folder (shard.json) nor a folder of shard-I-of-N/ folders" : ": no such folder")});
-      return out;
+      return Result<std::vector<fs::path>>::Fail(
+          input + (fs::exists(in) ? ": neither a shard folder (shard.json) nor a folder of shard-I-of-N/ folders"
+                                  : ": no such folder"));
     }
     std::sort(found.begin(), found.end());
     files.insert(files.end(), found.begin(), found.end());
   }
-  out.value = std::move(files);
-  return out;
+  return Result<std::vector<fs::path>>::Of(std::move(files));
 }
 
 }  // namespace

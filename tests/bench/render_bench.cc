@@ -38,8 +38,7 @@ struct Fixture {
     if (!parsed.value) throw std::runtime_error(FormatAll(parsed.diagnostics));
     model = *CompileScene(*parsed.value).value;
     view = dashboard::ViewOptionsOf(parsed.value->spec.view);
-    std::string error;
-    context = gl::CreateContext(&error);
+    context = std::move(gl::CreateContext().value.value());
     atlas = std::make_unique<text::GlyphAtlas>(text::AssetsDir());
     State s = InitialState(*model);
     const double upto = fraction ? std::strtod(fraction, nullptr) : 0.5;
@@ -86,8 +85,7 @@ void BM_Frame(benchmark::State& st) {
   const int w = static_cast<int>(st.range(0)), h = static_cast<int>(st.range(1));
   // aa: 0 none, 1 analytic, 2 analytic and 4× multisampling
   const gl::Antialiasing aa{st.range(2) >= 1, st.range(2) == 2 ? 4 : 0};
-  std::string error;
-  auto renderer = gl::Renderer::Create(w, h, aa, *fx.atlas, &error);
+  auto renderer = std::move(gl::Renderer::Create(w, h, aa, *fx.atlas).value.value());
   renderer->set_retained(st.range(4) != 0);
   dashboard::Dashboard dash(fx.View(w, h), *fx.atlas);
   for (const Snapshot& s : fx.snapshots) dash.Observe(s);
@@ -151,8 +149,7 @@ void BM_FrameAtHistory(benchmark::State& st) {
     dash.Observe(last);
     for (int k = 0; k < model->frame_interval_steps && s.tick < model->n_ticks; ++k) Step(*model, s);
   }
-  std::string error;
-  auto renderer = gl::Renderer::Create(1280, 720, {true, 0}, *fx.atlas, &error);
+  auto renderer = std::move(gl::Renderer::Create(1280, 720, {true, 0}, *fx.atlas).value.value());
   renderer->set_retained(st.range(1) != 0);
   const draw::DrawList before_list = dash.Compose(before);
   double compose_s = 0, draw_s = 0;
@@ -224,8 +221,7 @@ BENCHMARK(BM_LayoutAsTheRunGoes)
 // 4 text, 5 meshes; 6 none, the clear alone).
 void BM_DrawOneKind(benchmark::State& st) {
   Fixture& fx = Shared();
-  std::string error;
-  auto renderer = gl::Renderer::Create(1280, 720, {true, 0}, *fx.atlas, &error);
+  auto renderer = std::move(gl::Renderer::Create(1280, 720, {true, 0}, *fx.atlas).value.value());
   dashboard::Dashboard dash(fx.View(1280, 720), *fx.atlas);
   for (const Snapshot& s : fx.snapshots) dash.Observe(s);
   draw::DrawList list = dash.Compose(fx.snapshots.back());
@@ -270,14 +266,13 @@ void BM_BackendFrame(benchmark::State& st) {
   Fixture& fx = Shared();
   const auto all = {gl::Backend::kEgl, gl::Backend::kEglDevice, gl::Backend::kOsMesa};
   const gl::Backend backend = *(all.begin() + st.range(0));
-  std::string error;
-  auto context = gl::CreateContext(gl::BackendName(backend), &error);
-  if (!context) {
-    st.SkipWithError(error.c_str());
+  auto context = gl::CreateContext(gl::BackendName(backend));
+  if (!context.ok()) {
+    st.SkipWithError(context.Message().c_str());
     return;
   }
   st.SetLabel(std::string(gl::BackendName(backend)));
-  auto renderer = gl::Renderer::Create(1280, 720, {true, 0}, *fx.atlas, &error);
+  auto renderer = std::move(gl::Renderer::Create(1280, 720, {true, 0}, *fx.atlas).value.value());
   renderer->set_retained(false);  // the same frame again: kept, it would change nothing
   dashboard::Dashboard dash(fx.View(1280, 720), *fx.atlas);
   for (const Snapshot& s : fx.snapshots) dash.Observe(s);

@@ -198,8 +198,8 @@ TEST(Gost2004, StaticLayersBelow120KmAndTheUpperLimit) {
   DensityPoint p;
   p.geodetic.height_m = 1600e3;
   const DensityAnswer a = EvaluateDensity(s, &Tables(), p, e);
-  EXPECT_FALSE(a.result);
-  EXPECT_EQ(a.error, "the GOST model is defined up to 1500 km; the point is at 1600.000 km");
+  EXPECT_FALSE(a.result.ok());
+  EXPECT_EQ(a.result.Message(), "the GOST model is defined up to 1500 km; the point is at 1600.000 km");
 }
 
 TEST(Sun, MatchesTheAlmanacAtEquinoxAndSolstices) {

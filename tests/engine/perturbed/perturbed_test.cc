@@ -95,13 +95,10 @@ TEST(Integrators, AFailingRightHandSideIsAnErrorWithItsReason) {
   Eigen::VectorXd y0(1), atol(1);
   y0 << 1.0;
   atol << 1e-12;
-  const CvodeRhs rhs = [](double t, const double* y, double* ydot, std::string& error) {
+  const CvodeRhs rhs = [](double t, const double* y, double* ydot) {
     ydot[0] = -y[0];
-    if (t > 2.0) {
-      error = "beyond the table";
-      return 1;
-    }
-    return 0;
+    if (t > 2.0) return Status::Fail("beyond the table");
+    return Status{};
   };
   // (ARKODE's global error is tens of times its local tolerance: 8e-9 over [0, 1] at 1e-10)
   const CvodeSettings settings{1e-12, atol, 100000};
@@ -110,16 +107,17 @@ TEST(Integrators, AFailingRightHandSideIsAnErrorWithItsReason) {
   all.push_back(std::make_unique<RungeKutta>(rhs, 0.0, y0, settings));
   for (const auto& ode : all) {
     SCOPED_TRACE(ode.get() == all.front().get() ? "adams" : "runge_kutta");
-    ASSERT_TRUE(ode->Advance(1.0));
+    ASSERT_TRUE(ode->Advance(1.0).ok());
     EXPECT_NEAR(ode->y()(0), std::exp(-1.0), 1e-8);
     // a restart from another state continues from there
     Eigen::VectorXd y1(1);
     y1 << 2.0;
     ode->Restart(1.0, y1);
-    ASSERT_TRUE(ode->Advance(1.5));
+    ASSERT_TRUE(ode->Advance(1.5).ok());
     EXPECT_NEAR(ode->y()(0), 2.0 * std::exp(-0.5), 1e-8);
-    EXPECT_FALSE(ode->Advance(3.0));
-    EXPECT_NE(ode->error().find("beyond the table"), std::string::npos) << ode->error();
+    const Status beyond = ode->Advance(3.0);
+    EXPECT_FALSE(beyond.ok());
+    EXPECT_NE(beyond.Message().find("beyond the table"), std::string::npos) << beyond.Message();
     EXPECT_GT(ode->rhs_evaluations(), 0);
   }
 }
@@ -131,14 +129,14 @@ TEST(Integrators, TheRungeKuttaPairTakesOneStepOfEightEvaluationsATick) {
   Eigen::VectorXd y0(2), atol(2);
   y0 << 1.0, 0.0;
   atol << 1e-20, 1e-20;
-  const CvodeRhs rhs = [w](double /*t*/, const double* y, double* ydot, std::string& /*error*/) {
+  const CvodeRhs rhs = [w](double /*t*/, const double* y, double* ydot) {
     ydot[0] = y[1];
     ydot[1] = -w * w * y[0];
-    return 0;
+    return Status{};
   };
   RungeKutta ode(rhs, 0.0, y0, CvodeSettings{1e-14, atol, 100000});
   const int ticks = 1000;
-  for (int k = 1; k <= ticks; ++k) ASSERT_TRUE(ode.Advance(k));
+  for (int k = 1; k <= ticks; ++k) ASSERT_TRUE(ode.Advance(k).ok());
   EXPECT_EQ(ode.rhs_evaluations(), 8 * ticks);
   EXPECT_NEAR(ode.y()(0), std::cos(w * ticks), 1e-13);
   EXPECT_NEAR(ode.y()(1), -w * std::sin(w * ticks), 1e-16);

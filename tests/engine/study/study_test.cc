@@ -23,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // A study file beside the repository's scenes (so that base = "k1_avoid_linear.toml" resolves).
-Loaded<StudyPlan> PlanOf(const std::string& study_text) {
+Result<StudyPlan> PlanOf(const std::string& study_text) {
   const auto parsed = ParseScene(study_text, AEROFORM_SOURCE_DIR "/scenes/s.toml");
   EXPECT_TRUE(parsed.ok()) << FormatAll(parsed.diagnostics);
   return CompileStudy(*parsed.value);

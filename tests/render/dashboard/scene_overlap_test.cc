@@ -84,9 +84,9 @@ TEST(SceneOverlap, NoTextInAnyShippedSceneCoversOtherTextOrShapes) {
   ASSERT_GE(scenes.size(), 15u);
   for (const fs::path& path : scenes) {
     SCOPED_TRACE(path.filename().string());
-    Loaded<ParsedScene> scene = LoadScene(path.string(), std::vector<std::string>{"view.width_px=1280", "view.height_px=720"});
+    Result<ParsedScene> scene = LoadScene(path.string(), std::vector<std::string>{"view.width_px=1280", "view.height_px=720"});
     ASSERT_TRUE(scene.ok()) << scene.diagnostics.front().message;
-    Loaded<std::shared_ptr<const Model>> model = CompileScene(*scene.value);
+    Result<std::shared_ptr<const Model>> model = CompileScene(*scene.value);
     ASSERT_TRUE(model.ok()) << model.diagnostics.front().message;
     const Model& m = **model.value;
     Collect collect(ViewOptionsOf(scene.value->spec.view), m.FrameCount(), 24, atlas);
@@ -102,12 +102,12 @@ TEST(SceneOverlap, NoTextInAnyShippedSceneCoversOtherTextOrShapes) {
 TEST(SceneOverlap, AFarDeputyLeavesTheZoneCloseUpsHeaderLegible) {
   // 480 km away (the demo drifts 250 km in 50 orbits): the clearance in metres ran over the title
   text::GlyphAtlas atlas{text::AssetsDir()};
-  Loaded<ParsedScene> scene = LoadScene(
+  Result<ParsedScene> scene = LoadScene(
       AEROFORM_SOURCE_DIR "/scenes/demo.toml",
       std::vector<std::string>{"view.width_px=1280", "view.height_px=720", "time.duration_orbits=0.05",
                                "initial.relative_hcw_constants_m=[0, -250000, 100, 0, 10, 0]"});
   ASSERT_TRUE(scene.ok());
-  Loaded<std::shared_ptr<const Model>> model = CompileScene(*scene.value);
+  Result<std::shared_ptr<const Model>> model = CompileScene(*scene.value);
   ASSERT_TRUE(model.ok());
   Collect collect(ViewOptionsOf(scene.value->spec.view), (*model.value)->FrameCount(), 4, atlas);
   aeroform::Run(**model.value, collect, true);
@@ -156,9 +156,9 @@ TEST(SceneOverlap, LabelsGoWhereTheyGoWhicheverFramesWereDrawnBefore) {
   text::GlyphAtlas atlas{text::AssetsDir()};
   for (const char* name : {"k1_avoid_linear", "j2_free_flight", "c_variant1_joint"}) {
     SCOPED_TRACE(name);
-    Loaded<ParsedScene> scene = LoadScene(std::string(AEROFORM_SOURCE_DIR "/scenes/") + name + ".toml");
+    Result<ParsedScene> scene = LoadScene(std::string(AEROFORM_SOURCE_DIR "/scenes/") + name + ".toml");
     ASSERT_TRUE(scene.ok());
-    Loaded<std::shared_ptr<const Model>> model = CompileScene(*scene.value);
+    Result<std::shared_ptr<const Model>> model = CompileScene(*scene.value);
     ASSERT_TRUE(model.ok());
     EveryOrSome run(ViewOptionsOf(scene.value->spec.view), atlas, {150, 200, 201, 280});
     aeroform::Run(**model.value, run, true);

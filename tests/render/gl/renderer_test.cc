@@ -16,9 +16,9 @@ namespace {
 
 struct Gl : ::testing::Test {
   void SetUp() override {
-    std::string error;
-    context = gl::CreateContext(&error);
-    ASSERT_TRUE(context) << error;
+    auto context_made = gl::CreateContext();
+    ASSERT_TRUE(context_made.ok()) << context_made.Message();
+    context = std::move(*context_made.value);
     atlas = std::make_unique<text::GlyphAtlas>(text::AssetsDir());
   }
   std::array<int, 3> Pixel(const std::vector<uint8_t>& rgb, int w, int x, int y) {
@@ -39,9 +39,9 @@ TEST_F(Gl, AsymmetricImageHasExactPixelsTopRowFirst) {
   list.items.push_back({list.Full(), draw::Fill{{48, 24, 16, 8}, draw::Hex(0x00ff00)}});
   list.items.push_back({list.Full(), draw::FanOf({{40, 0}, {64, 0}, {64, 12}}, draw::Hex(0x0000ff))});
   for (const bool analytic : {false, true}) {
-    std::string error;
-    auto r = gl::Renderer::Create(64, 32, {analytic, 0}, *atlas, &error);
-    ASSERT_TRUE(r) << error;
+    auto r_made = gl::Renderer::Create(64, 32, {analytic, 0}, *atlas);
+    ASSERT_TRUE(r_made.ok()) << r_made.Message();
+    auto r = std::move(*r_made.value);
     r->Draw(list);
     std::vector<uint8_t> rgb;
     r->ReadRgb(rgb);
@@ -62,9 +62,9 @@ TEST_F(Gl, TranslucentShapesBlendOverTheBackground) {
   list.height_px = 32;
   list.background = draw::Hex(0x000000);
   list.items.push_back({list.Full(), draw::Disc{{16, 16}, 10, 0, draw::Hex(0xffffff, 0.5f)}});
-  std::string error;
-  auto r = gl::Renderer::Create(32, 32, {true, 0}, *atlas, &error);
-  ASSERT_TRUE(r) << error;
+  auto r_made = gl::Renderer::Create(32, 32, {true, 0}, *atlas);
+  ASSERT_TRUE(r_made.ok()) << r_made.Message();
+  auto r = std::move(*r_made.value);
   r->Draw(list);
   std::vector<uint8_t> rgb;
   r->ReadRgb(rgb);
@@ -83,9 +83,9 @@ TEST_F(Gl, TextIsDrawnWhereMeasured) {
   list.height_px = 40;
   list.background = draw::Hex(0x000000);
   list.items.push_back({list.Full(), draw::Text{{10, 10}, "aeroform 12", 16, draw::Hex(0xffffff)}});
-  std::string error;
-  auto r = gl::Renderer::Create(200, 40, {true, 0}, *atlas, &error);
-  ASSERT_TRUE(r) << error;
+  auto r_made = gl::Renderer::Create(200, 40, {true, 0}, *atlas);
+  ASSERT_TRUE(r_made.ok()) << r_made.Message();
+  auto r = std::move(*r_made.value);
   r->Draw(list);
   std::vector<uint8_t> rgb;
   r->ReadRgb(rgb);
@@ -123,9 +123,9 @@ TEST_F(Gl, MeshesAreDepthTestedAndBackFacesCulled) {
   back.positions = {{-1, -1, 0.0f}, {1, -1, 0.0f}, {-1, 1, 0.0f}};  // nearer, but facing away
   list.items.push_back({list.Full(), front});
   list.items.push_back({list.Full(), back});
-  std::string error;
-  auto r = gl::Renderer::Create(40, 40, {true, 0}, *atlas, &error);
-  ASSERT_TRUE(r) << error;
+  auto r_made = gl::Renderer::Create(40, 40, {true, 0}, *atlas);
+  ASSERT_TRUE(r_made.ok()) << r_made.Message();
+  auto r = std::move(*r_made.value);
   r->Draw(list);
   std::vector<uint8_t> rgb;
   r->ReadRgb(rgb);
@@ -157,9 +157,9 @@ TEST_F(Gl, DashedLinesLeaveGaps) {
   dashed.dash_on_px = 10;
   dashed.dash_off_px = 10;
   list.items.push_back({list.Full(), dashed});
-  std::string error;
-  auto r = gl::Renderer::Create(100, 10, {false, 0}, *atlas, &error);
-  ASSERT_TRUE(r) << error;
+  auto r_made = gl::Renderer::Create(100, 10, {false, 0}, *atlas);
+  ASSERT_TRUE(r_made.ok()) << r_made.Message();
+  auto r = std::move(*r_made.value);
   r->Draw(list);
   std::vector<uint8_t> rgb;
   r->ReadRgb(rgb);
@@ -218,9 +218,9 @@ TEST_F(Gl, ALineDrawnOnceAPixelBlendsEachPixelOnce) {
     return list;
   };
   for (const bool analytic : {false, true}) {
-    std::string error;
-    auto r = gl::Renderer::Create(160, 64, {analytic, 0}, *atlas, &error);
-    ASSERT_TRUE(r) << error;
+    auto r_made = gl::Renderer::Create(160, 64, {analytic, 0}, *atlas);
+    ASSERT_TRUE(r_made.ok()) << r_made.Message();
+    auto r = std::move(*r_made.value);
     auto draw_ = [&](const draw::DrawList& list) {
       r->Draw(list);
       std::vector<uint8_t> rgb;
@@ -283,9 +283,9 @@ TEST_F(Gl, ALinesColourFromBoxesAroundItsSegmentsIsTheColourFromTheirQuads) {
   std::get<draw::Polyline>(moved.items[0].shape).points.back() += draw::Vec2(0, 3);
   for (const gl::Antialiasing aa : {gl::Antialiasing{false, 0}, gl::Antialiasing{true, 0}, gl::Antialiasing{true, 4}}) {
     const std::string name = aa.msaa_samples ? "msaa" : aa.analytic ? "analytic" : "aliased";
-    std::string error;
-    auto r = gl::Renderer::Create(160, 96, aa, *atlas, &error);
-    ASSERT_TRUE(r) << error;
+    auto r_made = gl::Renderer::Create(160, 96, aa, *atlas);
+    ASSERT_TRUE(r_made.ok()) << r_made.Message();
+    auto r = std::move(*r_made.value);
     std::vector<std::vector<uint8_t>> frames[2];
     for (const bool boxes : {false, true}) {
       r->set_cover_rects(boxes);
@@ -309,9 +309,9 @@ TEST_F(Gl, ALinesColourFromBoxesAroundItsSegmentsIsTheColourFromTheirQuads) {
 TEST_F(Gl, PanelsPaintedByTheClearGiveTheSamePixels) {
   draw::DrawList list = Panels();
   for (const bool analytic : {false, true}) {
-    std::string error;
-    auto r = gl::Renderer::Create(160, 90, {analytic, 0}, *atlas, &error);
-    ASSERT_TRUE(r) << error;
+    auto r_made = gl::Renderer::Create(160, 90, {analytic, 0}, *atlas);
+    ASSERT_TRUE(r_made.ok()) << r_made.Message();
+    auto r = std::move(*r_made.value);
     std::vector<uint8_t> plain, painted;
     r->set_prepaint(false);
     r->Draw(list);
@@ -327,9 +327,9 @@ TEST_F(Gl, PanelsPaintedByTheClearGiveTheSamePixels) {
   }
   // a line drawn before the panel under it: painting the panel first would hide the line
   list.items.insert(list.items.begin() + 2, {list.Full(), draw::Polyline{{{10, 30}, {60, 30}}, 2.0f, draw::Hex(0xff0000)}});
-  std::string error;
-  auto r = gl::Renderer::Create(160, 90, {true, 0}, *atlas, &error);
-  ASSERT_TRUE(r) << error;
+  auto r_made = gl::Renderer::Create(160, 90, {true, 0}, *atlas);
+  ASSERT_TRUE(r_made.ok()) << r_made.Message();
+  auto r = std::move(*r_made.value);
   r->Draw(list);
   EXPECT_FALSE(r->prepainted());
   std::vector<uint8_t> rgb;
@@ -356,9 +356,9 @@ TEST_F(Gl, ABatchesShaderForItsKindsDrawsAsTheShaderOfEveryKind) {
     if (clip.x == full.x && clip.y == full.y && clip.w == full.w && clip.h == full.h) clip = wider;
   }
   for (const bool analytic : {false, true}) {
-    std::string error;
-    auto r = gl::Renderer::Create(160, 90, {analytic, 0}, *atlas, &error);
-    ASSERT_TRUE(r) << error;
+    auto r_made = gl::Renderer::Create(160, 90, {analytic, 0}, *atlas);
+    ASSERT_TRUE(r_made.ok()) << r_made.Message();
+    auto r = std::move(*r_made.value);
     for (const draw::DrawList* list : {&mixed, &alone}) {
       std::vector<uint8_t> every, own;
       r->set_shader_per_batch(false);
@@ -445,12 +445,13 @@ TEST_F(Gl, ARegionKeptBetweenFramesDrawsAsAWholeRedraw) {
   // the first frame, the second (its marker appears), the move and the changes in number
   const std::set<size_t> redrawn_whole = {0, 1, grown + 2, grown + 4, grown + 5};
   for (const bool analytic : {false, true}) {
-    std::string error;
     // an atlas each: a renderer uploads the glyphs an atlas gained since it last looked
     text::GlyphAtlas own_atlas(text::AssetsDir());
-    auto kept = gl::Renderer::Create(200, 120, {analytic, 0}, *atlas, &error);
-    auto whole = gl::Renderer::Create(200, 120, {analytic, 0}, own_atlas, &error);
-    ASSERT_TRUE(kept && whole) << error;
+    auto kept_made = gl::Renderer::Create(200, 120, {analytic, 0}, *atlas);
+    auto whole_made = gl::Renderer::Create(200, 120, {analytic, 0}, own_atlas);
+    ASSERT_TRUE(kept_made.ok() && whole_made.ok()) << kept_made.Message() << whole_made.Message();
+    auto kept = std::move(*kept_made.value);
+    auto whole = std::move(*whole_made.value);
     whole->set_retained(false);
     long long grown_drawn = 0, grown_px = 0;
     for (size_t f = 0; f < frames.size(); ++f) {
@@ -481,17 +482,18 @@ TEST(GlContext, EveryCompiledBackEndGivesAWorkingContext) {
   const auto atlas = std::make_unique<text::GlyphAtlas>(text::AssetsDir());
   for (const gl::Backend b : backends) {
     SCOPED_TRACE(std::string(gl::BackendName(b)));
-    std::string error;
-    auto context = gl::CreateContext(gl::BackendName(b), &error);
-    ASSERT_TRUE(context) << error;
+    auto context_made = gl::CreateContext(gl::BackendName(b));
+    ASSERT_TRUE(context_made.ok()) << context_made.Message();
+    auto context = std::move(*context_made.value);
     EXPECT_EQ(context->backend(), b);
     EXPECT_NE(context->Describe().find("Core Profile"), std::string::npos) << context->Describe();
     draw::DrawList list;
     list.width_px = 8;
     list.height_px = 8;
     list.background = draw::Hex(0xff0000);
-    auto r = gl::Renderer::Create(8, 8, {true, 0}, *atlas, &error);
-    ASSERT_TRUE(r) << error;
+    auto r_made = gl::Renderer::Create(8, 8, {true, 0}, *atlas);
+    ASSERT_TRUE(r_made.ok()) << r_made.Message();
+    auto r = std::move(*r_made.value);
     r->Draw(list);
     std::vector<uint8_t> rgb;
     r->ReadRgb(rgb);
@@ -501,22 +503,24 @@ TEST(GlContext, EveryCompiledBackEndGivesAWorkingContext) {
 }
 
 TEST(GlContext, AnUnknownRequestIsRefusedWithTheNames) {
-  std::string error;
-  EXPECT_FALSE(gl::CreateContext("vulkan", &error));
-  EXPECT_EQ(error, "AEROFORM_GL must be one of auto, egl, egl-device, osmesa; got 'vulkan'");
+  const auto made = gl::CreateContext("vulkan");
+  EXPECT_FALSE(made.ok());
+  EXPECT_EQ(made.Message(), "AEROFORM_GL must be one of auto, egl, egl-device, osmesa; got 'vulkan'");
 }
 
 // A request that cannot be met lists each back end tried and why it failed.
 TEST(GlContext, AFailedRequestSaysWhatWasTriedAndWhy) {
   const auto backends = gl::CompiledBackends();
-  std::string error;
   if (std::find(backends.begin(), backends.end(), gl::Backend::kEglDevice) == backends.end()) {
-    EXPECT_FALSE(gl::CreateContext("egl-device", &error));
-    EXPECT_NE(error.find("egl-device: not compiled into this build"), std::string::npos) << error;
+    const auto made = gl::CreateContext("egl-device");
+    EXPECT_FALSE(made.ok());
+    EXPECT_NE(made.Message().find("egl-device: not compiled into this build"), std::string::npos) << made.Message();
     return;
   }
   setenv("AEROFORM_EGL_DEVICE", "99", 1);
-  EXPECT_FALSE(gl::CreateContext("egl-device", &error));
+  const auto made = gl::CreateContext("egl-device");
+  EXPECT_FALSE(made.ok());
+  const std::string error = made.Message();
   unsetenv("AEROFORM_EGL_DEVICE");
   EXPECT_EQ(error.rfind("no OpenGL context (AEROFORM_GL=egl-device; compiled in: ", 0), 0u) << error;
   EXPECT_NE(error.find("\n  egl-device: AEROFORM_EGL_DEVICE must be a device index from 0 to "), std::string::npos)

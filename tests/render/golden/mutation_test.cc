@@ -52,9 +52,9 @@ bool Inside(const draw::Rect& r, const Vec2& p) { return p.x() >= r.x && p.y() >
 
 struct Mutations : ::testing::Test {
   static void SetUpTestSuite() {
-    std::string error;
-    context = gl::CreateContext(&error);
-    ASSERT_NE(context, nullptr) << error;
+    auto context_made = gl::CreateContext();
+    ASSERT_TRUE(context_made.ok()) << context_made.Message();
+    context = std::move(*context_made.value);
     atlas = std::make_unique<text::GlyphAtlas>(text::AssetsDir());
     const auto parsed = LoadScene((kGolden / "avoid.toml").string());
     ASSERT_TRUE(parsed.ok()) << FormatAll(parsed.diagnostics);
@@ -65,8 +65,9 @@ struct Mutations : ::testing::Test {
     aeroform::Run(**model.value, at, /*frames=*/true);
     ASSERT_FALSE(at.list.items.empty());
     frame = std::make_unique<draw::DrawList>(std::move(at.list));
-    renderer = gl::Renderer::Create(1280, 720, {true, 0}, *atlas, &error);
-    ASSERT_NE(renderer, nullptr) << error;
+    auto renderer_made = gl::Renderer::Create(1280, 720, {true, 0}, *atlas);
+    ASSERT_TRUE(renderer_made.ok()) << renderer_made.Message();
+    renderer = std::move(*renderer_made.value);
     original = std::make_unique<image::Rgb8>(Render(*frame));
   }
   static void TearDownTestSuite() {
@@ -304,9 +305,9 @@ TEST_F(Mutations, OneLevelOfNoiseEverywherePasses) {
 // differs from the same draw list drawn with hard edges. The change stays inside the range of
 // the pixel's neighbours, as a change of coverage does (a blend of two sides never leaves them).
 TEST_F(Mutations, TwelveLevelsOnAntialiasedEdgePixelsPasses) {
-  std::string error;
-  const auto hard = gl::Renderer::Create(1280, 720, {false, 0}, *atlas, &error);
-  ASSERT_TRUE(hard) << error;
+  auto hard_made = gl::Renderer::Create(1280, 720, {false, 0}, *atlas);
+  ASSERT_TRUE(hard_made.ok()) << hard_made.Message();
+  const auto hard = std::move(*hard_made.value);
   hard->Draw(*frame);
   std::vector<uint8_t> aliased;
   hard->ReadRgb(aliased);

@@ -70,12 +70,13 @@ void Dump(const std::string& stem, const image::Rgb8& full, const image::Rgb8& r
 }
 
 TEST(Reduced, FramesOfSimplifiedLinesAgreeWithFramesOfEverySample) {
-  std::string error;
-  const auto context = gl::CreateContext(&error);
-  ASSERT_NE(context, nullptr) << error;
+  auto context_made = gl::CreateContext();
+  ASSERT_TRUE(context_made.ok()) << context_made.Message();
+  const auto context = std::move(*context_made.value);
   text::GlyphAtlas atlas(text::AssetsDir());
-  auto renderer = gl::Renderer::Create(1280, 720, {true, 0}, atlas, &error);
-  ASSERT_NE(renderer, nullptr) << error;
+  auto renderer_made = gl::Renderer::Create(1280, 720, {true, 0}, atlas);
+  ASSERT_TRUE(renderer_made.ok()) << renderer_made.Message();
+  auto renderer = std::move(*renderer_made.value);
   renderer->set_retained(false);  // each frame on its own
   std::vector<Case> cases = {
       {"demo.toml", {"time.duration_orbits=4"}, {900, 1600, -1}},

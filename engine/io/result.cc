@@ -1,11 +1,11 @@
-#include "engine/scene/diagnostic.h"
+#include "engine/io/result.h"
 
 namespace aeroform {
 
 std::string Diagnostic::Format() const {
   std::string s = file;
-  if (line > 0) s += ":" + std::to_string(line) + ":" + std::to_string(column);
-  s += ": ";
+  if (!file.empty() && line > 0) s += ":" + std::to_string(line) + ":" + std::to_string(column);
+  if (!file.empty()) s += ": ";
   if (!key.empty()) s += key + ": ";
   return s + message;
 }
