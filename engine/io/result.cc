@@ -16,6 +16,12 @@ std::string FormatAll(const Diagnostics& diagnostics) {
   return s;
 }
 
+std::string MessageOf(const Diagnostics& diagnostics) {
+  std::string text = FormatAll(diagnostics);
+  if (!text.empty()) text.pop_back();
+  return text;
+}
+
 bool OnlySolverFailures(const Diagnostics& diagnostics) {
   for (const Diagnostic& d : diagnostics) {
     if (!d.solver) return false;

@@ -32,6 +32,9 @@ std::string FormatAll(const Diagnostics& diagnostics);
 /// Whether every diagnostic is a solver's failure (the input itself is valid).
 bool OnlySolverFailures(const Diagnostics& diagnostics);
 
+/// All diagnostics, one per line, without the last newline: an exception's or a report's message.
+std::string MessageOf(const Diagnostics& diagnostics);
+
 /// A diagnostic of no place.
 inline Diagnostic Problem(std::string message) { return {"", 0, 0, "", std::move(message)}; }
 
@@ -43,11 +46,7 @@ struct Result {
 
   bool ok() const { return value.has_value(); }
   /// The diagnostics' text, one a line, without the last newline.
-  std::string Message() const {
-    std::string text = FormatAll(diagnostics);
-    if (!text.empty()) text.pop_back();
-    return text;
-  }
+  std::string Message() const { return MessageOf(diagnostics); }
   static Result Of(T v) {
     Result r;
     r.value = std::move(v);
@@ -65,11 +64,7 @@ struct Status {
   Diagnostics diagnostics;
 
   bool ok() const { return diagnostics.empty(); }
-  std::string Message() const {
-    std::string text = FormatAll(diagnostics);
-    if (!text.empty()) text.pop_back();
-    return text;
-  }
+  std::string Message() const { return MessageOf(diagnostics); }
   static Status Fail(std::string message) { return {{Problem(std::move(message))}}; }
 };
 

@@ -4,11 +4,7 @@
 
 namespace aeroform::run {
 
-std::string Report::Message() const {
-  std::string text;
-  for (const Diagnostic& d : diagnostics) text += (text.empty() ? "" : "\n") + d.Format();
-  return text;
-}
+std::string Report::Message() const { return MessageOf(diagnostics); }
 
 Report& Report::Fail(Outcome o, std::string message) {
   outcome = o;
