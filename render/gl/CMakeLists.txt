@@ -11,8 +11,22 @@ set_target_properties(aeroform_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(aeroform_glad PUBLIC $<BUILD_INTERFACE:${glad_dir}/include>
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/aeroform/glad>)
 
+# the GLSL of shaders/, embedded at build time as string literals (render/gl/shaders.h)
+set(shader_files ${CMAKE_CURRENT_SOURCE_DIR}/shaders/vertex2d.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fragment2d.frag
+                 ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fragment_one_colour.frag
+                 ${CMAKE_CURRENT_SOURCE_DIR}/shaders/vertex3d.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fragment3d.frag)
+set(shaders_h ${CMAKE_CURRENT_BINARY_DIR}/generated/render/gl/shaders.h)
+add_custom_command(
+  OUTPUT ${shaders_h}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${shaders_h} "-DFILES=${shader_files}" -DNAMESPACE=aeroform::gl::shaders
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${shader_files} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding the GLSL shaders"
+  VERBATIM)
+
 # aeroform_gl: the GL context (EGL surfaceless or device, OSMesa) and the draw-list renderer
-add_library(aeroform_gl STATIC context.cc renderer.cc prepaint.cc retained.cc)
+add_library(aeroform_gl STATIC context.cc renderer.cc renderer_setup.cc prepaint.cc retained.cc ${shaders_h})
+target_include_directories(aeroform_gl PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(aeroform_gl PUBLIC aeroform_draw aeroform_text aeroform_glad aeroform_io PRIVATE aeroform_flags)
 if(AEROFORM_EGL)
   target_sources(aeroform_gl PRIVATE context_egl.cc)
