@@ -26,6 +26,72 @@ using draw::Vec2;
 
 using namespace theme;  // NOLINT: the palette
 
+// One frame's composing: the view, the history up to the frame, the labels' spots and the cache,
+// each named as the parts below read them. It lives for one call of ComposeFrame or Observe.
+class Composer {
+ public:
+  Composer(const ViewOptions& view, const Layout& layout, text::GlyphAtlas& atlas, const FrameHistory& history,
+           LabelSpots& labels, FrameCache& cache)
+      : view_(view), layout_(layout), atlas_(atlas), history_(history.samples),
+        history_generation_(history.generation), extent_m_(history.extent_m), label_spots_(labels),
+        formation_trail_(cache.formation_trail), inset_trail_(cache.inset_trail), plot_lines_(cache.plot_lines),
+        title_source_(cache.title_source), title_(cache.title), formation_items_(cache.formation_items),
+        formation_frame_(cache.formation_frame), formation_t_s_(cache.formation_t_s) {}
+
+  draw::DrawList Compose(const Snapshot& snapshot);
+  void FormationView(const Snapshot& s, draw::DrawList& list);
+
+ private:
+  // the scene name elided to the header's room, measured once per name
+  const std::string& Title(const Snapshot& s, float u);
+  // the samples of the history up to the snapshot's time
+  size_t TrailLength(const Snapshot& s) const;
+  // view.points_px for the first n samples of the history under `to_px`
+  const std::vector<draw::Vec2>& TrailPixels(TrailView& view, const Projector& to_px, size_t n) const;
+  // the trajectories and plan markers, through a projector of relative positions to pixels; returns
+  // the trail's item
+  size_t DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::Rect& clip, const Projector& to_px,
+                   TrailView& trail);
+  // a close-up of the zone in the corner of the formation view that hides least; returns its
+  // trail's item
+  size_t ZoneInset(const Snapshot& s, const draw::Rect& view, const Projector& formation_px, draw::DrawList& list);
+  // what the formation view's labels name, in pixels
+  struct Anchors {
+    draw::Vec2 sat_px[2];
+    float body_r_px, plate_half_px;
+    std::optional<std::pair<draw::Vec2, const char*>> control;  // the arrow at satellite 2, its label
+    std::vector<std::pair<draw::Vec2, const char*>> axes;       // the arrows at satellite 1, labels
+    std::vector<std::pair<draw::Vec2, const char*>> markers;    // where, and the label
+    float zone_radius_px;
+    draw::Vec2 scale_label_px;
+    std::string scale_label;
+  };
+  // the formation view's labels, placed over what list.items[first_item, end) drew
+  void FormationLabels(const Snapshot& s, const Anchors& anchors, size_t first_item,
+                       std::initializer_list<LabelPlacer::Kept> kept, draw::DrawList& list);
+  // the key to the paths drawn, bottom right; returns the number of items it added
+  size_t Legend(const Snapshot& s, const draw::Rect& view, draw::DrawList& list);
+  void CloseUp(const Snapshot& s, draw::DrawList& list);
+  void Numbers(const Snapshot& s, draw::DrawList& list);
+  void Plots(const Snapshot& s, draw::DrawList& list);
+
+  const ViewOptions& view_;
+  const Layout& layout_;
+  text::GlyphAtlas& atlas_;
+  const std::vector<Sample>& history_;
+  const uint64_t history_generation_;
+  const double extent_m_;
+  LabelSpots& label_spots_;
+  TrailView& formation_trail_;
+  TrailView& inset_trail_;
+  std::vector<std::vector<draw::GrowingSimplifier>>& plot_lines_;
+  std::string& title_source_;
+  std::string& title_;
+  std::vector<draw::Item>& formation_items_;
+  int64_t& formation_frame_;
+  double& formation_t_s_;
+};
+
 }  // namespace
 
 ViewOptions ViewOptionsOf(const ViewSpec& view) {
@@ -78,42 +144,62 @@ void Dashboard::Observe(const Snapshot& s) {
                                          : kNaN;
   k.family.fill(kNaN);
   if (const FamilyView* family = FamilyViewOf(s.family); family && family->sample) family->sample(s, k.family);
-  // bounded: at kMaxHistory samples the older three quarters keep every other sample, so that the
+  // bounded: at FrameHistory::kMaxSamples samples the older three quarters keep every other sample, so that the
   // memory and the cost of a frame stay flat over long runs while the recent quarter (over an orbit
   // of frames, for the trail and the hodograph) stays whole; it depends on the snapshots alone
-  if (history_.size() >= kMaxHistory) {
-    const size_t old = kMaxHistory / 4 * 3;
+  std::vector<Sample>& history = history_.samples;
+  if (history.size() >= FrameHistory::kMaxSamples) {
+    const size_t old = FrameHistory::kMaxSamples / 4 * 3;
     size_t w = 0;
-    for (size_t i = 0; i < old; i += 2) history_[w++] = history_[i];
-    for (size_t i = old; i < history_.size(); ++i) history_[w++] = history_[i];
-    history_.resize(w);
-    ++history_generation_;
+    for (size_t i = 0; i < old; i += 2) history[w++] = history[i];
+    for (size_t i = old; i < history.size(); ++i) history[w++] = history[i];
+    history.resize(w);
+    ++history_.generation;
   }
-  history_.push_back(k);
+  history.push_back(k);
   // the view's half size must hold the trail, the zone and the reference orbit
   const auto reach = [&](const Eigen::Vector3d& r) {
     return view_.camera_3d ? r.norm() : std::max(std::abs(r.x()), std::abs(r.z()));
   };
-  extent_m_ = std::max({extent_m_, reach(s.rel_O.head<3>()), s.zone.radius_m});
-  for (const auto& q : s.reference_path) extent_m_ = std::max(extent_m_, reach(q));
+  double& extent_m = history_.extent_m;
+  extent_m = std::max({extent_m, reach(s.rel_O.head<3>()), s.zone.radius_m});
+  for (const auto& q : s.reference_path) extent_m = std::max(extent_m, reach(q));
   // the labels' spots follow every snapshot, drawn or not, so that a frame is the same whichever
   // frames were drawn before it (--frames, --resume): the formation view is laid out and dropped
   // (kept for Compose of the same snapshot, which then need not lay it out again)
   draw::DrawList scratch;
   scratch.width_px = view_.width_px;
   scratch.height_px = view_.height_px;
-  FormationView(s, scratch);
-  formation_items_ = std::move(scratch.items);
-  formation_frame_ = s.frame;
-  formation_t_s_ = s.t_s;
+  Composer(view_, layout_, atlas_, history_, label_spots_, cache_).FormationView(s, scratch);
+  cache_.formation_items = std::move(scratch.items);
+  cache_.formation_frame = s.frame;
+  cache_.formation_t_s = s.t_s;
 }
 
-double Dashboard::FormationScale() const {
-  const draw::Rect& v = layout_.formation;
-  return 0.5 * std::min(v.w, v.h) / (1.12 * extent_m_);
+namespace {
+
+// Pixels per metre of the formation view that holds `extent_m` either side of satellite 1.
+double ScaleOf(const Layout& layout, double extent_m) {
+  const draw::Rect& v = layout.formation;
+  return 0.5 * std::min(v.w, v.h) / (1.12 * extent_m);
 }
+
+}  // namespace
+
+double Dashboard::FormationScale() const { return ScaleOf(layout_, history_.extent_m); }
 
 draw::DrawList Dashboard::Compose(const Snapshot& s) {
+  return Composer(view_, layout_, atlas_, history_, label_spots_, cache_).Compose(s);
+}
+
+draw::DrawList ComposeFrame(const ViewOptions& view, text::GlyphAtlas& atlas, const FrameHistory& history,
+                            const Snapshot& snapshot, LabelSpots& labels, FrameCache* cache) {
+  FrameCache none;
+  const Layout layout = LayoutOf(view);
+  return Composer(view, layout, atlas, history, labels, cache ? *cache : none).Compose(snapshot);
+}
+
+draw::DrawList Composer::Compose(const Snapshot& s) {
   draw::DrawList list;
   list.width_px = view_.width_px;
   list.height_px = view_.height_px;
@@ -142,7 +228,7 @@ draw::DrawList Dashboard::Compose(const Snapshot& s) {
   return list;
 }
 
-const std::string& Dashboard::Title(const Snapshot& s, float u) {
+const std::string& Composer::Title(const Snapshot& s, float u) {
   // (an empty name's title is the empty title_ it starts with)
   if (title_source_ == s.scene_name) return title_;
   // the name, elided to what the header leaves beside the widest time and controller line
@@ -278,14 +364,14 @@ std::optional<std::pair<Vec2, const char*>> Satellites(Painter& p, const Snapsho
 
 }  // namespace
 
-void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
+void Composer::FormationView(const Snapshot& s, draw::DrawList& list) {
   const float u = static_cast<float>(view_.height_px) / 720.0f;
   const draw::Rect& view = layout_.formation;
   Painter full{list, list.Full(), u};
   Painter p{list, view, u};
   full.Add(draw::Fill{view, kPanel});
   const size_t first_item = list.items.size();
-  const double px_per_m = FormationScale();
+  const double px_per_m = ScaleOf(layout_, extent_m_);
   const Camera cam = Camera::Of(view_);
   const Vec2 sat1_px{view.x + 0.5f * view.w, view.y + 0.5f * view.h};
   const Projector rel_px{sat1_px, static_cast<float>(px_per_m), cam};
@@ -316,7 +402,7 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   anchors.zone_radius_px = static_cast<float>(s.zone.radius_m * px_per_m);
   FormationLabels(s, anchors, first_item, {{trail, &formation_trail_.marks}, {inset_trail, &inset_trail_.marks}},
                   list);
-  // the paths, up to kMaxHistory points and often many to a pixel, reduced to what the pixels
+  // the paths, up to FrameHistory::kMaxSamples points and often many to a pixel, reduced to what the pixels
   // show; after the labels, which then sit where every point would have put them
   for (size_t i = first_item; i < list.items.size(); ++i) {
     if (auto* line = std::get_if<draw::Polyline>(&list.items[i].shape); line && line->once) {
@@ -325,7 +411,7 @@ void Dashboard::FormationView(const Snapshot& s, draw::DrawList& list) {
   }
 }
 
-void Dashboard::FormationLabels(const Snapshot& s, const Anchors& a, size_t first_item,
+void Composer::FormationLabels(const Snapshot& s, const Anchors& a, size_t first_item,
                                 std::initializer_list<LabelPlacer::Kept> kept, draw::DrawList& list) {
   // render/dashboard/labels.h: each label among candidate spots around what it names
   const float u = static_cast<float>(view_.height_px) / 720.0f;
@@ -387,7 +473,7 @@ void Dashboard::FormationLabels(const Snapshot& s, const Anchors& a, size_t firs
   }
 }
 
-size_t Dashboard::Legend(const Snapshot& s, const draw::Rect& view, draw::DrawList& list) {
+size_t Composer::Legend(const Snapshot& s, const draw::Rect& view, draw::DrawList& list) {
   // the paths drawn, bottom right on a backing of their own: right-aligned by the widest label
   const float u = static_cast<float>(view_.height_px) / 720.0f;
   Painter p{list, view, u};
@@ -419,7 +505,7 @@ size_t Dashboard::Legend(const Snapshot& s, const draw::Rect& view, draw::DrawLi
   return list.items.size() - before;
 }
 
-size_t Dashboard::TrailLength(const Snapshot& s) const {
+size_t Composer::TrailLength(const Snapshot& s) const {
   // the history is in time order (Observe): a frame drawn again after later ones were observed
   // has the shorter trail of its own time
   size_t n = history_.size();
@@ -427,7 +513,7 @@ size_t Dashboard::TrailLength(const Snapshot& s) const {
   return n;
 }
 
-const std::vector<Vec2>& Dashboard::TrailPixels(TrailView& view, const Projector& to_px, size_t n) const {
+const std::vector<Vec2>& Composer::TrailPixels(TrailView& view, const Projector& to_px, size_t n) const {
   if (!(view.origin_px == to_px.origin_px) || !(view.px_per_m == to_px.px_per_m) ||
       view.generation != history_generation_) {
     view.points_px.clear();
@@ -437,7 +523,7 @@ const std::vector<Vec2>& Dashboard::TrailPixels(TrailView& view, const Projector
   return view.points_px;
 }
 
-size_t Dashboard::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::Rect& clip, const Projector& to_px,
+size_t Composer::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::Rect& clip, const Projector& to_px,
                             TrailView& trail_view) {
   const float u = static_cast<float>(view_.height_px) / 720.0f;
   Painter p{list, clip, u};
@@ -475,7 +561,7 @@ size_t Dashboard::DrawPaths(const Snapshot& s, draw::DrawList& list, const draw:
   return trail_item;
 }
 
-size_t Dashboard::ZoneInset(const Snapshot& s, const draw::Rect& view, const Projector& formation_px,
+size_t Composer::ZoneInset(const Snapshot& s, const draw::Rect& view, const Projector& formation_px,
                             draw::DrawList& list) {
   // a close-up of the zone when the formation view draws it small: the skim is centimetres
   const float u = static_cast<float>(view_.height_px) / 720.0f;
@@ -533,7 +619,7 @@ size_t Dashboard::ZoneInset(const Snapshot& s, const draw::Rect& view, const Pro
   return trail;
 }
 
-void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {
+void Composer::CloseUp(const Snapshot& s, draw::DrawList& list) {
   const float u = static_cast<float>(view_.height_px) / 720.0f;
   const draw::Rect& box = layout_.close_up;
   Painter p{list, box, u};
@@ -601,7 +687,7 @@ void Dashboard::CloseUp(const Snapshot& s, draw::DrawList& list) {
   p.Label({kx + 22 * u, ky}, "commanded", 12, kMuted, Align::kStart, Align::kCenter);
 }
 
-void Dashboard::Numbers(const Snapshot& s, draw::DrawList& list) {
+void Composer::Numbers(const Snapshot& s, draw::DrawList& list) {
   const float u = static_cast<float>(view_.height_px) / 720.0f;
   const draw::Rect& box = layout_.numbers;
   Painter p{list, box, u};
@@ -626,7 +712,7 @@ void Dashboard::Numbers(const Snapshot& s, draw::DrawList& list) {
   line("J = ∫|u|² dt", Format("%.1f s", s.control_effort_s), kText);
 }
 
-void Dashboard::Plots(const Snapshot& s, draw::DrawList& list) {
+void Composer::Plots(const Snapshot& s, draw::DrawList& list) {
   const float u = static_cast<float>(view_.height_px) / 720.0f;
   const draw::Rect& box = layout_.plots;
   const int count = std::max<int>(1, static_cast<int>(view_.plots.size()));

@@ -43,82 +43,77 @@ Layout LayoutOf(const ViewOptions& view);
 
 struct Projector;  // render/dashboard/painter.h
 
-/// Builds frames. Feed every snapshot to Observe (in order, also those not drawn) so that trails
-/// and the view extent are the same whichever frames are drawn.
+/// What a frame is composed from besides its snapshot and view: the history of the snapshots
+/// observed up to it.
+struct FrameHistory {
+  static constexpr size_t kMaxSamples = 8192;
+  std::vector<Sample> samples;  // in time order; at kMaxSamples the older three quarters thinned
+  uint64_t generation = 0;      // how many times the samples were thinned
+  double extent_m = 1.0;        // largest |x| or |z| seen (trail, zone, reference), for the auto-fit
+};
+
+/// Each label's spot in the last frame laid out (render/dashboard/labels.h): what keeps a label
+/// where it was while its spot stays free.
+using LabelSpots = std::map<std::string, size_t>;
+
+/// A view's pixels of the trail, kept from frame to frame: the history only grows between its
+/// thinnings (FrameHistory::generation), so while the view's projection stays the same only the
+/// samples added are projected, and marked for the labels.
+struct TrailView {
+  draw::Vec2 origin_px{std::nanf(""), std::nanf("")};
+  float px_per_m = std::nanf("");
+  uint64_t generation = 0;
+  std::vector<draw::Vec2> points_px;  // of the history's first samples
+  PathMarks marks;                    // of the trail's item
+};
+
+/// Everything composing keeps from one frame to the next so that the next costs less: each part
+/// checks that what it kept still holds (the same projection, a line that begins with the points
+/// walked) and starts afresh where not, so a frame composed with any cache, or none, is the same.
+struct FrameCache {
+  TrailView formation_trail, inset_trail;
+  // each plot slot's lines, walked on from the last frame's (chart::Draw)
+  std::vector<std::vector<draw::GrowingSimplifier>> plot_lines;
+  std::string title_source, title;  // the scene name last given, and its elided title
+  // the formation view laid out for the labels' spots (Dashboard::Observe), for composing that
+  // snapshot (frame and time) without laying it out again
+  std::vector<draw::Item> formation_items;
+  int64_t formation_frame = -1;
+  double formation_t_s = 0.0;
+};
+
+/// The frame of `snapshot`: a function of the view, the history up to it and the labels' spots
+/// before it, which become the frame's. `cache` may be null: the frame is then composed from
+/// scratch, and is the same.
+draw::DrawList ComposeFrame(const ViewOptions& view, text::GlyphAtlas& atlas, const FrameHistory& history,
+                            const Snapshot& snapshot, LabelSpots& labels, FrameCache* cache = nullptr);
+
+/// Builds frames. Feed every snapshot to Observe (in order, also those not drawn) so that trails,
+/// the view extent and the labels' spots are the same whichever frames are drawn.
 class Dashboard {
  public:
   Dashboard(const ViewOptions& view, text::GlyphAtlas& atlas);
 
-  /// Adds the snapshot to the history.
+  /// Adds the snapshot to the history, and moves the labels' spots to its frame's.
   void Observe(const Snapshot& snapshot);
-  /// The frame of `snapshot` (observed already).
+  /// The frame of `snapshot` (observed already): ComposeFrame with the history, the spots and the
+  /// cache kept here.
   draw::DrawList Compose(const Snapshot& snapshot);
-
   /// Pixels per metre of the formation view (after the snapshots observed so far).
   double FormationScale() const;
 
- private:
-  // the scene name elided to the header's room, measured once per name
-  const std::string& Title(const Snapshot& s, float u);
-  void FormationView(const Snapshot& s, draw::DrawList& list);
-  // a view's pixels of the trail, kept from frame to frame: the history only grows between its
-  // thinnings (history_generation_), so while the view's projection stays the same only the
-  // samples added are projected, and marked for the labels
-  struct TrailView {
-    draw::Vec2 origin_px{std::nanf(""), std::nanf("")};
-    float px_per_m = std::nanf("");
-    uint64_t generation = 0;
-    std::vector<draw::Vec2> points_px;  // of history_[0, size)
-    PathMarks marks;                    // of the trail's item
-  };
-  // the samples of the history up to the snapshot's time
-  size_t TrailLength(const Snapshot& s) const;
-  // view.points_px for the first n samples of the history under `to_px`
-  const std::vector<draw::Vec2>& TrailPixels(TrailView& view, const Projector& to_px, size_t n) const;
-  // the trajectories and plan markers, through a projector of relative positions to pixels; returns
-  // the trail's item
-  size_t DrawPaths(const Snapshot& s, draw::DrawList& list, const draw::Rect& clip, const Projector& to_px,
-                   TrailView& trail);
-  // a close-up of the zone in the corner of the formation view that hides least; returns its
-  // trail's item
-  size_t ZoneInset(const Snapshot& s, const draw::Rect& view, const Projector& formation_px, draw::DrawList& list);
-  // what the formation view's labels name, in pixels
-  struct Anchors {
-    draw::Vec2 sat_px[2];
-    float body_r_px, plate_half_px;
-    std::optional<std::pair<draw::Vec2, const char*>> control;  // the arrow at satellite 2, its label
-    std::vector<std::pair<draw::Vec2, const char*>> axes;       // the arrows at satellite 1, labels
-    std::vector<std::pair<draw::Vec2, const char*>> markers;    // where, and the label
-    float zone_radius_px;
-    draw::Vec2 scale_label_px;
-    std::string scale_label;
-  };
-  // the formation view's labels, placed over what list.items[first_item, end) drew
-  void FormationLabels(const Snapshot& s, const Anchors& anchors, size_t first_item,
-                       std::initializer_list<LabelPlacer::Kept> kept, draw::DrawList& list);
-  // the key to the paths drawn, bottom right; returns the number of items it added
-  size_t Legend(const Snapshot& s, const draw::Rect& view, draw::DrawList& list);
-  void CloseUp(const Snapshot& s, draw::DrawList& list);
-  void Numbers(const Snapshot& s, draw::DrawList& list);
-  void Plots(const Snapshot& s, draw::DrawList& list);
+  /// The history observed so far and the labels' spots of the last frame laid out: with them,
+  /// ComposeFrame gives the frame Compose gives.
+  const FrameHistory& history() const { return history_; }
+  const LabelSpots& label_spots() const { return label_spots_; }
 
+ private:
   ViewOptions view_;
   Layout layout_;
   text::GlyphAtlas& atlas_;
-  static constexpr size_t kMaxHistory = 8192;
-  std::vector<Sample> history_;
-  uint64_t history_generation_ = 0;  // how many times the history was thinned
-  TrailView formation_trail_, inset_trail_;
-  std::string title_source_, title_;  // the name last given, and its elided title
-  std::map<std::string, size_t> label_spots_;  // each label's spot in the last frame (labels.h)
-  // each plot slot's lines, walked on from the last frame's (chart::Draw): the plots' series grow
-  // by a sample a frame, and walking every sample again was most of composing a long run's frame
-  std::vector<std::vector<draw::GrowingSimplifier>> plot_lines_;
-  // the formation view Observe laid out, for Compose of that snapshot (frame and time)
-  std::vector<draw::Item> formation_items_;
-  int64_t formation_frame_ = -1;
-  double formation_t_s_ = 0.0;
-  double extent_m_ = 1.0;  // largest |x| or |z| seen (trail, zone, reference), for the auto-fit
+  FrameHistory history_;
+  LabelSpots label_spots_;
+  FrameCache cache_;
 };
 
 }  // namespace aeroform::dashboard

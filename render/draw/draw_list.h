@@ -125,6 +125,7 @@ struct Item {
 struct Region {
   Rect rect;
   size_t first_item = 0, end_item = 0;
+  bool operator==(const Region&) const = default;
 };
 
 /// A whole frame.

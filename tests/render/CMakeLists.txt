@@ -22,5 +22,6 @@ aeroform_test(render_reduced_test LABEL golden COST 30 SOURCES golden/reduced_te
               LIBS aeroform_scene aeroform_dashboard aeroform_gl aeroform_image)
 aeroform_test(render_scene_overlap_test LABEL golden COST 300 SOURCES dashboard/scene_overlap_test.cc
               LIBS aeroform_scene aeroform_dashboard)
+aeroform_test(render_compose_test LABEL unit COST 60 SOURCES dashboard/compose_test.cc LIBS aeroform_dashboard aeroform_scene)
 aeroform_test(render_review_test LABEL cli COST 10 SOURCES review/review_test.cc LIBS aeroform_review)
 add_dependencies(render_review_test aeroform)
