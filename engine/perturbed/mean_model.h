@@ -2,8 +2,6 @@
 // A design model with J2 for controllers on the linear model: the constant in-plane rates of
 // RelativeModel that best fit, by least squares, how a deputy actually moves about satellite 1
 // under gravity and J2 (docs/methods.md, "A design model with J2").
-#include <string>
-
 #include "engine/core/relative_model.h"
 #include "engine/io/result.h"
 #include "engine/perturbed/orbit.h"

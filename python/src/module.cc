@@ -6,7 +6,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -21,7 +20,6 @@
 #include "engine/external/external_controller.h"
 #include "engine/io/assets.h"
 #include "engine/io/files.h"
-#include "engine/output/summary.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
 #include "render/image/compare.h"
@@ -73,7 +71,7 @@ void RaiseUnlessComplete(const run::Report& report) {
   }
 }
 
-// A parsed scene and how it was given (a run with outputs parses it again from there).
+// A parsed scene and how it was given (the path and overrides, as Scene.path and Scene.overrides).
 struct Scene {
   ParsedScene parsed;
   std::string path;

@@ -54,11 +54,9 @@ std::optional<std::string> RequestOf(const RunOptions& o, run::RunRequest& r) {
     r.frames = ParseWholePair(o.frames, ':', 11);
     if (!r.frames) return "--frames " + o.frames + ": expected A:B, e.g. --frames 0:100";
   }
-  if (!o.shard.empty()) {
+  if (!o.shard.empty()) {  // its syntax here; 0 <= I < N where a study takes it (render/run/study.cc)
     const auto pair = ParseWholePair(o.shard, '/', 9);
-    if (!pair || pair->second == 0 || pair->first >= pair->second) {
-      return "--shard " + o.shard + ": expected I/N with 0 <= I < N, e.g. --shard 0/4";
-    }
+    if (!pair) return "--shard " + o.shard + ": expected I/N with 0 <= I < N, e.g. --shard 0/4";
     r.shard = StudyShard{static_cast<size_t>(pair->first), static_cast<size_t>(pair->second)};
   }
   if (!o.realtime.empty()) {

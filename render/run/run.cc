@@ -340,6 +340,17 @@ bool WritePageAndVideo(const RunPlan& p, bool whole, Report& report) {
   return review;
 }
 
+// The report of a run that flew, with what the program says of it (its steps, time and wall time).
+Report FlownReport(const Model& model, const RunResult& run, double wall_s) {
+  Report report;
+  report.flew = true;
+  report.name = model.name;
+  report.steps = run.ticks_done;
+  report.simulated_s = model.TimeOf(run.ticks_done);
+  report.wall_s = wall_s;
+  return report;
+}
+
 // The summary's message, when the run (or its outputs) did not end well, as the report's last
 // diagnostic; a run stopped by the caller (signal 0) says nothing.
 void AddSummaryMessage(Outcome settled, const SummaryInfo& info, Report& report) {
@@ -355,7 +366,7 @@ Report FinishRun(const RunPlan& p, FramePipeline* frames, RunOutputs& outputs, A
   const Model& model = p.model;
   SummaryInfo info = InfoOf(p, frames, outputs, run, wall_s);
   WriteRunFiles(p, outputs, telemetry, oem, io);
-  Report report;
+  Report report = FlownReport(model, run, wall_s);
   report.dir = p.dir;
   const bool whole = p.whole(frames);
   report.outcome = SettleStatus(p, run, outputs, whole, info, report.signal);
@@ -377,12 +388,7 @@ Report FinishRun(const RunPlan& p, FramePipeline* frames, RunOutputs& outputs, A
   }
   report.summary_json = SummaryJson(model, run, info);
   WriteFileAtomic(p.dir / "summary.json", report.summary_json);  // if even this fails: kIo, at the top
-  report.flew = true;
-  report.name = model.name;
-  report.steps = run.ticks_done;
-  report.simulated_s = model.TimeOf(run.ticks_done);
   report.frames = info.valid_frames;
-  report.wall_s = wall_s;
   const Outcome settled = report.outcome;
   const bool review = WritePageAndVideo(p, whole, report);
   if (frames && !p.stream()) report.written.push_back("frames/");
@@ -528,15 +534,10 @@ Report RunInMemory(const ParsedScene& parsed, const Model& compiled, const std::
   const RunResult run = Run(compiled, outputs, false);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   SummaryInfo info = InfoOf(plan, nullptr, outputs, run, wall_s);
-  Report report;
+  Report report = FlownReport(compiled, run, wall_s);
   report.outcome = SettleStatus(plan, run, outputs, false, info, report.signal);
   report.summary_json = SummaryJson(compiled, run, info);
   AddSummaryMessage(report.outcome, info, report);
-  report.flew = true;
-  report.name = compiled.name;
-  report.steps = run.ticks_done;
-  report.simulated_s = compiled.TimeOf(run.ticks_done);
-  report.wall_s = wall_s;
   return report;
 }
 
