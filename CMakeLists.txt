@@ -110,6 +110,7 @@ if(AEROFORM_FUZZ)
   target_link_options(aeroform_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+include(cmake/families.cmake)
 add_subdirectory(engine)
 add_subdirectory(render)
 if(AEROFORM_PYTHON)

@@ -6,10 +6,10 @@ include(CMakePackageConfigHelpers)
 
 # every library, exported without its aeroform_ prefix
 set(aeroform_libraries
-  aeroform_io aeroform_core aeroform_atmosphere aeroform_avoidance aeroform_formation aeroform_perturbed
-  aeroform_thrust aeroform_external aeroform_scene aeroform_output aeroform_study
+  aeroform_io aeroform_core aeroform_atmosphere aeroform_avoidance aeroform_lqr aeroform_perturbed
+  aeroform_thrust aeroform_external aeroform_scene_base aeroform_scene aeroform_output aeroform_study
   aeroform_draw aeroform_text aeroform_chart aeroform_glad aeroform_gl aeroform_image aeroform_frames
-  aeroform_dashboard aeroform_offscreen aeroform_review aeroform_run)
+  aeroform_dashboard_kit aeroform_lqr_view aeroform_thrust_view aeroform_dashboard aeroform_offscreen aeroform_review aeroform_run)
 foreach(target IN LISTS aeroform_libraries)
   string(REPLACE "aeroform_" "" name ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})

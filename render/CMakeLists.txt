@@ -6,9 +6,11 @@ add_subdirectory(gl)
 add_subdirectory(image)
 add_subdirectory(frames)
 add_subdirectory(dashboard)
-# after the dashboard, to which they add their parts
-add_subdirectory(formation)
+# the controller families' views, each registering itself from its folder (cmake/families.cmake)
+add_subdirectory(lqr)
 add_subdirectory(thrust)
+aeroform_link_families(aeroform_dashboard VIEW BuiltInFamilyViews FamilyView aeroform::dashboard
+                       render/dashboard/family_view.h)
 add_subdirectory(offscreen)
 add_subdirectory(review)
 add_subdirectory(run)

@@ -24,6 +24,7 @@ endfunction()
 
 add_subdirectory(engine)
 add_subdirectory(render)
+add_subdirectory(family/drift)
 if(AEROFORM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
@@ -62,6 +63,9 @@ add_test(NAME docs.NoFunctionOver80Lines COMMAND python3 ${CMAKE_CURRENT_SOURCE_
 set_tests_properties(docs.NoFunctionOver80Lines PROPERTIES LABELS unit)
 add_test(NAME docs.DocumentsCarryNoHistory COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/no_history.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.DocumentsCarryNoHistory PROPERTIES LABELS unit)
+# the family seam: the toy family named only on its registration lines, the core naming no family
+add_test(NAME docs.TheFamilySeamHolds COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/family_seam.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.TheFamilySeamHolds PROPERTIES LABELS unit)
 add_test(NAME docs.OneWayToFail COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/error_styles.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.OneWayToFail PROPERTIES LABELS unit)
 add_test(NAME docs.TheReadmePictureIsTheDemosFrame300

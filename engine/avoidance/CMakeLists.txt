@@ -1,6 +1,5 @@
 # aeroform_avoidance: collision avoidance by differential drag (thesis chapter 1); its results go
 # into summary.json through aeroform_output
-add_library(aeroform_avoidance STATIC avoidance.cc controller.cc feature.cc)
-target_link_libraries(aeroform_avoidance PUBLIC aeroform_core aeroform_output PRIVATE aeroform_flags)
-# its compile step, from [controller.*] to the model (engine/scene/controllers.h)
-target_sources(aeroform_scene PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/compile.cc)
+add_library(aeroform_avoidance STATIC compile.cc avoidance.cc controller.cc feature.cc)
+target_link_libraries(aeroform_avoidance PUBLIC aeroform_core aeroform_output aeroform_scene_base PRIVATE aeroform_flags)
+aeroform_engine_family(aeroform_avoidance engine/avoidance/family.h aeroform::kAvoidanceFamily)

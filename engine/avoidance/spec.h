@@ -1,5 +1,5 @@
 #pragma once
-// Collision avoidance's scene section, [controller.avoid] (engine/scene/spec.h holds the rest).
+// Collision avoidance's scene section, [controller.avoid] (its declaration: family.h).
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -9,7 +9,7 @@
 
 namespace aeroform {
 
-/// The controller.type values the family flies (engine/scene/controllers.cc).
+/// The controller.type values the family flies.
 inline constexpr std::string_view kAvoidanceTypes[] = {"avoid_linear", "avoid_optimal"};
 
 /// [controller.avoid]: collision avoidance by differential drag (models.md §4.2–4.4).

@@ -4,6 +4,7 @@
 #include <array>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,8 +37,12 @@ struct ControlCommand {
   Eigen::Vector3d du_dem_mps2 = Eigen::Vector3d::Constant(kNaN);
   bool saturated = false;     // demand outside the outer bound of the admissible region
   bool unrealisable = false;  // demand inside its inner gap
-  /// An engine's specific force on satellite 2 in frame O, mean over the step (thrust of §8).
-  Eigen::Vector3d thrust_O_mps2 = Eigen::Vector3d::Zero();
+  /// A specific force the controller applies with an actuator of its own beside the plates (an
+  /// engine, §8), per satellite in frame O, mean over the step; nullopt: none.
+  std::array<std::optional<Eigen::Vector3d>, 2> own_accel_O_mps2;
+  /// The control as that actuator realises it, in the model's u units (§8: the thrust direction);
+  /// nullopt: the control is the force difference the plates realise.
+  std::optional<Eigen::Vector3d> u_own;
   /// The controller's memory from this step on (null: unchanged).
   std::shared_ptr<const ControllerMemory> memory;
 };
@@ -52,12 +57,6 @@ class Controller {
   virtual std::string_view Name() const = 0;
   /// The command at the state's tick. Never fails.
   virtual ControlCommand Command(const Model& model, const State& state) const = 0;
-  /// Whether the control u is the command itself (an engine's thrust direction, §8) rather than
-  /// the force difference the plates realise.
-  virtual bool ControlIsDemand() const { return false; }
-  /// Whether the plates may move on every step (the perturbed model then integrates with
-  /// Runge–Kutta, which restarts cheaply: docs/performance.md).
-  virtual bool MovesPlatesEveryStep() const { return false; }
 };
 
 /// Holds both plates at fixed commanded angles.

@@ -5,7 +5,9 @@
 #include <Eigen/Core>
 #include <memory>
 #include <nlohmann/json_fwd.hpp>
+#include <span>
 #include <string_view>
+#include <vector>
 
 #include "engine/core/hcw.h"
 
@@ -14,6 +16,7 @@ namespace aeroform {
 struct Model;
 struct RunResult;
 struct Snapshot;
+struct StepRecord;
 struct SummaryInfo;
 
 class Feature {
@@ -29,6 +32,10 @@ class Feature {
   }
   /// Adds what the plan has to show to a frame (paths, markers, scales).
   virtual void AddToSnapshot(const Model&, Snapshot&) const {}
+  /// Telemetry columns of its own, after every run's (names with units, as those).
+  virtual std::span<const std::string_view> TelemetryColumns() const { return {}; }
+  /// Appends their values for one step, a number per column (NaN: none).
+  virtual void AppendTelemetry(const Model&, const StepRecord&, std::vector<double>& /*out*/) const {}
   /// Adds its named results to summary.json's "results" (docs/manual.md, "Outputs").
   virtual void AddResults(const Model&, const RunResult&, const SummaryInfo&,
                           nlohmann::ordered_json& results) const = 0;

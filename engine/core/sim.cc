@@ -94,18 +94,17 @@ std::array<Eigen::Vector3d, 2> SlewAndForces(const Model& model, const ControlCo
 // The step's control, realised, commanded and demanded, into the record and the state.
 void RecordControl(const Model& model, const ControlCommand& cmd, const std::array<Eigen::Vector3d, 2>& f_cmd_O,
                    State& state, StepRecord& rec) {
-  rec.du_mps2 = state.sat[1].f_O - state.sat[0].f_O + cmd.thrust_O_mps2;
-  rec.du_cmd_mps2 = f_cmd_O[1] - f_cmd_O[0] + cmd.thrust_O_mps2;
+  const Eigen::Vector3d own_difference = state.own_accel_O_mps2[1] - state.own_accel_O_mps2[0];
+  rec.du_mps2 = state.sat[1].f_O - state.sat[0].f_O + own_difference;
+  rec.du_cmd_mps2 = f_cmd_O[1] - f_cmd_O[0] + own_difference;
   rec.du_dem_mps2 = cmd.du_dem_mps2;
-  // an engine's control is its demand (§8: the thrust direction), not the plates' force
-  const bool engine = model.controller->ControlIsDemand();
-  rec.u = engine ? cmd.u_dem : ControlOfForceDifference(model, rec.du_mps2);
-  rec.u_cmd = engine ? cmd.u_dem : ControlOfForceDifference(model, rec.du_cmd_mps2);
+  // an actuator of the controller's own gives its control itself (§8: the thrust direction)
+  rec.u = cmd.u_own ? *cmd.u_own : ControlOfForceDifference(model, rec.du_mps2);
+  rec.u_cmd = cmd.u_own ? *cmd.u_own : ControlOfForceDifference(model, rec.du_cmd_mps2);
   rec.u_dem = cmd.u_dem;
   rec.saturated = cmd.saturated;
   rec.unrealisable = cmd.unrealisable;
   state.u = rec.u;
-  state.thrust_O_mps2 = cmd.thrust_O_mps2;
   state.u_cmd = rec.u_cmd;
   state.u_dem = rec.u_dem;
   // the control is held over the step: its square integrates exactly
@@ -125,6 +124,7 @@ StepRecord Step(const Model& model, State& state) {
   // external one) leaves the state as it was
   const ControlCommand cmd = model.controller->Command(model, state);
   if (cmd.memory) state.controller_memory = cmd.memory;
+  for (size_t i = 0; i < 2; ++i) state.own_accel_O_mps2[i] = cmd.own_accel_O_mps2[i].value_or(Eigen::Vector3d::Zero());
 
   // the linear twin flies the same step on its own; a twin that fails fails the step
   StepStatus twin_status = StepStatus::kOk;
@@ -149,13 +149,13 @@ StepRecord Step(const Model& model, State& state) {
     moved = advanced.ok();
     if (!moved) rec.error = advanced.Message();
   } else {
-    // both satellites about O; O carries the common-mode aerodynamic force (§2), and an engine
-    // pushes satellite 2 alone (satellite 1, passive, stays at O)
+    // both satellites about O; O carries the common-mode aerodynamic force (§2), and a
+    // controller's own actuator (an engine) pushes its satellite alone
     const Eigen::Vector3d f_mean_O = 0.5 * (state.sat[0].f_O + state.sat[1].f_O);
     for (size_t i = 0; i < 2; ++i) {
       SatelliteState& s = state.sat[i];
       Eigen::Vector3d f = s.f_O - f_mean_O;
-      if (i == 1) f += cmd.thrust_O_mps2;
+      f += state.own_accel_O_mps2[i];
       s.x_O = model.phi_step * s.x_O + model.gamma_step * f;
     }
   }
@@ -203,7 +203,7 @@ Snapshot MakeSnapshot(const Model& model, const State& state, int64_t frame) {
     out.slew_rate_rad_s = s.plate.w_rad_s_O.norm();
   }
   snap.rel_O = state.sat[1].x_O - state.sat[0].x_O;
-  snap.du_mps2 = state.sat[1].f_O - state.sat[0].f_O + state.thrust_O_mps2;
+  snap.du_mps2 = state.ForceDifference();
   snap.u = state.u;
   snap.u_cmd = state.u_cmd;
   snap.u_dem = state.u_dem;

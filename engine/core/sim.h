@@ -5,7 +5,6 @@
 // the actual attitudes → both satellites propagated about O by the exact HCW discretisation with
 // the force held over the step.
 #include <Eigen/Core>
-#include <any>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -43,7 +42,13 @@ struct State {
   Eigen::Vector3d u_cmd = Eigen::Vector3d::Constant(kNaN);
   Eigen::Vector3d u_dem = Eigen::Vector3d::Constant(kNaN);
   double control_effort_s = 0.0;  // ∫|u|² dt so far (u in the model's units; the thesis' −Q)
-  Eigen::Vector3d thrust_O_mps2 = Eigen::Vector3d::Zero();  // the engine's force of the last step
+  // the controller's own actuators' force of the last step (ControlCommand::own_accel_O_mps2; 0: none)
+  std::array<Eigen::Vector3d, 2> own_accel_O_mps2 = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+
+  /// f2 − f1 of the last step: the plates' and the controller's own forces.
+  Eigen::Vector3d ForceDifference() const {
+    return sat[1].f_O - sat[0].f_O + (own_accel_O_mps2[1] - own_accel_O_mps2[0]);
+  }
   std::optional<TruthState> truth;  // under a Dynamics (perturbed model) only
   OptionalBox<State> linear_twin;  // the linear twin's state, when the model has one
   std::shared_ptr<const ControllerMemory> controller_memory;  // null until a controller keeps one
@@ -101,6 +106,12 @@ Eigen::Vector3d AeroForce(const Model& model, int index, const Eigen::Vector3d& 
 /// Control in the model's u units from the force difference f2 − f1 (§3.1: u; §3.2: ũ).
 Eigen::Vector3d ControlOfForceDifference(const Model& model, const Eigen::Vector3d& du_mps2);
 
+/// What a controller family shows of itself in a frame: a type of its own folder's, which its view
+/// reads back (dynamic_cast).
+struct FamilyShown {
+  virtual ~FamilyShown() = default;
+};
+
 /// A plain picture of one instant for rendering: no engine internals.
 struct Snapshot {
   int64_t frame = 0;
@@ -134,7 +145,7 @@ struct Snapshot {
   // the controller family that adds its own parts to the frame (Feature::Name(); empty: none), and
   // what they draw from, of a type its folder declares (e.g. engine/thrust/feature.h's ThrustShown)
   std::string_view family;
-  std::any family_state;
+  std::shared_ptr<const FamilyShown> family_state;
   // paths in frame O relative to satellite 1, [m]; empty when the scene has none
   std::vector<Eigen::Vector3d> predicted_free_path;  // one orbit of free motion from now
   std::vector<Eigen::Vector3d> reference_path;       // the whole reference orbit

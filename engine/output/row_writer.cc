@@ -44,7 +44,7 @@ bool RowWriter::Finish() {
 
 void RowWriter::Loop() {
   std::vector<double> block;
-  TelemetryText writer;
+  TelemetryText writer(columns_);
   std::vector<char> text;  // grown once: resizing a string to the block's most would fill it each time
   for (;;) {
     {

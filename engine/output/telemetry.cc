@@ -46,10 +46,22 @@ const std::vector<std::string>& TelemetryColumns() {
   return columns;
 }
 
-std::string TelemetryHeader() {
+std::vector<std::string> TelemetryColumnsOf(const Model& model) {
+  std::vector<std::string> columns = TelemetryColumns();
+  if (model.feature) {
+    for (const std::string_view c : model.feature->TelemetryColumns()) columns.emplace_back(c);
+  }
+  return columns;
+}
+
+std::string TelemetryHeader(const Model& model) {
   std::string s;
-  for (const std::string& c : TelemetryColumns()) s += (s.empty() ? "" : ",") + c;
+  for (const std::string& c : TelemetryColumnsOf(model)) s += (s.empty() ? "" : ",") + c;
   return s + "\n";
+}
+
+void AppendFamilyTelemetry(const Model& model, const StepRecord& record, std::vector<double>& out) {
+  if (model.feature) model.feature->AppendTelemetry(model, record, out);
 }
 
 bool TelemetryColumnIsFlag(size_t index) {
@@ -92,14 +104,15 @@ std::string TelemetryRow(const StepRecord& r, const ZoneStatus& z) {
   return row;
 }
 
-TelemetryText::TelemetryText() {
-  const std::vector<std::string>& names = TelemetryColumns();
+TelemetryText::TelemetryText(size_t columns) {
+  std::vector<std::string> names = TelemetryColumns();
+  names.resize(std::max(columns, names.size()));  // a family's own columns: plain numbers
   const auto index_of = [&](const std::string& name) {
     return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
   };
-  cells_.resize(names.size());
-  start_.resize(names.size());
-  for (size_t i = 0; i < names.size(); ++i) {
+  cells_.resize(columns);
+  start_.resize(columns);
+  for (size_t i = 0; i < columns; ++i) {
     cells_[i].flag = TelemetryColumnIsFlag(i);
     // "u1_cmd" is often "u1"; "u1_dem" is often "u1" or, saturated, "u1_cmd"
     for (const auto& [suffix, earlier] : {std::pair<std::string, std::vector<std::string>>{"_cmd", {""}},
@@ -148,8 +161,8 @@ namespace aeroform {
 TelemetryRecorder::TelemetryRecorder(const Model& model, std::ostream* out)
     : model_(model), min_distance_m_(std::numeric_limits<double>::infinity()) {
   if (out == nullptr) return;
-  *out << TelemetryHeader();  // before the writer's thread owns the stream
-  writer_ = std::make_unique<RowWriter>(*out, TelemetryColumns().size());
+  *out << TelemetryHeader(model);  // before the writer's thread owns the stream
+  writer_ = std::make_unique<RowWriter>(*out, TelemetryColumnsOf(model).size());
 }
 
 bool TelemetryRecorder::OnStep(const StepRecord& record) {
@@ -202,6 +215,7 @@ bool TelemetryRecorder::OnStep(const StepRecord& record) {
   if (!writer_) return true;
   row_values_.clear();
   AppendTelemetryValues(record, z, row_values_);
+  AppendFamilyTelemetry(model_, record, row_values_);
   return writer_->Add(row_values_);
 }
 

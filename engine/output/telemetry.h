@@ -13,11 +13,15 @@
 
 namespace aeroform {
 
-/// The column names, in order.
+/// The column names every run has, in order.
 const std::vector<std::string>& TelemetryColumns();
 
-/// The header line (with newline).
-std::string TelemetryHeader();
+/// The column names of a run of `model`: every run's, then its controller family's own
+/// (Feature::TelemetryColumns).
+std::vector<std::string> TelemetryColumnsOf(const Model& model);
+
+/// The header line of TelemetryColumnsOf(model) (with newline).
+std::string TelemetryHeader(const Model& model);
 
 /// Whether column `index` is a flag (0 or 1) rather than a number.
 bool TelemetryColumnIsFlag(size_t index);
@@ -27,7 +31,10 @@ bool TelemetryColumnIsFlag(size_t index);
 /// Appends to `out`, so that a caller can keep whole columns without text (the Python module).
 void AppendTelemetryValues(const StepRecord& record, const ZoneStatus& zone, std::vector<double>& out);
 
-/// One row (with newline) of the same values; NaN values are written as empty cells.
+/// Appends the values of the model's family's own columns for a step record (none without).
+void AppendFamilyTelemetry(const Model& model, const StepRecord& record, std::vector<double>& out);
+
+/// One row (with newline) of every run's values; NaN values are written as empty cells.
 std::string TelemetryRow(const StepRecord& record, const ZoneStatus& zone);
 
 /// Writes rows of telemetry values (AppendTelemetryValues' order) as text: numbers as their
@@ -36,7 +43,8 @@ std::string TelemetryRow(const StepRecord& record, const ZoneStatus& zone);
 /// values are the same, rather than making it again (docs/performance.md, "Telemetry's text").
 class TelemetryText {
  public:
-  TelemetryText();
+  /// Rows of `columns` values: every run's columns, then plain numbers (a family's own).
+  explicit TelemetryText(size_t columns = TelemetryColumns().size());
   /// The most characters a row takes, with its newline.
   size_t RowChars() const { return cells_.size() * kCellChars + 1; }
   /// Writes one row at `out`, which has room for RowChars(); returns its end.

@@ -1,6 +1,6 @@
 #pragma once
 // What a scene compiler step needs: diagnostics at keys (Checker) and the step count of a
-// duration. Each controller family's compile step (engine/scene/controllers.h) uses these.
+// duration. Each controller family's compile step (engine/scene/family.h) uses these.
 #include <cstdint>
 #include <string>
 

@@ -11,22 +11,13 @@
 #include "engine/core/units.h"
 #include "engine/perturbed/perturbed.h"
 #include "engine/scene/checker.h"
-#include "engine/scene/controllers.h"
+#include "engine/scene/families.h"
+#include "engine/scene/family.h"
 #include "engine/scene/format.h"
 #include "engine/scene/scene.h"
 #include "engine/scene/truth.h"
 
 namespace aeroform {
-
-GravityParams TruthGravityOf(const SceneSpec& s) {
-  return {s.physics.mu_m3_s2, s.physics.j2, s.physics.earth_radius_j2_km * kMPerKm};
-}
-
-Vector6d Satellite1Start_I(const SceneSpec& s, const Model& m) {
-  const PhysicsSpec& p = s.physics;
-  return CircularOrbitState_I(m.orbit.r0_m, m.orbit.mu_m3_s2, DegToRad(p.inclination_deg), DegToRad(p.raan_deg),
-                              DegToRad(p.argument_of_latitude_deg));
-}
 
 namespace {
 
@@ -72,7 +63,9 @@ void CompilePerturbed(const SceneSpec& s, Model& m, Checker& check) {
   t.epoch = ParseEpoch(a.epoch).value_or(Epoch{});
   // Adams loses its history at every restart, and the LQR's plates restart it at every tick
   // (scripted plates hold between keyframes, where Adams is the cheaper: docs/performance.md)
-  const bool plates_move = s.aero.enabled && m.controller && m.controller->MovesPlatesEveryStep();
+  const ControllerFamily* family = FamilyOf(s.controller.type);
+  const bool plates_move = s.aero.enabled && (family ? family->plates_move_every_step
+                                                     : s.controller.type == kExternalControllerType);
   t.method = p.integrator == "runge_kutta" || (p.integrator == "auto" && plates_move) ? OdeMethod::kRungeKutta
                                                                                        : OdeMethod::kAdams;
   t.rtol = p.rtol;
@@ -240,34 +233,6 @@ void CheckView(const SceneSpec& s, Checker& check) {
 }
 
 }  // namespace
-
-int64_t TicksOf(double seconds, double step_s, const std::string& key, const std::string& what, Checker& check) {
-  const double ticks = std::ceil(seconds / step_s - 1e-9);
-  if (ticks > static_cast<double>(kMaxTicks)) {
-    char steps[32];
-    std::snprintf(steps, sizeof steps, "%.0f", ticks);
-    check.Error(key, what + " would take " + std::string(steps) + " steps of " + FormatNumber(step_s) +
-                         " s; at most " + std::to_string(kMaxTicks));
-  }
-  return std::max<int64_t>(1, static_cast<int64_t>(std::min(ticks, double(kMaxTicks))));
-}
-
-
-Diagnostic DiagnosticAt(const ParsedScene& scene, const std::string& key, std::string message) {
-  std::string at = key;
-  while (!at.empty() && !scene.sources.count(at)) {
-    const size_t dot = at.find_last_of(".[");
-    at = dot == std::string::npos ? std::string() : at.substr(0, dot);
-  }
-  Diagnostic d{scene.file, 0, 0, key, std::move(message)};
-  if (!at.empty()) {
-    const SourcePos& p = scene.sources.at(at);
-    d.file = p.file.empty() ? scene.file : p.file;
-    d.line = p.line;
-    d.column = p.column;
-  }
-  return d;
-}
 
 namespace {
 std::atomic<int64_t> g_scenes_compiled{0};

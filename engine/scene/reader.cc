@@ -7,7 +7,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
-#include "engine/scene/controllers.h"
+#include "engine/scene/family.h"
 #include "engine/scene/format.h"
 #include "engine/scene/scene.h"
 

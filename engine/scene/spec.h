@@ -13,40 +13,27 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/avoidance/spec.h"
-#include "engine/formation/spec.h"
+#include "engine/scene/families.h"
+#include "engine/scene/family_section.h"
 #include "engine/scene/field_meta.h"
-#include "engine/thrust/spec.h"
 
 namespace aeroform {
 
 inline constexpr std::string_view kKinds[] = {"run", "study"};
 inline constexpr std::string_view kStudyTypes[] = {"sweep", "monte_carlo"};
-inline constexpr std::string_view kStudyCovariances[] = {"zone", "lqr", "diagonal"};
 inline constexpr std::string_view kSpacings[] = {"linear", "log"};
 inline constexpr std::string_view kPhysicsModels[] = {"linear", "perturbed"};
 inline constexpr std::string_view kIntegrators[] = {"auto", "adams", "runge_kutta"};
 inline constexpr std::string_view kForceModels[] = {"plate", "drag_only"};
+/// controller.type's plain values, beside the families' (engine/scene/families.h).
 inline constexpr std::string_view kPlainControllerTypes[] = {"none", "fixed", "scripted"};
-inline constexpr std::string_view kExternalControllerTypes[] = {"external"};
-
-/// The names of several lists, in order, as one.
-template <size_t... N>
-constexpr std::array<std::string_view, (N + ...)> JoinNames(const std::string_view (&... lists)[N]) {
-  std::array<std::string_view, (N + ...)> all{};
-  size_t at = 0;
-  ((std::copy(std::begin(lists), std::end(lists), all.begin() + at), at += N), ...);
-  return all;
-}
-
-/// controller.type: the plain controllers, each family's (its spec.h), and one written in Python.
-inline constexpr auto kControllerTypes =
-    JoinNames(kPlainControllerTypes, kAvoidanceTypes, kLqrTypes, kThrustTypes, kExternalControllerTypes);
+inline constexpr std::string_view kExternalControllerType = "external";
 inline constexpr std::string_view kZoneModels[] = {"fixed", "covariance"};
 inline constexpr std::string_view kCameras[] = {"oxz", "3d"};
-inline constexpr std::string_view kPlots[] = {"control", "angles", "phi", "rates", "distance", "clearance", "zone",
-                                              "lateral", "error", "hodograph", "density", "altitude",
-                                              "linear_difference", "secular", "amplitudes", "thrust_angles"};
+/// The plots every scene may draw; families add their own (ControllerFamily::plots).
+inline constexpr std::string_view kCommonPlots[] = {"control", "angles", "phi", "rates", "distance", "clearance",
+                                                    "zone", "lateral", "error", "hodograph", "density", "altitude",
+                                                    "linear_difference"};
 inline constexpr std::string_view kDensityModels[] = {"constant", "exponential", "gost2004"};
 
 /// Keys of which a scene may give at most one; an override of one replaces the others.
@@ -328,27 +315,25 @@ struct ScriptedControllerSpec {
   }
 };
 
-/// [controller]
+/// [controller]: the plain controllers' sections, and each family's own (its folder's spec.h).
 struct ControllerSpec {
   std::string type = "none";
   FixedControllerSpec fixed;
   ScriptedControllerSpec scripted;
-  AvoidControllerSpec avoid;
-  LqrControllerSpec lqr;
-  ThrustControllerSpec thrust;
+  FamilySections families;
+
+  /// A family's section, e.g. controller.Family<LqrControllerSpec>().
+  template <class S>
+  const S& Family() const {
+    return families.Get<S>();
+  }
 
   template <class V>
   void Visit(V& v) {
-    v.Field("type", type,
-            {.doc = "none (plates hold their initial attitude), fixed, scripted, avoid_linear (§4.3), "
-                    "avoid_optimal (§4.4), lqr (§5), thrust_joint or thrust_sequential (§8), external (a "
-                    "Python function: aeroform.Simulation(scene, controller=f))",
-             .choices = kControllerTypes});
+    v.Field("type", type, {.doc = ControllerTypesDoc(), .choices = ControllerTypes()});
     v.Section("fixed", fixed);
     v.Section("scripted", scripted);
-    v.Section("avoid", avoid);
-    v.Section("lqr", lqr);
-    v.Section("thrust", thrust);
+    for (FamilySection& section : CompleteFamilySections(families)) v.Section(section.key(), section);
   }
 };
 
@@ -378,7 +363,7 @@ struct ViewSpec {
             {.unit = "deg", .doc = "3d: camera above the x-y plane", .min = -89, .max = 89});
     v.Field("plots", plots,
             {.doc = "plot strip, left to right, 1 to 4 of the valid names (default: the controller's)",
-             .choices = kPlots});
+             .choices = PlotNames()});
     v.Field("antialias", antialias,
             {.doc = "smooth edges: analytic coverage for lines, discs, text and polygon edges"});
     v.Field("msaa_samples", msaa_samples,
@@ -458,7 +443,7 @@ struct StudySpec {
                                    "initial errors of the base scene", .choices = kStudyTypes});
     v.Field("base", base, {.doc = "the base scene file, relative to this file; a study as base makes each point "
                                    "that study, its best_* keys the point's results"});
-    v.Field("parameter", parameter, {.doc = "the swept key path of the base scene, e.g. controller.avoid.lead_orbits"});
+    v.Field("parameter", parameter, {.doc = "the swept key path of the base scene, e.g. physics.altitude_km"});
     v.Field("also", also, {.doc = "further keys set to the same value as `parameter` (e.g. σ_x and σ_z)"});
     v.Field("values", values, {.doc = "the points (or from, to, count)"});
     v.Field("from", from, {.doc = "first point of an evenly spaced range"});
@@ -486,9 +471,7 @@ struct StudySpec {
     v.Field("tie_tolerance", tie_tolerance, {.doc = "relative tolerance of a tie in `select`", .min = 0});
     v.Field("samples", samples, {.doc = "monte_carlo: number of samples", .min = 0, .max = 1000000});
     v.Field("seed", seed, {.doc = "monte_carlo: seed; sample j's error depends on (seed, j) only", .min = 0});
-    v.Field("covariance", covariance,
-            {.doc = "monte_carlo: the initial error's covariance: zone (zone.sigma_*), lqr (controller.lqr.sigma_*, "
-                    "x' = −2ω z correlated) or diagonal (`sigma`)", .choices = kStudyCovariances});
+    v.Field("covariance", covariance, {.doc = StudyCovariancesDoc(), .choices = StudyCovariances()});
     v.Field("sigma", sigma, {.unit = "m, m/s", .doc = "monte_carlo, covariance = diagonal: σ of [x, y, z, x', y', z']"});
   }
 };

@@ -12,7 +12,7 @@
 
 #include "engine/core/number_text.h"
 #include "engine/core/zone.h"
-#include "engine/scene/controllers.h"
+#include "engine/scene/family.h"
 #include "engine/scene/format.h"
 
 namespace aeroform {
@@ -240,7 +240,7 @@ void CompileSweep(const StudySpec& s, StudyPlan& plan, const Error& error) {
   for (const auto& [key, given] : {std::pair{"samples", s.samples > 0}, std::pair{"sigma", s.sigma.has_value()}}) {
     if (given) error(std::string("study.") + key, "is for type = \"monte_carlo\"");
   }
-  if (s.parameter.empty()) error("study.parameter", "give the swept key, e.g. controller.avoid.lead_orbits");
+  if (s.parameter.empty()) error("study.parameter", "give the swept key, e.g. physics.altitude_km");
   plan.parameter = s.parameter;
   plan.parameter2 = s.parameter2;
   plan.also = s.also;

@@ -1,6 +1,6 @@
-// The thrust manoeuvre's compile step (engine/scene/controllers.h), built into the scene library.
+// The thrust manoeuvre's compile step and its declaration (engine/scene/family.h).
 #include "engine/core/units.h"
-#include "engine/scene/controllers.h"
+#include "engine/thrust/family.h"
 #include "engine/scene/format.h"
 #include "engine/thrust/feature.h"
 
@@ -13,7 +13,7 @@ void CompileThrust(const SceneSpec& s, Model& m, Checker& check) {
   const std::string& type = s.controller.type;
   const OrbitParams& o = m.orbit;
   // §8: solve both schemes once; the scene's state (or boundary conditions) starts the manoeuvre
-  const ThrustControllerSpec& t = s.controller.thrust;
+  const ThrustControllerSpec& t = s.controller.Family<ThrustControllerSpec>();
   auto report = std::make_shared<ThrustReport>();
   report->scales = {o.omega_rad_s, t.accel_mps2};
   report->sequential = type == "thrust_sequential";
@@ -49,5 +49,15 @@ void CompileThrust(const SceneSpec& s, Model& m, Checker& check) {
     m.controller = std::make_shared<ThrustController>(report);
   }
 }
+
+const ControllerFamily kThrustFamily{
+    .name = "thrust",
+    .types = kThrustTypes,
+    .types_doc = "thrust_joint or thrust_sequential (§8)",
+    .new_section = [] { return FamilySection::Of<ThrustControllerSpec>(kThrustFamily.SectionKey()); },
+    .compile = CompileThrust,
+    .default_plots = ThrustPlots,
+    .plots = kThrustPlots,
+};
 
 }  // namespace aeroform

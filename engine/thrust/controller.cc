@@ -27,9 +27,11 @@ ControlCommand ThrustController::Command(const Model& model, const State& state)
     const double t = t0 + (k + 0.5) / kSamples * model.step_s;
     mean += ThrustDirection_O(report_->DirectionAt(sc.lambda_rad_s * t)) / kSamples;
   }
-  cmd.thrust_O_mps2 = sc.accel_mps2 * mean;
+  // satellite 2's engine; the control is its demanded direction itself
+  cmd.own_accel_O_mps2[1] = sc.accel_mps2 * mean;
   cmd.u_dem = ThrustDirection_O(report_->DirectionAt(sc.lambda_rad_s * (t0 + 0.5 * model.step_s)));
-  cmd.du_dem_mps2 = cmd.thrust_O_mps2;
+  cmd.u_own = cmd.u_dem;
+  cmd.du_dem_mps2 = *cmd.own_accel_O_mps2[1];
   return cmd;
 }
 

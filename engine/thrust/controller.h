@@ -25,7 +25,6 @@ class ThrustController final : public Controller {
   explicit ThrustController(std::shared_ptr<const ThrustReport> report) : report_(std::move(report)) {}
   std::string_view Name() const override { return report_->sequential ? "thrust_sequential" : "thrust_joint"; }
   ControlCommand Command(const Model& model, const State& state) const override;
-  bool ControlIsDemand() const override { return true; }
 
  private:
   std::shared_ptr<const ThrustReport> report_;

@@ -49,8 +49,8 @@ void ManoeuvreResults(const ThrustReport& r, const RunResult& run, nlohmann::ord
 }  // namespace
 
 void ThrustFeature::AddToSnapshot(const Model& model, Snapshot& snapshot) const {
-  snapshot.family_state = ThrustShown{report_->scales.LengthM(), report_->scales.accel_mps2,
-                                      SecularVariables(snapshot.rel_O, model.orbit.omega_rad_s)};
+  snapshot.family_state = std::make_shared<const ThrustShown>(
+      report_->scales.LengthM(), report_->scales.accel_mps2, SecularVariables(snapshot.rel_O, model.orbit.omega_rad_s));
 }
 
 void ThrustFeature::AddResults(const Model&, const RunResult& run, const SummaryInfo&,

@@ -5,12 +5,15 @@
 
 #include "engine/core/feature.h"
 #include "engine/core/model.h"
+#include "engine/core/sim.h"
 #include "engine/thrust/controller.h"
 
 namespace aeroform {
 
 /// What a frame of a thrust manoeuvre shows of it (Snapshot::family_state).
-struct ThrustShown {
+struct ThrustShown final : FamilyShown {
+  ThrustShown(double scale, double accel, const Vector6d& secular = Vector6d::Zero())
+      : scale_m(scale), accel_mps2(accel), secular_m(secular) {}
   double scale_m = 0.0;     // K = 2a/λ²
   double accel_mps2 = 0.0;  // the engine's acceleration a
   Vector6d secular_m = Vector6d::Zero();  // (Δr_cp, ΔL_cp, l_x, l_y, x_z, y_z) of rel_O (§8)

@@ -1,5 +1,5 @@
 #pragma once
-// The thrust manoeuvre's scene section, [controller.thrust] (engine/scene/spec.h holds the rest).
+// The thrust manoeuvre's scene section, [controller.thrust] (its declaration: family.h).
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -9,8 +9,11 @@
 
 namespace aeroform {
 
-/// The controller.type values the family flies (engine/scene/controllers.cc).
+/// The controller.type values the family flies.
 inline constexpr std::string_view kThrustTypes[] = {"thrust_joint", "thrust_sequential"};
+
+/// Its plots (render/thrust/view.cc draws them).
+inline constexpr std::string_view kThrustPlots[] = {"secular", "amplitudes", "thrust_angles"};
 
 /// [controller.thrust]: the time-optimal manoeuvre of [C] with a finite-thrust engine (models.md §8).
 struct ThrustControllerSpec {

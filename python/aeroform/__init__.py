@@ -104,14 +104,15 @@ def load_scene(path: str | os.PathLike, overrides: Optional[Mapping[str, Any]] =
 
 
 def telemetry_columns() -> list[str]:
-    """The telemetry's column names, in telemetry.csv's order; each name carries its unit."""
+    """The telemetry's column names every run has, in telemetry.csv's order (a controller family
+    may add its own after them); each name carries its unit."""
     return list(_aeroform.telemetry_columns())
 
 
-def _columns(table: np.ndarray) -> dict[str, np.ndarray]:
-    # one contiguous array per column: float64, or bool for the flags
-    names = _aeroform.telemetry_columns()
-    flags = _aeroform.telemetry_flags()
+def _columns(columns: tuple) -> dict[str, np.ndarray]:
+    # one contiguous array per column (every run's, then the controller family's own): float64,
+    # or bool for the flags
+    names, flags, table = columns
     return {name: (table[:, i] != 0.0) if flag else np.ascontiguousarray(table[:, i])
             for i, (name, flag) in enumerate(zip(names, flags))}
 

@@ -84,28 +84,32 @@ Scene LoadSceneOrRaise(const std::string& path, const std::vector<std::string>& 
   return Scene{std::move(*loaded.value), path, overrides};
 }
 
-// Telemetry rows kept as numbers, a flat row-major table of TelemetryColumns().
+// Telemetry rows kept as numbers, a flat row-major table of the model's TelemetryColumnsOf.
 class TelemetryTable final : public RunObserver {
  public:
-  explicit TelemetryTable(const Model& model) : model_(model) {}
+  explicit TelemetryTable(const Model& model) : model_(model), columns_(TelemetryColumnsOf(model)) {}
   bool OnStep(const StepRecord& record) override {
     Add(record);
     return true;
   }
   void Add(const StepRecord& record) {
     AppendTelemetryValues(record, ZoneOf(model_, record.x_O[1] - record.x_O[0], record.t_s), values_);
+    AppendFamilyTelemetry(model_, record, values_);
   }
-  // (rows × columns) float64, one copy of the table
-  py::array_t<double> Array() const {
-    const auto columns = static_cast<py::ssize_t>(TelemetryColumns().size());
+  // (column names, whether each is a flag, the (rows × columns) float64 table: one copy)
+  py::tuple Columns() const {
+    const auto columns = static_cast<py::ssize_t>(columns_.size());
     const auto rows = static_cast<py::ssize_t>(values_.size()) / columns;
     py::array_t<double> a({rows, columns});
     std::copy(values_.begin(), values_.end(), a.mutable_data());
-    return a;
+    std::vector<bool> flags;
+    for (size_t i = 0; i < columns_.size(); ++i) flags.push_back(i < TelemetryColumns().size() && TelemetryColumnIsFlag(i));
+    return py::make_tuple(columns_, flags, a);
   }
 
  private:
   const Model& model_;
+  std::vector<std::string> columns_;
   std::vector<double> values_;
 };
 
@@ -133,7 +137,7 @@ py::dict StateDict(const Model& model, const State& state) {
   }
   d["sat"] = sats;
   d["u"] = py::array_t<double>(3, state.u.data());
-  d["du_mps2"] = py::array_t<double>(3, (state.sat[1].f_O - state.sat[0].f_O + state.thrust_O_mps2).eval().data());
+  d["du_mps2"] = py::array_t<double>(3, state.ForceDifference().data());
   return d;
 }
 
@@ -293,7 +297,7 @@ class Simulation {
     d["violated"] = z.violated;
     return d;
   }
-  py::array_t<double> Telemetry() const { return table_.Array(); }
+  py::tuple Telemetry() const { return table_.Columns(); }
 
   // H×W×3 uint8, the dashboard of the current state with the history of the frames so far
   py::array_t<uint8_t> Frame() {
@@ -333,7 +337,7 @@ py::tuple RunInMemory(const Scene& scene, const py::object& controller) {
   const run::Report report = run::RunInMemory(scene.parsed, *model, scene.path, &also);
   RaiseKept(raised);
   RaiseUnlessComplete(report);
-  return py::make_tuple(report.summary_json, table.Array());
+  return py::make_tuple(report.summary_json, table.Columns());
 }
 
 // A run with the program's outputs in `out` (the same files as `aeroform run`): summary.json's text
@@ -352,7 +356,7 @@ py::tuple RunToFolder(const Scene& scene, const std::string& out, bool render, c
   const run::Report report = run::RunCompiled(scene.parsed, *model, scene.path, request);
   RaiseKept(raised);  // after the outputs: what was written stays valid
   RaiseUnlessComplete(report);
-  return py::make_tuple(report.summary_json, table.Array());
+  return py::make_tuple(report.summary_json, table.Columns());
 }
 
 // `aeroform density` with the keywords given (the others at the command line's defaults): its
@@ -471,11 +475,6 @@ PYBIND11_MODULE(_aeroform, m) {
   m.def("assets_dir", &AssetsDir);
   m.def("set_installed_assets_dir", &SetInstalledAssetsDir);
   m.def("telemetry_columns", &TelemetryColumns);
-  m.def("telemetry_flags", [] {
-    std::vector<bool> flags;
-    for (size_t i = 0; i < TelemetryColumns().size(); ++i) flags.push_back(TelemetryColumnIsFlag(i));
-    return flags;
-  });
   py::class_<Scene>(m, "Scene")
       .def_property_readonly("path", [](const Scene& s) { return s.path; })
       .def_property_readonly("overrides", [](const Scene& s) { return s.overrides; })

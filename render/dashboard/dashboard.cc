@@ -142,8 +142,10 @@ void Dashboard::Observe(const Snapshot& s) {
   k.height1_m = s.height_m[0];
   k.linear_difference_m = s.linear_rel_O ? (s.rel_O - *s.linear_rel_O).head<3>().norm()
                                          : kNaN;
-  k.family.fill(kNaN);
-  if (const FamilyView* family = FamilyViewOf(s.family); family && family->sample) family->sample(s, k.family);
+  if (const FamilyView* family = FamilyViewOf(s.family); family && family->sample) {
+    k.family.assign(family->sampled.size(), kNaN);
+    family->sample(s, k.family);
+  }
   // bounded: at FrameHistory::kMaxSamples samples the older three quarters keep every other sample, so that the
   // memory and the cost of a frame stay flat over long runs while the recent quarter (over an orbit
   // of frames, for the trail and the hodograph) stays whole; it depends on the snapshots alone
@@ -720,7 +722,7 @@ void Composer::Plots(const Snapshot& s, draw::DrawList& list) {
   for (size_t slot = 0; slot < view_.plots.size(); ++slot) {
     const std::string& name = view_.plots[slot];
     const PlotFunction plot = FindPlot(name);
-    // the scene reader accepts only the names of kPlots (engine/scene/spec.h)
+    // the scene reader accepts only the names of PlotNames() (engine/scene/families.h)
     if (!plot) throw std::invalid_argument("the dashboard has no plot named \"" + name + "\"");
     const PlotInput in{s, history_, {box.x + static_cast<float>(slot) * (w + gap), box.y, w, box.h}, u};
     chart::Chart chart = plot(in);

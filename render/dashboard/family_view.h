@@ -1,8 +1,10 @@
 #pragma once
-// What a controller family draws of its own (render/<family>/view.cc), behind one table, so that
-// the dashboard and the program name no family (docs/development.md, "Adding a controller"). A
-// family's view is picked by Snapshot::family, the engine's Feature::Name().
+// What a controller family draws of its own (render/<family>/view.cc), declared once and registered
+// from its folder (cmake/families.cmake), so that the dashboard and the program name no family
+// (docs/development.md, "Adding a controller"). A family's view is picked by Snapshot::family, the
+// engine's Feature::Name().
 #include <Eigen/Core>
+#include <array>
 #include <functional>
 #include <optional>
 #include <span>
@@ -13,6 +15,7 @@
 
 #include "engine/core/model.h"
 #include "engine/core/sim.h"
+#include "engine/io/result.h"
 #include "render/dashboard/plots.h"
 #include "render/draw/draw_list.h"
 #include "render/text/text.h"
@@ -50,6 +53,13 @@ struct RunRecordings {
   const std::vector<Eigen::Vector3d>& realised;
 };
 
+/// A plot of the review page (render/review): telemetry columns over time under a title.
+struct ReviewPlot {
+  const char* name;  // as view.plots names it
+  const char* title;
+  std::array<const char*, 4> columns;  // null past the last
+};
+
 /// One family's parts; a part left null is the dashboard's common one.
 struct FamilyView {
   std::string_view family;  // Feature::Name() of its engine part
@@ -60,16 +70,24 @@ struct FamilyView {
   void (*numbers)(const Snapshot& s, const NumbersLine& line) = nullptr;
   /// The control arrow at satellite 2; nullopt: the common f₂ − f₁ arrow.
   std::optional<ControlArrow> (*control_arrow)(const Snapshot& s) = nullptr;
-  /// Its values of each snapshot that its plots draw (Sample::family, NaN where it sets none).
-  void (*sample)(const Snapshot& s, Sample::FamilyValues& values) = nullptr;
-  /// Its charts of the plot strip, by the names view.plots takes.
+  /// The names of the values of each snapshot that its plots draw (Sample::family), and the
+  /// function that gives them, one a name (NaN where it sets none).
+  std::span<const std::string_view> sampled;
+  void (*sample)(const Snapshot& s, std::span<double> values) = nullptr;
+  /// Its charts of the plot strip, by the names view.plots takes, and the review page's of them.
   std::span<const NamedPlot> plots;
+  std::span<const ReviewPlot> review_plots;
   /// What a completed run adds to its folder.
   RunExtras (*run_extras)(const Model& model, const RunRecordings& recorded) = nullptr;
 };
 
-/// Every family's view (render/dashboard/family_views.cc: one line each).
+/// Every family's view: the built-in ones (their folders' aeroform_view_family lines), then any a
+/// program registered.
 std::span<const FamilyView* const> FamilyViews();
+
+/// Adds a program's own family view (kept by address: a static of the program's), before any frame
+/// is drawn; fails when its family has a view already or a plot's name is taken.
+Status RegisterFamilyView(const FamilyView& view);
 
 /// The view of `family`, or null when it draws nothing of its own (also for an empty name).
 const FamilyView* FamilyViewOf(std::string_view family);

@@ -5,7 +5,6 @@
 #include <tuple>
 
 #include "engine/core/units.h"
-#include "render/dashboard/family_view.h"
 #include "render/dashboard/theme.h"
 
 namespace aeroform::dashboard {
@@ -194,18 +193,5 @@ chart::Series PlotInput::SeriesOf(const char* label, draw::Color color, double (
 }
 
 std::span<const NamedPlot> PlotTable() { return kTable; }
-
-PlotFunction FindPlot(std::string_view name) {
-  for (const auto& [n, f] : kTable) {
-    if (n == name) return f;
-  }
-  // a family's chart draws (empty) in any scene that asks for it, as the common ones do
-  for (const FamilyView* view : FamilyViews()) {
-    for (const auto& [n, f] : view->plots) {
-      if (n == name) return f;
-    }
-  }
-  return nullptr;
-}
 
 }  // namespace aeroform::dashboard

@@ -1,8 +1,9 @@
 #pragma once
-// The plot strip's charts, by the names view.plots takes (kPlots of engine/scene/spec.h): one
+// The plot strip's charts, by the names view.plots takes (PlotNames of engine/scene/families.h): one
 // function per chart in a table, so that a name without a chart cannot draw another's.
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <span>
 #include <string_view>
 #include <utility>
@@ -23,8 +24,10 @@ struct Sample {
   double distance_m, zone_radius_m, zone_radius_t_m, error_m;
   Eigen::Vector3d n1_O, n2_O;  // plate normals
   double density1_kg_m3, height1_m, linear_difference_m;  // the perturbed model (NaN otherwise)
-  using FamilyValues = std::array<double, 6>;
-  FamilyValues family;  // what the controller family's plots draw (render/dashboard/family_view.h)
+  // what the controller family's plots draw, one value a name of its view's `sampled` (family_view.h)
+  std::vector<double> family;
+  /// Its value `i`: NaN where the family set none (or the scene flies another).
+  double Family(size_t i) const { return i < family.size() ? family[i] : std::numeric_limits<double>::quiet_NaN(); }
 };
 
 /// What a chart of the strip draws from: the frame's snapshot, the history up to it, and its slot.
@@ -46,10 +49,10 @@ struct PlotInput {
 using PlotFunction = chart::Chart (*)(const PlotInput&);
 using NamedPlot = std::pair<std::string_view, PlotFunction>;
 
-/// The common charts of the strip, by name, in kPlots order.
+/// The common charts of the strip, by name, in kCommonPlots order (engine/scene/spec.h).
 std::span<const NamedPlot> PlotTable();
 
-/// The chart called `name`, common or a family's (family_view.h), or null.
+/// The chart called `name`, common or a family's (family_view.h; defined with the families' table), or null.
 PlotFunction FindPlot(std::string_view name);
 
 }  // namespace aeroform::dashboard

@@ -9,6 +9,7 @@
 
 #include "engine/io/assets.h"
 #include "engine/io/files.h"
+#include "render/dashboard/family_view.h"
 #include "render/review/base64.h"
 
 namespace aeroform::review {
@@ -22,15 +23,9 @@ namespace {
 constexpr int64_t kBuckets = 2048;
 constexpr int64_t kCursorStops = 2000;  // cursor positions of a run without frames
 
-struct PlotOf {
-  const char* name;
-  const char* title;
-  std::array<const char*, 4> columns;
-};
-
 // The dashboard's charts (render/dashboard/plots.cc) as telemetry columns; the hodograph is no
 // time series, and the error |r − r_ref| is not in the telemetry, so "error" shows the position.
-constexpr PlotOf kPlots[] = {
+constexpr dashboard::ReviewPlot kPlots[] = {
     {"control", "control u1 (along-track)", {"u1_cmd", "u1", "u1_dem"}},
     {"angles", "plate angle θ [deg]", {"theta1_cmd_deg", "theta1_deg", "theta2_deg"}},
     {"phi", "plate angle φ [deg]", {"phi1_deg", "phi2_deg"}},
@@ -43,10 +38,20 @@ constexpr PlotOf kPlots[] = {
     {"density", "density [kg/m³]", {"rho1_kg_m3", "rho2_kg_m3"}},
     {"altitude", "geodetic height [m]", {"height1_m", "height2_m"}},
     {"linear_difference", "position and its linear twin [m]", {"rel_x_m", "linear_rel_x_m", "rel_z_m", "linear_rel_z_m"}},
-    // article [C]: the thrust's acceleration stands for its angles (the secular drift and the
-    // amplitudes are functions of the state, not columns)
-    {"thrust_angles", "thrust acceleration [m/s²]", {"du_x_mps2", "du_y_mps2", "du_z_mps2"}},
 };
+
+// The review plot called `name`: a common one or a family's (render/dashboard/family_view.h), or null.
+const dashboard::ReviewPlot* ReviewPlotOf(std::string_view name) {
+  for (const dashboard::ReviewPlot& p : kPlots) {
+    if (name == p.name) return &p;
+  }
+  for (const dashboard::FamilyView* view : dashboard::FamilyViews()) {
+    for (const dashboard::ReviewPlot& p : view->review_plots) {
+      if (name == p.name) return &p;
+    }
+  }
+  return nullptr;
+}
 
 template <class T>
 std::string Encode(const std::vector<T>& v) {
@@ -190,16 +195,15 @@ Json Plots(const RunFolder& run, const std::vector<size_t>& kept) {
   };
   Json plots = Json::array();
   for (const std::string& name : run.plots) {
-    for (const PlotOf& p : kPlots) {
-      if (name != p.name) continue;
-      Json columns = Json::array();
-      for (const char* c : p.columns) {
-        if (c && has(c)) columns.push_back(c);
-      }
-      // without a zone the distance is drawn alone, as the dashboard titles it then
-      const bool alone = name == "distance" && columns.size() == 1;
-      if (!columns.empty()) plots.push_back({{"title", alone ? "distance [m]" : p.title}, {"columns", columns}});
+    const dashboard::ReviewPlot* p = ReviewPlotOf(name);
+    if (!p) continue;
+    Json columns = Json::array();
+    for (const char* c : p->columns) {
+      if (c && has(c)) columns.push_back(c);
     }
+    // without a zone the distance is drawn alone, as the dashboard titles it then
+    const bool alone = name == "distance" && columns.size() == 1;
+    if (!columns.empty()) plots.push_back({{"title", alone ? "distance [m]" : p->title}, {"columns", columns}});
   }
   if (plots.empty() && has("distance_m")) plots.push_back({{"title", "distance [m]"}, {"columns", {"distance_m"}}});
   return plots;

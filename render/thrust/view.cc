@@ -19,10 +19,11 @@ using namespace theme;  // NOLINT: the palette
 
 // Sample::family of a thrust run: §8's variables in units of K, and the thrust angles
 enum : size_t { kDrCp, kDlCp, kL, kLz, kAlphaDeg, kBetaDeg };
+constexpr std::string_view kSampled[] = {"dr_cp_K", "dl_cp_K", "l_K", "l_z_K", "alpha_deg", "beta_deg"};
 
 // the manoeuvre's scales and variables in the frame, or null when it shows none
 const ThrustShown* ShownOf(const Snapshot& s) {
-  const ThrustShown* shown = std::any_cast<ThrustShown>(&s.family_state);
+  const auto* shown = dynamic_cast<const ThrustShown*>(s.family_state.get());
   return shown && shown->scale_m > 0.0 ? shown : nullptr;
 }
 
@@ -88,7 +89,7 @@ std::optional<ControlArrow> Thrust(const Snapshot& s) {
   return ControlArrow{s.u.normalized(), 70.0f, 3.0f, kDrag, "thrust"};
 }
 
-void SampleOf(const Snapshot& s, Sample::FamilyValues& k) {
+void SampleOf(const Snapshot& s, std::span<double> k) {
   // §8: the secular variables in units of K, and the thrust angles of the direction u
   const ThrustShown* shown = ShownOf(s);
   if (!shown) return;
@@ -106,7 +107,7 @@ chart::Chart SecularPlot(const PlotInput& in) {
   c.x_label = "ΔL_cp [K]";
   double lo = 0.0, hi = 0.0;
   for (const Sample& k : in.history) {
-    if (std::isfinite(k.family[kDlCp])) lo = std::min(lo, k.family[kDlCp]), hi = std::max(hi, k.family[kDlCp]);
+    if (std::isfinite(k.Family(kDlCp))) lo = std::min(lo, k.Family(kDlCp)), hi = std::max(hi, k.Family(kDlCp));
   }
   c.x_min = lo - 0.05 * (hi - lo + 1.0);
   c.x_max = hi + 0.05 * (hi - lo + 1.0);
@@ -114,7 +115,7 @@ chart::Chart SecularPlot(const PlotInput& in) {
   chart::Series path{"", kSat2, {}, 1.8f * in.u};
   for (const Sample& k : in.history) {
     if (k.t_s > in.s.t_s) break;
-    path.points.emplace_back(k.family[kDlCp], k.family[kDrCp]);
+    path.points.emplace_back(k.Family(kDlCp), k.Family(kDrCp));
   }
   if (!path.points.empty()) c.markers.push_back({path.points.back(), kSat2, 4.0f * in.u});
   c.markers.push_back({{0.0, 0.0}, kText, 3.0f * in.u});
@@ -126,8 +127,8 @@ chart::Chart SecularPlot(const PlotInput& in) {
 chart::Chart AmplitudesPlot(const PlotInput& in) {
   chart::Chart c = in.Make("amplitudes l, l_z [K]");
   c.y_min = 0.0;
-  c.series.push_back(in.SeriesOf("l", kSat1, [](const Sample& k) { return k.family[kL]; }));
-  c.series.push_back(in.SeriesOf("l_z", kSat2, [](const Sample& k) { return k.family[kLz]; }));
+  c.series.push_back(in.SeriesOf("l", kSat1, [](const Sample& k) { return k.Family(kL); }));
+  c.series.push_back(in.SeriesOf("l_z", kSat2, [](const Sample& k) { return k.Family(kLz); }));
   return c;
 }
 
@@ -135,10 +136,16 @@ chart::Chart ThrustAnglesPlot(const PlotInput& in) {
   chart::Chart c = in.Make("thrust angles α, β [deg]");
   c.y_min = -180.0;
   c.y_max = 180.0;
-  c.series.push_back(in.SeriesOf("α", kSat1, [](const Sample& k) { return k.family[kAlphaDeg]; }));
-  c.series.push_back(in.SeriesOf("β", kSat2, [](const Sample& k) { return k.family[kBetaDeg]; }));
+  c.series.push_back(in.SeriesOf("α", kSat1, [](const Sample& k) { return k.Family(kAlphaDeg); }));
+  c.series.push_back(in.SeriesOf("β", kSat2, [](const Sample& k) { return k.Family(kBetaDeg); }));
   return c;
 }
+
+// the review page's: the thrust's acceleration stands for its angles (the secular drift and the
+// amplitudes are functions of the state, not columns)
+constexpr ReviewPlot kReviewPlots[] = {
+    {"thrust_angles", "thrust acceleration [m/s²]", {"du_x_mps2", "du_y_mps2", "du_z_mps2"}},
+};
 
 constexpr NamedPlot kPlots[] = {
     {"secular", SecularPlot},
@@ -153,8 +160,10 @@ const FamilyView kThrustView{
     .close_up = CloseUp,
     .numbers = Numbers,
     .control_arrow = Thrust,
+    .sampled = kSampled,
     .sample = SampleOf,
     .plots = kPlots,
+    .review_plots = kReviewPlots,
 };
 
 }  // namespace aeroform::dashboard

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/core/sim.h"
-#include "engine/formation/allocation.h"
+#include "engine/lqr/allocation.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
 #include "engine/scene/study.h"

@@ -16,12 +16,12 @@ aeroform_test(engine_avoidance_test LABEL unit
 aeroform_test(engine_study_test LABEL unit COST 100
   SOURCES study/study_test.cc
   LIBS aeroform_study aeroform_avoidance nlohmann_json::nlohmann_json)
-aeroform_test(engine_formation_test LABEL unit
-  SOURCES formation/lqr_test.cc formation/allocation_test.cc
-  LIBS aeroform_formation)
-aeroform_test(engine_formation_loop_test LABEL unit
-  SOURCES formation/closed_loop_test.cc
-  LIBS aeroform_scene aeroform_output aeroform_formation)
+aeroform_test(engine_lqr_test LABEL unit
+  SOURCES lqr/lqr_test.cc lqr/allocation_test.cc
+  LIBS aeroform_lqr)
+aeroform_test(engine_lqr_loop_test LABEL unit
+  SOURCES lqr/closed_loop_test.cc
+  LIBS aeroform_scene aeroform_output aeroform_lqr)
 aeroform_test(engine_perturbed_test LABEL unit
   SOURCES perturbed/perturbed_test.cc perturbed/mean_model_test.cc
   LIBS aeroform_scene aeroform_perturbed aeroform_output)

@@ -7,7 +7,7 @@ aeroform_test(render_image_test LABEL unit SOURCES image/image_test.cc image/com
 aeroform_test(render_frames_test LABEL unit SOURCES frames/frame_sink_test.cc LIBS aeroform_frames aeroform_text)
 aeroform_test(render_golden_test LABEL golden COST 20 SOURCES golden/golden_test.cc LIBS)
 add_dependencies(render_golden_test aeroform)
-aeroform_test(render_dashboard_test LABEL unit SOURCES dashboard/dashboard_test.cc formation/region_chart_test.cc
+aeroform_test(render_dashboard_test LABEL unit SOURCES dashboard/dashboard_test.cc lqr/region_chart_test.cc
               dashboard/study_chart_test.cc dashboard/labels_test.cc
               LIBS aeroform_dashboard aeroform_scene)
 aeroform_test(render_draw_test LABEL unit SOURCES draw/draw_list_test.cc draw/overlap_test.cc draw/simplify_test.cc

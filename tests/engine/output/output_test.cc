@@ -99,8 +99,8 @@ TEST(Telemetry, CoreColumnsArePresentAndRowsMatchTheHeader) {
 // thread must reproduce.
 struct RowByRow final : RunObserver {
   const Model& model;
-  std::string text = TelemetryHeader();
-  explicit RowByRow(const Model& m) : model(m) {}
+  std::string text;
+  explicit RowByRow(const Model& m) : model(m), text(TelemetryHeader(m)) {}
   bool OnStep(const StepRecord& r) override {
     text += TelemetryRow(r, ZoneOf(model, r.x_O[1] - r.x_O[0], r.t_s));
     return true;

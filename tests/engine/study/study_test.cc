@@ -14,7 +14,8 @@
 
 #include "engine/avoidance/feature.h"
 #include "engine/core/zone.h"
-#include "engine/formation/lqr_controller.h"
+#include "engine/lqr/lqr_controller.h"
+#include "engine/lqr/spec.h"
 #include "engine/scene/scene.h"
 
 namespace aeroform {
@@ -230,8 +231,8 @@ collect = ["best_r_x", "best_r_yz", "best_stability_degree"]
   ASSERT_TRUE(table.ok()) << FormatAll(table.diagnostics);
   const auto selected = LoadScene(AEROFORM_SOURCE_DIR "/scenes/k2_lqr_reconfiguration_selected.toml");
   ASSERT_TRUE(selected.ok());
-  EXPECT_EQ(table.value->rows[0][0].number, selected.value->spec.controller.lqr.r_x);
-  EXPECT_EQ(table.value->rows[0][1].number, selected.value->spec.controller.lqr.r_yz);
+  EXPECT_EQ(table.value->rows[0][0].number, selected.value->spec.controller.Family<LqrControllerSpec>().r_x);
+  EXPECT_EQ(table.value->rows[0][1].number, selected.value->spec.controller.Family<LqrControllerSpec>().r_yz);
   EXPECT_GT(table.value->rows[0][2].number, 0.0);
 }
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "engine/core/units.h"
-#include "engine/scene/controllers.h"
+#include "engine/scene/family.h"
 #include "engine/thrust/feature.h"
 #include "engine/scene/spec.h"
 #include "render/dashboard/family_view.h"
@@ -264,7 +264,7 @@ TEST_F(DashboardTest, WithTheAirOffThereAreNoStreaksFlowArrowsOrPlateForces) {
 
 TEST_F(DashboardTest, EveryPlotTheSceneAcceptsDrawsItsOwnTitleAndNoOtherNameDraws) {
   std::set<std::string> titles;
-  for (const std::string_view name : kPlots) {
+  for (const std::string_view name : PlotNames()) {
     ViewOptions view{1280, 720};
     view.plots = {std::string(name)};
     Dashboard d(view, atlas);
@@ -281,7 +281,7 @@ TEST_F(DashboardTest, EveryPlotTheSceneAcceptsDrawsItsOwnTitleAndNoOtherNameDraw
     EXPECT_FALSE(title.empty()) << name;
     titles.insert(title);
   }
-  EXPECT_EQ(titles.size(), std::size(kPlots));  // fifteen different charts, none drawn in place of another
+  EXPECT_EQ(titles.size(), PlotNames().size());  // sixteen different charts, none drawn in place of another
   ViewOptions bad{1280, 720};
   bad.plots = {"wind"};
   Dashboard d(bad, atlas);
@@ -299,15 +299,25 @@ TEST(PlotTable, HoldsTheNamesTheSceneAcceptsInTheirOrderAndNoOther) {
       EXPECT_EQ(FindPlot(name), plot) << name;
     }
   };
+  // the common charts, then each family's, in the order the families register
   add(PlotTable());
-  for (const FamilyView* view : FamilyViews()) add(view->plots);
-  EXPECT_EQ(names, std::vector<std::string_view>(std::begin(kPlots), std::end(kPlots)));
+  for (const ControllerFamily* family : ControllerFamilies()) {
+    const FamilyView* view = FamilyViewOf(family->name);
+    std::vector<std::string_view> drawn;
+    if (view) {
+      add(view->plots);
+      for (const auto& [name, plot] : view->plots) drawn.push_back(name);
+    }
+    // a view draws exactly the plots its family declares
+    EXPECT_EQ(drawn, std::vector<std::string_view>(family->plots.begin(), family->plots.end())) << family->name;
+  }
+  EXPECT_EQ(names, std::vector<std::string_view>(PlotNames().begin(), PlotNames().end()));
   EXPECT_EQ(FindPlot("wind"), nullptr);
 }
 
 TEST(FamilyViews, EachIsOfAFamilyTheSceneCompilesAndFoundByItsName) {
   std::set<std::string_view> engine_families;
-  for (const ControllerFamily& family : ControllerFamilies()) engine_families.insert(family.name);
+  for (const ControllerFamily* family : ControllerFamilies()) engine_families.insert(family->name);
   for (const FamilyView* view : FamilyViews()) {
     EXPECT_EQ(engine_families.count(view->family), 1u) << view->family;
     EXPECT_EQ(FamilyViewOf(view->family), view);
@@ -319,10 +329,10 @@ TEST(FamilyViews, EachIsOfAFamilyTheSceneCompilesAndFoundByItsName) {
 TEST_F(DashboardTest, AThrustManoeuvreShowsItsEngineInsteadOfThePlates) {
   // §8's engine at 1e-4 m/s², burning for the 1000 s so far along α = 30°, β = 10°
   Snapshot s = Synthetic(0.0, false);
-  ThrustShown shown{151.7, 1e-4};
-  shown.secular_m << 3 * 151.7, 0, 0, 4 * 151.7, 0, 0;  // |X| = 5 K
+  Vector6d secular_m;
+  secular_m << 3 * 151.7, 0, 0, 4 * 151.7, 0, 0;  // |X| = 5 K
   s.family = "thrust";
-  s.family_state = shown;
+  s.family_state = std::make_shared<const ThrustShown>(151.7, 1e-4, secular_m);
   s.control_effort_s = 1000.0;
   const double a = DegToRad(30.0), b = DegToRad(10.0);
   s.u = s.u_cmd = s.u_dem = Eigen::Vector3d(std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b));

@@ -1,7 +1,7 @@
 #pragma once
 // LQR formation control from a scene's [controller.lqr].
-#include "engine/formation/lqr_controller.h"
-#include "engine/formation/spec.h"
+#include "engine/lqr/lqr_controller.h"
+#include "engine/lqr/spec.h"
 
 namespace aeroform {
 

@@ -1,4 +1,4 @@
-#include "render/formation/region_chart.h"
+#include "render/lqr/region_chart.h"
 
 #include <cmath>
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "engine/core/sim.h"
-#include "engine/formation/feature.h"
+#include "engine/lqr/feature.h"
 #include "engine/output/telemetry.h"
 #include "engine/scene/scene.h"
 

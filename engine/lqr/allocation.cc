@@ -1,4 +1,4 @@
-#include "engine/formation/allocation.h"
+#include "engine/lqr/allocation.h"
 
 #include <algorithm>
 #include <array>

@@ -1,6 +1,6 @@
 // Attitude allocation (models.md §5.1): round trips through the plate force, and the admissible
 // region against brute force over the (θ1, θ2) square.
-#include "engine/formation/allocation.h"
+#include "engine/lqr/allocation.h"
 
 #include <gtest/gtest.h>
 

@@ -5,8 +5,8 @@
 
 #include "engine/core/controller.h"
 #include "engine/core/relative_model.h"
-#include "engine/formation/allocation.h"
-#include "engine/formation/lqr.h"
+#include "engine/lqr/allocation.h"
+#include "engine/lqr/lqr.h"
 
 namespace aeroform {
 
@@ -51,7 +51,6 @@ class LqrController final : public Controller {
   LqrController(std::shared_ptr<const LqrReport> report, const PlateSurface& surface)
       : report_(std::move(report)), allocator_(surface) {}
   std::string_view Name() const override { return "lqr"; }
-  bool MovesPlatesEveryStep() const override { return true; }
   ControlCommand Command(const Model& model, const State& state) const override;
 
  private:

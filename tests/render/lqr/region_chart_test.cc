@@ -1,6 +1,6 @@
 // admissible_region.png's draw list: the bounds are the data through one linear map (y up), the
 // demanded controls are clamped into the plot, and non-finite realised ones are left out.
-#include "render/formation/region_chart.h"
+#include "render/lqr/region_chart.h"
 
 #include <gtest/gtest.h>
 

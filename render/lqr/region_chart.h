@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/formation/allocation.h"
+#include "engine/lqr/allocation.h"
 #include "render/draw/draw_list.h"
 #include "render/text/text.h"
 

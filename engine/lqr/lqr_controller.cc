@@ -1,4 +1,4 @@
-#include "engine/formation/lqr_controller.h"
+#include "engine/lqr/lqr_controller.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>

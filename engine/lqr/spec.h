@@ -1,5 +1,5 @@
 #pragma once
-// LQR formation control's scene section, [controller.lqr] (engine/scene/spec.h holds the rest).
+// LQR formation control's scene section, [controller.lqr] (its declaration: family.h).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -10,7 +10,7 @@
 
 namespace aeroform {
 
-/// The controller.type values the family flies (engine/scene/controllers.cc).
+/// The controller.type values the family flies.
 inline constexpr std::string_view kLqrTypes[] = {"lqr"};
 
 inline constexpr std::string_view kAllocationModes[] = {"auto", "thesis", "nearest", "cross_track"};

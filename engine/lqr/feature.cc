@@ -1,4 +1,4 @@
-#include "engine/formation/feature.h"
+#include "engine/lqr/feature.h"
 
 #include <cmath>
 

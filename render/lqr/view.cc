@@ -1,10 +1,10 @@
-#include "render/formation/view.h"
+#include "render/lqr/view.h"
 
 #include <utility>
 
-#include "engine/formation/allocation.h"
-#include "engine/formation/feature.h"
-#include "render/formation/region_chart.h"
+#include "engine/lqr/allocation.h"
+#include "engine/lqr/feature.h"
+#include "render/lqr/region_chart.h"
 
 namespace aeroform::dashboard {
 namespace {

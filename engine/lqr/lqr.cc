@@ -1,4 +1,4 @@
-#include "engine/formation/lqr.h"
+#include "engine/lqr/lqr.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>

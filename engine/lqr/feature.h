@@ -5,7 +5,7 @@
 
 #include "engine/core/feature.h"
 #include "engine/core/model.h"
-#include "engine/formation/lqr_controller.h"
+#include "engine/lqr/lqr_controller.h"
 
 namespace aeroform {
 

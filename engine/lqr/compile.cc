@@ -1,8 +1,8 @@
-// LQR formation control's compile step (engine/scene/controllers.h), built into the scene library.
-#include "engine/formation/compile.h"
-#include "engine/formation/feature.h"
+// LQR formation control's compile step and its declaration (engine/scene/family.h).
+#include "engine/lqr/compile.h"
+#include "engine/lqr/feature.h"
 #include "engine/perturbed/mean_model.h"
-#include "engine/scene/controllers.h"
+#include "engine/lqr/family.h"
 #include "engine/scene/format.h"
 #include "engine/scene/truth.h"
 
@@ -28,7 +28,7 @@ SelectionSettings SelectionSettingsOf(const LqrControllerSpec& l) {
 }
 
 Matrix6d LqrStudyCovariance(const SceneSpec& s, const Model& m) {
-  return SelectionCovariance(m.orbit.omega_rad_s, SelectionSettingsOf(s.controller.lqr));
+  return SelectionCovariance(m.orbit.omega_rad_s, SelectionSettingsOf(s.controller.Family<LqrControllerSpec>()));
 }
 
 namespace {
@@ -41,7 +41,7 @@ bool TruthHasJ2(const SceneSpec& s) { return s.physics.model == "perturbed" && s
 // The design model (docs/methods.md, "A design model with J2"): HCW, or its shape fitted to the
 // truth's gravity along the reference orbit, which then becomes a free motion of that model.
 RelativeModel DesignPlant(const SceneSpec& s, Model& m, Checker& check) {
-  const std::string& choice = s.controller.lqr.design_model;
+  const std::string& choice = s.controller.Family<LqrControllerSpec>().design_model;
   const bool perturbed = s.physics.model == "perturbed";
   const RelativeModel hcw = RelativeModel::Hcw(m.orbit.omega_rad_s);
   if (choice == "j2_mean" && !perturbed) {
@@ -66,7 +66,7 @@ namespace {
 // 30 times less than the thesis rule, but under J2 the radial lift that nearest keeps holds the
 // in-plane floor at half of cross_track's, so auto takes nearest there.
 AllocationMode AllocationModeOf(const SceneSpec& s) {
-  const std::string& name = s.controller.lqr.allocation;
+  const std::string& name = s.controller.Family<LqrControllerSpec>().allocation;
   if (name == "auto") return TruthHasJ2(s) ? AllocationMode::kNearest : AllocationMode::kCrossTrack;
   for (const auto& [known, mode] : kAllocationModeNames) {
     if (name == known) return mode;
@@ -93,7 +93,7 @@ void CompileLqr(const SceneSpec& s, Model& m, Checker& check) {
   if (!m.has_reference) {
     check.Error("controller.type", "\"lqr\" tracks a reference relative orbit: give reference.hcw_constants_m");
   }
-  const LqrControllerSpec& l = s.controller.lqr;
+  const LqrControllerSpec& l = s.controller.Family<LqrControllerSpec>();
   const SelectionSettings sel = SelectionSettingsOf(l);
   const RelativeModel plant = DesignPlant(s, m, check);
   const AllocationMode mode = AllocationModeOf(s);
@@ -106,5 +106,17 @@ void CompileLqr(const SceneSpec& s, Model& m, Checker& check) {
   m.feature = std::make_shared<const LqrFeature>(report);
   m.controller = std::make_shared<LqrController>(report, m.surface);
 }
+
+const ControllerFamily kLqrFamily{
+    .name = "lqr",
+    .types = kLqrTypes,
+    .types_doc = "lqr (§5)",
+    .new_section = [] { return FamilySection::Of<LqrControllerSpec>(kLqrFamily.SectionKey()); },
+    .compile = CompileLqr,
+    .default_plots = LqrPlots,
+    .study_covariance = LqrStudyCovariance,
+    .study_covariance_doc = "lqr (controller.lqr.sigma_*, x' = −2ω z correlated)",
+    .plates_move_every_step = true,
+};
 
 }  // namespace aeroform

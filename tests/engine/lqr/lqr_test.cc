@@ -1,5 +1,5 @@
 // LQR (models.md §5): the Riccati solution against its residual and a second method.
-#include "engine/formation/lqr.h"
+#include "engine/lqr/lqr.h"
 
 #include <gtest/gtest.h>
 
