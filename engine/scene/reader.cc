@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <variant>
 #include <toml++/toml.h>
 
 #include "engine/scene/family.h"
@@ -444,6 +445,20 @@ Result<std::string> SafeForToml(std::string_view in_text) {
   return out;
 }
 
+// An override or setting of one exclusive key replaces the others of its group.
+void DropExclusiveOthers(toml::table& root, std::string_view key) {
+  for (const auto& group : kExclusiveKeys) {
+    if (std::find(group.begin(), group.end(), key) == group.end()) continue;
+    for (const std::string_view other : group) {
+      if (other.empty() || other == key) continue;
+      const size_t dot = other.find('.');
+      if (toml::table* section = root[other.substr(0, dot)].as_table()) {
+        section->erase(other.substr(dot + 1));
+      }
+    }
+  }
+}
+
 // Puts one "key.path=VALUE" into the document; false (with a diagnostic) if it cannot. The
 // override is parsed as the TOML line `key.path = VALUE` (a bare word becomes a string), so every
 // node it makes names the override as its source.
@@ -476,18 +491,43 @@ bool ApplyOverride(toml::table& root, const std::string& text, Context& ctx) {
     ctx.diagnostics.push_back({origin, 0, 0, key, "not a key path: " + why});
     return false;
   }
-  // an override of one exclusive key replaces the others of its group
-  for (const auto& group : kExclusiveKeys) {
-    if (std::find(group.begin(), group.end(), key) == group.end()) continue;
-    for (const std::string_view other : group) {
-      if (other.empty() || other == key) continue;
-      const size_t dot = other.find('.');
-      if (toml::table* section = root[other.substr(0, dot)].as_table()) {
-        section->erase(other.substr(dot + 1));
-      }
-    }
-  }
+  DropExclusiveOthers(root, key);
   Merge(root, std::move(line));
+  return true;
+}
+
+// Sets one typed value at its key path, as an override would; false (with a diagnostic) if the
+// path is no key path or passes through a value that is not a table.
+bool ApplySetting(toml::table& root, const Setting& setting, Context& ctx) {
+  std::vector<std::string> parts;
+  for (size_t from = 0;;) {
+    const size_t dot = setting.key.find('.', from);
+    parts.push_back(setting.key.substr(from, dot == std::string::npos ? std::string::npos : dot - from));
+    if (dot == std::string::npos) break;
+    from = dot + 1;
+  }
+  if (std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); })) {
+    ctx.diagnostics.push_back({ctx.file, 0, 0, setting.key, "not a key path"});
+    return false;
+  }
+  DropExclusiveOthers(root, setting.key);
+  toml::table* table = &root;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    toml::node* next = table->get(parts[i]);
+    if (next == nullptr) next = &table->insert(parts[i], toml::table{}).first->second;
+    if (!next->is_table()) {
+      ctx.diagnostics.push_back({ctx.file, 0, 0, setting.key, parts[i] + " is not a table"});
+      return false;
+    }
+    table = next->as_table();
+  }
+  if (const auto* number = std::get_if<double>(&setting.value)) {
+    table->insert_or_assign(parts.back(), *number);
+  } else {
+    toml::array numbers;
+    for (const double v : std::get<Vec6>(setting.value)) numbers.push_back(v);
+    table->insert_or_assign(parts.back(), std::move(numbers));
+  }
   return true;
 }
 
@@ -513,12 +553,13 @@ void Resolve(SceneSpec& spec, const std::map<std::string, SourcePos>& sources) {
 
 }  // namespace
 
-Result<ParsedScene> ParseScene(std::string_view text, const std::string& file,
-                               std::span<const std::string> overrides) {
-  Context ctx;
-  ctx.file = file;
-  Result<ParsedScene> result;
+struct SceneDocument::Tree {
   toml::table root;
+};
+
+Result<SceneDocument> ParseSceneDocument(std::string_view text, const std::string& file,
+                                         std::span<const std::string> overrides) {
+  Result<SceneDocument> result;
   const Result<std::string> safe = SafeForToml(text);
   if (!safe.ok()) {
     Diagnostic d = safe.diagnostics.front();
@@ -526,22 +567,54 @@ Result<ParsedScene> ParseScene(std::string_view text, const std::string& file,
     result.diagnostics.push_back(std::move(d));
     return result;
   }
+  auto tree = std::make_shared<SceneDocument::Tree>();
   try {
-    root = toml::parse(*safe.value, file);
+    tree->root = toml::parse(*safe.value, file);
   } catch (const toml::parse_error& e) {
     const SourcePos at = PosOf(e.source());
     result.diagnostics.push_back({file, at.line, at.column, "", std::string(e.description())});
     return result;
   }
-  for (const std::string& o : overrides) ApplyOverride(root, o, ctx);
+  Context ctx;
+  ctx.file = file;
+  for (const std::string& o : overrides) ApplyOverride(tree->root, o, ctx);
+  SceneDocument document;
+  document.file_ = file;
+  document.tree_ = std::move(tree);
+  document.override_diagnostics_ = std::move(ctx.diagnostics);  // reported with the keys' own, as read
+  result.value = std::move(document);
+  return result;
+}
 
+Result<SceneDocument> LoadSceneDocument(const std::string& path, std::span<const std::string> overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return Result<SceneDocument>{std::nullopt, {{path, 0, 0, "", "is a folder, not a scene file"}}};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Result<SceneDocument>{std::nullopt, {{path, 0, 0, "", "cannot open the scene file"}}};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseSceneDocument(text.str(), path, overrides);
+}
+
+Result<ParsedScene> ReadScene(const SceneDocument& document, std::span<const Setting> settings) {
+  Context ctx;
+  ctx.file = document.file_;
+  ctx.diagnostics = document.override_diagnostics_;
+  toml::table settled;
+  const toml::table* root = &document.tree_->root;
+  if (!settings.empty()) {
+    settled = *root;  // a copy: the document stays the same for the next point
+    for (const Setting& setting : settings) ApplySetting(settled, setting, ctx);
+    root = &settled;
+  }
   ParsedScene scene;
-  scene.file = file;
-  Reader reader(root, "", ctx);
+  scene.file = document.file_;
+  Reader reader(*root, "", ctx);
   scene.spec.Visit(reader);
   reader.CheckUnknown();
   if (scene.spec.name.empty()) {
     // the file's stem
+    const std::string& file = document.file_;
     const size_t slash = file.find_last_of('/');
     std::string stem = slash == std::string::npos ? file : file.substr(slash + 1);
     const size_t dot = stem.find_last_of('.');
@@ -550,27 +623,23 @@ Result<ParsedScene> ParseScene(std::string_view text, const std::string& file,
   }
   Resolve(scene.spec, ctx.sources);
   scene.sources = std::move(ctx.sources);
+  Result<ParsedScene> result;
   result.diagnostics = std::move(ctx.diagnostics);
   if (result.diagnostics.empty()) result.value = std::move(scene);
   return result;
 }
 
+Result<ParsedScene> ParseScene(std::string_view text, const std::string& file,
+                               std::span<const std::string> overrides) {
+  const Result<SceneDocument> document = ParseSceneDocument(text, file, overrides);
+  if (!document.ok()) return {std::nullopt, document.diagnostics};
+  return ReadScene(*document.value);
+}
+
 Result<ParsedScene> LoadScene(const std::string& path, std::span<const std::string> overrides) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    Result<ParsedScene> result;
-    result.diagnostics.push_back({path, 0, 0, "", "is a folder, not a scene file"});
-    return result;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    Result<ParsedScene> result;
-    result.diagnostics.push_back({path, 0, 0, "", "cannot open the scene file"});
-    return result;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseScene(text.str(), path, overrides);
+  const Result<SceneDocument> document = LoadSceneDocument(path, overrides);
+  if (!document.ok()) return {std::nullopt, document.diagnostics};
+  return ReadScene(*document.value);
 }
 
 }  // namespace aeroform

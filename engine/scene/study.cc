@@ -19,15 +19,11 @@ namespace aeroform {
 namespace {
 
 // The swept keys' values at point j.
-std::vector<std::string> SweptOverrides(const StudyPlan& p, size_t j) {
-  if (p.monte_carlo) {
-    std::string state;
-    for (double v : p.initial_states[j]) state += (state.empty() ? "[" : ", ") + FormatTomlFloat(v);
-    return {"initial.relative_state=" + state + "]"};
-  }
-  std::vector<std::string> out = {p.parameter + "=" + FormatTomlFloat(p.values[j])};
-  for (const std::string& key : p.also) out.push_back(key + "=" + FormatTomlFloat(p.values[j]));
-  if (!p.parameter2.empty()) out.push_back(p.parameter2 + "=" + FormatTomlFloat(p.values2[j]));
+std::vector<Setting> SweptSettings(const StudyPlan& p, size_t j) {
+  if (p.monte_carlo) return {{"initial.relative_state", p.initial_states[j]}};
+  std::vector<Setting> out = {{p.parameter, p.values[j]}};
+  for (const std::string& key : p.also) out.push_back({key, p.values[j]});
+  if (!p.parameter2.empty()) out.push_back({p.parameter2, p.values2[j]});
   return out;
 }
 
@@ -105,16 +101,14 @@ std::array<double, 6> MonteCarloError(const Matrix6d& factor, uint64_t seed, uin
   return {delta[0], delta[1], delta[2], delta[3], delta[4], delta[5]};
 }
 
-std::vector<std::string> StudyPlan::OverridesOf(size_t j) const {
-  std::vector<std::string> out = SweptOverrides(*this, j);
-  out.insert(out.begin(), set.begin(), set.end());
-  return out;
-}
+std::vector<Setting> StudyPlan::SettingsOf(size_t j) const { return SweptSettings(*this, j); }
 
 std::string StudyPlan::PointText(size_t j) const {
   if (monte_carlo) return "sample " + std::to_string(j);
   std::string text;
-  for (const std::string& one : SweptOverrides(*this, j)) text += (text.empty() ? "" : ", ") + one;
+  for (const Setting& one : SweptSettings(*this, j)) {
+    text += (text.empty() ? "" : ", ") + one.key + "=" + FormatTomlFloat(std::get<double>(one.value));
+  }
   return text;
 }
 

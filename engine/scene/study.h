@@ -35,8 +35,8 @@ struct StudyPlan {
   std::vector<std::vector<double>> inputs;           // their values, one row per point
   std::vector<std::array<double, 6>> initial_states;  // monte_carlo: r2 − r1 at t = 0 of each sample
 
-  /// The --set overrides of point j: the study's settings, then the swept values.
-  std::vector<std::string> OverridesOf(size_t j) const;
+  /// The values point j sets on the base scene (after the study's `set`): the swept keys', typed.
+  std::vector<Setting> SettingsOf(size_t j) const;
   /// "key=value[, key2=value2]" of point j, for messages.
   std::string PointText(size_t j) const;
 };

@@ -43,11 +43,11 @@ struct PointOutcome {
   Diagnostics diagnostics;
 };
 
-// A point of a study whose base is itself a study: that study, with the point's overrides on its
+// A point of a study whose base is itself a study: that study, with the point's settings on its
 // own base.
-PointOutcome RunInnerStudy(const StudyPlan& inner, const std::vector<std::string>& overrides, int inner_jobs) {
+PointOutcome RunInnerStudy(const StudyPlan& inner, const OuterSettings& settings, int inner_jobs) {
   PointOutcome out;
-  const auto table = RunStudy(inner, inner_jobs, overrides);
+  const auto table = RunStudy(inner, inner_jobs, settings);
   if (!table.ok()) {
     out.diagnostics = table.diagnostics;
     return out;
@@ -56,10 +56,10 @@ PointOutcome RunInnerStudy(const StudyPlan& inner, const std::vector<std::string
   return out;
 }
 
-// A point: the base scene with its overrides, compiled and run without rendering.
-PointOutcome RunPoint(const std::string& base_text, const StudyPlan& plan, const std::vector<std::string>& overrides) {
+// A point: the base scene read with its values, compiled and run without rendering.
+PointOutcome RunPoint(const SceneDocument& base, const StudyPlan& plan, const std::vector<Setting>& settings) {
   PointOutcome out;
-  const auto parsed = ParseScene(base_text, plan.base_file, overrides);
+  const auto parsed = ReadScene(base, settings);
   if (!parsed.ok()) {
     out.diagnostics = parsed.diagnostics;
     return out;
@@ -146,7 +146,7 @@ double StudyValue::AsNumber() const {
   }
 }
 
-Result<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<std::string>& base_overrides,
+Result<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const OuterSettings& outer,
                             StudyShard shard) {
   Result<StudyTable> out;
   const auto start = std::chrono::steady_clock::now();
@@ -168,6 +168,18 @@ Result<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<s
     }
     inner = std::move(*compiled.value);
   }
+  // the base scene parsed once, with the enclosing study's settings and this one's
+  std::vector<std::string> set = outer.set;
+  set.insert(set.end(), plan.set.begin(), plan.set.end());
+  std::optional<SceneDocument> base;
+  if (!inner) {
+    auto document = ParseSceneDocument(base_text, plan.base_file, set);
+    if (!document.ok()) {
+      out.diagnostics = document.diagnostics;
+      return out;
+    }
+    base = std::move(*document.value);
+  }
 
   // points are independent: any thread may take any point, each writes only its own slot
   std::vector<size_t> points;
@@ -188,9 +200,9 @@ Result<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const std::vector<s
   std::atomic<bool> stop{false};
   auto work = [&] {
     for (size_t i = next++; i < n && !stop; i = next++) {
-      std::vector<std::string> overrides = base_overrides;
-      for (const std::string& o : plan.OverridesOf(points[i])) overrides.push_back(o);
-      outcomes[i] = inner ? RunInnerStudy(*inner, overrides, inner_jobs) : RunPoint(base_text, plan, overrides);
+      std::vector<Setting> values = outer.values;
+      for (Setting& v : plan.SettingsOf(points[i])) values.push_back(std::move(v));
+      outcomes[i] = inner ? RunInnerStudy(*inner, {set, std::move(values)}, inner_jobs) : RunPoint(*base, plan, values);
       if (i == 0 && outcomes[0].diagnostics.empty() && lacks_a_key(outcomes[0].results)) stop = true;
     }
   };

@@ -41,11 +41,17 @@ struct StudyShard {
   bool Holds(size_t j) const { return j % count == index; }
 };
 
-/// Runs the shard's points (`jobs` threads). `base_overrides` apply to the base scene before the
-/// swept key. Bad input (a point's scene does not compile, a key that is not a result) gives
-/// diagnostics and no table.
-Result<StudyTable> RunStudy(const StudyPlan& plan, int jobs,
-                            const std::vector<std::string>& base_overrides = {}, StudyShard shard = {});
+/// What a study whose base is this study sets on this study's base scene, for one of its points:
+/// its `set` text (before this study's own) and its point's values (before this study's swept ones).
+struct OuterSettings {
+  std::vector<std::string> set;
+  std::vector<Setting> values;
+};
+
+/// Runs the shard's points (`jobs` threads): each is the base scene, parsed once, read with the
+/// point's typed values set. Bad input (a point's scene does not compile, a key that is not a
+/// result) gives diagnostics and no table.
+Result<StudyTable> RunStudy(const StudyPlan& plan, int jobs, const OuterSettings& outer = {}, StudyShard shard = {});
 
 /// A shard's results as a file (shard.json): the study scene it ran, which slice, and the rows.
 struct ShardFile {

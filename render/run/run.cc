@@ -470,10 +470,13 @@ Report RunStudyPoint(const ParsedScene& study, const std::string& study_path, Ru
   }
   const std::string point = "point_" + std::to_string(j);
   if (request.out_dir.empty()) request.out_dir = DefaultOutputDir(study_path) / point;
-  std::vector<std::string> overrides = p.OverridesOf(j);
-  overrides.push_back("name=" + FormatTomlString(study.spec.name + "_" + point));
+  const auto base = LoadSceneDocument(p.base_file, p.set);
+  if (!base.ok()) return Report().Reject(base.diagnostics);
+  auto parsed = ReadScene(*base.value, p.SettingsOf(static_cast<size_t>(j)));
+  if (!parsed.ok()) return Report().Reject(parsed.diagnostics);
+  parsed.value->spec.name = study.spec.name + "_" + point;
   request.point.reset();
-  return RunFile(p.base_file, overrides, request);
+  return RunParsed(*parsed.value, p.base_file, request);
 }
 
 // The options that are for runs only, given to a study.

@@ -16,6 +16,7 @@
 #include "engine/core/zone.h"
 #include "engine/lqr/lqr_controller.h"
 #include "engine/lqr/spec.h"
+#include "engine/scene/format.h"
 #include "engine/scene/scene.h"
 
 namespace aeroform {
@@ -46,7 +47,10 @@ TEST(Study, RangePointsAreEvenAndRoundDecimal) {
   ASSERT_TRUE(plan.ok()) << FormatAll(plan.diagnostics);
   const std::vector<double> expect = {0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5};
   EXPECT_EQ(plan.value->values, expect);
-  EXPECT_EQ(plan.value->OverridesOf(2), std::vector<std::string>{"controller.avoid.lead_orbits=0.3"});
+  const std::vector<Setting> point = plan.value->SettingsOf(2);
+  ASSERT_EQ(point.size(), 1u);
+  EXPECT_EQ(point[0].key, "controller.avoid.lead_orbits");
+  EXPECT_EQ(std::get<double>(point[0].value), 0.3);
 }
 
 TEST(Study, BadStudiesSayWhatIsWrong) {
@@ -80,9 +84,17 @@ TEST(Study, SettingsApplyToEveryPointBeforeTheSweptValue) {
   text += "set = [\"time.step_s=2\"]\n";
   const auto plan = PlanOf(text);
   ASSERT_TRUE(plan.ok()) << FormatAll(plan.diagnostics);
-  EXPECT_EQ(plan.value->OverridesOf(1),
-            (std::vector<std::string>{"time.step_s=2", "controller.avoid.lead_orbits=0.25"}));
+  EXPECT_EQ(plan.value->set, std::vector<std::string>{"time.step_s=2"});
+  EXPECT_EQ(plan.value->SettingsOf(1).size(), 1u);
   EXPECT_EQ(plan.value->PointText(1), "controller.avoid.lead_orbits=0.25");
+  // the study's settings are the base's, under every point's value
+  const auto table = RunStudy(*plan.value, 2);
+  ASSERT_TRUE(table.ok()) << FormatAll(table.diagnostics);
+  const std::vector<std::string> given = {"time.step_s=2", "controller.avoid.lead_orbits=0.25"};
+  const auto alone = LoadScene(plan.value->base_file, given);
+  const auto model = CompileScene(*alone.value);
+  ASSERT_TRUE(model.ok());
+  EXPECT_EQ(table.value->rows[1][1].number, AvoidanceOf(**model.value)->linear->u0);
 }
 
 TEST(Study, ResultsDoNotDependOnTheThreadCount) {
@@ -100,7 +112,9 @@ TEST(Study, EachRowIsTheRunOfTheBaseSceneAtThatPoint) {
   const auto table = RunStudy(*plan.value, 2);
   ASSERT_TRUE(table.ok());
   for (size_t j = 0; j < plan.value->values.size(); ++j) {
-    const std::vector<std::string> overrides = plan.value->OverridesOf(j);
+    // the point as text (what a user would give with --set), against the study's typed values
+    std::vector<std::string> overrides;
+    for (const Setting& v : plan.value->SettingsOf(j)) overrides.push_back(v.key + "=" + FormatTomlFloat(std::get<double>(v.value)));
     const auto parsed = LoadScene(plan.value->base_file, overrides);
     const auto model = CompileScene(*parsed.value);
     ASSERT_TRUE(model.ok());
@@ -179,8 +193,8 @@ collect = ["stability_degree"]
   EXPECT_EQ(p.values2[1], 1e14);
   EXPECT_EQ(p.values[2], 1.05925372518e12);  // 10^12.025 to 12 digits
   EXPECT_EQ(p.values.back(), 1e16);
-  EXPECT_EQ(p.OverridesOf(3),
-            (std::vector<std::string>{"controller.lqr.r_x=1059253725180.0", "controller.lqr.r_yz=1e+14"}));
+  EXPECT_EQ(p.PointText(3), "controller.lqr.r_x=1059253725180.0, controller.lqr.r_yz=1e+14");
+  EXPECT_EQ(std::get<double>(p.SettingsOf(3)[0].value), 1.05925372518e12);
 }
 
 TEST(Study, SelectionTakesTheBestAllowedPointAndBreaksTiesBySecondKey) {
@@ -225,8 +239,7 @@ values = [100.0]
 collect = ["best_r_x", "best_r_yz", "best_stability_degree"]
 )");
   ASSERT_TRUE(plan.ok()) << FormatAll(plan.diagnostics);
-  EXPECT_EQ(plan.value->OverridesOf(0),
-            (std::vector<std::string>{"controller.lqr.sigma_x_m=100.0", "controller.lqr.sigma_z_m=100.0"}));
+  EXPECT_EQ(plan.value->PointText(0), "controller.lqr.sigma_x_m=100.0, controller.lqr.sigma_z_m=100.0");
   const auto table = RunStudy(*plan.value, 2);
   ASSERT_TRUE(table.ok()) << FormatAll(table.diagnostics);
   const auto selected = LoadScene(AEROFORM_SOURCE_DIR "/scenes/k2_lqr_reconfiguration_selected.toml");
@@ -323,8 +336,10 @@ TEST(MonteCarlo, EachSampleIsTheBaseSceneFromItsDrawnState) {
     EXPECT_EQ(plan.value->inputs[4][i], delta[i]);
     EXPECT_EQ(plan.value->initial_states[4][i], nominal[static_cast<Eigen::Index>(i)] + delta[i]);
   }
-  EXPECT_EQ(plan.value->OverridesOf(4).size(), 1u);
-  EXPECT_EQ(plan.value->OverridesOf(4)[0].rfind("initial.relative_state=[", 0), 0u);
+  const std::vector<Setting> sample = plan.value->SettingsOf(4);
+  ASSERT_EQ(sample.size(), 1u);
+  EXPECT_EQ(sample[0].key, "initial.relative_state");
+  EXPECT_EQ(std::get<Vec6>(sample[0].value), plan.value->initial_states[4]);
 
   const auto table = RunStudy(*plan.value, 2);
   ASSERT_TRUE(table.ok()) << FormatAll(table.diagnostics);
