@@ -16,7 +16,7 @@ root = sys.argv[1] if len(sys.argv) > 1 else "."
 TOY = "tests/family/drift/"
 TOY_NAMES = re.compile(r"\"drift\"|family/drift|aeroform::drift|drift::|aeroform_test_drift|family_drift_test")
 FAMILY_FOLDERS = ("engine/avoidance/", "engine/lqr/", "engine/thrust/", "render/lqr/", "render/thrust/")
-FAMILY_WORDS = re.compile(r"\b(lqr|Lqr\w*|thrust\w*|Thrust\w*|avoid\w*|Avoid\w*|kLqr\w*|kThrust\w*|kAvoid\w*)\b")
+FAMILY_WORDS = re.compile(r"\b(lqr|Lqr\w*|thrust\w*|Thrust\w*|avoid_\w+|avoidance|Avoid\w*|kLqr\w*|kThrust\w*|kAvoid\w*)\b")
 SKIP_DIRS = {".git", "build", "__pycache__"}
 
 
