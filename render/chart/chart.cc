@@ -1,5 +1,7 @@
 #include "render/chart/chart.h"
 
+#include "render/draw/overlap.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -26,11 +28,23 @@ std::string TickText(double v, double step) {
   return buf;
 }
 
-// Dashed vertical lines with their labels at the bottom of the plot; the labels of lines close
-// together go up a row each, so that none covers another.
+// A label and the backing under it (its text's box and a margin), clipped to `clip`: what a line
+// of the plot may pass beneath.
+void LabelOnBacking(draw::Text t, const draw::Rect& clip, text::GlyphAtlas& atlas, std::vector<draw::Item>& out) {
+  const text::Metrics m = atlas.Measure(t.font, static_cast<int>(std::lround(t.size_px)), t.utf8);
+  const draw::Rect box = draw::TextBox(t, m.width, m.ascent, m.descent);
+  const float pad = 0.15f * t.size_px;
+  out.push_back({clip, draw::RectOf({box.x - pad, box.y - pad, box.w + 2 * pad, box.h + 2 * pad}, kPanel.WithAlpha(0.88f)),
+                 draw::Layer::kHalo});
+  out.push_back({clip, std::move(t)});
+}
+
+// Dashed vertical lines, and their labels at the bottom of the plot; the labels of lines close
+// together go up a row each, so that none covers another. The labels go in `labels`, drawn after the
+// plot's lines (each on a backing, so that a line may pass beneath it).
 template <class ToX>
 void VLines(const std::vector<VLine>& lines, const draw::Rect& plot, float f, const ToX& X, text::GlyphAtlas& atlas,
-            draw::DrawList& list) {
+            const std::vector<draw::Rect>& avoid, draw::DrawList& list, std::vector<draw::Item>& labels) {
   std::vector<std::vector<std::pair<float, float>>> rows;  // the x spans taken in each row
   for (const VLine& v : lines) {
     const float x = X(v.x);
@@ -41,18 +55,24 @@ void VLines(const std::vector<VLine>& lines, const draw::Rect& plot, float f, co
     const bool right = x < plot.x + 0.6f * plot.w;
     const float width = atlas.Measure(draw::Font::kSans, static_cast<int>(std::lround(f)), v.label).width;
     const float x0 = right ? x + 0.4f * f : x - 0.4f * f - width, x1 = x0 + width;
+    // a line with its descent, a row up for each label or marker in the way
+    const auto y_of = [&](size_t row) { return plot.y + plot.h - 0.4f * f - 1.35f * f * static_cast<float>(row); };
     size_t row = 0;
-    for (; row < rows.size(); ++row) {
-      const bool free = std::none_of(rows[row].begin(), rows[row].end(), [&](const std::pair<float, float>& span) {
+    for (;; ++row) {
+      const bool labels_free = row >= rows.size() || std::none_of(rows[row].begin(), rows[row].end(), [&](const std::pair<float, float>& span) {
         return x0 < span.second + 0.5f * f && span.first < x1 + 0.5f * f;
       });
-      if (free) break;
+      const float y = y_of(row);
+      const bool markers_free = std::none_of(avoid.begin(), avoid.end(), [&](const draw::Rect& r) {
+        return x0 < r.x + r.w && r.x < x1 && y - 1.2f * f < r.y + r.h && r.y < y + 0.3f * f;
+      });
+      if ((labels_free && markers_free) || y_of(row + 1) < plot.y + 1.2f * f) break;
     }
-    if (row == rows.size()) rows.emplace_back();
+    if (row >= rows.size()) rows.resize(row + 1);
     rows[row].emplace_back(x0, x1);
-    const float y = plot.y + plot.h - 0.4f * f - 1.35f * f * static_cast<float>(row);  // a line with its descent
-    list.items.push_back({plot, draw::Text{{right ? x0 : x1, y}, v.label, f, v.color, draw::Font::kSans,
-                                           right ? draw::Align::kStart : draw::Align::kEnd, draw::Align::kEnd}});
+    LabelOnBacking(draw::Text{{right ? x0 : x1, y_of(row)}, v.label, f, v.color, draw::Font::kSans,
+                              right ? draw::Align::kStart : draw::Align::kEnd, draw::Align::kEnd},
+                   plot, atlas, labels);
   }
 }
 
@@ -128,12 +148,10 @@ draw::Rect PlotAreaFor(const Chart& c, double y_lo, double y_hi, text::GlyphAtla
   return {c.area.x + left, c.area.y + top, c.area.w - left - right, h};
 }
 
-std::pair<double, double> YRange(const Chart& c);
-
 }  // namespace
 
 draw::Rect PlotArea(const Chart& c, text::GlyphAtlas& atlas) {
-  const auto [y_lo, y_hi] = YRange(c);
+  const auto [y_lo, y_hi] = YRangeOf(c);
   return PlotAreaFor(c, y_lo, y_hi, atlas);
 }
 
@@ -147,8 +165,9 @@ struct Mapping {
   float Y(double y) const { return plot.y + plot.h - static_cast<float>((y - y_lo) / (y_hi - y_lo)) * plot.h; }
 };
 
-// The y range: from the data (with a margin) unless given.
-std::pair<double, double> YRange(const Chart& c) {
+}  // namespace
+
+std::pair<double, double> YRangeOf(const Chart& c) {
   double y_lo = c.y_min.value_or(std::numeric_limits<double>::infinity());
   double y_hi = c.y_max.value_or(-std::numeric_limits<double>::infinity());
   if (!c.y_min || !c.y_max) {
@@ -173,6 +192,94 @@ std::pair<double, double> YRange(const Chart& c) {
   return {y_lo, y_hi};
 }
 
+std::vector<OffRange> OffRangeOf(const Chart& c) {
+  const auto [y_lo, y_hi] = YRangeOf(c);
+  std::vector<OffRange> out;
+  for (size_t i = 0; i < c.series.size(); ++i) {
+    std::optional<OffRange> run;
+    for (const auto& p : c.series[i].points) {
+      const bool finite = std::isfinite(p.x()) && std::isfinite(p.y());
+      const bool above = finite && p.y() > y_hi, below = finite && p.y() < y_lo;
+      if (run && (!finite || (run->above ? !above : !below))) out.push_back(*run), run.reset();
+      if (!above && !below) continue;
+      if (!run) run = OffRange{i, above, p};
+      if (above ? p.y() > run->extreme.y() : p.y() < run->extreme.y()) run->extreme = p;
+    }
+    if (run) out.push_back(*run);
+  }
+  return out;
+}
+
+namespace {
+
+// A series' line as polylines inside the y range [y_lo, y_hi]: cut where it crosses an edge (the
+// crossing interpolated), NaN breaking it.
+std::vector<std::vector<Eigen::Vector2d>> ClippedRuns(const std::vector<Eigen::Vector2d>& points, double y_lo, double y_hi) {
+  std::vector<std::vector<Eigen::Vector2d>> runs(1);
+  const auto inside = [&](const Eigen::Vector2d& p) { return p.y() >= y_lo && p.y() <= y_hi; };
+  const auto cut = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double y) {
+    const double t = (y - a.y()) / (b.y() - a.y());
+    return Eigen::Vector2d(a.x() + t * (b.x() - a.x()), y);
+  };
+  const Eigen::Vector2d* last = nullptr;
+  for (const auto& p : points) {
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
+      runs.emplace_back();
+      last = nullptr;
+      continue;
+    }
+    if (last && !(inside(*last) && inside(p))) {
+      // the part of last → p inside the range, if any
+      Eigen::Vector2d a = *last, b = p;
+      if (a.y() > y_hi) a = b.y() < y_hi ? cut(a, b, y_hi) : a;
+      if (a.y() < y_lo) a = b.y() > y_lo ? cut(a, b, y_lo) : a;
+      if (b.y() > y_hi) b = a.y() < y_hi ? cut(a, b, y_hi) : b;
+      if (b.y() < y_lo) b = a.y() > y_lo ? cut(a, b, y_lo) : b;
+      if (inside(a) && inside(b)) {
+        if (!inside(*last)) runs.emplace_back(1, a);
+        runs.back().push_back(b);
+      }
+      if (!inside(p)) runs.emplace_back();
+    } else if (inside(p)) {
+      runs.back().push_back(p);
+    }
+    last = &p;
+  }
+  return runs;
+}
+
+// The marks of the stretches beyond the y range: an arrowhead on the edge at each, pointing out,
+// and beside the furthest of each edge its value.
+void OffRangeMarks(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::DrawList& list) {
+  const float f = c.font_px;
+  const std::vector<OffRange> off = OffRangeOf(c);
+  const OffRange* furthest[2] = {nullptr, nullptr};  // above, below
+  for (const OffRange& r : off) {
+    const float in = r.above ? 0.55f * f : -0.55f * f, half = 0.4f * f;
+    const float x = std::clamp(m.X(r.extreme.x()), m.plot.x + half, m.plot.x + m.plot.w - half);
+    const float edge = r.above ? m.plot.y : m.plot.y + m.plot.h;
+    list.items.push_back({m.plot, draw::Triangles{{{x, edge}, {x - half, edge + in}, {x + half, edge + in}},
+                                                  c.series[r.series].color}});
+    const OffRange*& best = furthest[r.above ? 0 : 1];
+    if (!best || (r.above ? r.extreme.y() > best->extreme.y() : r.extreme.y() < best->extreme.y())) best = &r;
+  }
+  for (const OffRange* r : furthest) {
+    if (!r) continue;
+    const float x = m.X(r->extreme.x());
+    const bool left_half = x < m.plot.x + 0.5f * m.plot.w;
+    char value[32];
+    std::snprintf(value, sizeof value, "%s %.3g", r->above ? "↑" : "↓", r->extreme.y());
+    // below (above) the arrowheads' row, on a backing: a line may pass beneath it
+    const float y = r->above ? m.plot.y + 0.75f * f : m.plot.y + m.plot.h - 0.75f * f;
+    std::vector<draw::Item> label;
+    LabelOnBacking(draw::Text{{left_half ? x + 0.5f * f : x - 0.5f * f, y}, value, f, c.series[r->series].color,
+                              draw::Font::kSans, left_half ? draw::Align::kStart : draw::Align::kEnd,
+                              r->above ? draw::Align::kStart : draw::Align::kEnd},
+                   m.plot, atlas, label);
+    list.items.insert(list.items.end(), label.begin(), label.end());
+  }
+}
+
 // The grid, the ticks and their labels, the frame, the x label and the title.
 void Axes(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::DrawList& list) {
   const draw::Rect& plot = m.plot;
@@ -181,16 +288,27 @@ void Axes(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::DrawL
   const std::vector<double> xt = NiceTicks(c.x_min, c.x_max, std::max(2, static_cast<int>(plot.w / (6 * f))));
   const auto [yt, ystep] = YTicks(c, m.y_lo, m.y_hi, plot.h);
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0;
+  const int size = static_cast<int>(std::lround(f));
+  // a label centred on its tick, but kept inside the chart's panel at either end
+  std::vector<std::pair<float, std::string>> x_labels;
   for (double t : xt) {
-    const float x = m.X(t);
-    list.items.push_back({plot, draw::Polyline{{{x, plot.y}, {x, plot.y + plot.h}}, 1.0f, kGrid}, draw::Layer::kBackdrop});
-    // a label centred on its tick, but kept inside the chart's panel at either end
     const std::string label = TickText(t, xstep);
-    const float half = 0.5f * atlas.Measure(draw::Font::kSans, static_cast<int>(std::lround(f)), label).width;
-    const float lx = std::clamp(x, c.area.x + half + 2.0f, c.area.x + c.area.w - half - 2.0f);
+    const float half = 0.5f * atlas.Measure(draw::Font::kSans, size, label).width;
+    x_labels.emplace_back(std::clamp(m.X(t), c.area.x + half + 2.0f, c.area.x + c.area.w - half - 2.0f), label);
+  }
+  // an axis label as wide as to reach under a tick's label goes lower, clear of it
+  const float axis_half = 0.5f * atlas.Measure(draw::Font::kSans, size, c.x_label).width;
+  const bool crowded = !c.x_label.empty() && std::any_of(x_labels.begin(), x_labels.end(), [&](const auto& l) {
+    const float half = 0.5f * atlas.Measure(draw::Font::kSans, size, l.second).width;
+    return std::abs(l.first - (plot.x + 0.5f * plot.w)) < half + axis_half + 0.3f * f;
+  });
+  for (size_t i = 0; i < xt.size(); ++i) {
+    const float x = m.X(xt[i]);
+    list.items.push_back({plot, draw::Polyline{{{x, plot.y}, {x, plot.y + plot.h}}, 1.0f, kGrid}, draw::Layer::kBackdrop});
     // below the lowest y label, which is centred on the plot's bottom edge
-    list.items.push_back({full, draw::Text{{lx, plot.y + plot.h + 0.5f * f}, label, f, kMuted,
-                                           draw::Font::kSans, draw::Align::kCenter, draw::Align::kStart}});
+    list.items.push_back({full, draw::Text{{x_labels[i].first, plot.y + plot.h + 0.5f * f},
+                                           x_labels[i].second, f, kMuted, draw::Font::kSans, draw::Align::kCenter,
+                                           draw::Align::kStart}});
   }
   for (double t : yt) {
     const float y = m.Y(t);
@@ -205,7 +323,7 @@ void Axes(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::DrawL
                        1.0f, kAxis};
   frame.closed = true;
   list.items.push_back({full, frame, draw::Layer::kBackdrop});
-  list.items.push_back({full, draw::Text{{plot.x + 0.5f * plot.w, c.area.y + c.area.h - 0.25f * f}, c.x_label, f,
+  list.items.push_back({full, draw::Text{{plot.x + 0.5f * plot.w, c.area.y + c.area.h - (crowded ? 0.12f : 0.25f) * f}, c.x_label, f,
                                          kMuted, draw::Font::kSans, draw::Align::kCenter, draw::Align::kEnd}});
   list.items.push_back({full, draw::Text{{c.area.x + 0.6f * f, c.area.y + 0.45f * f}, c.title, f, kText,
                                          draw::Font::kSansBold}});
@@ -225,7 +343,13 @@ void Marks(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::Draw
     const float x0 = std::clamp(m.X(b.x0), plot.x, plot.x + plot.w), x1 = std::clamp(m.X(b.x1), plot.x, plot.x + plot.w);
     list.items.push_back({plot, draw::RectOf({x0, plot.y, x1 - x0, plot.h}, b.color), draw::Layer::kBackdrop});
   }
-  VLines(c.v_lines, plot, f, [&](double x) { return m.X(x); }, atlas, list);
+  std::vector<draw::Item> labels;  // the lines' labels, over every line of the plot
+  std::vector<draw::Rect> marker_boxes;
+  for (const Marker& marker : c.markers) {
+    const float r = marker.radius_px + 0.2f * f;
+    marker_boxes.push_back({m.X(marker.at.x()) - r, m.Y(marker.at.y()) - r, 2 * r, 2 * r});
+  }
+  VLines(c.v_lines, plot, f, [&](double x) { return m.X(x); }, atlas, marker_boxes, list, labels);
   for (const HLine& l : c.h_lines) {
     const float y = m.Y(l.y);
     draw::Polyline line{{{plot.x, y}, {plot.x + plot.w, y}}, 1.5f, l.color};
@@ -233,9 +357,9 @@ void Marks(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::Draw
     line.dash_off_px = 0.35f * f;
     list.items.push_back({plot, line, draw::Layer::kPath});
     const bool below = y - plot.y < 1.6f * f;  // no room above the line
-    list.items.push_back({plot, draw::Text{{plot.x + plot.w - 0.4f * f, below ? y + 0.3f * f : y - 0.2f * f}, l.label,
-                                           f, l.color, draw::Font::kSans, draw::Align::kEnd,
-                                           below ? draw::Align::kStart : draw::Align::kEnd}});
+    LabelOnBacking(draw::Text{{plot.x + plot.w - 0.4f * f, below ? y + 0.3f * f : y - 0.2f * f}, l.label, f, l.color,
+                              draw::Font::kSans, draw::Align::kEnd, below ? draw::Align::kStart : draw::Align::kEnd},
+                   plot, atlas, labels);
   }
   size_t lines = 0;  // the chart's lines so far: the k-th goes on from (*growing)[k]
   for (const Series& s : c.series) {
@@ -255,14 +379,10 @@ void Marks(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::Draw
       }
       line.points.clear();
     };
-    for (const auto& p : s.points) {
-      if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
-        flush();
-        continue;
-      }
-      line.points.push_back({m.X(p.x()), m.Y(p.y())});
+    for (const auto& run : ClippedRuns(s.points, m.y_lo, m.y_hi)) {
+      for (const auto& p : run) line.points.push_back({m.X(p.x()), m.Y(p.y())});
+      flush();
     }
-    flush();
   }
   for (const Contour& k : c.contours) {
     for (const double level : k.levels) {
@@ -274,10 +394,12 @@ void Marks(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::Draw
   for (const Marker& marker : c.markers) {
     list.items.push_back({plot, draw::Disc{{m.X(marker.at.x()), m.Y(marker.at.y())}, marker.radius_px, 0.0f, marker.color}});
   }
+  list.items.insert(list.items.end(), labels.begin(), labels.end());
   if (c.cursor_x) {
     const float x = m.X(*c.cursor_x);
     list.items.push_back({plot, draw::Polyline{{{x, plot.y}, {x, plot.y + plot.h}}, 1.5f, kText.WithAlpha(0.6f)}, draw::Layer::kPath});
   }
+  OffRangeMarks(c, m, atlas, list);  // over the cursor: its value stays legible
 
 }
 
@@ -328,7 +450,7 @@ void Legend(const Chart& c, const draw::Rect& full, const draw::Rect& plot, text
 }  // namespace
 
 void Draw(const Chart& c, text::GlyphAtlas& atlas, draw::DrawList& list, std::vector<draw::GrowingSimplifier>* growing) {
-  const auto [y_lo, y_hi] = YRange(c);
+  const auto [y_lo, y_hi] = YRangeOf(c);
   const Mapping m{list.Full(), PlotAreaFor(c, y_lo, y_hi, atlas), c.x_min, c.x_max, y_lo, y_hi};
   const size_t first = list.items.size();
   list.items.push_back({m.full, draw::Fill{c.area, kPanel}});

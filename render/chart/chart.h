@@ -3,6 +3,7 @@
 // The dashboard's plot strip uses them; study outputs will use them for chart.png.
 #include <Eigen/Core>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,21 @@ struct Chart {
   // solid series are drawn simplified to within this (render/draw/simplify.h); 0: every sample
   float simplify_px = draw::kSimplifyTolerancePx;
 };
+
+/// A stretch of a series beyond the chart's y range: where it is furthest out.
+struct OffRange {
+  size_t series = 0;   // its index in Chart::series
+  bool above = false;  // beyond the top (else the bottom)
+  Eigen::Vector2d extreme;  // its point furthest out
+};
+
+/// The y range a chart draws: its own bounds where given, the data's (with a margin) otherwise.
+std::pair<double, double> YRangeOf(const Chart& chart);
+
+/// Every stretch of a series beyond the y range, in series order then x order. Draw clips the
+/// lines at the range and marks each stretch on the edge it leaves by (a small arrowhead), with
+/// the value furthest out beside the furthest of each edge.
+std::vector<OffRange> OffRangeOf(const Chart& chart);
 
 /// The smallest 1, 2 or 5 × 10^k that is at least x (> 0).
 double NiceStep(double x);

@@ -32,8 +32,9 @@ class Composer {
  public:
   Composer(const ViewOptions& view, const Layout& layout, text::GlyphAtlas& atlas, const FrameHistory& history,
            LabelSpots& labels, FrameCache& cache)
-      : view_(view), layout_(layout), atlas_(atlas), history_(history.samples),
-        history_generation_(history.generation), extent_m_(history.extent_m), label_spots_(labels),
+      : view_(view), layout_(layout), atlas_(atlas), frame_history_(history), history_(history.samples),
+        history_generation_(history.generation), extent_m_(history.extent_m),
+        whole_extent_m_(history.whole_extent_m), label_spots_(labels),
         formation_trail_(cache.formation_trail), inset_trail_(cache.inset_trail), plot_lines_(cache.plot_lines),
         title_source_(cache.title_source), title_(cache.title), formation_items_(cache.formation_items),
         formation_frame_(cache.formation_frame), formation_t_s_(cache.formation_t_s) {}
@@ -65,6 +66,8 @@ class Composer {
     float zone_radius_px;
     draw::Vec2 scale_label_px;
     std::string scale_label;
+    std::string whole_label;  // the whole path's reach, where the view shows less of it
+    std::optional<std::pair<draw::Vec2, std::string>> sat1_away;  // satellite 1 out of the view: the edge's mark, its label
   };
   // the formation view's labels, placed over what list.items[first_item, end) drew
   void FormationLabels(const Snapshot& s, const Anchors& anchors, size_t first_item,
@@ -78,9 +81,11 @@ class Composer {
   const ViewOptions& view_;
   const Layout& layout_;
   text::GlyphAtlas& atlas_;
+  const FrameHistory& frame_history_;
   const std::vector<Sample>& history_;
   const uint64_t history_generation_;
   const double extent_m_;
+  const double whole_extent_m_;
   LabelSpots& label_spots_;
   TrailView& formation_trail_;
   TrailView& inset_trail_;
@@ -163,9 +168,16 @@ void Dashboard::Observe(const Snapshot& s) {
   const auto reach = [&](const Eigen::Vector3d& r) {
     return view_.camera_3d ? r.norm() : std::max(std::abs(r.x()), std::abs(r.z()));
   };
-  double& extent_m = history_.extent_m;
-  extent_m = std::max({extent_m, reach(s.rel_O.head<3>()), s.zone.radius_m});
-  for (const auto& q : s.reference_path) extent_m = std::max(extent_m, reach(q));
+  double& whole = history_.whole_extent_m;
+  whole = std::max({whole, reach(s.rel_O.head<3>()), s.zone.radius_m});
+  double reference = 0.0;
+  for (const auto& q : s.reference_path) reference = std::max(reference, reach(q));
+  whole = std::max(whole, reference);
+  if (view_.camera_3d) {
+    FitLastOrbit(s, reference);
+  } else {
+    history_.extent_m = whole;
+  }
   // the labels' spots follow every snapshot, drawn or not, so that a frame is the same whichever
   // frames were drawn before it (--frames, --resume): the formation view is laid out and dropped
   // (kept for Compose of the same snapshot, which then need not lay it out again)
@@ -180,15 +192,91 @@ void Dashboard::Observe(const Snapshot& s) {
 
 namespace {
 
+// An axis-aligned box of 2-D points, empty until the first.
+struct Box2 {
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(kInf), hi = Eigen::Vector2d::Constant(-kInf);
+  void Add(const Eigen::Vector2d& p) { lo = lo.cwiseMin(p), hi = hi.cwiseMax(p); }
+  bool Empty() const { return !(lo.x() <= hi.x()); }
+  Eigen::Vector2d Size() const { return hi - lo; }
+};
+
+// Pixels per metre at which `box` (screen-plane metres) fills the view, a 15 % margin around it
+// and at least `min_half_m` either side of its centre.
+double FitScale(const draw::Rect& view, const Box2& box, double min_half_m) {
+  const Eigen::Vector2d size = box.Size().cwiseMax(2.0 * min_half_m);
+  return std::min(view.w / (1.15 * size.x()), view.h / (1.15 * size.y()));
+}
+
 // Pixels per metre of the formation view that holds `extent_m` either side of satellite 1.
 double ScaleOf(const Layout& layout, double extent_m) {
   const draw::Rect& v = layout.formation;
   return 0.5 * std::min(v.w, v.h) / (1.12 * extent_m);
 }
 
+// The part of the 3-D formation view a fitted box goes in: clear of its title row and of the scale
+// bar and legend at its foot.
+draw::Rect FitArea(const Layout& layout, const ViewOptions& view) {
+  const float u = static_cast<float>(view.height_px) / 720.0f;
+  const draw::Rect& v = layout.formation;
+  return {v.x + 48 * u, v.y + 44 * u, v.w - 96 * u, v.h - 44 * u - 72 * u};
+}
+
 }  // namespace
 
-double Dashboard::FormationScale() const { return ScaleOf(layout_, history_.extent_m); }
+FormationFit FitOf(const Layout& layout, const ViewOptions& view, const FrameHistory& history) {
+  const draw::Rect& full = layout.formation;
+  if (!view.camera_3d) return {ScaleOf(layout, history.extent_m), {full.x + 0.5f * full.w, full.y + 0.5f * full.h}};
+  const draw::Rect v = FitArea(layout, view);
+  const draw::Vec2 centre{v.x + 0.5f * v.w, v.y + 0.5f * v.h};
+  Box2 box;
+  box.Add(history.fit_lo_m);
+  box.Add(history.fit_hi_m);
+  const double px_per_m = FitScale(v, box, 1.0);
+  const Eigen::Vector2d mid = 0.5 * (box.lo + box.hi);
+  // screen y runs down, the camera's up up
+  return {px_per_m, centre + draw::Vec2(static_cast<float>(-mid.x() * px_per_m), static_cast<float>(mid.y() * px_per_m))};
+}
+
+void Dashboard::FitLastOrbit(const Snapshot& s, double reference_m) {
+  // the last orbit's trail (the recent quarter of the history is whole), the reference orbit and
+  // the zone, in the screen's plane and in the grid's x-y plane
+  const Camera cam = Camera::Of(view_);
+  const auto screen = [&](const Eigen::Vector3d& r) { return Eigen::Vector2d(r.dot(cam.right), r.dot(cam.up)); };
+  Box2 path, grid;
+  double reach = std::max({1.0, s.zone.radius_m, reference_m});
+  const auto add = [&](const Eigen::Vector3d& r) {
+    path.Add(screen(r));
+    grid.Add(r.head<2>());
+    reach = std::max(reach, r.norm());
+  };
+  const std::vector<Sample>& samples = history_.samples;
+  for (auto it = samples.rbegin(); it != samples.rend() && it->t_s >= s.t_s - s.period_s; ++it) add(it->rel_O_m);
+  for (const Eigen::Vector3d& q : s.reference_path) add(q);
+  // before a whole orbit has passed, the orbit of free motion ahead stands for the rest of it
+  if (s.t_s < s.period_s) {
+    for (const Eigen::Vector3d& q : s.predicted_free_path) add(q);
+  }
+  const double zone = s.zone.radius_m;
+  if (zone > 0.0) {
+    for (const double sign : {-1.0, 1.0}) add({sign * zone, sign * zone, 0.0});
+  }
+  // satellite 1 in the view as well, where the trail still fills half of it so
+  Box2 with_1 = path;
+  with_1.Add(Eigen::Vector2d::Zero());
+  const draw::Rect v = FitArea(layout_, view_);
+  const double trail_px = path.Size().maxCoeff() * FitScale(v, with_1, 1.0);
+  const Box2& fitted = trail_px >= 0.5 * std::min(layout_.formation.w, layout_.formation.h) ? with_1 : path;
+  if (&fitted == &with_1) grid.Add(Eigen::Vector2d::Zero());
+  history_.fit_lo_m = fitted.lo;
+  history_.fit_hi_m = fitted.hi;
+  // the grid reaches past the fitted box by the view's own size, so that it fills the view
+  const double margin_m = std::max(layout_.formation.w, layout_.formation.h) / FitScale(v, fitted, 1.0);
+  history_.grid_lo_m = grid.lo - Eigen::Vector2d::Constant(margin_m);
+  history_.grid_hi_m = grid.hi + Eigen::Vector2d::Constant(margin_m);
+  history_.extent_m = reach;
+}
+
+double Dashboard::FormationScale() const { return FitOf(layout_, view_, history_).px_per_m; }
 
 draw::DrawList Dashboard::Compose(const Snapshot& s) {
   return Composer(view_, layout_, atlas_, history_, label_spots_, cache_).Compose(s);
@@ -249,10 +337,11 @@ namespace {
 
 using RelPx = std::function<Vec2(const Eigen::Vector3d&)>;
 
-// The metric grid through satellite 1 (the Oxz plane, or the x-y plane in 3-D) and the scale bar.
-void MetricGrid(Painter& p, const draw::Rect& view, Vec2 sat1_px, bool camera_3d, double extent_m, double step_m,
+// The metric grid through satellite 1 (the Oxz plane; in 3-D the x-y plane over the history's grid
+// range) and the scale bar.
+void MetricGrid(Painter& p, const draw::Rect& view, Vec2 sat1_px, const FrameHistory* grid_3d, double step_m,
                 float step_px, Vec2 bar0, const RelPx& rel_px) {
-  if (!camera_3d) {
+  if (!grid_3d) {
     for (float x = sat1_px.x() - std::floor((sat1_px.x() - view.x) / step_px) * step_px; x <= view.x + view.w;
          x += step_px) {
       p.Grid({{x, view.y}, {x, view.y + view.h}});
@@ -262,13 +351,13 @@ void MetricGrid(Painter& p, const draw::Rect& view, Vec2 sat1_px, bool camera_3d
       p.Grid({{view.x, y}, {view.x + view.w, y}});
     }
   } else {
-    const int n_lines = static_cast<int>(std::ceil(1.2 * extent_m / step_m));
-    const double half = n_lines * step_m;
-    for (int k = -n_lines; k <= n_lines; ++k) {
-      const double a = k * step_m;
-      p.Grid({rel_px({a, -half, 0}), rel_px({a, half, 0})});
-      p.Grid({rel_px({-half, a, 0}), rel_px({half, a, 0})});
-    }
+    const Eigen::Vector2d& lo = grid_3d->grid_lo_m;
+    const Eigen::Vector2d& hi = grid_3d->grid_hi_m;
+    const double x0 = std::floor(lo.x() / step_m) * step_m, x1 = std::ceil(hi.x() / step_m) * step_m;
+    const double y0 = std::floor(lo.y() / step_m) * step_m, y1 = std::ceil(hi.y() / step_m) * step_m;
+    constexpr int kMaxLines = 400;  // a grid range of many steps (never at a fitted scale)
+    for (int k = 0; k <= kMaxLines && x0 + k * step_m <= x1; ++k) p.Grid({rel_px({x0 + k * step_m, y0, 0}), rel_px({x0 + k * step_m, y1, 0})});
+    for (int k = 0; k <= kMaxLines && y0 + k * step_m <= y1; ++k) p.Grid({rel_px({x0, y0 + k * step_m, 0}), rel_px({x1, y0 + k * step_m, 0})});
   }
   p.Line({bar0, bar0 + Vec2(step_px, 0)}, 3.0f, kText);
 }
@@ -301,6 +390,9 @@ void ZoneShape(Painter& p, const draw::Rect& view, Vec2 sat1_px, const Snapshot&
     vp.row(0).head<3>() = sx * cam.right.cast<float>().transpose();
     vp.row(1).head<3>() = sy * cam.up.cast<float>().transpose();
     vp.row(2).head<3>() = -sz * cam.toward.cast<float>().transpose();
+    // satellite 1 where the view puts it (clip y up)
+    vp(0, 3) = (sat1_px.x() - (view.x + 0.5f * view.w)) / (0.5f * view.w);
+    vp(1, 3) = -(sat1_px.y() - (view.y + 0.5f * view.h)) / (0.5f * view.h);
     vp(3, 3) = 1.0f;
     p.Add(draw::SphereMesh(Eigen::Vector3f::Zero(), static_cast<float>(s.zone.radius_m), c.WithAlpha(0.3f), vp),
           draw::Layer::kBackdrop);
@@ -364,6 +456,33 @@ std::optional<std::pair<Vec2, const char*>> Satellites(Painter& p, const Snapsho
   return control;
 }
 
+// Satellite 1 outside the view (a 3-D view following the last orbit far from it): an arrowhead on
+// the view's edge toward it, and where its label goes; nothing while it is in the view.
+std::optional<std::pair<Vec2, std::string>> MarkOutOfView(Painter& p, const draw::Rect& view, Vec2 sat1_px,
+                                                           double distance_m) {
+  const float u = p.u, inset = 16 * u;
+  const Vec2 centre{view.x + 0.5f * view.w, view.y + 0.5f * view.h};
+  const Vec2 d = sat1_px - centre;
+  const float half_w = 0.5f * view.w - inset, half_h = 0.5f * view.h - inset;
+  if (std::abs(d.x()) <= half_w && std::abs(d.y()) <= half_h) return std::nullopt;
+  constexpr float kFar = std::numeric_limits<float>::infinity();
+  const float t = std::min(std::abs(d.x()) > 0 ? half_w / std::abs(d.x()) : kFar,
+                           std::abs(d.y()) > 0 ? half_h / std::abs(d.y()) : kFar);
+  const Vec2 e = centre + t * d, dir = d.normalized(), side(-dir.y(), dir.x());
+  p.Add(draw::Triangles{{e + 7 * u * dir, e - 5 * u * dir + 6 * u * side, e - 5 * u * dir - 6 * u * side}, kSat1});
+  const std::string label = distance_m >= 1e3 ? Format("1 at %.1f km", distance_m / 1e3) : Format("1 at %.0f m", distance_m);
+  return std::pair{e - 12 * u * dir, label};
+}
+
+// "whole path: to 342 km" where the view, following the last orbit, shows much less (`shown_m` from
+// its middle) than the whole path's reach; empty otherwise.
+std::string WholePathLabel(double shown_m, double whole_extent_m) {
+  if (whole_extent_m < 1.5 * shown_m) return "";
+  const char* fmt = whole_extent_m >= 1e4 ? "whole path: to %.0f km" : whole_extent_m >= 1e3 ? "whole path: to %.1f km"
+                                                                                            : "whole path: to %.0f m";
+  return Format(fmt, whole_extent_m >= 1e3 ? whole_extent_m / 1e3 : whole_extent_m);
+}
+
 }  // namespace
 
 void Composer::FormationView(const Snapshot& s, draw::DrawList& list) {
@@ -373,14 +492,15 @@ void Composer::FormationView(const Snapshot& s, draw::DrawList& list) {
   Painter p{list, view, u};
   full.Add(draw::Fill{view, kPanel});
   const size_t first_item = list.items.size();
-  const double px_per_m = ScaleOf(layout_, extent_m_);
+  const FormationFit fit = FitOf(layout_, view_, frame_history_);
+  const double px_per_m = fit.px_per_m;
   const Camera cam = Camera::Of(view_);
-  const Vec2 sat1_px{view.x + 0.5f * view.w, view.y + 0.5f * view.h};
+  const Vec2 sat1_px = fit.sat1_px;
   const Projector rel_px{sat1_px, static_cast<float>(px_per_m), cam};
   const double step_m = chart::NiceStep(55.0 * u / px_per_m);
   const float step_px = static_cast<float>(step_m * px_per_m);
   const Vec2 bar0{view.x + 18 * u, view.y + view.h - 18 * u};
-  MetricGrid(p, view, sat1_px, view_.camera_3d, extent_m_, step_m, step_px, bar0, rel_px);
+  MetricGrid(p, view, sat1_px, view_.camera_3d ? &frame_history_ : nullptr, step_m, step_px, bar0, rel_px);
   FlowStreaks(p, view, s);
   ZoneShape(p, view, sat1_px, s, cam, view_.camera_3d, px_per_m, extent_m_);
   const size_t trail = DrawPaths(s, list, view, rel_px, formation_trail_);
@@ -388,6 +508,7 @@ void Composer::FormationView(const Snapshot& s, draw::DrawList& list) {
   const float body_r = 8 * u, plate_half = 24 * u;
   const Vec2 at[2] = {sat1_px, rel_px(s.rel_O.head<3>())};
   const auto control = Satellites(p, s, at, body_r, plate_half, cam);
+  const auto sat1_away = MarkOutOfView(p, view, sat1_px, s.rel_O.head<3>().norm());
   const size_t inset_trail =
       s.zone.radius_m > 0.0 && s.zone.radius_m * px_per_m < 0.08 * std::min(view.w, view.h)
           ? ZoneInset(s, view, rel_px, list)
@@ -395,7 +516,10 @@ void Composer::FormationView(const Snapshot& s, draw::DrawList& list) {
 
   // the labels, last: placed where they hide the least of what is drawn
   Anchors anchors{{at[0], at[1]}, body_r, plate_half, control, {}, {}, 0.0f,
-                  bar0 + Vec2(0.5f * step_px, -7 * u), Format("%g m", step_m)};
+                  bar0 + Vec2(0.5f * step_px, -7 * u), Format("%g m", step_m), WholePathLabel(view_.camera_3d ? 0.5 * (frame_history_.fit_hi_m - frame_history_.fit_lo_m).maxCoeff()
+                                                                  : extent_m_,
+                                                 whole_extent_m_),
+                  sat1_away};
   for (const auto& a : kAxes) {
     const Vec2 d = cam.Dir(a.e) * 64.0f * u;
     if (d.norm() >= 8.0f * u) anchors.axes.emplace_back(d, a.label);
@@ -433,6 +557,16 @@ void Composer::FormationLabels(const Snapshot& s, const Anchors& a, size_t first
   fixed("air", {{view.x + view.w - 12 * u, view.y + 10 * u}, s.air ? "← oncoming air" : "air off (gravity alone)",
                 13 * u, s.air ? kFlow.WithAlpha(1.0f) : kMuted, draw::Font::kSans, Align::kEnd});
   fixed("scale", {a.scale_label_px, a.scale_label, 13 * u, kText, draw::Font::kSans, Align::kCenter, Align::kEnd});
+  if (a.sat1_away) {
+    // inside the view, beside the arrowhead, on the side away from the edge
+    const Vec2 at = a.sat1_away->first;
+    const Vec2 in = Vec2(view.x + 0.5f * view.w, view.y + 0.5f * view.h) - at;
+    labels.Place("sat1_away", {{}, a.sat1_away->second, 12 * u, kSat1}, SpotsAround(at, {4 * u, 16 * u, 32 * u}, in), halo);
+  }
+  if (!a.whole_label.empty()) {
+    fixed("whole", {{view.x + 18 * u, view.y + view.h - 42 * u}, a.whole_label, 12 * u, kMuted, draw::Font::kSans,
+                    Align::kStart, Align::kEnd});
+  }
   labels.MarkFrom(list.items.size() - Legend(s, view, list));
   const Color colors[2] = {kSat1, kSat2};
   for (size_t i = 0; i < 2; ++i) {
@@ -714,17 +848,27 @@ void Composer::Numbers(const Snapshot& s, draw::DrawList& list) {
   line("J = ∫|u|² dt", Format("%.1f s", s.control_effort_s), kText);
 }
 
+std::vector<draw::Rect> PlotSlots(const Layout& layout, const ViewOptions& view) {
+  const float u = static_cast<float>(view.height_px) / 720.0f;
+  const draw::Rect& box = layout.plots;
+  const int count = std::max<int>(1, static_cast<int>(view.plots.size()));
+  const float gap = 10 * u, w = (box.w - static_cast<float>(count - 1) * gap) / static_cast<float>(count);
+  std::vector<draw::Rect> slots;
+  for (size_t slot = 0; slot < view.plots.size(); ++slot) {
+    slots.push_back({box.x + static_cast<float>(slot) * (w + gap), box.y, w, box.h});
+  }
+  return slots;
+}
+
 void Composer::Plots(const Snapshot& s, draw::DrawList& list) {
   const float u = static_cast<float>(view_.height_px) / 720.0f;
-  const draw::Rect& box = layout_.plots;
-  const int count = std::max<int>(1, static_cast<int>(view_.plots.size()));
-  const float gap = 10 * u, w = (box.w - static_cast<float>(count - 1) * gap) / static_cast<float>(count);
+  const std::vector<draw::Rect> slots = PlotSlots(layout_, view_);
   for (size_t slot = 0; slot < view_.plots.size(); ++slot) {
     const std::string& name = view_.plots[slot];
     const PlotFunction plot = FindPlot(name);
     // the scene reader accepts only the names of PlotNames() (engine/scene/families.h)
     if (!plot) throw std::invalid_argument("the dashboard has no plot named \"" + name + "\"");
-    const PlotInput in{s, history_, {box.x + static_cast<float>(slot) * (w + gap), box.y, w, box.h}, u};
+    const PlotInput in{s, history_, slots[slot], u};
     chart::Chart chart = plot(in);
     chart.simplify_px = view_.simplify_px;
     if (plot_lines_.size() <= slot) plot_lines_.resize(slot + 1);

@@ -40,6 +40,8 @@ struct Layout {
   draw::Rect header, formation, close_up, numbers, plots;
 };
 Layout LayoutOf(const ViewOptions& view);
+/// The plot strip's slots, one a plot of view.plots, left to right.
+std::vector<draw::Rect> PlotSlots(const Layout& layout, const ViewOptions& view);
 
 struct Projector;  // render/dashboard/painter.h
 
@@ -49,8 +51,25 @@ struct FrameHistory {
   static constexpr size_t kMaxSamples = 8192;
   std::vector<Sample> samples;  // in time order; at kMaxSamples the older three quarters thinned
   uint64_t generation = 0;      // how many times the samples were thinned
-  double extent_m = 1.0;        // largest |x| or |z| seen (trail, zone, reference), for the auto-fit
+  // the formation view's half size: the largest |x| or |z| seen (trail, zone, reference) in Oxz; in
+  // 3-D the largest |r| of the last orbit's trail (and the zone, the reference), so that the view
+  // follows the formation, with the whole path's largest |r| beside the scale bar
+  double extent_m = 1.0;
+  double whole_extent_m = 1.0;
+  // 3-D: the box the view fits, in the screen's plane (camera right, up; m from satellite 1): the last
+  // orbit's trail, with satellite 1 where the trail still fills half the view with it; and the x-y
+  // range the grid covers
+  Eigen::Vector2d fit_lo_m{-1.0, -1.0}, fit_hi_m{1.0, 1.0};
+  Eigen::Vector2d grid_lo_m{-1.0, -1.0}, grid_hi_m{1.0, 1.0};
 };
+
+/// Where the formation view puts satellite 1 and at what scale: centred on it, holding the whole
+/// trail, in Oxz; fitting the last orbit's trail in 3-D (FrameHistory's box).
+struct FormationFit {
+  double px_per_m;
+  draw::Vec2 sat1_px;
+};
+FormationFit FitOf(const Layout& layout, const ViewOptions& view, const FrameHistory& history);
 
 /// Each label's spot in the last frame laid out (render/dashboard/labels.h): what keeps a label
 /// where it was while its spot stays free.
@@ -108,6 +127,9 @@ class Dashboard {
   const LabelSpots& label_spots() const { return label_spots_; }
 
  private:
+  // FrameHistory's 3-D box and extent for the snapshot just added
+  void FitLastOrbit(const Snapshot& s, double reference_m);
+
   ViewOptions view_;
   Layout layout_;
   text::GlyphAtlas& atlas_;

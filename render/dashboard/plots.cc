@@ -63,8 +63,9 @@ chart::Chart DistancePlot(const PlotInput& in) {
 }
 
 chart::Chart ClearancePlot(const PlotInput& in) {
-  // distance − R near the zone: the skim is a small fraction of the approach
-  chart::Chart c = in.Make("clearance to the zone [m]");
+  // distance − R near the zone: the skim is a small fraction of the approach, so the range is
+  // chosen (to 3R) and says so; the approach above it is marked on the top edge
+  chart::Chart c = in.Make("clearance to the zone, near 0 [m]");
   double lowest = -1.0;
   for (const Sample& k : in.history) lowest = std::min(lowest, k.distance_m - k.zone_radius_m);
   c.y_min = 1.15 * lowest;

@@ -50,8 +50,26 @@ void ContactSheet::Add(int64_t index, double t_s, double t_orbits, const image::
   thumbs_.push_back(std::move(t));
 }
 
+std::vector<ContactSheet::Label> ContactSheet::Labels(text::GlyphAtlas& atlas) const {
+  std::vector<Label> labels;
+  for (size_t k = 0; k < thumbs_.size(); ++k) {
+    const int x0 = kGap + static_cast<int>(k % kColumns) * (thumb_w_ + kGap);
+    const int y0 = kGap + static_cast<int>(k / kColumns) * (thumb_h_ + kLabelH + kGap);
+    // in 13 px unless that is wider than the thumbnail (small frames), then smaller down to 7 px,
+    // then elided
+    int size = 13;
+    while (size > 7 && atlas.Measure(draw::Font::kSans, size, thumbs_[k].label).width > static_cast<float>(thumb_w_)) --size;
+    Label l{{}, text::Elide(atlas, draw::Font::kSans, size, thumbs_[k].label, static_cast<float>(thumb_w_)), size};
+    const text::Metrics m = atlas.Measure(draw::Font::kSans, size, l.text);
+    const float baseline = static_cast<float>(y0 + thumb_h_ + 17);
+    l.box = {static_cast<float>(x0), baseline - m.ascent, m.width, m.ascent + m.descent};
+    labels.push_back(std::move(l));
+  }
+  return labels;
+}
+
 image::Rgb8 ContactSheet::Compose(text::GlyphAtlas& atlas) const {
-  const int columns = 4, label_h = 24, gap = 12;
+  const int columns = kColumns, label_h = kLabelH, gap = kGap;
   const int rows = static_cast<int>((thumbs_.size() + columns - 1) / columns);
   image::Rgb8 sheet;
   sheet.width = columns * thumb_w_ + (columns + 1) * gap;
@@ -64,6 +82,7 @@ image::Rgb8 ContactSheet::Compose(text::GlyphAtlas& atlas) const {
     for (int c = 0; c < 3; ++c) d[c] = static_cast<uint8_t>(std::lround(d[c] + alpha * (rgb[c] - d[c])));
   };
   const uint8_t label_rgb[3] = {0xe6, 0xe9, 0xef};
+  const std::vector<Label> labels = Labels(atlas);
   for (size_t k = 0; k < thumbs_.size(); ++k) {
     const Thumb& t = thumbs_[k];
     const int x0 = gap + static_cast<int>(k % columns) * (thumb_w_ + gap);
@@ -71,11 +90,10 @@ image::Rgb8 ContactSheet::Compose(text::GlyphAtlas& atlas) const {
     for (int y = 0; y < thumb_h_; ++y) {
       for (int x = 0; x < thumb_w_; ++x) put(x0 + x, y0 + y, &t.pixels.pixels[3 * static_cast<size_t>(y * thumb_w_ + x)], 1.0f);
     }
-    // the label from the glyph atlas, blended by coverage; in 13 px unless that is wider than the
-    // thumbnail (small frames), then smaller down to 7 px, then elided
-    int size = 13;
-    while (size > 7 && atlas.Measure(draw::Font::kSans, size, t.label).width > static_cast<float>(thumb_w_)) --size;
-    const std::string label = text::Elide(atlas, draw::Font::kSans, size, t.label, static_cast<float>(thumb_w_));
+    // the label from the glyph atlas, blended by coverage
+    const Label& l = labels[k];
+    const std::string& label = l.text;
+    const int size = l.size_px;
     const int baseline = y0 + thumb_h_ + 17;
     int pen = x0;
     for (const char32_t cp : text::DecodeUtf8(label)) {

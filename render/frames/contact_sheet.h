@@ -25,10 +25,26 @@ class ContactSheet {
   /// The sheet, with each thumbnail's time beneath it.
   image::Rgb8 Compose(text::GlyphAtlas& atlas) const;
 
+  /// Each thumbnail's label: where it is drawn (its text's box, in the sheet's pixels), its text
+  /// (elided to the thumbnail's width) and its size.
+  struct Label {
+    draw::Rect box;
+    std::string text;
+    int size_px;
+  };
+  std::vector<Label> Labels(text::GlyphAtlas& atlas) const;
+  /// A thumbnail's cell: where its pixels go.
+  draw::Rect Cell(size_t k) const {
+    return {static_cast<float>(kGap + static_cast<int>(k % kColumns) * (thumb_w_ + kGap)),
+            static_cast<float>(kGap + static_cast<int>(k / kColumns) * (thumb_h_ + kLabelH + kGap)),
+            static_cast<float>(thumb_w_), static_cast<float>(thumb_h_ + kLabelH)};
+  }
+
   /// The frames a sheet of `cells` takes from `frame_count`: evenly spaced, first and last included.
   static std::vector<int64_t> Picks(int64_t frame_count, int cells);
 
  private:
+  static constexpr int kColumns = 4, kLabelH = 24, kGap = 12;
   struct Thumb {
     int64_t index;
     std::string label;

@@ -38,6 +38,20 @@ Report WriteStudySummary(const fs::path& dir, const nlohmann::ordered_json& summ
   return report;
 }
 
+}  // namespace
+
+dashboard::StudyChartOptions StudyChartOptionsOf(const StudyPlan& plan, const StudyTable& t, const ViewSpec& view) {
+  dashboard::StudyChartOptions chart{static_cast<int>(view.width_px), static_cast<int>(view.height_px),
+                                     plan.chart, plan.feasible, plan.transition_label, plan.limits,
+                                     plan.axis1, plan.axis2, plan.log1, plan.log2, std::nullopt,
+                                     plan.monte_carlo};
+  const StudySelection best = SelectBest(t, plan);
+  if (best.found) chart.best = best.point;
+  return chart;
+}
+
+namespace {
+
 // The outputs of a whole study, from its table: what `run` and `merge` both write; throws IoError.
 Report WriteStudyOutputs(const fs::path& dir, const StudyPlan& plan, const StudyTable& t, const SceneSpec& spec,
                       const std::string& scene_path, bool render, const nlohmann::ordered_json& timings) {
@@ -46,12 +60,7 @@ Report WriteStudyOutputs(const fs::path& dir, const StudyPlan& plan, const Study
   WriteFileAtomic(dir / "scene.resolved.toml", ResolvedToml(spec));
   WriteFileAtomic(dir / "study.csv", StudyCsv(t));
   if (render) {
-    dashboard::StudyChartOptions chart{static_cast<int>(view.width_px), static_cast<int>(view.height_px),
-                                       plan.chart, plan.feasible, plan.transition_label, plan.limits,
-                                       plan.axis1, plan.axis2, plan.log1, plan.log2, std::nullopt,
-                                       plan.monte_carlo};
-    const StudySelection best = SelectBest(t, plan);
-    if (best.found) chart.best = best.point;
+    const dashboard::StudyChartOptions chart = StudyChartOptionsOf(plan, t, view);
     try {
       WriteFileAtomic(dir / "chart.png",
                       offscreen::RenderPng([&](text::GlyphAtlas& atlas) { return dashboard::StudyChart(t, chart, atlas); },

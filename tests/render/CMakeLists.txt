@@ -22,6 +22,8 @@ aeroform_test(render_reduced_test LABEL golden COST 30 SOURCES golden/reduced_te
               LIBS aeroform_scene aeroform_dashboard aeroform_gl aeroform_image)
 aeroform_test(render_scene_overlap_test LABEL golden COST 300 SOURCES dashboard/scene_overlap_test.cc
               LIBS aeroform_scene aeroform_dashboard)
+aeroform_test(render_picture_overlap_test LABEL golden COST 400 SOURCES dashboard/picture_overlap_test.cc
+              LIBS aeroform_run aeroform_dashboard aeroform_frames)
 aeroform_test(render_compose_test LABEL unit COST 60 SOURCES dashboard/compose_test.cc LIBS aeroform_dashboard aeroform_scene)
 aeroform_test(render_review_test LABEL cli COST 10 SOURCES review/review_test.cc LIBS aeroform_review)
 add_dependencies(render_review_test aeroform)

@@ -12,8 +12,12 @@
 #include <vector>
 
 #include "engine/scene/scene.h"
+#include "render/chart/chart.h"
 #include "render/dashboard/dashboard.h"
+#include "render/dashboard/painter.h"
+#include "render/dashboard/plots.h"
 #include "render/draw/overlap.h"
+#include "tests/render/dashboard/shipped_scenes.h"
 
 namespace aeroform::dashboard {
 namespace {
@@ -21,20 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Scene files that run (study files run other scenes).
-std::vector<fs::path> ShippedRunScenes() {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(AEROFORM_SOURCE_DIR "/scenes")) {
-    if (e.path().extension() != ".toml") continue;
-    std::ifstream in(e.path());
-    std::stringstream text;
-    text << in.rdbuf();
-    if (text.str().find("\n[study]") == std::string::npos && text.str().rfind("[study]", 0) != 0) {
-      out.push_back(e.path());
-    }
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<fs::path> ShippedRunScenes() { return testing::ShippedScenes(false); }
 
 std::string Describe(const draw::Item& item) {
   if (const auto* t = std::get_if<draw::Text>(&item.shape)) return "text \"" + t->utf8 + "\"";
@@ -45,11 +36,27 @@ std::string Describe(const draw::Item& item) {
   return s.str();
 }
 
-// Composes `frames_wanted` frames spread over the run (and the last) and reports every collision.
+bool Inside(const draw::Rect& r, const draw::Vec2& p) {
+  constexpr float e = 0.01f;
+  return p.x() >= r.x - e && p.x() <= r.x + r.w + e && p.y() >= r.y - e && p.y() <= r.y + r.h + e;
+}
+
+// The points of an item that must lie in its clip (a line's centre line, a disc's centre).
+std::vector<draw::Vec2> PointsOf(const draw::Item& item) {
+  if (const auto* l = std::get_if<draw::Polyline>(&item.shape)) return l->points;
+  if (const auto* t = std::get_if<draw::Triangles>(&item.shape)) return t->corners;
+  if (const auto* d = std::get_if<draw::Disc>(&item.shape)) return {d->center};
+  return {};
+}
+
+// Composes `frames_wanted` frames spread over the run (and the last) and reports every collision,
+// every item of a plot that reaches outside it, every stretch of a series beyond a plot's range
+// that is not marked, and every 3-D frame whose last orbit's path spans less than half the
+// formation view's shorter side (after the first orbit).
 class Collect : public RunObserver {
  public:
   Collect(const ViewOptions& view, int64_t frame_count, int frames_wanted, text::GlyphAtlas& atlas)
-      : atlas_(atlas), dashboard_(view, atlas), every_(std::max<int64_t>(1, frame_count / frames_wanted)),
+      : atlas_(atlas), view_(view), dashboard_(view, atlas), every_(std::max<int64_t>(1, frame_count / frames_wanted)),
         last_(frame_count - 1) {}
   bool OnFrame(const Snapshot& s) override {
     dashboard_.Observe(s);
@@ -67,13 +74,65 @@ class Collect : public RunObserver {
       reports.push_back("frame " + std::to_string(s.frame) + ": " + Describe(list.items[c.text]) + at.str() + " over " +
                         Describe(list.items[c.other]));
     }
+    CheckPlots(s, list);
+    if (view_.camera_3d && s.t_s >= s.period_s) CheckFollows(s);
     return true;
   }
-  std::vector<std::string> reports;
+  std::vector<std::string> reports;  // collisions
+  std::vector<std::string> hidden;   // data a plot or view leaves out without saying so
   int composed = 0;
 
  private:
+  void CheckPlots(const Snapshot& s, const draw::DrawList& list) {
+    const float u = static_cast<float>(view_.height_px) / 720.0f;
+    const std::vector<draw::Rect> slots = PlotSlots(LayoutOf(view_), view_);
+    for (size_t i = 0; i < slots.size(); ++i) {
+      const chart::Chart c = FindPlot(view_.plots[i])(PlotInput{s, dashboard_.history().samples, slots[i], u});
+      const draw::Rect plot = chart::PlotArea(c, atlas_);
+      const std::string where = "frame " + std::to_string(s.frame) + ", plot " + view_.plots[i] + ": ";
+      size_t marks = 0;
+      for (const draw::Item& item : list.items) {
+        if (!(item.clip == plot)) continue;
+        for (const draw::Vec2& p : PointsOf(item)) {
+          if (!Inside(plot, p)) hidden.push_back(where + Describe(item) + " reaches outside the plot");
+        }
+        const auto* t = std::get_if<draw::Triangles>(&item.shape);
+        const bool series_colour = t && std::any_of(c.series.begin(), c.series.end(),
+                                                    [&](const chart::Series& k) { return k.color == t->color; });
+        marks += series_colour && t->corners.size() == 3 &&
+                 (t->corners[0].y() == plot.y || t->corners[0].y() == plot.y + plot.h);
+      }
+      const size_t off = chart::OffRangeOf(c).size();
+      if (marks != off) {
+        hidden.push_back(where + std::to_string(off) + " stretches beyond the range, " + std::to_string(marks) + " marked");
+      }
+    }
+  }
+
+  void CheckFollows(const Snapshot& s) {
+    const Layout layout = LayoutOf(view_);
+    const FormationFit fit = FitOf(layout, view_, dashboard_.history());
+    const Projector to_px{fit.sat1_px, static_cast<float>(fit.px_per_m), Camera::Of(view_)};
+    draw::Vec2 lo(1e30f, 1e30f), hi(-1e30f, -1e30f);
+    Eigen::Vector3d lo_m = Eigen::Vector3d::Constant(1e30), hi_m = -lo_m;
+    const auto& samples = dashboard_.history().samples;
+    for (auto it = samples.rbegin(); it != samples.rend() && it->t_s >= s.t_s - s.period_s; ++it) {
+      const draw::Vec2 p = to_px(it->rel_O_m);
+      lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+      lo_m = lo_m.cwiseMin(it->rel_O_m), hi_m = hi_m.cwiseMax(it->rel_O_m);
+    }
+    // the view holds at least 1 m either side: a path within it (the satellites met, their icons
+    // larger than their motion) is shown whole, not magnified
+    if ((hi_m - lo_m).maxCoeff() < 2.0) return;
+    const float span = (hi - lo).maxCoeff(), need = 0.5f * std::min(layout.formation.w, layout.formation.h);
+    if (span < need) {
+      hidden.push_back("frame " + std::to_string(s.frame) + ": the last orbit's path spans " + std::to_string(span) +
+                       " px of the formation view, less than " + std::to_string(need));
+    }
+  }
+
   text::GlyphAtlas& atlas_;
+  ViewOptions view_;
   Dashboard dashboard_;
   int64_t every_, last_;
 };
@@ -96,6 +155,9 @@ TEST(SceneOverlap, NoTextInAnyShippedSceneCoversOtherTextOrShapes) {
     std::string first;
     for (size_t i = 0; i < std::min<size_t>(collect.reports.size(), 12); ++i) first += "\n  " + collect.reports[i];
     EXPECT_TRUE(collect.reports.empty()) << collect.reports.size() << " collisions:" << first;
+    std::string hidden;
+    for (size_t i = 0; i < std::min<size_t>(collect.hidden.size(), 12); ++i) hidden += "\n  " + collect.hidden[i];
+    EXPECT_TRUE(collect.hidden.empty()) << collect.hidden.size() << " hidden:" << hidden;
   }
 }
 
