@@ -51,8 +51,8 @@ std::vector<draw::Vec2> PointsOf(const draw::Item& item) {
 
 // Composes `frames_wanted` frames spread over the run (and the last) and reports every collision,
 // every item of a plot that reaches outside it, every stretch of a series beyond a plot's range
-// that is not marked, and every 3-D frame whose last orbit's path spans less than half the
-// formation view's shorter side (after the first orbit).
+// that is not marked (in the frames composed), and every 3-D frame whose last orbit's path spans
+// less than half the formation view's shorter side (all frames after the first orbit).
 class Collect : public RunObserver {
  public:
   Collect(const ViewOptions& view, int64_t frame_count, int frames_wanted, text::GlyphAtlas& atlas)
@@ -60,6 +60,7 @@ class Collect : public RunObserver {
         last_(frame_count - 1) {}
   bool OnFrame(const Snapshot& s) override {
     dashboard_.Observe(s);
+    if (view_.camera_3d && s.t_s >= s.period_s) CheckFollows(s);  // every frame: it composes nothing
     if (s.frame % every_ != 0 && s.frame != last_) return true;
     const draw::DrawList list = dashboard_.Compose(s);
     ++composed;
@@ -75,7 +76,6 @@ class Collect : public RunObserver {
                         Describe(list.items[c.other]));
     }
     CheckPlots(s, list);
-    if (view_.camera_3d && s.t_s >= s.period_s) CheckFollows(s);
     return true;
   }
   std::vector<std::string> reports;  // collisions
@@ -114,17 +114,15 @@ class Collect : public RunObserver {
     const FormationFit fit = FitOf(layout, view_, dashboard_.history());
     const Projector to_px{fit.sat1_px, static_cast<float>(fit.px_per_m), Camera::Of(view_)};
     draw::Vec2 lo(1e30f, 1e30f), hi(-1e30f, -1e30f);
-    Eigen::Vector3d lo_m = Eigen::Vector3d::Constant(1e30), hi_m = -lo_m;
     const auto& samples = dashboard_.history().samples;
     for (auto it = samples.rbegin(); it != samples.rend() && it->t_s >= s.t_s - s.period_s; ++it) {
       const draw::Vec2 p = to_px(it->rel_O_m);
       lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-      lo_m = lo_m.cwiseMin(it->rel_O_m), hi_m = hi_m.cwiseMax(it->rel_O_m);
     }
-    // the view holds at least 1 m either side: a path within it (the satellites met, their icons
-    // larger than their motion) is shown whole, not magnified
-    if ((hi_m - lo_m).maxCoeff() < 2.0) return;
     const float span = (hi - lo).maxCoeff(), need = 0.5f * std::min(layout.formation.w, layout.formation.h);
+    // the view holds at least 1 m either side of its middle: a path within 2 m on the screen (the
+    // satellites met, their icons larger than their motion) is shown whole, not magnified
+    if (span / fit.px_per_m < 2.0) return;
     if (span < need) {
       hidden.push_back("frame " + std::to_string(s.frame) + ": the last orbit's path spans " + std::to_string(span) +
                        " px of the formation view, less than " + std::to_string(need));
