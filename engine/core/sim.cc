@@ -94,9 +94,8 @@ std::array<Eigen::Vector3d, 2> SlewAndForces(const Model& model, const ControlCo
 // The step's control, realised, commanded and demanded, into the record and the state.
 void RecordControl(const Model& model, const ControlCommand& cmd, const std::array<Eigen::Vector3d, 2>& f_cmd_O,
                    State& state, StepRecord& rec) {
-  const Eigen::Vector3d own_difference = state.own_accel_O_mps2[1] - state.own_accel_O_mps2[0];
-  rec.du_mps2 = state.sat[1].f_O - state.sat[0].f_O + own_difference;
-  rec.du_cmd_mps2 = f_cmd_O[1] - f_cmd_O[0] + own_difference;
+  rec.du_mps2 = state.ForceDifference();
+  rec.du_cmd_mps2 = f_cmd_O[1] - f_cmd_O[0] + (state.own_accel_O_mps2[1] - state.own_accel_O_mps2[0]);
   rec.du_dem_mps2 = cmd.du_dem_mps2;
   // an actuator of the controller's own gives its control itself (§8: the thrust direction)
   rec.u = cmd.u_own ? *cmd.u_own : ControlOfForceDifference(model, rec.du_mps2);

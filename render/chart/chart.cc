@@ -192,8 +192,10 @@ std::pair<double, double> YRangeOf(const Chart& c) {
   return {y_lo, y_hi};
 }
 
-std::vector<OffRange> OffRangeOf(const Chart& c) {
-  const auto [y_lo, y_hi] = YRangeOf(c);
+namespace {
+
+// The stretches beyond [y_lo, y_hi] (OffRangeOf, for a range known already).
+std::vector<OffRange> OffRangeIn(const Chart& c, double y_lo, double y_hi) {
   std::vector<OffRange> out;
   for (size_t i = 0; i < c.series.size(); ++i) {
     std::optional<OffRange> run;
@@ -210,12 +212,20 @@ std::vector<OffRange> OffRangeOf(const Chart& c) {
   return out;
 }
 
+}  // namespace
+
+std::vector<OffRange> OffRangeOf(const Chart& c) {
+  const auto [y_lo, y_hi] = YRangeOf(c);
+  return OffRangeIn(c, y_lo, y_hi);
+}
+
 namespace {
 
-// A series' line as polylines inside the y range [y_lo, y_hi]: cut where it crosses an edge (the
-// crossing interpolated), NaN breaking it.
-std::vector<std::vector<Eigen::Vector2d>> ClippedRuns(const std::vector<Eigen::Vector2d>& points, double y_lo, double y_hi) {
-  std::vector<std::vector<Eigen::Vector2d>> runs(1);
+// A series' line as polylines inside the y range [y_lo, y_hi], handed over a point at a time
+// (`add`) and a polyline at a time (`end`): cut where it crosses an edge (the crossing
+// interpolated), NaN breaking it.
+template <class Add, class End>
+void ClippedRuns(const std::vector<Eigen::Vector2d>& points, double y_lo, double y_hi, const Add& add, const End& end) {
   const auto inside = [&](const Eigen::Vector2d& p) { return p.y() >= y_lo && p.y() <= y_hi; };
   const auto cut = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double y) {
     const double t = (y - a.y()) / (b.y() - a.y());
@@ -224,7 +234,7 @@ std::vector<std::vector<Eigen::Vector2d>> ClippedRuns(const std::vector<Eigen::V
   const Eigen::Vector2d* last = nullptr;
   for (const auto& p : points) {
     if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
-      runs.emplace_back();
+      end();
       last = nullptr;
       continue;
     }
@@ -236,23 +246,23 @@ std::vector<std::vector<Eigen::Vector2d>> ClippedRuns(const std::vector<Eigen::V
       if (b.y() > y_hi) b = a.y() < y_hi ? cut(a, b, y_hi) : b;
       if (b.y() < y_lo) b = a.y() > y_lo ? cut(a, b, y_lo) : b;
       if (inside(a) && inside(b)) {
-        if (!inside(*last)) runs.emplace_back(1, a);
-        runs.back().push_back(b);
+        if (!inside(*last)) end(), add(a);
+        add(b);
       }
-      if (!inside(p)) runs.emplace_back();
+      if (!inside(p)) end();
     } else if (inside(p)) {
-      runs.back().push_back(p);
+      add(p);
     }
     last = &p;
   }
-  return runs;
+  end();
 }
 
 // The marks of the stretches beyond the y range: an arrowhead on the edge at each, pointing out,
 // and beside the furthest of each edge its value.
 void OffRangeMarks(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::DrawList& list) {
   const float f = c.font_px;
-  const std::vector<OffRange> off = OffRangeOf(c);
+  const std::vector<OffRange> off = OffRangeIn(c, m.y_lo, m.y_hi);
   const OffRange* furthest[2] = {nullptr, nullptr};  // above, below
   for (const OffRange& r : off) {
     const float in = r.above ? 0.55f * f : -0.55f * f, half = 0.4f * f;
@@ -271,12 +281,10 @@ void OffRangeMarks(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, dr
     std::snprintf(value, sizeof value, "%s %.3g", r->above ? "↑" : "↓", r->extreme.y());
     // below (above) the arrowheads' row, on a backing: a line may pass beneath it
     const float y = r->above ? m.plot.y + 0.75f * f : m.plot.y + m.plot.h - 0.75f * f;
-    std::vector<draw::Item> label;
     LabelOnBacking(draw::Text{{left_half ? x + 0.5f * f : x - 0.5f * f, y}, value, f, c.series[r->series].color,
                               draw::Font::kSans, left_half ? draw::Align::kStart : draw::Align::kEnd,
                               r->above ? draw::Align::kStart : draw::Align::kEnd},
-                   m.plot, atlas, label);
-    list.items.insert(list.items.end(), label.begin(), label.end());
+                   m.plot, atlas, list.items);
   }
 }
 
@@ -290,24 +298,27 @@ void Axes(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::DrawL
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0;
   const int size = static_cast<int>(std::lround(f));
   // a label centred on its tick, but kept inside the chart's panel at either end
-  std::vector<std::pair<float, std::string>> x_labels;
+  struct TickLabel {
+    float x, half_w;
+    std::string text;
+  };
+  std::vector<TickLabel> x_labels;
   for (double t : xt) {
-    const std::string label = TickText(t, xstep);
+    std::string label = TickText(t, xstep);
     const float half = 0.5f * atlas.Measure(draw::Font::kSans, size, label).width;
-    x_labels.emplace_back(std::clamp(m.X(t), c.area.x + half + 2.0f, c.area.x + c.area.w - half - 2.0f), label);
+    x_labels.push_back({std::clamp(m.X(t), c.area.x + half + 2.0f, c.area.x + c.area.w - half - 2.0f), half, std::move(label)});
   }
   // an axis label as wide as to reach under a tick's label goes lower, clear of it
   const float axis_half = 0.5f * atlas.Measure(draw::Font::kSans, size, c.x_label).width;
-  const bool crowded = !c.x_label.empty() && std::any_of(x_labels.begin(), x_labels.end(), [&](const auto& l) {
-    const float half = 0.5f * atlas.Measure(draw::Font::kSans, size, l.second).width;
-    return std::abs(l.first - (plot.x + 0.5f * plot.w)) < half + axis_half + 0.3f * f;
+  const bool crowded = !c.x_label.empty() && std::any_of(x_labels.begin(), x_labels.end(), [&](const TickLabel& l) {
+    return std::abs(l.x - (plot.x + 0.5f * plot.w)) < l.half_w + axis_half + 0.3f * f;
   });
   for (size_t i = 0; i < xt.size(); ++i) {
     const float x = m.X(xt[i]);
     list.items.push_back({plot, draw::Polyline{{{x, plot.y}, {x, plot.y + plot.h}}, 1.0f, kGrid}, draw::Layer::kBackdrop});
     // below the lowest y label, which is centred on the plot's bottom edge
-    list.items.push_back({full, draw::Text{{x_labels[i].first, plot.y + plot.h + 0.5f * f},
-                                           x_labels[i].second, f, kMuted, draw::Font::kSans, draw::Align::kCenter,
+    list.items.push_back({full, draw::Text{{x_labels[i].x, plot.y + plot.h + 0.5f * f},
+                                           x_labels[i].text, f, kMuted, draw::Font::kSans, draw::Align::kCenter,
                                            draw::Align::kStart}});
   }
   for (double t : yt) {
@@ -379,10 +390,8 @@ void Marks(const Chart& c, const Mapping& m, text::GlyphAtlas& atlas, draw::Draw
       }
       line.points.clear();
     };
-    for (const auto& run : ClippedRuns(s.points, m.y_lo, m.y_hi)) {
-      for (const auto& p : run) line.points.push_back({m.X(p.x()), m.Y(p.y())});
-      flush();
-    }
+    ClippedRuns(s.points, m.y_lo, m.y_hi, [&](const Eigen::Vector2d& p) { line.points.push_back({m.X(p.x()), m.Y(p.y())}); },
+                flush);
   }
   for (const Contour& k : c.contours) {
     for (const double level : k.levels) {

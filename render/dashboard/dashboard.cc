@@ -33,8 +33,7 @@ class Composer {
   Composer(const ViewOptions& view, const Layout& layout, text::GlyphAtlas& atlas, const FrameHistory& history,
            LabelSpots& labels, FrameCache& cache)
       : view_(view), layout_(layout), atlas_(atlas), frame_history_(history), history_(history.samples),
-        history_generation_(history.generation), extent_m_(history.extent_m),
-        whole_extent_m_(history.whole_extent_m), label_spots_(labels),
+        history_generation_(history.generation), extent_m_(history.extent_m), label_spots_(labels),
         formation_trail_(cache.formation_trail), inset_trail_(cache.inset_trail), plot_lines_(cache.plot_lines),
         title_source_(cache.title_source), title_(cache.title), formation_items_(cache.formation_items),
         formation_frame_(cache.formation_frame), formation_t_s_(cache.formation_t_s) {}
@@ -85,7 +84,6 @@ class Composer {
   const std::vector<Sample>& history_;
   const uint64_t history_generation_;
   const double extent_m_;
-  const double whole_extent_m_;
   LabelSpots& label_spots_;
   TrailView& formation_trail_;
   TrailView& inset_trail_;
@@ -196,14 +194,14 @@ namespace {
 struct Box2 {
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(kInf), hi = Eigen::Vector2d::Constant(-kInf);
   void Add(const Eigen::Vector2d& p) { lo = lo.cwiseMin(p), hi = hi.cwiseMax(p); }
-  bool Empty() const { return !(lo.x() <= hi.x()); }
   Eigen::Vector2d Size() const { return hi - lo; }
 };
 
 // Pixels per metre at which `box` (screen-plane metres) fills the view, a 15 % margin around it
-// and at least `min_half_m` either side of its centre.
-double FitScale(const draw::Rect& view, const Box2& box, double min_half_m) {
-  const Eigen::Vector2d size = box.Size().cwiseMax(2.0 * min_half_m);
+// and at least 1 m either side of its centre.
+double FitScale(const draw::Rect& view, const Box2& box) {
+  constexpr double kMinHalfM = 1.0;
+  const Eigen::Vector2d size = box.Size().cwiseMax(2.0 * kMinHalfM);
   return std::min(view.w / (1.15 * size.x()), view.h / (1.15 * size.y()));
 }
 
@@ -231,7 +229,7 @@ FormationFit FitOf(const Layout& layout, const ViewOptions& view, const FrameHis
   Box2 box;
   box.Add(history.fit_lo_m);
   box.Add(history.fit_hi_m);
-  const double px_per_m = FitScale(v, box, 1.0);
+  const double px_per_m = FitScale(v, box);
   const Eigen::Vector2d mid = 0.5 * (box.lo + box.hi);
   // screen y runs down, the camera's up up
   return {px_per_m, centre + draw::Vec2(static_cast<float>(-mid.x() * px_per_m), static_cast<float>(mid.y() * px_per_m))};
@@ -264,13 +262,13 @@ void Dashboard::FitLastOrbit(const Snapshot& s, double reference_m) {
   Box2 with_1 = path;
   with_1.Add(Eigen::Vector2d::Zero());
   const draw::Rect v = FitArea(layout_, view_);
-  const double trail_px = path.Size().maxCoeff() * FitScale(v, with_1, 1.0);
+  const double trail_px = path.Size().maxCoeff() * FitScale(v, with_1);
   const Box2& fitted = trail_px >= 0.5 * std::min(layout_.formation.w, layout_.formation.h) ? with_1 : path;
   if (&fitted == &with_1) grid.Add(Eigen::Vector2d::Zero());
   history_.fit_lo_m = fitted.lo;
   history_.fit_hi_m = fitted.hi;
   // the grid reaches past the fitted box by the view's own size, so that it fills the view
-  const double margin_m = std::max(layout_.formation.w, layout_.formation.h) / FitScale(v, fitted, 1.0);
+  const double margin_m = std::max(layout_.formation.w, layout_.formation.h) / FitScale(v, fitted);
   history_.grid_lo_m = grid.lo - Eigen::Vector2d::Constant(margin_m);
   history_.grid_hi_m = grid.hi + Eigen::Vector2d::Constant(margin_m);
   history_.extent_m = reach;
@@ -515,11 +513,12 @@ void Composer::FormationView(const Snapshot& s, draw::DrawList& list) {
           : SIZE_MAX;
 
   // the labels, last: placed where they hide the least of what is drawn
+  // what the view shows from its middle: the fitted box's half (3-D), the extent (Oxz: the whole path)
+  const double shown_m =
+      view_.camera_3d ? 0.5 * (frame_history_.fit_hi_m - frame_history_.fit_lo_m).maxCoeff() : extent_m_;
   Anchors anchors{{at[0], at[1]}, body_r, plate_half, control, {}, {}, 0.0f,
-                  bar0 + Vec2(0.5f * step_px, -7 * u), Format("%g m", step_m), WholePathLabel(view_.camera_3d ? 0.5 * (frame_history_.fit_hi_m - frame_history_.fit_lo_m).maxCoeff()
-                                                                  : extent_m_,
-                                                 whole_extent_m_),
-                  sat1_away};
+                  bar0 + Vec2(0.5f * step_px, -7 * u), Format("%g m", step_m),
+                  WholePathLabel(shown_m, frame_history_.whole_extent_m), sat1_away};
   for (const auto& a : kAxes) {
     const Vec2 d = cam.Dir(a.e) * 64.0f * u;
     if (d.norm() >= 8.0f * u) anchors.axes.emplace_back(d, a.label);

@@ -463,15 +463,16 @@ Report RunStudyPoint(const ParsedScene& study, const std::string& study_path, Ru
     return Report().Fail(Outcome::kBadInput, "--point: " + study_path + " has " + std::to_string(points) + " points (0 to " +
                                                  std::to_string(points - 1) + "), got " + std::to_string(j));
   }
-  if (const auto base = LoadScene(p.base_file, p.set); base.ok() && base.value->spec.kind == "study") {
+  // the base read once: as it is, to tell a study, then with the point's values
+  const auto base = LoadSceneDocument(p.base_file, p.set);
+  if (!base.ok()) return Report().Reject(base.diagnostics);
+  if (const auto as_is = ReadScene(*base.value); as_is.ok() && as_is.value->spec.kind == "study") {
     return Report().Fail(Outcome::kBadInput, "--point: the points of " + study_path + " are studies (its base " +
                                                  p.base_file + " is one); run that study with the point's settings (" +
                                                  p.PointText(j) + ")");
   }
   const std::string point = "point_" + std::to_string(j);
   if (request.out_dir.empty()) request.out_dir = DefaultOutputDir(study_path) / point;
-  const auto base = LoadSceneDocument(p.base_file, p.set);
-  if (!base.ok()) return Report().Reject(base.diagnostics);
   auto parsed = ReadScene(*base.value, p.SettingsOf(static_cast<size_t>(j)));
   if (!parsed.ok()) return Report().Reject(parsed.diagnostics);
   parsed.value->spec.name = study.spec.name + "_" + point;
